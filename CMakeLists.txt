@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.18)
+project(tcpchaos VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O2 -g")
+set(CMAKE_C_FLAGS_RELEASE "-O2")
+
+option(TCPCHAOS_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+add_compile_options(-Wall -Wextra -Werror -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE)
+if(TCPCHAOS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(DEPS REQUIRED IMPORTED_TARGET libev libconfig jansson gsl)
+pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+
+# One library holds every subsystem; each directory is one layer of the data flow
+# (core -> net -> tcp -> model/analysis -> cli). Sources are globbed so that adding a
+# file to a layer needs no edit here.
+file(GLOB LIB_SOURCES CONFIGURE_DEPENDS
+  core/*.c net/*.c tcp/*.c model/*.c analysis/*.c ns2/*.c cli/*.c)
+list(FILTER LIB_SOURCES EXCLUDE REGEX ".*/cli/main\\.c$")
+add_library(tcpchaos_lib STATIC ${LIB_SOURCES})
+target_include_directories(tcpchaos_lib PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+target_link_libraries(tcpchaos_lib PUBLIC PkgConfig::DEPS m)
+configure_file(core/version.h.in ${CMAKE_BINARY_DIR}/version.h @ONLY)
+
+add_executable(tcpchaos cli/main.c)
+target_link_libraries(tcpchaos PRIVATE tcpchaos_lib)
+
+enable_testing()
+# tests/test_*.c: one cmocka suite each.
+file(GLOB TEST_SOURCES CONFIGURE_DEPENDS tests/test_*.c)
+foreach(src ${TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE tcpchaos_lib PkgConfig::CMOCKA)
+  add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT
+    "TCPCHAOS=$<TARGET_FILE:tcpchaos>;TCPCHAOS_SRC=${CMAKE_SOURCE_DIR}")
+endforeach()
+# tests/cli/*.sh and tests/ns2/*.sh: end-to-end checks of the command as a user runs it.
+file(GLOB SH_TESTS CONFIGURE_DEPENDS tests/cli/*.sh tests/ns2/*.sh)
+foreach(sh ${SH_TESTS})
+  get_filename_component(dir ${sh} DIRECTORY)
+  get_filename_component(dir ${dir} NAME)
+  get_filename_component(name ${sh} NAME_WE)
+  add_test(NAME ${dir}_${name} COMMAND bash ${sh} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(${dir}_${name} PROPERTIES ENVIRONMENT
+    "TCPCHAOS=$<TARGET_FILE:tcpchaos>;TCPCHAOS_SRC=${CMAKE_SOURCE_DIR}")
+endforeach()

@@ -1,0 +1,46 @@
+/* main.c: dispatch `tcpchaos COMMAND ...` to the subcommand table. */
+#include "cli/cli.h"
+#include "version.h"
+
+#include <stdio.h>
+#include <string.h>
+
+struct command {
+    const char *name;
+    int (*fn)(int argc, char **argv);
+    const char *help;
+};
+
+static const struct command commands[] = {
+    {"run", cmd_run, "run a scenario in the packet-level simulator"},
+    {"analyze", cmd_analyze, "chaos analysis of a run directory (entropies, dimensions, figures)"},
+};
+
+static void usage(FILE *fp)
+{
+    fprintf(fp, "usage: tcpchaos COMMAND [ARGS...]   (tcpchaos COMMAND --help for details)\n\n");
+    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+        fprintf(fp, "  %-12s %s\n", commands[i].name, commands[i].help);
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        usage(stderr);
+        return EXIT_BADINPUT;
+    }
+    if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help")) {
+        usage(stdout);
+        return EXIT_OK;
+    }
+    if (!strcmp(argv[1], "--version")) {
+        printf("tcpchaos %s\n", TCPCHAOS_VERSION);
+        return EXIT_OK;
+    }
+    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+        if (!strcmp(argv[1], commands[i].name))
+            return commands[i].fn(argc - 1, argv + 1);
+    fprintf(stderr, "tcpchaos: unknown command '%s'\n", argv[1]);
+    usage(stderr);
+    return EXIT_BADINPUT;
+}

@@ -1,0 +1,80 @@
+/* outdir.c: atomic output directories and files. A reader never sees a half-written run: the
+ * final name appears by rename(2) only after everything inside it was written and closed. */
+#include "cli/cli.h"
+
+#include <errno.h>
+#include <ftw.h>
+#include <stdio.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+static int rm_entry(const char *path, const struct stat *sb, int flag, struct FTW *ftw)
+{
+    (void)sb;
+    (void)flag;
+    (void)ftw;
+    return remove(path);
+}
+
+static void rm_tree(const char *path) { nftw(path, rm_entry, 16, FTW_DEPTH | FTW_PHYS); }
+
+int outdir_begin(struct outdir *o, const char *final)
+{
+    size_t n = strlen(final);
+    while (n > 1 && final[n - 1] == '/')
+        n--;
+    if (n + 32 >= sizeof o->final) {
+        errno = ENAMETOOLONG;
+        return -1;
+    }
+    memcpy(o->final, final, n);
+    o->final[n] = '\0';
+    snprintf(o->tmp, sizeof o->tmp, "%s.tmp.%ld", o->final, (long)getpid());
+    rm_tree(o->tmp);
+    return mkdir(o->tmp, 0777);
+}
+
+const char *outdir_path(const struct outdir *o, const char *name, char *buf, size_t len)
+{
+    snprintf(buf, len, "%s/%s", o->tmp, name);
+    return buf;
+}
+
+int outdir_commit(struct outdir *o)
+{
+    struct stat st;
+    if (stat(o->final, &st) == 0) {
+        char old[4200];
+        snprintf(old, sizeof old, "%s.old.%ld", o->final, (long)getpid());
+        if (rename(o->final, old) != 0)
+            return -1;
+        rm_tree(old);
+    }
+    return rename(o->tmp, o->final);
+}
+
+void outdir_abort(struct outdir *o) { rm_tree(o->tmp); }
+
+int af_open(struct afile *f, const char *path)
+{
+    snprintf(f->final, sizeof f->final, "%s", path);
+    snprintf(f->tmp, sizeof f->tmp, "%s.tmp.%ld", path, (long)getpid());
+    f->fp = fopen(f->tmp, "w");
+    return f->fp ? 0 : -1;
+}
+
+int af_close(struct afile *f, int ok)
+{
+    if (!f->fp)
+        return -1;
+    int err = ferror(f->fp);
+    if (fclose(f->fp) != 0)
+        err = 1;
+    f->fp = NULL;
+    if (!ok || err) {
+        remove(f->tmp);
+        return -1;
+    }
+    return rename(f->tmp, f->final);
+}
