@@ -1,0 +1,26 @@
+/* time.h: simulated time is an int64 count of nanoseconds (about 292 years of range). Integer
+ * time makes equal-time events exact and runs bit-for-bit reproducible. */
+#ifndef TC_TIME_H
+#define TC_TIME_H
+
+#include <stdint.h>
+
+typedef int64_t tc_time;
+
+#define TC_NS ((tc_time)1)
+#define TC_US ((tc_time)1000)
+#define TC_MS ((tc_time)1000000)
+#define TC_S ((tc_time)1000000000)
+#define TC_NEVER INT64_MAX
+
+static inline double tc_to_s(tc_time t) { return (double)t / 1e9; }
+/* Nearest ns to a seconds value (used for user input, never in the event path). */
+tc_time tc_from_s(double s);
+/* "200ms", "1.5s", "10us", "0.2" (seconds). 0 on success, -1 on a malformed string. */
+int tc_parse_time(const char *s, tc_time *out);
+/* "1Mb", "10Mb", "1.5Gb", "64kb", "1000000" (bits/s; ns-2 suffixes k/M/G, optional 'b'/"bps"). */
+int tc_parse_rate(const char *s, int64_t *bps);
+/* Serialisation time of BYTES at BPS, exact to the ns (rounded to nearest). */
+tc_time tc_txtime(int bytes, int64_t bps);
+
+#endif
