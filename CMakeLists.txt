@@ -19,7 +19,19 @@ if(TCPCHAOS_SANITIZE)
 endif()
 
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(DEPS REQUIRED IMPORTED_TARGET libev libconfig jansson gsl)
+pkg_check_modules(DEPS REQUIRED IMPORTED_TARGET libconfig jansson gsl)
+# Debian's libev-dev ships no .pc file: use pkg-config when it has one, else find it directly.
+pkg_check_modules(LIBEV QUIET IMPORTED_TARGET libev)
+if(LIBEV_FOUND)
+  set(LIBEV_TARGET PkgConfig::LIBEV)
+else()
+  find_path(LIBEV_INCLUDE ev.h REQUIRED)
+  find_library(LIBEV_LIBRARY ev REQUIRED)
+  add_library(libev_imported INTERFACE)
+  target_include_directories(libev_imported INTERFACE ${LIBEV_INCLUDE})
+  target_link_libraries(libev_imported INTERFACE ${LIBEV_LIBRARY})
+  set(LIBEV_TARGET libev_imported)
+endif()
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 
 # One library holds every subsystem; each directory is one layer of the data flow
@@ -30,7 +42,7 @@ file(GLOB LIB_SOURCES CONFIGURE_DEPENDS
 list(FILTER LIB_SOURCES EXCLUDE REGEX ".*/cli/main\\.c$")
 add_library(tcpchaos_lib STATIC ${LIB_SOURCES})
 target_include_directories(tcpchaos_lib PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-target_link_libraries(tcpchaos_lib PUBLIC PkgConfig::DEPS m)
+target_link_libraries(tcpchaos_lib PUBLIC PkgConfig::DEPS ${LIBEV_TARGET} m)
 configure_file(core/version.h.in ${CMAKE_BINARY_DIR}/version.h @ONLY)
 
 add_executable(tcpchaos cli/main.c)

@@ -15,7 +15,7 @@ int cmd_analyze(int argc, char **argv);
  * into DIR.tmp.PID and the directory is renamed to DIR by outdir_commit(). */
 struct outdir {
     char final[4096];
-    char tmp[4096];
+    char tmp[4200];
 };
 int outdir_begin(struct outdir *o, const char *final); /* 0 or -1 with errno */
 /* Full path of NAME inside the temporary directory (static buffer per call site not kept). */
@@ -27,7 +27,7 @@ void outdir_abort(struct outdir *o); /* removes the temporary directory */
 struct afile {
     FILE *fp;
     char final[4096];
-    char tmp[4096];
+    char tmp[4200];
 };
 int af_open(struct afile *f, const char *path);
 int af_close(struct afile *f, int ok);

@@ -1,5 +1,6 @@
 /* outdir.c: atomic output directories and files. A reader never sees a half-written run: the
  * final name appears by rename(2) only after everything inside it was written and closed. */
+#define _XOPEN_SOURCE 700
 #include "cli/cli.h"
 
 #include <errno.h>

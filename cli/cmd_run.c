@@ -1,0 +1,229 @@
+/* cmd_run.c: `tcpchaos run SCENARIO [-o DIR] [--duration S] [--set k=v]... [--cwnd MODE]
+ * [--ns2-trace FILE] [--quiet]`: run the packet-level simulator and write a run directory. */
+#include <errno.h>
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "cli/cli.h"
+#include "core/sim.h"
+#include "core/summary.h"
+#include "core/trace.h"
+
+#define MAX_SETS 128
+
+static void run_usage(FILE *fp)
+{
+    fputs("usage: tcpchaos run SCENARIO [options]\n"
+          "Run SCENARIO (a libconfig file, see docs/scenarios.md) in the packet-level simulator.\n\n"
+          "  -o, --output DIR     run directory (default runs/NAME); written atomically\n"
+          "      --duration S     simulated seconds (overrides the scenario's duration)\n"
+          "      --set KEY=VALUE  override any scenario setting, e.g. tcp.windowInit_=1,\n"
+          "                       flows.tcp2.start=0.5, links.r0-r1.limit=80 (repeatable)\n"
+          "      --cwnd MODE      cwnd.csv: 'every' change, a sample interval DT (s), or 'off'\n"
+          "      --ns2-trace FILE also write an ns-2 queue trace (+ - r d lines) to FILE\n"
+          "  -q, --quiet          no per-flow table on stdout\n"
+          "  -h, --help           this help\n\n"
+          "Outputs: DIR/losses.csv, DIR/summary.json, DIR/cwnd.csv (docs/formats.md).\n"
+          "Exit status: 0 done, 1 runtime failure, 2 bad scenario or options.\n",
+          fp);
+}
+
+static double wall_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + ts.tv_nsec / 1e9;
+}
+
+static void progress(const struct sim *s, double t0, int final)
+{
+    double el = wall_now() - t0;
+    double frac = (double)s->now / (double)s->sc->duration;
+    double eps = el > 0 ? (double)s->events / el : 0;
+    double eta = frac > 0 ? el * (1 - frac) / frac : 0;
+    fprintf(stderr, "\r[%s] t=%.0f/%.0f s  %5.1f%%  %.2fM ev/s  ETA %.0f s   %s", s->sc->name,
+            tc_to_s(s->now), tc_to_s(s->sc->duration), 100 * frac, eps / 1e6, eta,
+            final ? "\n" : "");
+    fflush(stderr);
+}
+
+static FILE *open_in(const struct outdir *o, const char *name)
+{
+    char path[4200];
+    return fopen(outdir_path(o, name, path, sizeof path), "w");
+}
+
+static int run_to_dir(const struct scenario *sc, const char *dir, int quiet)
+{
+    struct outdir od;
+    if (outdir_begin(&od, dir) != 0) {
+        fprintf(stderr, "tcpchaos run: cannot create %s: %s\n", dir, strerror(errno));
+        return EXIT_FAIL;
+    }
+    struct tracer tr = {.sc = sc};
+    struct afile ns2 = {0};
+    struct sim s;
+    int rc = EXIT_FAIL, have_sim = 0;
+    tr.losses = open_in(&od, "losses.csv");
+    if (sc->cwnd != CWND_OFF) {
+        tr.cwnd = open_in(&od, "cwnd.csv");
+        tr.cwnd_grid = sc->cwnd == CWND_GRID;
+    }
+    if (sc->ns2_trace[0]) {
+        if (af_open(&ns2, sc->ns2_trace) != 0) {
+            fprintf(stderr, "tcpchaos run: cannot write %s: %s\n", sc->ns2_trace, strerror(errno));
+            goto done;
+        }
+        tr.ns2 = ns2.fp;
+    }
+    if (!tr.losses || (sc->cwnd != CWND_OFF && !tr.cwnd)) {
+        fprintf(stderr, "tcpchaos run: cannot write in %s: %s\n", od.tmp, strerror(errno));
+        goto done;
+    }
+    trace_headers(&tr);
+    if (sim_init(&s, sc) != 0) {
+        fprintf(stderr, "tcpchaos run: out of memory building the simulation\n");
+        goto done;
+    }
+    have_sim = 1;
+    trace_attach(&tr, &s);
+    if (sc->cwnd == CWND_GRID)
+        sim_sample_every(&s, sc->cwnd_dt);
+    int tty = isatty(2);
+    double t0 = wall_now(), last = t0;
+    tc_time chunk = sc->duration / 200 > TC_S ? sc->duration / 200 : TC_S;
+    while (!sim_run(&s, s.now + chunk)) {
+        if (s.stopped < 0)
+            break;
+        if (tty && wall_now() - last > 0.25) {
+            progress(&s, t0, 0);
+            last = wall_now();
+        }
+    }
+    double wall = wall_now() - t0;
+    if (tty && wall > 0.25)
+        progress(&s, t0, 1);
+    if (s.stopped < 0) {
+        fprintf(stderr, "tcpchaos run: out of memory at t=%.9f s\n", tc_to_s(s.now));
+        goto done;
+    }
+    struct run_stats st;
+    if (summary_from_sim(&st, &s, wall) != 0)
+        goto done;
+    st.losses = tr.nlosses;
+    char path[4200];
+    int ok = !tr.failed && fclose(tr.losses) == 0;
+    tr.losses = NULL;
+    if (tr.cwnd) {
+        ok &= fclose(tr.cwnd) == 0;
+        tr.cwnd = NULL;
+    }
+    ok &= summary_write(outdir_path(&od, "summary.json", path, sizeof path), sc, &st) == 0;
+    if (ns2.fp) {
+        ok &= af_close(&ns2, 1) == 0;
+        tr.ns2 = NULL;
+    }
+    if (!ok || outdir_commit(&od) != 0) {
+        fprintf(stderr, "tcpchaos run: writing %s failed: %s\n", dir, strerror(errno));
+        summary_release(&st);
+        goto done;
+    }
+    if (!quiet) {
+        printf("%s: %.0f simulated s, %llu loss events, %.2f s wall (%.1fM events/s)\n",
+               sc->name, st.sim_seconds, (unsigned long long)st.losses, wall,
+               wall > 0 ? (double)st.events / wall / 1e6 : 0);
+        summary_print(stdout, sc, &st);
+        printf("outputs: %s/ (losses.csv, summary.json%s)\n", dir, sc->cwnd ? ", cwnd.csv" : "");
+    }
+    summary_release(&st);
+    rc = EXIT_OK;
+done:
+    if (tr.losses)
+        fclose(tr.losses);
+    if (tr.cwnd)
+        fclose(tr.cwnd);
+    if (ns2.fp)
+        af_close(&ns2, 0);
+    if (rc != EXIT_OK)
+        outdir_abort(&od);
+    if (have_sim)
+        sim_free(&s);
+    return rc;
+}
+
+int cmd_run(int argc, char **argv)
+{
+    static const struct option opts[] = {
+        {"output", required_argument, 0, 'o'}, {"duration", required_argument, 0, 'd'},
+        {"set", required_argument, 0, 's'},    {"cwnd", required_argument, 0, 'c'},
+        {"ns2-trace", required_argument, 0, 't'}, {"quiet", no_argument, 0, 'q'},
+        {"help", no_argument, 0, 'h'},         {0, 0, 0, 0}};
+    const char *out = NULL, *cwnd = NULL, *ns2 = NULL;
+    const char *sets[MAX_SETS + 1];
+    char durset[64];
+    int nsets = 0, quiet = 0, c;
+    optind = 1;
+    while ((c = getopt_long(argc, argv, "o:qh", opts, NULL)) != -1) {
+        switch (c) {
+        case 'o': out = optarg; break;
+        case 'd':
+            snprintf(durset, sizeof durset, "duration=%s", optarg);
+            if (nsets < MAX_SETS)
+                sets[nsets++] = durset;
+            break;
+        case 's':
+            if (nsets == MAX_SETS) {
+                fprintf(stderr, "tcpchaos run: too many --set (max %d)\n", MAX_SETS);
+                return EXIT_BADINPUT;
+            }
+            sets[nsets++] = optarg;
+            break;
+        case 'c': cwnd = optarg; break;
+        case 't': ns2 = optarg; break;
+        case 'q': quiet = 1; break;
+        case 'h': run_usage(stdout); return EXIT_OK;
+        default: run_usage(stderr); return EXIT_BADINPUT;
+        }
+    }
+    if (optind != argc - 1) {
+        run_usage(stderr);
+        return EXIT_BADINPUT;
+    }
+    const char *file = argv[optind];
+    static struct scenario sc; /* large; one per process */
+    char err[1024];
+    if (scenario_load(&sc, file, sets, nsets, err, sizeof err) != 0) {
+        fprintf(stderr, "tcpchaos run: %s\n", err);
+        return EXIT_BADINPUT;
+    }
+    if (cwnd) {
+        if (!strcmp(cwnd, "every"))
+            sc.cwnd = CWND_EVERY;
+        else if (!strcmp(cwnd, "off"))
+            sc.cwnd = CWND_OFF;
+        else if (tc_parse_time(cwnd, &sc.cwnd_dt) == 0 && sc.cwnd_dt > 0)
+            sc.cwnd = CWND_GRID;
+        else {
+            fprintf(stderr, "tcpchaos run: --cwnd: expected 'every', 'off' or an interval, got '%s'\n",
+                    cwnd);
+            return EXIT_BADINPUT;
+        }
+    }
+    if (ns2)
+        snprintf(sc.ns2_trace, sizeof sc.ns2_trace, "%s", ns2);
+    char dflt[256];
+    if (!out) {
+        if (mkdir("runs", 0777) != 0 && errno != EEXIST) {
+            fprintf(stderr, "tcpchaos run: cannot create runs/: %s\n", strerror(errno));
+            return EXIT_FAIL;
+        }
+        snprintf(dflt, sizeof dflt, "runs/%s", sc.name);
+        out = dflt;
+    }
+    return run_to_dir(&sc, out, quiet);
+}

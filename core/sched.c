@@ -1,0 +1,161 @@
+/* sched.c: indexed binary heap (see the diagram in sched.h). */
+#include "core/sched.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+int sched_init(struct sched *s)
+{
+    memset(s, 0, sizeof *s);
+    s->cap = 16;
+    s->firing = -1;
+    s->ev = malloc(sizeof *s->ev * s->cap);
+    s->heap = malloc(sizeof *s->heap * s->cap);
+    return (s->ev && s->heap) ? 0 : -1;
+}
+
+void sched_free(struct sched *s)
+{
+    free(s->ev);
+    free(s->heap);
+    memset(s, 0, sizeof *s);
+}
+
+int sched_clone(struct sched *d, const struct sched *src)
+{
+    *d = *src;
+    d->ev = malloc(sizeof *d->ev * src->cap);
+    d->heap = malloc(sizeof *d->heap * src->cap);
+    if (!d->ev || !d->heap) {
+        free(d->ev);
+        free(d->heap);
+        return -1;
+    }
+    memcpy(d->ev, src->ev, sizeof *d->ev * src->nev);
+    memcpy(d->heap, src->heap, sizeof *d->heap * src->n);
+    return 0;
+}
+
+int sched_event(struct sched *s, int kind, int owner)
+{
+    if (s->nev == s->cap) {
+        int cap = s->cap * 2;
+        struct event *ev = realloc(s->ev, sizeof *ev * cap);
+        if (!ev)
+            return -1;
+        s->ev = ev;
+        int32_t *h = realloc(s->heap, sizeof *h * cap);
+        if (!h)
+            return -1;
+        s->heap = h;
+        s->cap = cap;
+    }
+    struct event *e = &s->ev[s->nev];
+    memset(e, 0, sizeof *e);
+    e->pos = -1;
+    e->kind = (int16_t)kind;
+    e->owner = owner;
+    return s->nev++;
+}
+
+static inline int less(const struct sched *s, int32_t a, int32_t b)
+{
+    return sched_before(&s->ev[a], &s->ev[b]);
+}
+
+static inline void place(struct sched *s, int slot, int32_t id)
+{
+    s->heap[slot] = id;
+    s->ev[id].pos = slot;
+}
+
+static void sift_up(struct sched *s, int slot)
+{
+    int32_t id = s->heap[slot];
+    while (slot > 0) {
+        int parent = (slot - 1) / 2;
+        if (!less(s, id, s->heap[parent]))
+            break;
+        place(s, slot, s->heap[parent]);
+        slot = parent;
+    }
+    place(s, slot, id);
+}
+
+static void sift_down(struct sched *s, int slot)
+{
+    int32_t id = s->heap[slot];
+    for (;;) {
+        int c = 2 * slot + 1;
+        if (c >= s->n)
+            break;
+        if (c + 1 < s->n && less(s, s->heap[c + 1], s->heap[c]))
+            c++;
+        if (!less(s, s->heap[c], id))
+            break;
+        place(s, slot, s->heap[c]);
+        slot = c;
+    }
+    place(s, slot, id);
+}
+
+void sched_set(struct sched *s, int id, tc_time time, tc_time stamp, uint64_t seq)
+{
+    struct event *e = &s->ev[id];
+    if (id == s->firing)
+        s->firing = -1; /* re-armed while being dispatched: keep it */
+    e->time = time;
+    e->stamp = stamp;
+    e->seq = seq;
+    if (e->pos < 0) {
+        place(s, s->n++, id);
+        sift_up(s, e->pos);
+    } else {
+        sift_up(s, e->pos);
+        sift_down(s, e->pos);
+    }
+}
+
+static void remove_slot(struct sched *s, int slot)
+{
+    int32_t id = s->heap[slot];
+    s->ev[id].pos = -1;
+    if (--s->n == slot)
+        return;
+    int32_t moved = s->heap[s->n];
+    place(s, slot, moved);
+    sift_up(s, slot);
+    sift_down(s, s->ev[moved].pos);
+}
+
+void sched_cancel(struct sched *s, int id)
+{
+    if (id == s->firing)
+        s->firing = -1;
+    if (s->ev[id].pos >= 0)
+        remove_slot(s, s->ev[id].pos);
+}
+
+int sched_pop(struct sched *s)
+{
+    if (s->n == 0)
+        return -1;
+    int32_t id = s->heap[0];
+    remove_slot(s, 0);
+    return id;
+}
+
+int sched_next(struct sched *s)
+{
+    if (s->n == 0)
+        return -1;
+    s->firing = s->heap[0];
+    return s->firing;
+}
+
+void sched_done(struct sched *s)
+{
+    if (s->firing >= 0 && s->ev[s->firing].pos >= 0)
+        remove_slot(s, s->ev[s->firing].pos);
+    s->firing = -1;
+}

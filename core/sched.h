@@ -1,0 +1,71 @@
+/* sched.h: the event scheduler, a binary min-heap of persistent events.
+ *
+ *   heap[]:  [ 0 ][ 1 ][ 2 ][ 3 ][ 4 ] ...   event ids; children of slot i are 2i+1, 2i+2
+ *              |
+ *              v
+ *   ev[id]:  { time, stamp, seq | kind, owner | pos }   pos = slot in heap[], -1 if idle
+ *
+ * Events are allocated once (one per link direction, per timer, ...) and re-armed, so the heap
+ * stays tiny (tens of entries) and nothing is allocated per packet. The key is
+ * (time, stamp, seq): `stamp` is the simulated time at which the event was (logically)
+ * scheduled and `seq` a global counter, so equal-time events run in the order they were
+ * scheduled, as in ns-2. Ids are indices, so a scheduler can be copied with memcpy. */
+#ifndef TC_SCHED_H
+#define TC_SCHED_H
+
+#include <stdint.h>
+
+#include "core/time.h"
+
+struct event {
+    tc_time time;  /* when it fires */
+    tc_time stamp; /* when it was scheduled */
+    uint64_t seq;  /* scheduling order among equal stamps */
+    int32_t pos;   /* heap slot, -1 when not scheduled */
+    int16_t kind;  /* what to do: interpreted by the owner of the scheduler */
+    int32_t owner; /* index of the object it belongs to */
+};
+
+struct sched {
+    struct event *ev;
+    int32_t *heap;
+    int nev, cap, n;
+    uint64_t seq; /* next scheduling sequence number */
+    int firing;   /* event being dispatched by sched_next/sched_done, else -1 */
+};
+
+int sched_init(struct sched *s);
+void sched_free(struct sched *s);
+int sched_clone(struct sched *dst, const struct sched *src);
+int sched_event(struct sched *s, int kind, int owner); /* new idle event id, -1 on OOM */
+/* Arm (or move) event id to fire at time with the given scheduling stamp and seq. */
+void sched_set(struct sched *s, int id, tc_time time, tc_time stamp, uint64_t seq);
+/* Arm id at `time`, scheduled now: stamp = now, seq = next counter. */
+static inline void sched_at(struct sched *s, int id, tc_time time, tc_time now)
+{
+    sched_set(s, id, time, now, s->seq++);
+}
+void sched_cancel(struct sched *s, int id);
+int sched_pop(struct sched *s); /* id of the earliest event, removed; -1 if empty */
+/* Dispatch protocol of the event loop: sched_next returns the earliest event without removing
+ * it; if the handler re-arms it (the common case: a link's next packet, a timer) sched_set
+ * moves it in place with one sift; sched_done removes it if it was not re-armed. */
+int sched_next(struct sched *s);
+void sched_done(struct sched *s);
+static inline int sched_pending(const struct sched *s, int id) { return s->ev[id].pos >= 0; }
+static inline int sched_empty(const struct sched *s) { return s->n == 0; }
+static inline const struct event *sched_top(const struct sched *s)
+{
+    return s->n ? &s->ev[s->heap[0]] : 0;
+}
+/* a < b in event order */
+static inline int sched_before(const struct event *a, const struct event *b)
+{
+    if (a->time != b->time)
+        return a->time < b->time;
+    if (a->stamp != b->stamp)
+        return a->stamp < b->stamp;
+    return a->seq < b->seq;
+}
+
+#endif

@@ -1,0 +1,178 @@
+/* sim.c: building a simulation from a scenario, the event loop, packet forwarding, cloning. */
+#include "core/sim.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+int32_t sim_new_packet(struct sim *s)
+{
+    int32_t i = pool_get(&s->pool);
+    if (i < 0) {
+        s->stopped = -1; /* out of memory: end the run, reported by the caller */
+        return -1;
+    }
+    memset(&s->pool.pk[i], 0, sizeof s->pool.pk[i]);
+    s->pool.pk[i].uid = s->uid++;
+    return i;
+}
+
+void sim_send(struct sim *s, int node, int32_t pkt) { sim_node_recv(s, node, pkt); }
+
+void sim_node_recv(struct sim *s, int n, int32_t pkt)
+{
+    const struct packet *p = &s->pool.pk[pkt];
+    if (p->dst == n) {
+        if (p->type == PKT_DATA)
+            sink_recv(s, &s->sink[p->flow], pkt);
+        else
+            tcp_recv(s, &s->tcp[p->flow], pkt);
+        return;
+    }
+    int d = route_next(&s->route, n, p->dst);
+    link_accept(s, d, pkt);
+}
+
+int sim_init(struct sim *s, const struct scenario *sc)
+{
+    memset(s, 0, sizeof *s);
+    s->sc = sc;
+    s->ndirs = 2 * sc->nlinks;
+    s->nflows = sc->nflows;
+    if (sched_init(&s->sched) || pool_init(&s->pool, 1024) || route_compute(&s->route, sc))
+        goto oom;
+    s->dirs = calloc((size_t)s->ndirs, sizeof *s->dirs);
+    s->tcp = calloc((size_t)s->nflows, sizeof *s->tcp);
+    s->sink = calloc((size_t)s->nflows, sizeof *s->sink);
+    if (!s->dirs || !s->tcp || !s->sink)
+        goto oom;
+    for (int l = 0; l < sc->nlinks; l++) {
+        const struct sc_link *lk = &sc->links[l];
+        for (int dir = 0; dir < 2; dir++) {
+            struct linkdir *ld = &s->dirs[2 * l + dir];
+            if (link_init(ld, dir ? lk->b : lk->a, dir ? lk->a : lk->b, lk->rate_bps[dir],
+                          lk->delay[dir], lk->limit[dir]))
+                goto oom;
+            ld->ev = sched_event(&s->sched, EV_DELIVER, 2 * l + dir);
+            ld->ev_deq = sched_event(&s->sched, EV_DEQ_TRACE, 2 * l + dir);
+        }
+    }
+    for (int f = 0; f < sc->nflows; f++) {
+        const struct sc_flow *fl = &sc->flows[f];
+        /* boot_time_ < 0 means "as ns-2 draws it"; until the ns-2 RNG stream is wired in,
+         * flows start their tick clock at 0. */
+        double boot = fl->tcp.boot_time_ >= 0 ? fl->tcp.boot_time_ : 0.0;
+        struct tcp *t = &s->tcp[f];
+        tcp_init(t, f, fl->src, fl->dst, &fl->tcp, boot);
+        if (sink_init(&s->sink[f], f, fl->dst, fl->src, fl->sink_packetSize_))
+            goto oom;
+        t->ev_rtx = sched_event(&s->sched, EV_RTX, f);
+        t->ev_start = sched_event(&s->sched, EV_START, f);
+        t->ev_stop = sched_event(&s->sched, EV_STOP, f);
+    }
+    /* Initial windows, then the FTP starts in flow order, all "scheduled" at time 0 before
+     * anything else, as the $ns at ... lines of an ns-2 script are. */
+    for (int f = 0; f < sc->nflows; f++)
+        s->tcp[f].cc->init(s, &s->tcp[f]);
+    for (int f = 0; f < sc->nflows; f++) {
+        sched_at(&s->sched, s->tcp[f].ev_start, sc->flows[f].start, 0);
+        if (sc->flows[f].stop >= 0)
+            sched_at(&s->sched, s->tcp[f].ev_stop, sc->flows[f].stop, 0);
+    }
+    s->ev_end = sched_event(&s->sched, EV_END, 0);
+    s->ev_sample = sched_event(&s->sched, EV_SAMPLE, 0);
+    sched_at(&s->sched, s->ev_end, sc->duration, 0);
+    if (s->ev_end < 0 || s->ev_sample < 0)
+        goto oom;
+    return 0;
+oom:
+    sim_free(s);
+    return -1;
+}
+
+void sim_free(struct sim *s)
+{
+    if (s->dirs)
+        for (int d = 0; d < s->ndirs; d++)
+            link_free(&s->dirs[d]);
+    if (s->sink)
+        for (int f = 0; f < s->nflows; f++)
+            sink_free(&s->sink[f]);
+    free(s->dirs);
+    free(s->tcp);
+    free(s->sink);
+    route_free(&s->route);
+    pool_free(&s->pool);
+    sched_free(&s->sched);
+    memset(s, 0, sizeof *s);
+}
+
+int sim_clone(struct sim *d, const struct sim *src)
+{
+    *d = *src;
+    d->dirs = calloc((size_t)src->ndirs, sizeof *d->dirs);
+    d->tcp = malloc(sizeof *d->tcp * (size_t)src->nflows);
+    d->sink = calloc((size_t)src->nflows, sizeof *d->sink);
+    d->route.next = malloc(sizeof *d->route.next * (size_t)(src->route.n * src->route.n + 1));
+    d->sched.ev = NULL;
+    d->sched.heap = NULL;
+    d->pool.pk = NULL;
+    int bad = !d->dirs || !d->tcp || !d->sink || !d->route.next;
+    if (!bad) {
+        memcpy(d->route.next, src->route.next,
+               sizeof *d->route.next * (size_t)(src->route.n * src->route.n));
+        memcpy(d->tcp, src->tcp, sizeof *d->tcp * (size_t)src->nflows);
+        bad = sched_clone(&d->sched, &src->sched) || pool_clone(&d->pool, &src->pool);
+        for (int i = 0; i < src->ndirs && !bad; i++)
+            bad = link_clone(&d->dirs[i], &src->dirs[i]);
+        for (int f = 0; f < src->nflows && !bad; f++)
+            bad = sink_clone(&d->sink[f], &src->sink[f]);
+    }
+    if (bad) {
+        sim_free(d);
+        return -1;
+    }
+    return 0;
+}
+
+void sim_sample_every(struct sim *s, tc_time dt)
+{
+    s->sample_dt = dt;
+    sched_at(&s->sched, s->ev_sample, s->now, s->now);
+}
+
+static void dispatch(struct sim *s, const struct event *e)
+{
+    switch (e->kind) {
+    case EV_DELIVER: link_deliver(s, e->owner); break;
+    case EV_DEQ_TRACE: link_deq_trace(s, e->owner); break;
+    case EV_RTX: tcp_timeout(s, &s->tcp[e->owner]); break;
+    case EV_START: tcp_start(s, &s->tcp[e->owner]); break;
+    case EV_STOP: tcp_stop(s, &s->tcp[e->owner]); break;
+    case EV_SAMPLE:
+        if (s->hooks.sample)
+            s->hooks.sample(s->hooks.ctx, s);
+        sched_at(&s->sched, s->ev_sample, s->now + s->sample_dt, s->now);
+        break;
+    case EV_END: s->stopped = 1; break;
+    }
+}
+
+int sim_run(struct sim *s, tc_time until)
+{
+    while (!s->stopped) {
+        const struct event *top = sched_top(&s->sched);
+        if (!top || top->time > until)
+            break;
+        int id = sched_next(&s->sched);
+        struct event e = s->sched.ev[id]; /* a copy: the handler may re-arm it */
+        s->now = e.time;
+        s->cur_stamp = e.stamp;
+        s->cur_seq = e.seq;
+        s->events++;
+        dispatch(s, &e);
+        sched_done(&s->sched);
+    }
+    if (!s->stopped && until > s->now)
+        s->now = until < s->sc->duration ? until : s->sc->duration;
+    return s->stopped != 0;
+}

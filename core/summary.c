@@ -1,0 +1,168 @@
+/* summary.c: summary.json (jansson) and the human-readable per-flow table. */
+#include "core/summary.h"
+
+#include <jansson.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/sim.h"
+#include "version.h"
+
+int summary_from_sim(struct run_stats *st, const struct sim *s, double wall)
+{
+    memset(st, 0, sizeof *st);
+    st->engine = "packet";
+    st->nflows = s->nflows;
+    double t_end = tc_to_s(s->now);
+    for (int f = 0; f < s->nflows; f++) {
+        const struct tcp *t = &s->tcp[f];
+        const struct sink *k = &s->sink[f];
+        struct flow_stats *fs = &st->flows[f];
+        fs->sent = t->ndatapack;
+        fs->retransmits = t->nrexmitpack;
+        fs->acked = (uint64_t)(t->highest_ack + 1);
+        fs->timeouts = t->nrexmit;
+        fs->fast_retransmits = t->nfastrx;
+        fs->drops = t->drops;
+        double active = t->started ? t_end - tc_to_s(t->active_since) : 0;
+        double area = t->cwnd_area + (t->started ? t->cwnd * (t_end - tc_to_s(t->cwnd_since)) : 0);
+        fs->mean_cwnd = active > 0 ? area / active : 0;
+        /* in-order data packets at the sink, minus the SYN, times the payload */
+        int64_t data = (int64_t)k->next - (t->p.syn_ ? 1 : 0);
+        fs->throughput_bps = active > 0 && data > 0 ? 8.0 * (double)data * t->p.packetSize_ / active : 0;
+    }
+    st->nqueues = s->ndirs;
+    st->queues = calloc((size_t)s->ndirs, sizeof *st->queues);
+    if (!st->queues)
+        return -1;
+    for (int d = 0; d < s->ndirs; d++) {
+        const struct linkdir *l = &s->dirs[d];
+        struct queue_stats *q = &st->queues[d];
+        snprintf(q->link, sizeof q->link, "%s-%s", s->sc->nodes[l->from].name,
+                 s->sc->nodes[l->to].name);
+        q->limit = l->limit;
+        q->arrivals = l->arrivals;
+        q->drops = l->drops;
+        q->data_drops = l->data_drops;
+        q->max_occupancy = l->max_waiting;
+    }
+    st->events = s->events;
+    st->sim_seconds = t_end;
+    st->wall_seconds = wall;
+    st->complete = s->stopped == 1;
+    return 0;
+}
+
+void summary_release(struct run_stats *st)
+{
+    free(st->queues);
+    st->queues = NULL;
+}
+
+static double share(const struct run_stats *st, int f)
+{
+    double tot = 0;
+    for (int i = 0; i < st->nflows; i++)
+        tot += st->flows[i].throughput_bps;
+    return tot > 0 ? st->flows[f].throughput_bps / tot : 0;
+}
+
+static int winner(const struct run_stats *st)
+{
+    int w = 0;
+    for (int f = 1; f < st->nflows; f++)
+        if (st->flows[f].throughput_bps > st->flows[w].throughput_bps)
+            w = f;
+    return w;
+}
+
+int summary_write(const char *path, const struct scenario *sc, const struct run_stats *st)
+{
+    char hash[32];
+    snprintf(hash, sizeof hash, "fnv1a64:%016llx", (unsigned long long)sc->hash);
+    json_t *root = json_object();
+    json_object_set_new(root, "program", json_string("tcpchaos"));
+    json_object_set_new(root, "version", json_string(TCPCHAOS_VERSION));
+    json_object_set_new(root, "engine", json_string(st->engine));
+    json_object_set_new(root, "scenario",
+                        json_pack("{s:s, s:s, s:s, s:I}", "file", sc->file, "name", sc->name,
+                                  "hash", hash, "seed", (json_int_t)sc->seed));
+    json_object_set_new(root, "duration_s", json_real(tc_to_s(sc->duration)));
+    struct sc_bottleneck b;
+    char why[256];
+    if (scenario_bottleneck(sc, &b, why, sizeof why) == 0) {
+        json_t *ti = json_array();
+        for (int f = 0; f < sc->nflows; f++)
+            json_array_append_new(ti, json_real(b.Ti_s[f]));
+        char link[2 * SC_NAME_MAX + 2];
+        const struct sc_link *l = &sc->links[b.link];
+        snprintf(link, sizeof link, "%s-%s", sc->nodes[b.dir ? l->b : l->a].name,
+                 sc->nodes[b.dir ? l->a : l->b].name);
+        json_object_set_new(root, "loss_surface",
+                            json_pack("{s:s, s:f, s:i, s:i, s:f, s:o, s:f}", "link", link,
+                                      "C0_bps", b.C0_bps, "B", b.B, "P_bytes", b.P_bytes, "T0_s",
+                                      b.T0_s, "Ti_s", ti, "Q", b.Q));
+    } else {
+        json_object_set_new(root, "loss_surface", json_null());
+    }
+    json_t *flows = json_array();
+    for (int f = 0; f < st->nflows; f++) {
+        const struct flow_stats *fs = &st->flows[f];
+        json_t *o = json_object();
+        json_object_set_new(o, "flow", json_integer(f + 1));
+        json_object_set_new(o, "name", json_string(sc->flows[f].name));
+        json_object_set_new(o, "packets_sent", json_integer((json_int_t)fs->sent));
+        json_object_set_new(o, "retransmits", json_integer((json_int_t)fs->retransmits));
+        json_object_set_new(o, "acked", json_integer((json_int_t)fs->acked));
+        json_object_set_new(o, "drops", json_integer((json_int_t)fs->drops));
+        json_object_set_new(o, "timeouts", json_integer((json_int_t)fs->timeouts));
+        json_object_set_new(o, "fast_retransmits", json_integer((json_int_t)fs->fast_retransmits));
+        json_object_set_new(o, "mean_cwnd", json_real(fs->mean_cwnd));
+        json_object_set_new(o, "throughput_bps", json_real(fs->throughput_bps));
+        json_object_set_new(o, "throughput_share", json_real(share(st, f)));
+        json_object_set_new(o, "loss_rate",
+                            json_real(fs->sent ? (double)fs->drops / (double)fs->sent : 0));
+        json_array_append_new(flows, o);
+    }
+    json_object_set_new(root, "flows", flows);
+    json_object_set_new(root, "winner", json_integer(winner(st) + 1));
+    json_t *queues = json_array();
+    for (int q = 0; q < st->nqueues; q++) {
+        const struct queue_stats *qs = &st->queues[q];
+        json_array_append_new(queues,
+                              json_pack("{s:s, s:i, s:I, s:I, s:I, s:i}", "link", qs->link,
+                                        "limit", qs->limit, "arrivals", (json_int_t)qs->arrivals,
+                                        "drops", (json_int_t)qs->drops, "data_drops",
+                                        (json_int_t)qs->data_drops, "max_occupancy",
+                                        qs->max_occupancy));
+    }
+    json_object_set_new(root, "queues", queues);
+    json_object_set_new(root, "losses", json_integer((json_int_t)st->losses));
+    json_object_set_new(root, "events", json_integer((json_int_t)st->events));
+    json_object_set_new(root, "sim_seconds", json_real(st->sim_seconds));
+    json_object_set_new(root, "complete", json_boolean(st->complete));
+    /* wall-clock figures: the only fields that differ between two identical runs */
+    json_object_set_new(root, "timing",
+                        json_pack("{s:f, s:f}", "wall_seconds", st->wall_seconds,
+                                  "events_per_second",
+                                  st->wall_seconds > 0 ? (double)st->events / st->wall_seconds
+                                                       : 0.0));
+    int rc = json_dump_file(root, path, JSON_INDENT(2) | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(17));
+    json_decref(root);
+    return rc;
+}
+
+void summary_print(FILE *fp, const struct scenario *sc, const struct run_stats *st)
+{
+    fprintf(fp, "%-8s %10s %8s %8s %8s %8s %10s %12s %7s\n", "flow", "sent", "rexmit", "drops",
+            "timeouts", "fastrx", "mean_cwnd", "thru_kbps", "share");
+    for (int f = 0; f < st->nflows; f++) {
+        const struct flow_stats *fs = &st->flows[f];
+        fprintf(fp, "%-8s %10llu %8llu %8llu %8llu %8llu %10.2f %12.2f %6.1f%%\n",
+                sc->flows[f].name, (unsigned long long)fs->sent,
+                (unsigned long long)fs->retransmits, (unsigned long long)fs->drops,
+                (unsigned long long)fs->timeouts, (unsigned long long)fs->fast_retransmits,
+                fs->mean_cwnd, fs->throughput_bps / 1e3, 100 * share(st, f));
+    }
+    fprintf(fp, "winner: %s\n", sc->flows[winner(st)].name);
+}

@@ -1,0 +1,66 @@
+/* link.h: one direction of a link: a drop-tail queue in front of a rate+delay line.
+ *
+ * A drop-tail FIFO fixes every packet's departure the moment it is accepted, so a direction is
+ * a single ring of accepted packets, each with its times computed at acceptance:
+ *
+ *   head                    wait                                tail
+ *    v                       v                                   v
+ *   [ propagating ... |in service| waiting in the queue ........ ]  free ...
+ *     end <= now        start <= now < end    start > now
+ *
+ *   start = max(arrival, end of the previous packet)   serialisation begins (ns-2 "-")
+ *   end   = start + 8*size/rate                         the line is free again
+ *   deliver = end + delay                               arrival at the next node (ns-2 "r")
+ *
+ * Only the head's delivery is in the event heap (one event per direction, re-armed), and no
+ * event is needed for "line free": the queue length an arrival sees is tail - wait. Each entry
+ * keeps the scheduling key ns-2 would have given its events, so equal-time events still run
+ * in ns-2's order (see docs/ns2-compatibility.md). */
+#ifndef TC_LINK_H
+#define TC_LINK_H
+
+#include <stdint.h>
+
+#include "core/time.h"
+
+struct lentry {
+    int32_t pkt;
+    int32_t queued;  /* 1: it waited; it was dequeued by the previous packet's end */
+    tc_time start, end, deliver;
+    tc_time stamp;   /* when its delivery was (logically) scheduled: its start */
+    uint64_t seq;
+    tc_time dq_stamp; /* key of the previous packet's "line free" event, which dequeued it */
+    uint64_t dq_seq;
+};
+
+struct linkdir {
+    int from, to;      /* node indices */
+    int64_t rate_bps;
+    tc_time delay;
+    int limit;         /* ns-2 Queue limit_ */
+    int tx_size;       /* one-entry cache of the serialisation time of a size */
+    tc_time tx_time;
+    struct lentry *ring;
+    uint32_t mask;     /* capacity - 1 (power of two) */
+    uint32_t head, wait, tail; /* free-running indices, see the diagram */
+    uint32_t deq_trace; /* next entry whose "-" trace line is due (ns-2 trace mode only) */
+    int ev, ev_deq;    /* delivery event; dequeue-trace event */
+    /* statistics */
+    uint64_t arrivals, drops, data_drops, departures;
+    int max_waiting;
+};
+
+struct sim;
+
+int link_init(struct linkdir *l, int from, int to, int64_t rate, tc_time delay, int limit);
+void link_free(struct linkdir *l);
+int link_clone(struct linkdir *dst, const struct linkdir *src);
+/* Offer packet pkt to direction d at the current time: 1 accepted, 0 dropped (pkt freed). */
+int link_accept(struct sim *s, int d, int32_t pkt);
+/* The delivery event of direction d fired: hand its head packet to the next node. */
+void link_deliver(struct sim *s, int d);
+/* The dequeue-trace event fired (only when ns-2 tracing is on). */
+void link_deq_trace(struct sim *s, int d);
+static inline int link_waiting(const struct linkdir *l) { return (int)(l->tail - l->wait); }
+
+#endif

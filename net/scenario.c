@@ -1,0 +1,747 @@
+/* scenario.c: libconfig scenario file -> struct scenario, with every error located as
+ * FILE:LINE: field: what. Interpretation is strict: an unknown key is an error, since a typo in a
+ * parameter name would otherwise silently run the wrong experiment. */
+#include "net/scenario.h"
+
+#include <errno.h>
+#include <libconfig.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "net/route.h"
+
+struct ctx {
+    const char *file;
+    char *err;
+    int errlen;
+};
+
+static int fail(struct ctx *c, const config_setting_t *s, const char *field, const char *fmt, ...)
+{
+    char msg[512];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    int line = s ? config_setting_source_line(s) : 0;
+    if (line > 0)
+        snprintf(c->err, (size_t)c->errlen, "%s:%d: %s: %s", c->file, line, field, msg);
+    else
+        snprintf(c->err, (size_t)c->errlen, "%s: %s: %s", c->file, field, msg);
+    return -1;
+}
+
+/* ---- TCP parameters: the ns-2 names we model, and the ones we knowingly refuse ---- */
+
+enum tp_type { TP_INT, TP_DBL, TP_BOOL };
+struct tp_desc {
+    const char *name;
+    enum tp_type type;
+    size_t off;
+};
+#define TPI(n) {#n, TP_INT, offsetof(struct tcp_params, n)}
+#define TPD(n) {#n, TP_DBL, offsetof(struct tcp_params, n)}
+#define TPB(n) {#n, TP_BOOL, offsetof(struct tcp_params, n)}
+static const struct tp_desc tp_table[] = {
+    TPI(packetSize_),  TPD(window_),        TPD(windowInit_),     TPI(windowInitOption_),
+    TPB(syn_),         TPB(delay_growth_),  TPD(tcpTick_),        TPD(minrto_),
+    TPD(maxrto_),      TPD(rtxcur_init_),   TPD(srtt_init_),      TPD(rttvar_init_),
+    TPI(T_SRTT_BITS),  TPI(T_RTTVAR_BITS),  TPI(rttvar_exp_),     TPI(numdupacks_),
+    TPB(bugFix_),      TPI(bugfix_ss_),     TPB(precisionReduce_), TPB(rfc2988_),
+    TPI(singledup_),   TPB(exitFastRetrans_), TPI(maxburst_),     TPI(maxcwnd_),
+    TPD(decrease_num_), TPD(increase_num_), TPI(windowOption_),   TPB(restart_bugfix_),
+    TPB(slow_start_restart_), TPI(tcpip_base_hdr_size_), TPB(useHeaders_), TPB(timerfix_),
+    TPB(aggressive_maxburst_), TPI(max_ssthresh_), TPD(boot_time_),
+};
+static const char *const tp_refused[] = {
+    "timestamps_", "ecn_", "old_ecn_", "overhead_", "frto_enabled_", "sfrto_enabled_",
+    "QOption_", "qs_enabled_", "control_increase_", "noFastRetrans_", "eln_", "ts_resetRTO_",
+    "numdupacksFrac_", "windowThresh_", "windowConstant_", "max_connects_", "LimTransmitFix_",
+    "bugFix_ack_", "bugFix_ts_", "lessCareful_", "oldCode_", "SetCWRonRetransmit_",
+};
+
+void tcp_params_ns2_defaults(struct tcp_params *p)
+{
+    /* ns-2.35 tcl/lib/ns-default.tcl, as printed by `ns` itself (Agent/TCP set ...). */
+    memset(p, 0, sizeof *p);
+    p->packetSize_ = 1000;
+    p->window_ = 20;
+    p->windowInit_ = 2;
+    p->windowInitOption_ = 1;
+    p->syn_ = 1;
+    p->delay_growth_ = 1;
+    p->tcpTick_ = 0.01;
+    p->minrto_ = 0.2;
+    p->maxrto_ = 60;
+    p->rtxcur_init_ = 3.0;
+    p->srtt_init_ = 0;
+    p->rttvar_init_ = 12;
+    p->T_SRTT_BITS = 3;
+    p->T_RTTVAR_BITS = 2;
+    p->rttvar_exp_ = 2;
+    p->numdupacks_ = 3;
+    p->bugFix_ = 1;
+    p->bugfix_ss_ = 1;
+    p->precisionReduce_ = 1;
+    p->rfc2988_ = 1;
+    p->singledup_ = 1;
+    p->exitFastRetrans_ = 1;
+    p->maxburst_ = 0;
+    p->maxcwnd_ = 0;
+    p->decrease_num_ = 0.5;
+    p->increase_num_ = 1.0;
+    p->windowOption_ = 1;
+    p->restart_bugfix_ = 1;
+    p->slow_start_restart_ = 1;
+    p->tcpip_base_hdr_size_ = 40;
+    p->useHeaders_ = 1;
+    p->timerfix_ = 1;
+    p->aggressive_maxburst_ = 1;
+    p->max_ssthresh_ = 0;
+    p->boot_time_ = -1;
+}
+
+static int get_number(const config_setting_t *s, double *v)
+{
+    switch (config_setting_type(s)) {
+    case CONFIG_TYPE_INT: *v = config_setting_get_int(s); return 0;
+    case CONFIG_TYPE_INT64: *v = (double)config_setting_get_int64(s); return 0;
+    case CONFIG_TYPE_FLOAT: *v = config_setting_get_float(s); return 0;
+    case CONFIG_TYPE_BOOL: *v = config_setting_get_bool(s); return 0;
+    default: return -1;
+    }
+}
+
+static int apply_tcp_group(struct ctx *c, const config_setting_t *g, const char *where,
+                           struct tcp_params *p)
+{
+    char field[128];
+    if (!config_setting_is_group(g))
+        return fail(c, g, where, "must be a group { name = value; ... }");
+    for (int i = 0; i < config_setting_length(g); i++) {
+        const config_setting_t *s = config_setting_get_elem(g, (unsigned)i);
+        const char *name = config_setting_name(s);
+        snprintf(field, sizeof field, "%s.%s", where, name);
+        const struct tp_desc *d = NULL;
+        for (size_t k = 0; k < sizeof tp_table / sizeof tp_table[0]; k++)
+            if (!strcmp(tp_table[k].name, name))
+                d = &tp_table[k];
+        if (!d) {
+            for (size_t k = 0; k < sizeof tp_refused / sizeof tp_refused[0]; k++)
+                if (!strcmp(tp_refused[k], name))
+                    return fail(c, s, field, "ns-2 parameter not modelled by tcpchaos "
+                                             "(see docs/scenarios.md)");
+            return fail(c, s, field, "unknown TCP parameter (ns-2 names, e.g. packetSize_)");
+        }
+        double v;
+        if (get_number(s, &v) != 0)
+            return fail(c, s, field, "must be a number%s", d->type == TP_BOOL ? " or boolean" : "");
+        char *base = (char *)p + d->off;
+        if (d->type == TP_DBL) {
+            *(double *)base = v;
+        } else {
+            if (v != floor(v) || fabs(v) > 2e9)
+                return fail(c, s, field, "must be an integer, got %g", v);
+            *(int *)base = (int)v;
+        }
+    }
+    return 0;
+}
+
+static int check_tcp(struct ctx *c, const config_setting_t *s, const char *where,
+                     const struct tcp_params *p)
+{
+    char f[128];
+#define REQ(cond, name, ...)                                                                       \
+    do {                                                                                           \
+        if (!(cond)) {                                                                             \
+            snprintf(f, sizeof f, "%s.%s", where, name);                                           \
+            return fail(c, s, f, __VA_ARGS__);                                                     \
+        }                                                                                          \
+    } while (0)
+    REQ(p->packetSize_ > 0 && p->packetSize_ <= 65535, "packetSize_", "must be in 1..65535 bytes");
+    REQ(p->window_ >= 1, "window_", "must be at least 1 packet");
+    REQ(p->windowInit_ >= 1, "windowInit_", "must be at least 1 packet");
+    REQ(p->windowInitOption_ == 1 || p->windowInitOption_ == 2, "windowInitOption_", "must be 1 or 2");
+    REQ(p->tcpTick_ > 0 && p->tcpTick_ <= 10, "tcpTick_", "must be in (0, 10] seconds");
+    REQ(p->minrto_ >= 0, "minrto_", "must be >= 0");
+    REQ(p->maxrto_ > 0, "maxrto_", "must be > 0");
+    REQ(p->rtxcur_init_ > 0, "rtxcur_init_", "must be > 0");
+    REQ(p->srtt_init_ >= 0 && p->rttvar_init_ >= 0, "srtt_init_", "estimator init must be >= 0");
+    REQ(p->T_SRTT_BITS >= 0 && p->T_SRTT_BITS <= 8, "T_SRTT_BITS", "must be in 0..8");
+    REQ(p->T_RTTVAR_BITS >= 0 && p->T_RTTVAR_BITS <= p->T_SRTT_BITS, "T_RTTVAR_BITS",
+        "must be in 0..T_SRTT_BITS");
+    REQ(p->rttvar_exp_ >= 0 && p->rttvar_exp_ <= 8, "rttvar_exp_", "must be in 0..8");
+    REQ(p->numdupacks_ >= 1, "numdupacks_", "must be >= 1");
+    REQ(p->windowOption_ == 1, "windowOption_", "only windowOption_ 1 (standard) is modelled");
+    REQ(p->decrease_num_ > 0 && p->decrease_num_ <= 1, "decrease_num_", "must be in (0, 1]");
+    REQ(p->increase_num_ > 0, "increase_num_", "must be > 0");
+    REQ(p->maxburst_ >= 0 && p->maxcwnd_ >= 0 && p->max_ssthresh_ >= 0, "maxburst_",
+        "maxburst_, maxcwnd_ and max_ssthresh_ must be >= 0");
+    REQ(p->tcpip_base_hdr_size_ >= 0, "tcpip_base_hdr_size_", "must be >= 0");
+    REQ(p->boot_time_ < 0 || p->boot_time_ < p->tcpTick_, "boot_time_",
+        "must be in [0, tcpTick_) (or unset: drawn as ns-2 does)");
+#undef REQ
+    return 0;
+}
+
+/* ---- small typed getters ---- */
+
+static int allowed_keys(struct ctx *c, const config_setting_t *g, const char *where,
+                        const char *const *keys)
+{
+    for (int i = 0; i < config_setting_length(g); i++) {
+        const config_setting_t *s = config_setting_get_elem(g, (unsigned)i);
+        const char *name = config_setting_name(s);
+        int ok = 0;
+        for (const char *const *k = keys; *k; k++)
+            ok |= !strcmp(*k, name);
+        if (!ok) {
+            char f[160];
+            snprintf(f, sizeof f, "%s%s%s", where, *where ? "." : "", name);
+            return fail(c, s, f, "unknown key");
+        }
+    }
+    return 0;
+}
+
+static int get_str(struct ctx *c, const config_setting_t *g, const char *key, const char *where,
+                   int required, const char **out)
+{
+    const config_setting_t *s = config_setting_get_member(g, key);
+    char f[160];
+    snprintf(f, sizeof f, "%s.%s", where, key);
+    if (!s) {
+        if (required)
+            return fail(c, g, f, "missing");
+        *out = NULL;
+        return 0;
+    }
+    if (config_setting_type(s) != CONFIG_TYPE_STRING)
+        return fail(c, s, f, "must be a string");
+    *out = config_setting_get_string(s);
+    return 0;
+}
+
+static int get_time(struct ctx *c, const config_setting_t *g, const char *key, const char *where,
+                    int required, tc_time dflt, tc_time *out)
+{
+    const config_setting_t *s = config_setting_get_member(g, key);
+    char f[160];
+    snprintf(f, sizeof f, "%s%s%s", where, *where ? "." : "", key);
+    if (!s) {
+        if (required)
+            return fail(c, g, f, "missing");
+        *out = dflt;
+        return 0;
+    }
+    double v;
+    if (config_setting_type(s) == CONFIG_TYPE_STRING) {
+        if (tc_parse_time(config_setting_get_string(s), out) != 0)
+            return fail(c, s, f, "malformed time \"%s\" (e.g. \"200ms\", \"1.5s\", 0.2)",
+                        config_setting_get_string(s));
+        return 0;
+    }
+    if (get_number(s, &v) != 0 || config_setting_type(s) == CONFIG_TYPE_BOOL)
+        return fail(c, s, f, "must be a time (seconds, or a string like \"200ms\")");
+    if (v < 0 || v > 9.2e9)
+        return fail(c, s, f, "must be in [0, 9.2e9] seconds, got %g", v);
+    *out = tc_from_s(v);
+    return 0;
+}
+
+static int get_rate(struct ctx *c, const config_setting_t *s, const char *f, int64_t *out)
+{
+    double v;
+    if (config_setting_type(s) == CONFIG_TYPE_STRING) {
+        if (tc_parse_rate(config_setting_get_string(s), out) != 0)
+            return fail(c, s, f, "malformed rate \"%s\" (e.g. \"1Mb\", \"10Mb\", \"64kb\")",
+                        config_setting_get_string(s));
+        return 0;
+    }
+    if (get_number(s, &v) != 0 || config_setting_type(s) == CONFIG_TYPE_BOOL || v < 1)
+        return fail(c, s, f, "must be a rate in bits/s or a string like \"1Mb\"");
+    *out = (int64_t)llround(v);
+    return 0;
+}
+
+static int get_int(struct ctx *c, const config_setting_t *g, const char *key, const char *where,
+                   long lo, long hi, long dflt, long *out)
+{
+    const config_setting_t *s = config_setting_get_member(g, key);
+    char f[160];
+    snprintf(f, sizeof f, "%s.%s", where, key);
+    if (!s) {
+        *out = dflt;
+        return 0;
+    }
+    double v;
+    if (get_number(s, &v) != 0 || v != floor(v) || config_setting_type(s) == CONFIG_TYPE_BOOL)
+        return fail(c, s, f, "must be an integer");
+    if (v < (double)lo || v > (double)hi)
+        return fail(c, s, f, "must be in %ld..%ld, got %.0f", lo, hi, v);
+    *out = (long)v;
+    return 0;
+}
+
+/* ---- nodes, links, flows ---- */
+
+int scenario_node(const struct scenario *sc, const char *name)
+{
+    for (int i = 0; i < sc->nnodes; i++)
+        if (!strcmp(sc->nodes[i].name, name))
+            return i;
+    return -1;
+}
+
+static int node_ref(struct ctx *c, struct scenario *sc, const config_setting_t *s, const char *f,
+                    const char *name, int create)
+{
+    int i = scenario_node(sc, name);
+    if (i >= 0)
+        return i;
+    if (!create) {
+        fail(c, s, f, "unknown node \"%s\" (nodes are the ones named by links)", name);
+        return -1;
+    }
+    if (!*name || strlen(name) >= SC_NAME_MAX || strpbrk(name, " ,\t\"-")) {
+        fail(c, s, f, "bad node name \"%s\" (1..%d chars, no spaces, commas or '-')", name,
+             SC_NAME_MAX - 1);
+        return -1;
+    }
+    if (sc->nnodes == SC_MAX_NODES) {
+        fail(c, s, f, "too many nodes (max %d)", SC_MAX_NODES);
+        return -1;
+    }
+    snprintf(sc->nodes[sc->nnodes].name, SC_NAME_MAX, "%s", name);
+    return sc->nnodes++;
+}
+
+static int parse_link(struct ctx *c, struct scenario *sc, const config_setting_t *g, int idx)
+{
+    static const char *const keys[] = {"from", "to", "rate", "delay", "limit", "reverse_limit",
+                                       "reverse_rate", "reverse_delay", "cost", NULL};
+    char where[64], f[96];
+    snprintf(where, sizeof where, "links[%d]", idx);
+    if (!config_setting_is_group(g))
+        return fail(c, g, where, "must be a group { from = ...; to = ...; ... }");
+    if (allowed_keys(c, g, where, keys) != 0)
+        return -1;
+    if (sc->nlinks == SC_MAX_LINKS)
+        return fail(c, g, where, "too many links (max %d)", SC_MAX_LINKS);
+    struct sc_link *l = &sc->links[sc->nlinks];
+    memset(l, 0, sizeof *l);
+    l->line = config_setting_source_line(g);
+    const char *from, *to;
+    if (get_str(c, g, "from", where, 1, &from) || get_str(c, g, "to", where, 1, &to))
+        return -1;
+    snprintf(f, sizeof f, "%s.from", where);
+    if ((l->a = node_ref(c, sc, g, f, from, 1)) < 0)
+        return -1;
+    snprintf(f, sizeof f, "%s.to", where);
+    if ((l->b = node_ref(c, sc, g, f, to, 1)) < 0)
+        return -1;
+    if (l->a == l->b)
+        return fail(c, g, f, "a link needs two different nodes (\"%s\" twice)", to);
+    for (int i = 0; i < sc->nlinks; i++) {
+        const struct sc_link *o = &sc->links[i];
+        if ((o->a == l->a && o->b == l->b) || (o->a == l->b && o->b == l->a))
+            return fail(c, g, where, "duplicate link %s-%s (first at line %d)", from, to, o->line);
+    }
+    const config_setting_t *s = config_setting_get_member(g, "rate");
+    snprintf(f, sizeof f, "%s.rate", where);
+    if (!s)
+        return fail(c, g, f, "missing");
+    if (get_rate(c, s, f, &l->rate_bps[0]))
+        return -1;
+    l->rate_bps[1] = l->rate_bps[0];
+    if ((s = config_setting_get_member(g, "reverse_rate"))) {
+        snprintf(f, sizeof f, "%s.reverse_rate", where);
+        if (get_rate(c, s, f, &l->rate_bps[1]))
+            return -1;
+    }
+    if (get_time(c, g, "delay", where, 1, 0, &l->delay[0]) ||
+        get_time(c, g, "reverse_delay", where, 0, l->delay[0], &l->delay[1]))
+        return -1;
+    long lim, rlim;
+    /* ns-2's Queue limit_ default is 50 packets. */
+    if (get_int(c, g, "limit", where, 1, 10000000, 50, &lim) ||
+        get_int(c, g, "reverse_limit", where, 1, 10000000, 50, &rlim))
+        return -1;
+    l->limit[0] = (int)lim;
+    l->limit[1] = (int)rlim;
+    l->cost = 1;
+    if ((s = config_setting_get_member(g, "cost"))) {
+        snprintf(f, sizeof f, "%s.cost", where);
+        if (get_number(s, &l->cost) || config_setting_type(s) == CONFIG_TYPE_BOOL || l->cost <= 0)
+            return fail(c, s, f, "must be a positive number");
+    }
+    sc->nlinks++;
+    return 0;
+}
+
+static int parse_flow(struct ctx *c, struct scenario *sc, const config_setting_t *g, int idx,
+                      const struct tcp_params *base)
+{
+    static const char *const keys[] = {"name", "from", "to", "start", "stop", "tcp",
+                                       "sink_packetSize_", "type", NULL};
+    char where[64], f[96];
+    snprintf(where, sizeof where, "flows[%d]", idx);
+    if (!config_setting_is_group(g))
+        return fail(c, g, where, "must be a group { from = ...; to = ...; ... }");
+    if (allowed_keys(c, g, where, keys) != 0)
+        return -1;
+    if (sc->nflows == SC_MAX_FLOWS)
+        return fail(c, g, where, "too many flows (max %d)", SC_MAX_FLOWS);
+    struct sc_flow *fl = &sc->flows[sc->nflows];
+    memset(fl, 0, sizeof *fl);
+    fl->line = config_setting_source_line(g);
+    const char *name, *from, *to, *type;
+    if (get_str(c, g, "name", where, 0, &name) || get_str(c, g, "from", where, 1, &from) ||
+        get_str(c, g, "to", where, 1, &to) || get_str(c, g, "type", where, 0, &type))
+        return -1;
+    if (type && strcmp(type, "Reno")) {
+        snprintf(f, sizeof f, "%s.type", where);
+        return fail(c, config_setting_get_member(g, "type"), f,
+                    "only \"Reno\" (Agent/TCP/Reno) is modelled, got \"%s\"", type);
+    }
+    if (name) {
+        snprintf(f, sizeof f, "%s.name", where);
+        if (!*name || strlen(name) >= SC_NAME_MAX || strpbrk(name, " ,.\t\""))
+            return fail(c, g, f, "bad flow name \"%s\"", name);
+        snprintf(fl->name, SC_NAME_MAX, "%s", name);
+    } else {
+        snprintf(fl->name, SC_NAME_MAX, "tcp%d", idx + 1);
+    }
+    for (int i = 0; i < sc->nflows; i++)
+        if (!strcmp(sc->flows[i].name, fl->name))
+            return fail(c, g, where, "duplicate flow name \"%s\"", fl->name);
+    snprintf(f, sizeof f, "%s.from", where);
+    if ((fl->src = node_ref(c, sc, g, f, from, 0)) < 0)
+        return -1;
+    snprintf(f, sizeof f, "%s.to", where);
+    if ((fl->dst = node_ref(c, sc, g, f, to, 0)) < 0)
+        return -1;
+    if (fl->src == fl->dst)
+        return fail(c, g, f, "sender and sink are both at \"%s\"", to);
+    if (get_time(c, g, "start", where, 0, 0, &fl->start) ||
+        get_time(c, g, "stop", where, 0, -1, &fl->stop))
+        return -1;
+    if (fl->start >= sc->duration) {
+        snprintf(f, sizeof f, "%s.start", where);
+        return fail(c, config_setting_get_member(g, "start"), f,
+                    "starts at or after the end of the run (duration %.9g s)",
+                    tc_to_s(sc->duration));
+    }
+    if (fl->stop >= 0 && fl->stop <= fl->start) {
+        snprintf(f, sizeof f, "%s.stop", where);
+        return fail(c, config_setting_get_member(g, "stop"), f, "must be after start");
+    }
+    long ack;
+    if (get_int(c, g, "sink_packetSize_", where, 1, 65535, 40, &ack))
+        return -1;
+    fl->sink_packetSize_ = (int)ack;
+    fl->tcp = *base;
+    const config_setting_t *t = config_setting_get_member(g, "tcp");
+    snprintf(f, sizeof f, "%s.tcp", where);
+    if (t && apply_tcp_group(c, t, f, &fl->tcp))
+        return -1;
+    if (check_tcp(c, t ? t : g, f, &fl->tcp))
+        return -1;
+    sc->nflows++;
+    return 0;
+}
+
+static int parse_output(struct ctx *c, struct scenario *sc, const config_setting_t *g)
+{
+    static const char *const keys[] = {"cwnd", "ns2_trace", NULL};
+    if (!config_setting_is_group(g))
+        return fail(c, g, "output", "must be a group");
+    if (allowed_keys(c, g, "output", keys))
+        return -1;
+    const config_setting_t *s = config_setting_get_member(g, "cwnd");
+    if (s) {
+        if (config_setting_type(s) == CONFIG_TYPE_STRING) {
+            const char *v = config_setting_get_string(s);
+            if (!strcmp(v, "every"))
+                sc->cwnd = CWND_EVERY;
+            else if (!strcmp(v, "off"))
+                sc->cwnd = CWND_OFF;
+            else if (tc_parse_time(v, &sc->cwnd_dt) == 0 && sc->cwnd_dt > 0)
+                sc->cwnd = CWND_GRID;
+            else
+                return fail(c, s, "output.cwnd", "must be \"every\", \"off\" or an interval");
+        } else {
+            double v;
+            if (get_number(s, &v) || v <= 0 || config_setting_type(s) == CONFIG_TYPE_BOOL)
+                return fail(c, s, "output.cwnd", "must be \"every\", \"off\" or an interval > 0");
+            sc->cwnd = CWND_GRID;
+            sc->cwnd_dt = tc_from_s(v);
+        }
+    }
+    const char *tr;
+    if (get_str(c, g, "ns2_trace", "output", 0, &tr))
+        return -1;
+    if (tr)
+        snprintf(sc->ns2_trace, sizeof sc->ns2_trace, "%s", tr);
+    return 0;
+}
+
+/* ---- --set overrides, applied to the libconfig tree before interpretation ---- */
+
+static config_setting_t *list_elem_by_name(config_setting_t *list, const char *seg)
+{
+    for (int i = 0; i < config_setting_length(list); i++) {
+        config_setting_t *e = config_setting_get_elem(list, (unsigned)i);
+        const char *n = NULL, *a = NULL, *b = NULL;
+        char ab[2 * SC_NAME_MAX + 2];
+        if (!config_setting_is_group(e))
+            continue;
+        if (config_setting_lookup_string(e, "name", &n) && !strcmp(n, seg))
+            return e;
+        if (config_setting_lookup_string(e, "from", &a) && config_setting_lookup_string(e, "to", &b)) {
+            snprintf(ab, sizeof ab, "%s-%s", a, b);
+            if (!strcmp(ab, seg))
+                return e;
+        }
+    }
+    return NULL;
+}
+
+static int set_value(config_setting_t *s, const char *v)
+{
+    char *end;
+    errno = 0;
+    long long iv = strtoll(v, &end, 10);
+    int is_int = *v && !*end && !errno;
+    double dv = strtod(v, &end);
+    int is_num = *v && !*end;
+    int is_bool = !strcmp(v, "true") || !strcmp(v, "false");
+    switch (config_setting_type(s)) {
+    case CONFIG_TYPE_INT:
+    case CONFIG_TYPE_INT64:
+        if (is_int)
+            return config_setting_set_int64(s, iv) ? 0 : -1;
+        if (is_bool)
+            return config_setting_set_int64(s, v[0] == 't') ? 0 : -1;
+        return -1;
+    case CONFIG_TYPE_FLOAT:
+        return is_num ? (config_setting_set_float(s, dv) ? 0 : -1) : -1;
+    case CONFIG_TYPE_BOOL:
+        if (is_bool)
+            return config_setting_set_bool(s, v[0] == 't') ? 0 : -1;
+        if (is_int && (iv == 0 || iv == 1))
+            return config_setting_set_bool(s, (int)iv) ? 0 : -1;
+        return -1;
+    case CONFIG_TYPE_STRING:
+        return config_setting_set_string(s, v) ? 0 : -1;
+    default:
+        return -1;
+    }
+}
+
+static int infer_type(const char *v)
+{
+    char *end;
+    if (!strcmp(v, "true") || !strcmp(v, "false"))
+        return CONFIG_TYPE_BOOL;
+    (void)strtoll(v, &end, 10);
+    if (*v && !*end)
+        return CONFIG_TYPE_INT64;
+    (void)strtod(v, &end);
+    if (*v && !*end)
+        return CONFIG_TYPE_FLOAT;
+    return CONFIG_TYPE_STRING;
+}
+
+static int apply_override(struct ctx *c, config_t *cfg, const char *ov)
+{
+    char buf[1024];
+    snprintf(buf, sizeof buf, "%s", ov);
+    char *eq = strchr(buf, '=');
+    if (!eq || eq == buf) {
+        snprintf(c->err, (size_t)c->errlen, "--set %s: expected key=value", ov);
+        return -1;
+    }
+    *eq = '\0';
+    const char *value = eq + 1;
+    config_setting_t *cur = config_root_setting(cfg);
+    char *save = NULL;
+    char *seg = strtok_r(buf, ".", &save);
+    while (seg) {
+        char *next = strtok_r(NULL, ".", &save);
+        config_setting_t *child = NULL;
+        if (config_setting_is_list(cur)) {
+            char *end;
+            long k = strtol(seg, &end, 10);
+            child = (*seg && !*end) ? config_setting_get_elem(cur, (unsigned)k)
+                                    : list_elem_by_name(cur, seg);
+            if (!child) {
+                snprintf(c->err, (size_t)c->errlen, "--set %s: no list entry \"%s\"", ov, seg);
+                return -1;
+            }
+        } else if (config_setting_is_group(cur)) {
+            child = config_setting_get_member(cur, seg);
+            if (!child)
+                child = config_setting_add(cur, seg, next ? CONFIG_TYPE_GROUP : infer_type(value));
+            if (!child) {
+                snprintf(c->err, (size_t)c->errlen, "--set %s: bad key \"%s\"", ov, seg);
+                return -1;
+            }
+        } else {
+            snprintf(c->err, (size_t)c->errlen, "--set %s: \"%s\" is not a group or list", ov, seg);
+            return -1;
+        }
+        cur = child;
+        seg = next;
+    }
+    if (set_value(cur, value) != 0) {
+        snprintf(c->err, (size_t)c->errlen, "--set %s: value \"%s\" does not fit the setting's type",
+                 ov, value);
+        return -1;
+    }
+    return 0;
+}
+
+/* ---- top level ---- */
+
+static uint64_t fnv1a(uint64_t h, const void *data, size_t n)
+{
+    const unsigned char *p = data;
+    for (size_t i = 0; i < n; i++) {
+        h ^= p[i];
+        h *= 1099511628211ULL;
+    }
+    return h;
+}
+
+static int hash_file(const char *file, uint64_t *h)
+{
+    FILE *fp = fopen(file, "rb");
+    if (!fp)
+        return -1;
+    unsigned char buf[65536];
+    size_t n;
+    while ((n = fread(buf, 1, sizeof buf, fp)) > 0)
+        *h = fnv1a(*h, buf, n);
+    fclose(fp);
+    return 0;
+}
+
+static int interpret(struct ctx *c, struct scenario *sc, config_t *cfg)
+{
+    static const char *const keys[] = {"name", "duration", "seed", "links", "tcp",
+                                       "flows", "output", "nodes", NULL};
+    const config_setting_t *root = config_root_setting(cfg);
+    if (allowed_keys(c, root, "", keys))
+        return -1;
+    const char *name;
+    if (get_str(c, root, "name", "scenario", 0, &name))
+        return -1;
+    if (name)
+        snprintf(sc->name, sizeof sc->name, "%s", name);
+    if (get_time(c, root, "duration", "", 1, 0, &sc->duration))
+        return -1;
+    if (sc->duration <= 0)
+        return fail(c, config_setting_get_member(root, "duration"), "duration", "must be > 0");
+    long seed;
+    if (get_int(c, root, "seed", "scenario", 0, 2147483647L, 1, &seed))
+        return -1;
+    sc->seed = (uint64_t)seed;
+
+    const config_setting_t *nodes = config_setting_get_member(root, "nodes");
+    if (nodes) {
+        if (!config_setting_is_array(nodes) && !config_setting_is_list(nodes))
+            return fail(c, nodes, "nodes", "must be a list of names");
+        for (int i = 0; i < config_setting_length(nodes); i++) {
+            const config_setting_t *n = config_setting_get_elem(nodes, (unsigned)i);
+            if (config_setting_type(n) != CONFIG_TYPE_STRING)
+                return fail(c, n, "nodes", "entries must be strings");
+            if (scenario_node(sc, config_setting_get_string(n)) >= 0)
+                return fail(c, n, "nodes", "duplicate node \"%s\"", config_setting_get_string(n));
+            if (node_ref(c, sc, n, "nodes", config_setting_get_string(n), 1) < 0)
+                return -1;
+        }
+    }
+    const config_setting_t *links = config_setting_get_member(root, "links");
+    if (!links)
+        return fail(c, root, "links", "missing (a list of links)");
+    if (!config_setting_is_list(links) || config_setting_length(links) == 0)
+        return fail(c, links, "links", "must be a non-empty list ( {...}, {...} )");
+    for (int i = 0; i < config_setting_length(links); i++)
+        if (parse_link(c, sc, config_setting_get_elem(links, (unsigned)i), i))
+            return -1;
+
+    struct tcp_params base;
+    tcp_params_ns2_defaults(&base);
+    const config_setting_t *tcp = config_setting_get_member(root, "tcp");
+    if (tcp && apply_tcp_group(c, tcp, "tcp", &base))
+        return -1;
+
+    const config_setting_t *flows = config_setting_get_member(root, "flows");
+    if (!flows)
+        return fail(c, root, "flows", "missing (a list of flows)");
+    if (!config_setting_is_list(flows) || config_setting_length(flows) == 0)
+        return fail(c, flows, "flows", "must be a non-empty list ( {...}, {...} )");
+    for (int i = 0; i < config_setting_length(flows); i++)
+        if (parse_flow(c, sc, config_setting_get_elem(flows, (unsigned)i), i, &base))
+            return -1;
+
+    const config_setting_t *out = config_setting_get_member(root, "output");
+    if (out && parse_output(c, sc, out))
+        return -1;
+
+    struct route rt;
+    if (route_compute(&rt, sc) != 0)
+        return fail(c, NULL, "routing", "out of memory");
+    for (int i = 0; i < sc->nflows; i++) {
+        const struct sc_flow *fl = &sc->flows[i];
+        if (route_next(&rt, fl->src, fl->dst) < 0 || route_next(&rt, fl->dst, fl->src) < 0) {
+            route_free(&rt);
+            char f[64];
+            snprintf(f, sizeof f, "flows[%d]", i);
+            snprintf(c->err, (size_t)c->errlen, "%s:%d: %s: no route between \"%s\" and \"%s\"",
+                     c->file, fl->line, f, sc->nodes[fl->src].name, sc->nodes[fl->dst].name);
+            return -1;
+        }
+    }
+    route_free(&rt);
+    return 0;
+}
+
+int scenario_load(struct scenario *sc, const char *file, const char *const *overrides,
+                  int noverrides, char *err, int errlen)
+{
+    struct ctx c = {file, err, errlen};
+    memset(sc, 0, sizeof *sc);
+    snprintf(sc->file, sizeof sc->file, "%s", file);
+    const char *base = strrchr(file, '/');
+    base = base ? base + 1 : file;
+    snprintf(sc->name, sizeof sc->name, "%.*s", (int)strcspn(base, "."), base);
+    sc->hash = 1469598103934665603ULL;
+    if (hash_file(file, &sc->hash) != 0) {
+        snprintf(err, (size_t)errlen, "%s: cannot read: %s", file, strerror(errno));
+        return -1;
+    }
+    config_t cfg;
+    config_init(&cfg);
+    if (!config_read_file(&cfg, file)) {
+        snprintf(err, (size_t)errlen, "%s:%d: syntax: %s", file, config_error_line(&cfg),
+                 config_error_text(&cfg));
+        config_destroy(&cfg);
+        return -1;
+    }
+    int rc = 0;
+    for (int i = 0; i < noverrides && rc == 0; i++) {
+        sc->hash = fnv1a(sc->hash, overrides[i], strlen(overrides[i]) + 1);
+        rc = apply_override(&c, &cfg, overrides[i]);
+    }
+    if (rc == 0)
+        rc = interpret(&c, sc, &cfg);
+    config_destroy(&cfg);
+    return rc;
+}

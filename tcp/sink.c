@@ -1,0 +1,91 @@
+/* sink.c: ns-2's Agent/TCPSink with its Acker: remember which sequence numbers arrived, advance
+ * the in-order edge, and answer every data packet with one ACK carrying the highest in-order
+ * seqno (next_ - 1), sent at once (no delayed ACKs). */
+#include "tcp/sink.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/sim.h"
+
+int sink_init(struct sink *k, int flow, int node, int peer, int ack_size)
+{
+    memset(k, 0, sizeof *k);
+    k->flow = flow;
+    k->node = node;
+    k->peer = peer;
+    k->ack_size = ack_size;
+    k->maxseen = -1;
+    k->mask = 255;
+    k->seen = calloc(k->mask + 1, 1);
+    return k->seen ? 0 : -1;
+}
+
+void sink_free(struct sink *k)
+{
+    free(k->seen);
+    k->seen = NULL;
+}
+
+int sink_clone(struct sink *d, const struct sink *s)
+{
+    *d = *s;
+    d->seen = malloc(s->mask + 1);
+    if (!d->seen)
+        return -1;
+    memcpy(d->seen, s->seen, s->mask + 1);
+    return 0;
+}
+
+/* Make room so that seqnos next .. seq fit in the ring. */
+static int fit(struct sink *k, int32_t seq)
+{
+    uint32_t need = (uint32_t)(seq - k->next) + 2;
+    if (need <= k->mask + 1)
+        return 0;
+    uint32_t cap = k->mask + 1;
+    while (cap < need)
+        cap *= 2;
+    uint8_t *n = calloc(cap, 1);
+    if (!n)
+        return -1;
+    for (int32_t i = k->next; i <= k->maxseen; i++)
+        n[(uint32_t)i & (cap - 1)] = k->seen[(uint32_t)i & k->mask];
+    free(k->seen);
+    k->seen = n;
+    k->mask = cap - 1;
+    return 0;
+}
+
+void sink_recv(struct sim *s, struct sink *k, int32_t pkt)
+{
+    struct packet *p = &s->pool.pk[pkt];
+    int32_t seq = p->seqno;
+    int size = p->size;
+    tc_time ts = p->ts;
+    k->received++;
+    if (seq < k->next || (seq <= k->maxseen && k->seen[(uint32_t)seq & k->mask])) {
+        k->dups++;
+    } else if (fit(k, seq) == 0) {
+        for (int32_t i = k->maxseen + 1; i < seq; i++)
+            k->seen[(uint32_t)i & k->mask] = 0;
+        if (seq > k->maxseen)
+            k->maxseen = seq;
+        k->seen[(uint32_t)seq & k->mask] = 1;
+        while (k->next <= k->maxseen && k->seen[(uint32_t)k->next & k->mask]) {
+            k->seen[(uint32_t)k->next & k->mask] = 0;
+            k->next++;
+        }
+        k->bytes += (uint64_t)size; /* counted once per distinct packet */
+    }
+    /* reuse the data packet as its ACK */
+    p->type = PKT_ACK;
+    p->seqno = k->next - 1;
+    p->size = k->ack_size;
+    p->src = (int16_t)k->node;
+    p->dst = (int16_t)k->peer;
+    p->ts = s->now;
+    (void)ts;
+    p->uid = s->uid++;
+    sim_send(s, k->node, pkt);
+}

@@ -1,0 +1,25 @@
+/* sink.h: ns-2's Agent/TCPSink: one cumulative ACK per arriving data packet, immediately. */
+#ifndef TC_SINK_H
+#define TC_SINK_H
+
+#include <stdint.h>
+
+struct sim;
+
+struct sink {
+    int flow, node, peer; /* its node and the sender's node */
+    int ack_size;
+    int32_t next;         /* next in-order seqno expected (ns-2 Acker next_) */
+    int32_t maxseen;
+    uint8_t *seen;        /* out-of-order arrivals, indexed seqno & mask */
+    uint32_t mask;
+    uint64_t received, dups;
+    uint64_t bytes;       /* in-order bytes delivered to the application */
+};
+
+int sink_init(struct sink *k, int flow, int node, int peer, int ack_size);
+void sink_free(struct sink *k);
+int sink_clone(struct sink *dst, const struct sink *src);
+void sink_recv(struct sim *s, struct sink *k, int32_t pkt);
+
+#endif
