@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Install the Debian packages tcpchaos needs, if any are missing (sourced by ./paper and
+# ./run-tests). Build: cmake, gcc, pkg-config and the -dev libraries. Run: gnuplot for figures,
+# ns2 as the differential-testing oracle.
+tc_deps() {
+    local pkgs=(cmake gcc make pkg-config libev-dev libcmocka-dev libconfig-dev libjansson-dev
+                libgsl-dev gnuplot-nox ns2)
+    local need=() p
+    for p in "${pkgs[@]}"; do
+        dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need+=("$p")
+    done
+    [ ${#need[@]} -eq 0 ] && return 0
+    echo "installing: ${need[*]}" >&2
+    local sudo=""
+    [ "$(id -u)" -ne 0 ] && sudo=sudo
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${need[@]}" >/dev/null
+}
