@@ -44,7 +44,7 @@ int sched_event(struct sched *s, int kind, int owner)
         if (!ev)
             return -1;
         s->ev = ev;
-        int32_t *h = realloc(s->heap, sizeof *h * cap);
+        struct hnode *h = realloc(s->heap, sizeof *h * cap);
         if (!h)
             return -1;
         s->heap = h;
@@ -58,45 +58,49 @@ int sched_event(struct sched *s, int kind, int owner)
     return s->nev++;
 }
 
-static inline int less(const struct sched *s, int32_t a, int32_t b)
+static inline int less(const struct hnode *a, const struct hnode *b)
 {
-    return sched_before(&s->ev[a], &s->ev[b]);
+    if (a->time != b->time)
+        return a->time < b->time;
+    if (a->stamp != b->stamp)
+        return a->stamp < b->stamp;
+    return a->seq < b->seq;
 }
 
-static inline void place(struct sched *s, int slot, int32_t id)
+static inline void place(struct sched *s, int slot, const struct hnode *h)
 {
-    s->heap[slot] = id;
-    s->ev[id].pos = slot;
+    s->heap[slot] = *h;
+    s->ev[h->id].pos = slot;
 }
 
 static void sift_up(struct sched *s, int slot)
 {
-    int32_t id = s->heap[slot];
+    struct hnode h = s->heap[slot];
     while (slot > 0) {
         int parent = (slot - 1) / 2;
-        if (!less(s, id, s->heap[parent]))
+        if (!less(&h, &s->heap[parent]))
             break;
-        place(s, slot, s->heap[parent]);
+        place(s, slot, &s->heap[parent]);
         slot = parent;
     }
-    place(s, slot, id);
+    place(s, slot, &h);
 }
 
 static void sift_down(struct sched *s, int slot)
 {
-    int32_t id = s->heap[slot];
+    struct hnode h = s->heap[slot];
     for (;;) {
         int c = 2 * slot + 1;
         if (c >= s->n)
             break;
-        if (c + 1 < s->n && less(s, s->heap[c + 1], s->heap[c]))
+        if (c + 1 < s->n && less(&s->heap[c + 1], &s->heap[c]))
             c++;
-        if (!less(s, s->heap[c], id))
+        if (!less(&s->heap[c], &h))
             break;
-        place(s, slot, s->heap[c]);
+        place(s, slot, &s->heap[c]);
         slot = c;
     }
-    place(s, slot, id);
+    place(s, slot, &h);
 }
 
 void sched_set(struct sched *s, int id, tc_time time, tc_time stamp, uint64_t seq)
@@ -107,25 +111,31 @@ void sched_set(struct sched *s, int id, tc_time time, tc_time stamp, uint64_t se
     e->time = time;
     e->stamp = stamp;
     e->seq = seq;
+    struct hnode h = {time, stamp, seq, id};
     if (e->pos < 0) {
-        place(s, s->n++, id);
+        place(s, s->n++, &h);
         sift_up(s, e->pos);
     } else {
-        sift_up(s, e->pos);
-        sift_down(s, e->pos);
+        int slot = e->pos;
+        int up = slot > 0 && less(&h, &s->heap[(slot - 1) / 2]);
+        s->heap[slot] = h;
+        if (up)
+            sift_up(s, slot);
+        else
+            sift_down(s, slot);
     }
 }
 
 static void remove_slot(struct sched *s, int slot)
 {
-    int32_t id = s->heap[slot];
+    int64_t id = s->heap[slot].id;
     s->ev[id].pos = -1;
     if (--s->n == slot)
         return;
-    int32_t moved = s->heap[s->n];
-    place(s, slot, moved);
+    struct hnode moved = s->heap[s->n];
+    place(s, slot, &moved);
     sift_up(s, slot);
-    sift_down(s, s->ev[moved].pos);
+    sift_down(s, s->ev[moved.id].pos);
 }
 
 void sched_cancel(struct sched *s, int id)
@@ -140,7 +150,7 @@ int sched_pop(struct sched *s)
 {
     if (s->n == 0)
         return -1;
-    int32_t id = s->heap[0];
+    int id = (int)s->heap[0].id;
     remove_slot(s, 0);
     return id;
 }
@@ -149,7 +159,7 @@ int sched_next(struct sched *s)
 {
     if (s->n == 0)
         return -1;
-    s->firing = s->heap[0];
+    s->firing = (int)s->heap[0].id;
     return s->firing;
 }
 

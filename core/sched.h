@@ -1,8 +1,8 @@
 /* sched.h: the event scheduler, a binary min-heap of persistent events.
  *
- *   heap[]:  [ 0 ][ 1 ][ 2 ][ 3 ][ 4 ] ...   event ids; children of slot i are 2i+1, 2i+2
+ *   heap[]:  [ 0 ][ 1 ][ 2 ][ 3 ][ 4 ] ...   {key, id}; children of slot i are 2i+1, 2i+2
  *              |
- *              v
+ *              v id
  *   ev[id]:  { time, stamp, seq | kind, owner | pos }   pos = slot in heap[], -1 if idle
  *
  * Events are allocated once (one per link direction, per timer, ...) and re-armed, so the heap
@@ -26,9 +26,16 @@ struct event {
     int32_t owner; /* index of the object it belongs to */
 };
 
+/* A heap slot carries its event's key, so sifting never leaves the heap array. */
+struct hnode {
+    tc_time time, stamp;
+    uint64_t seq;
+    int64_t id;
+};
+
 struct sched {
     struct event *ev;
-    int32_t *heap;
+    struct hnode *heap;
     int nev, cap, n;
     uint64_t seq; /* next scheduling sequence number */
     int firing;   /* event being dispatched by sched_next/sched_done, else -1 */
@@ -56,7 +63,7 @@ static inline int sched_pending(const struct sched *s, int id) { return s->ev[id
 static inline int sched_empty(const struct sched *s) { return s->n == 0; }
 static inline const struct event *sched_top(const struct sched *s)
 {
-    return s->n ? &s->ev[s->heap[0]] : 0;
+    return s->n ? &s->ev[s->heap[0].id] : 0;
 }
 /* a < b in event order */
 static inline int sched_before(const struct event *a, const struct event *b)

@@ -145,7 +145,7 @@ static void dispatch(struct sim *s, const struct event *e)
     switch (e->kind) {
     case EV_DELIVER: link_deliver(s, e->owner); break;
     case EV_DEQ_TRACE: link_deq_trace(s, e->owner); break;
-    case EV_RTX: tcp_timeout(s, &s->tcp[e->owner]); break;
+    case EV_RTX: tcp_rtx_fired(s, &s->tcp[e->owner]); break;
     case EV_START: tcp_start(s, &s->tcp[e->owner]); break;
     case EV_STOP: tcp_stop(s, &s->tcp[e->owner]); break;
     case EV_SAMPLE:

@@ -55,10 +55,35 @@ double tcp_windowd(const struct tcp *t)
 static void set_rtx_timer(struct sim *s, struct tcp *t)
 {
     tc_time rto = tc_from_s(rtt_timeout(t));
-    sched_at(&s->sched, t->ev_rtx, s->now + rto, s->now);
+    t->rtx_armed = 1;
+    t->rtx_time = s->now + rto;
+    t->rtx_stamp = s->now;
+    t->rtx_seq = s->sched.seq++;
+    const struct event *e = &s->sched.ev[t->ev_rtx];
+    /* (an entry being dispatched right now is about to be removed: it cannot carry us) */
+    if (!sched_pending(&s->sched, t->ev_rtx) || s->sched.firing == t->ev_rtx ||
+        e->time > t->rtx_time)
+        sched_set(&s->sched, t->ev_rtx, t->rtx_time, t->rtx_stamp, t->rtx_seq);
 }
 
-static void cancel_rtx_timer(struct sim *s, struct tcp *t) { sched_cancel(&s->sched, t->ev_rtx); }
+static void cancel_rtx_timer(struct sim *s, struct tcp *t)
+{
+    (void)s;
+    t->rtx_armed = 0; /* a stale heap entry, if any, fires and is ignored */
+}
+
+void tcp_rtx_fired(struct sim *s, struct tcp *t)
+{
+    if (!t->rtx_armed)
+        return;
+    const struct event *e = &s->sched.ev[t->ev_rtx];
+    if (e->time != t->rtx_time || e->stamp != t->rtx_stamp || e->seq != t->rtx_seq) {
+        sched_set(&s->sched, t->ev_rtx, t->rtx_time, t->rtx_stamp, t->rtx_seq);
+        return;
+    }
+    t->rtx_armed = 0;
+    tcp_timeout(s, t);
+}
 
 static void output(struct sim *s, struct tcp *t, int32_t seqno)
 {
@@ -91,7 +116,7 @@ static void output(struct sim *s, struct tcp *t, int32_t seqno)
     } else {
         t->nrexmitpack++;
     }
-    if (!sched_pending(&s->sched, t->ev_rtx) || force_set_rtx_timer)
+    if (!t->rtx_armed || force_set_rtx_timer)
         set_rtx_timer(s, t);
 }
 

@@ -53,6 +53,13 @@ struct tcp {
     double t_rtxcur;
     double boot_time;
     int ev_rtx, ev_start, ev_stop;
+    /* The retransmission timer is re-armed on nearly every ACK. Its heap entry is moved only
+     * when the expiry gets earlier; otherwise the true key is kept here and the entry, when it
+     * fires early, re-arms itself with it: same event order, one heap move per RTO instead of
+     * per ACK. */
+    int rtx_armed;
+    tc_time rtx_time, rtx_stamp;
+    uint64_t rtx_seq;
     int started;
     /* statistics */
     uint64_t ndatapack, nrexmitpack, nackpack, nrexmit, nfastrx, drops;
@@ -65,7 +72,8 @@ void tcp_init(struct tcp *t, int flow, int node, int peer, const struct tcp_para
 void tcp_start(struct sim *s, struct tcp *t);   /* FTP start: infinite backlog */
 void tcp_stop(struct sim *s, struct tcp *t);    /* FTP stop: no new data */
 void tcp_recv(struct sim *s, struct tcp *t, int32_t pkt); /* an ACK arrived */
-void tcp_timeout(struct sim *s, struct tcp *t); /* the retransmission timer fired */
+void tcp_rtx_fired(struct sim *s, struct tcp *t); /* the timer's heap entry fired */
+void tcp_timeout(struct sim *s, struct tcp *t); /* the retransmission timeout proper */
 void tcp_set_cwnd(struct sim *s, struct tcp *t, double v); /* every cwnd_ assignment */
 int tcp_window(const struct tcp *t);   /* Reno window(): int(cwnd_) + dupwnd_, <= wnd_ */
 double tcp_windowd(const struct tcp *t);
