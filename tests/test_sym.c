@@ -1,0 +1,278 @@
+/* test_sym.c: known answers for word counts, entropies, saturation and periods. Sequences come
+ * from a fixed-seed splitmix64 so every run sees the same symbols. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <cmocka.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "analysis/sym.h"
+#include "analysis/sym_fit.h"
+
+static uint64_t splitmix(uint64_t *s)
+{
+    uint64_t z = (*s += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+}
+
+static double unif(uint64_t *s)
+{
+    return (double)(splitmix(s) >> 11) * 0x1.0p-53;
+}
+
+static const double Q[] = {0, 0.5, 1, 2, 3};
+enum { NQ = 5, K1 = 2, K2 = 3 };
+
+struct measured {
+    struct sym_block b[20];
+    int nb;
+    struct fit_line k0, k1, k2;
+    struct sym_window w0, w1;
+    struct sym_saturation sat;
+};
+
+static void measure(const uint8_t *s, size_t m, int L, int nmax, struct measured *r)
+{
+    struct sym_index *ix = sym_index_new(s, m, L, nmax);
+    assert_non_null(ix);
+    r->nb = sym_index_len(ix);
+    assert_int_equal(sym_blocks(ix, r->nb, Q, NQ, r->b), 0);
+    sym_index_free(ix);
+    r->sat = sym_detect_saturation(r->b, r->nb);
+    int cap = r->sat.detected ? r->sat.from_n : 0;
+    r->w0 = sym_window_auto(r->b, r->nb, 1, cap);
+    r->w1 = sym_window_auto(r->b, r->nb, 0, cap);
+    assert_int_equal(sym_fit_window(r->b, r->nb, -1, r->w0, &r->k0), 0);
+    assert_int_equal(sym_fit_window(r->b, r->nb, K1, r->w1, &r->k1), 0);
+    assert_int_equal(sym_fit_window(r->b, r->nb, K2, r->w1, &r->k2), 0);
+}
+
+static void test_iid_uniform(void **st)
+{
+    (void)st;
+    size_t m = 1000000;
+    uint8_t *s = malloc(m);
+    uint64_t seed = 1;
+    for (size_t i = 0; i < m; i++)
+        s[i] = (uint8_t)(splitmix(&seed) % 3);
+    struct measured r;
+    measure(s, m, 3, 20, &r);
+    assert_true(fabs(r.k0.slope - log(3)) < 0.01);
+    assert_true(fabs(r.k1.slope - log(3)) < 0.01);
+    assert_false(r.sat.detected);
+    assert_true(r.w1.hi >= 6);
+    struct sym_period p;
+    assert_int_equal(sym_find_period(s, m, 64, &p), 0);
+    assert_false(p.found);
+    free(s);
+}
+
+/* Golden-mean shift: binary sequences without "11" (the paper's "22"): 1 is always followed
+ * by 0; after 0, 0 or 1 with equal odds (not the max-entropy measure: rare words exist). */
+static void test_golden_mean(void **st)
+{
+    (void)st;
+    size_t m = 1000000;
+    uint8_t *s = malloc(m);
+    uint64_t seed = 7;
+    s[0] = 0;
+    for (size_t i = 1; i < m; i++)
+        s[i] = s[i - 1] == 1 ? 0 : (uint8_t)(splitmix(&seed) & 1);
+    struct measured r;
+    measure(s, m, 2, 20, &r);
+    double lnphi = log((1 + sqrt(5)) / 2);
+    assert_true(fabs(r.k0.slope - lnphi) < 0.01);
+    /* N(n) is a Fibonacci number while all words are seen */
+    uint64_t f1 = 2, f2 = 3;
+    assert_int_equal(r.b[0].distinct, f1);
+    assert_int_equal(r.b[1].distinct, f2);
+    for (int n = 3; n <= 12; n++) {
+        uint64_t f = f1 + f2;
+        f1 = f2;
+        f2 = f;
+        assert_int_equal(r.b[n - 1].distinct, f);
+    }
+    /* its measure entropy: 2/3 ln 2 */
+    assert_true(fabs(r.k1.slope - 2.0 / 3 * log(2)) < 0.01);
+    free(s);
+}
+
+static void fill_periodic(uint8_t *s, size_t m, const uint8_t *pat, size_t p)
+{
+    for (size_t i = 0; i < m; i++)
+        s[i] = pat[i % p];
+}
+
+static void make_pattern17(uint8_t *pat)
+{
+    /* fixed, primitive (not a power of a shorter word since 17 is prime and not constant) */
+    uint64_t seed = 99;
+    for (int i = 0; i < 17; i++)
+        pat[i] = (uint8_t)(splitmix(&seed) % 3);
+    pat[0] = 0;
+    pat[1] = 1;
+}
+
+static void test_period17(void **st)
+{
+    (void)st;
+    uint8_t pat[17];
+    make_pattern17(pat);
+    size_t m = 100000;
+    uint8_t *s = malloc(m);
+    fill_periodic(s, m, pat, 17);
+    struct sym_index *ix = sym_index_new(s, m, 3, 20);
+    struct sym_block b[20];
+    assert_int_equal(sym_blocks(ix, 20, Q, NQ, b), 0);
+    sym_index_free(ix);
+    for (int n = 17; n <= 20; n++)
+        assert_int_equal(b[n - 1].distinct, 17);
+    struct sym_saturation sat = sym_detect_saturation(b, 20);
+    assert_true(sat.detected);
+    assert_true(fabs(sat.lin.slope) < 1e-9);
+    struct sym_period p;
+    assert_int_equal(sym_find_period(s, m, 64, &p), 0);
+    assert_true(p.found);
+    assert_int_equal(p.period, 17);
+    assert_int_equal(p.transient, 0);
+    free(s);
+}
+
+static void test_period_with_transient(void **st)
+{
+    (void)st;
+    uint8_t pat[17];
+    make_pattern17(pat);
+    size_t t = 1000, m = t + 5000;
+    uint8_t *s = malloc(m);
+    uint64_t seed = 5;
+    for (size_t i = 0; i < t; i++)
+        s[i] = (uint8_t)(splitmix(&seed) % 3);
+    /* the periodic part starts with pat[0]; make s[t-1] differ from pat[16] */
+    s[t - 1] = (uint8_t)((pat[16] + 1) % 3);
+    fill_periodic(s + t, m - t, pat, 17);
+    struct sym_period p;
+    assert_int_equal(sym_find_period(s, m, 64, &p), 0);
+    assert_true(p.found);
+    assert_int_equal(p.period, 17);
+    assert_int_equal(p.transient, t);
+    assert_int_equal(p.tail, m - t);
+    free(s);
+}
+
+static void test_bernoulli(void **st)
+{
+    (void)st;
+    const double p[3] = {0.6, 0.3, 0.1};
+    size_t m = 1000000;
+    uint8_t *s = malloc(m);
+    uint64_t seed = 3;
+    for (size_t i = 0; i < m; i++) {
+        double u = unif(&seed);
+        s[i] = u < p[0] ? 0 : u < p[0] + p[1] ? 1 : 2;
+    }
+    struct measured r;
+    measure(s, m, 3, 20, &r);
+    double h = 0, s2 = 0;
+    for (int i = 0; i < 3; i++) {
+        h -= p[i] * log(p[i]);
+        s2 += p[i] * p[i];
+    }
+    assert_true(fabs(r.k1.slope - h) < 0.01);
+    assert_true(fabs(r.k2.slope + log(s2)) < 0.01);
+    /* errors are reported and small, but not zero: the source is random */
+    assert_true(r.k1.se_slope > 0 && r.k1.se_slope < 0.01);
+    free(s);
+}
+
+/* The prefix trick (one sort for all lengths, tail words merged) against brute force. */
+static void test_counts_brute_force(void **st)
+{
+    (void)st;
+    uint64_t seed = 11;
+    for (int trial = 0; trial < 20; trial++) {
+        int L = 2 + trial % 4;
+        size_t m = 30 + (size_t)trial * 7;
+        uint8_t s[200];
+        for (size_t i = 0; i < m; i++)
+            s[i] = (uint8_t)(splitmix(&seed) % (uint64_t)(trial % 3 ? L : 2));
+        int len = 9;
+        struct sym_index *ix = sym_index_new(s, m, L, len);
+        struct sym_block b[9];
+        assert_int_equal(sym_blocks(ix, len, Q, NQ, b), 0);
+        sym_index_free(ix);
+        for (int n = 1; n <= len; n++) {
+            size_t distinct = 0, singles = 0;
+            double ent = 0;
+            size_t T = m - (size_t)n + 1;
+            for (size_t i = 0; i < T; i++) {
+                size_t first = i, c = 0;
+                for (size_t j = 0; j < T; j++)
+                    if (!memcmp(s + i, s + j, (size_t)n)) {
+                        if (j < first) first = j;
+                        c++;
+                    }
+                if (first == i) {
+                    distinct++;
+                    singles += c == 1;
+                    ent -= (double)c / (double)T * log((double)c / (double)T);
+                }
+            }
+            assert_int_equal(b[n - 1].words, T);
+            assert_int_equal(b[n - 1].distinct, distinct);
+            assert_int_equal(b[n - 1].singles, singles);
+            assert_true(fabs(b[n - 1].renyi[K1] - ent) < 1e-9);
+            assert_true(fabs(b[n - 1].renyi[0] - log((double)distinct)) < 1e-12);
+        }
+    }
+}
+
+struct collect {
+    uint64_t code[16], count[16];
+    int n;
+};
+
+static void collect(uint64_t code, uint64_t count, void *ctx)
+{
+    struct collect *c = ctx;
+    c->code[c->n] = code;
+    c->count[c->n++] = count;
+}
+
+static void test_scan_order_and_x(void **st)
+{
+    (void)st;
+    const uint8_t s[] = {2, 1, 0, 2, 1, 2, 1};
+    struct sym_index *ix = sym_index_new(s, sizeof s, 3, 4);
+    struct collect c = {0};
+    sym_index_scan(ix, 2, collect, &c);
+    sym_index_free(ix);
+    /* words: 21 10 02 21 12 21 -> 02 10 12 21(x3) */
+    assert_int_equal(c.n, 4);
+    assert_int_equal(c.count[3], 3);
+    for (int i = 1; i < c.n; i++)
+        assert_true(c.code[i] > c.code[i - 1]);
+    assert_true(fabs(sym_code_x(c.code[3], 2, 3) - (2.0 / 3 + 1.0 / 9)) < 1e-15);
+    assert_true(fabs(sym_code_x(c.code[0], 2, 3) - 2.0 / 9) < 1e-15);
+    assert_int_equal(sym_bits(3), 2);
+    assert_int_equal(sym_max_len(3), 32);
+    assert_int_equal(sym_bits(64), 6);
+    assert_int_equal(sym_bits(1), 1);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_scan_order_and_x), cmocka_unit_test(test_counts_brute_force),
+        cmocka_unit_test(test_iid_uniform),      cmocka_unit_test(test_golden_mean),
+        cmocka_unit_test(test_period17),         cmocka_unit_test(test_period_with_transient),
+        cmocka_unit_test(test_bernoulli),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
