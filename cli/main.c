@@ -13,6 +13,7 @@ struct command {
 
 static const struct command commands[] = {
     {"run", cmd_run, "run a scenario in the packet-level simulator"},
+    {"analyze", cmd_analyze, "chaos analysis of a run directory (entropies, section, dimensions)"},
 };
 
 static void usage(FILE *fp)

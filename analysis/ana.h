@@ -1,0 +1,92 @@
+/* ana.h: `tcpchaos analyze`: read a run directory (docs/formats.md), measure everything the
+ * paper measures (docs/analysis.md) and write DIR/analysis/ (docs/figures.md). */
+#ifndef TC_ANA_H
+#define TC_ANA_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "analysis/frac.h"
+#include "analysis/psec.h"
+#include "analysis/sym.h"
+#include "analysis/sym_fit.h"
+
+#define ANA_MAX_SCALES 40
+
+/* The loss-event stream and what summary.json says about the bottleneck. */
+struct ana_input {
+    int nflows;   /* L: w1..wN columns */
+    size_t n;     /* rows */
+    double *time; /* n */
+    uint8_t *sym; /* n, flow - 1 */
+    double *w;    /* n * nflows */
+    int has_Q;    /* loss_surface.Q present */
+    double Q;
+    char engine[32], scenario[64];
+};
+/* 0; or -1 with "FILE:LINE: field 'x': why" in err (the input is bad: exit status 2). */
+int ana_read_losses(const char *path, struct ana_input *in, char *err, size_t errlen);
+/* 0 read, 1 no such file (err says so), -1 malformed. */
+int ana_read_summary(const char *path, struct ana_input *in, char *err, size_t errlen);
+void ana_input_free(struct ana_input *in);
+
+struct ana_opts {
+    double skip;       /* seconds of transient dropped */
+    int nmax;          /* longest word */
+    int fit_n[2];      /* user word-length window, {0,0}: auto */
+    double fit_eps[2]; /* user eps window, {0,0}: auto */
+    double q[SYM_MAX_Q];
+    int nq;
+    int has_Q; /* --Q given */
+    double Q;
+    int mf_n;         /* word length of the P(x) figure */
+    int scales;       /* eps values, halving from extent/2 */
+    size_t min_match; /* period detection: agreement beyond one period */
+    int render;       /* run gnuplot */
+};
+void ana_opts_default(struct ana_opts *o);
+
+struct ana_fit {
+    int ok;
+    struct fit_line f;
+    int lo, hi; /* window: word lengths, or scale indices */
+    int user;
+};
+
+struct ana_result {
+    size_t events, skipped, m; /* rows, rows before --skip, symbols analysed */
+    int L, nb;
+    struct sym_block blocks[64];
+    struct ana_fit k0;            /* ln N(n) vs n */
+    struct ana_fit kq[SYM_MAX_Q]; /* Kq(n) vs n */
+    struct sym_saturation sat;
+    struct sym_period period;
+    int mf_n;
+    uint64_t mf_words;
+    int has_Q;
+    double Q;
+    const char *Q_source;
+    struct psec_stats sums;
+    int pdim; /* projected dimension, 0: no section */
+    double extent;
+    int nscales;
+    struct frac_scale scales[ANA_MAX_SCALES];
+    struct ana_fit d0, d2;
+    int rendered;
+    char notice[256];
+};
+
+/* The whole command on a parsed input: writes every output into outdir (a temporary
+ * directory). 0, or -1 with err set (runtime failure). */
+int ana_run(const struct ana_opts *o, const struct ana_input *in, const char *outdir,
+            struct ana_result *r, char *err, size_t errlen);
+
+/* Outputs (ana_out.c, ana_plot.c). */
+int ana_write_json(const char *path, const struct ana_opts *o, const struct ana_input *in,
+                   const struct ana_result *r);
+int ana_write_scripts(const char *dir, const struct ana_opts *o, const struct ana_input *in,
+                      const struct ana_result *r);
+/* Renders every script with gnuplot; 1 rendered, 0 not (r->notice says why). */
+int ana_render(const char *dir, struct ana_result *r);
+
+#endif
