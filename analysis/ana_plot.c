@@ -65,7 +65,7 @@ static int topo(const char *dir, const struct ana_result *r)
     if (!fp) return -1;
     if (r->sat.detected) fprintf(fp, "set multiplot\n");
     fprintf(fp, "set title \"Distinct words of length n\"\nset xlabel \"n\"\nset ylabel "
-                "\"N(n)\"\nset logscale y\nset key top left\n");
+                "\"N(n)\"\nset logscale y\nset key top left Left reverse\n");
     fprintf(fp, "plot \"words.csv\" skip 1 using 1:3 with points pt 7 lc 1 title \"N(n)\"");
     if (r->k0.ok)
         fprintf(fp,
@@ -138,15 +138,27 @@ static int multifractal(const char *dir, const struct ana_result *r)
     return script_end(fp);
 }
 
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
 static int section2(FILE *fp, const struct ana_input *in, const struct ana_result *r, int every)
 {
-    /* Inset: a small square around the mean point, to show the fine structure (Fig. 9). */
-    double cx = 0, cy = 0;
-    size_t first = r->skipped;
-    for (size_t i = 0; i < r->m; i++) {
-        cx += in->w[(first + i) * 2] / (double)r->m;
-        cy += in->w[(first + i) * 2 + 1] / (double)r->m;
-    }
+    /* Inset: a small square around the point of median w1, to show the fine structure
+     * (Fig. 9); a data point, so the square is never empty. */
+    size_t first = r->skipped, pick = 0;
+    double *w1 = malloc(r->m * sizeof *w1);
+    if (!w1) return -1;
+    for (size_t i = 0; i < r->m; i++)
+        w1[i] = in->w[(first + i) * 2];
+    qsort(w1, r->m, sizeof *w1, cmp_double);
+    double med = w1[r->m / 2];
+    free(w1);
+    while (pick < r->m && in->w[(first + pick) * 2] != med)
+        pick++;
+    double cx = med, cy = in->w[(first + pick) * 2 + 1];
     double h = r->extent > 0 ? r->extent / 40 : 1;
     fprintf(fp, "set multiplot\nset title \"Poincare section (2 flows)\"\nset xlabel \"w1\"\n"
                 "set ylabel \"w2\"\nset key top right\nset size ratio -1\n");
@@ -205,13 +217,18 @@ static int section(const char *dir, const struct ana_input *in, const struct ana
     FILE *fp = script_begin(dir, "section", "Poincare section (paper Figs. 3, 9)");
     if (!fp) return -1;
     int every = (int)(r->m / 50000) + 1; /* keep the SVG a sane size */
+    int rc = 0;
     if (in->nflows == 2)
-        section2(fp, in, r, every);
+        rc = section2(fp, in, r, every);
     else if (in->nflows >= 3)
-        section3(fp, r, every);
+        rc = section3(fp, r, every);
     else
         fprintf(fp, "set label 1 \"one flow: no section\" at graph 0.5,0.5 center\nplot 1/0 "
                     "notitle\n");
+    if (rc != 0) {
+        fclose(fp);
+        return -1;
+    }
     return script_end(fp);
 }
 

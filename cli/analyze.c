@@ -93,7 +93,7 @@ static int parse_opts(int argc, char **argv, struct ana_opts *o, const char **di
     double a, b;
     optind = 1;
     opterr = 0;
-    while ((c = getopt_long(argc, argv, "+h", lo, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, "h", lo, NULL)) != -1) {
         const char *name = optind > 1 ? argv[optind - 1] : "?";
         switch (c) {
         case SKIP:

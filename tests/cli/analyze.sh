@@ -1,0 +1,134 @@
+#!/usr/bin/env bash
+# analyze.sh: `tcpchaos analyze` end to end on small synthetic run directories: outputs,
+# known answers (period 17 after a transient), byte-identical reruns, and bad input (exit 2,
+# message naming file:line:field, no output directory left behind).
+set -u
+TCPCHAOS=${TCPCHAOS:?path of the tcpchaos binary}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fails=0
+pass=0
+check() { # check NAME CONDITION...
+    local name=$1
+    shift
+    if "$@"; then pass=$((pass + 1)); else echo "FAIL: $name"; fails=$((fails + 1)); fi
+}
+
+# make_run DIR NFLOWS Q: 300 transient events, then a period-17 pattern, windows on sum w = Q.
+make_run() {
+    local dir=$1 nf=$2 q=$3
+    mkdir -p "$dir"
+    awk -v nf="$nf" -v q="$q" 'BEGIN {
+        printf "time,flow,seqno,node,link"
+        for (k = 1; k <= nf; k++) printf ",w%d", k
+        printf "\n"
+        split("1 2 3 1 3 2 2 1 3 3 1 2 1 1 3 2 3", pat, " ")
+        x = 12345
+        for (i = 0; i < 3000; i++) {
+            if (i < 300) { x = (x * 1103515245 + 12345) % 2147483648; f = int(x / 65536) % nf + 1 }
+            else f = (pat[(i - 300) % 17 + 1] - 1) % nf + 1
+            if (i == 299) f = (pat[17] % nf) + 1 # the transient ends on a mismatch
+            s = 0
+            for (k = 1; k <= nf; k++) { w[k] = 1 + ((i * 7 + k * 13) % 50) / 3; s += w[k] }
+            printf "%.9f,%d,%d,r0,r0-r1", i * 0.5, f, i
+            for (k = 1; k <= nf; k++) printf ",%.17g", w[k] * q / s
+            printf "\n"
+        }
+    }' >"$dir/losses.csv"
+    printf '{"engine": "synthetic", "scenario": {"name": "syn"}, "loss_surface": {"Q": %s}}\n' \
+        "$q" >"$dir/summary.json"
+}
+
+# 1. A complete run: every output, the period found, figures (or the gnuplot notice).
+make_run "$work/r3" 3 196.5
+"$TCPCHAOS" analyze "$work/r3" >"$work/out" 2>"$work/err"
+check "analyze exits 0" test $? -eq 0
+a=$work/r3/analysis
+for f in analysis.json words.csv multifractal.csv section.csv dimensions.csv topo.gp ks.gp \
+    renyi.gp multifractal.gp section.gp dimensions.gp; do
+    check "output $f" test -s "$a/$f"
+done
+check "no temporary directory left" test -z "$(ls -d "$work"/r3/analysis.* 2>/dev/null)"
+check "period 17 found" grep -q '"period": 17,' "$a/analysis.json"
+check "transient 300" grep -q '"transient": 300,' "$a/analysis.json"
+check "saturation detected" grep -A1 '"saturation"' "$a/analysis.json" | grep -q '"detected": true'
+check "loss surface from summary" grep -q '"source": "summary.json"' "$a/analysis.json"
+check "K0 fit window reported" grep -A12 '"topological_entropy"' "$a/analysis.json" | grep -q '"fit_n"'
+check "D0 reported" grep -q '"D0": [0-9]' "$a/analysis.json"
+if command -v gnuplot >/dev/null; then
+    for f in topo ks renyi multifractal section dimensions; do
+        check "figure $f.png" test -s "$a/$f.png"
+        check "figure $f.svg" test -s "$a/$f.svg"
+    done
+fi
+
+# 2. Identical input, identical bytes.
+cp -r "$a" "$work/first"
+"$TCPCHAOS" analyze "$work/r3" >/dev/null 2>&1
+check "byte-identical rerun" diff -r "$work/first" "$a"
+
+# 3. No gnuplot: data and scripts still written, one-line notice.
+TCPCHAOS_GNUPLOT=/nonexistent/gnuplot "$TCPCHAOS" analyze "$work/r3" >/dev/null 2>"$work/err"
+check "runs without gnuplot" test $? -eq 0
+check "notice about gnuplot" grep -q 'not found: data and gnuplot scripts written' "$work/err"
+check "notice is one line" test "$(grep -c gnuplot "$work/err")" -eq 1
+check "scripts without gnuplot" test -s "$a/section.gp"
+check "no stale png" test ! -e "$a/topo.png"
+
+# 4. Two flows, no loss surface, options.
+make_run "$work/r2" 2 100
+echo '{"engine": "ns2", "loss_surface": null}' >"$work/r2/summary.json"
+"$TCPCHAOS" analyze "$work/r2" --no-render --skip 10 --nmax 12 --fit-n 1:3 --q 1,2 \
+    >/dev/null 2>"$work/err"
+check "two flows exit 0" test $? -eq 0
+check "loss surface omitted notice" grep -q 'loss surface omitted' "$work/err"
+check "skip applied" grep -q '"skipped": 20,' "$work/r2/analysis/analysis.json"
+check "user window" grep -q '"window": "user"' "$work/r2/analysis/analysis.json"
+check "Q override" bash -c "'$TCPCHAOS' analyze '$work/r2' --no-render --Q 101 >/dev/null 2>&1 &&
+    grep -q '\"source\": \"--Q\"' '$work/r2/analysis/analysis.json'"
+
+# 5. Bad input: exit 2, file:line:field named, no output directory.
+make_run "$work/bad" 3 196.5
+sed -i '5s/^\([^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*\),[^,]*/\1,abc/' "$work/bad/losses.csv"
+"$TCPCHAOS" analyze "$work/bad" >/dev/null 2>"$work/err"
+check "malformed losses.csv exits 2" test $? -eq 2
+check "message names file:line:field" grep -q "losses.csv:5: field 'w2'" "$work/err"
+check "no analysis dir on bad input" test ! -e "$work/bad/analysis"
+check "no temp dir on bad input" test -z "$(ls -d "$work"/bad/analysis* 2>/dev/null)"
+
+make_run "$work/bad2" 3 196.5
+sed -i '7s/^[^,]*,[^,]*/0.0,2/' "$work/bad2/losses.csv"
+"$TCPCHAOS" analyze "$work/bad2" >/dev/null 2>"$work/err"
+check "time going backwards exits 2" test $? -eq 2
+check "time message" grep -q "losses.csv:7: field 'time'" "$work/err"
+
+make_run "$work/bad3" 3 196.5
+sed -i '1s/w2/wx/' "$work/bad3/losses.csv"
+"$TCPCHAOS" analyze "$work/bad3" >/dev/null 2>"$work/err"
+check "bad header exits 2" test $? -eq 2
+check "header message" grep -q "losses.csv:1: header" "$work/err"
+
+make_run "$work/bad4" 3 196.5
+printf '{"engine": "x",\n "loss_surface": {"Q": }\n}\n' >"$work/bad4/summary.json"
+"$TCPCHAOS" analyze "$work/bad4" >/dev/null 2>"$work/err"
+check "malformed summary.json exits 2" test $? -eq 2
+check "summary message names line" grep -q "summary.json:2:" "$work/err"
+
+"$TCPCHAOS" analyze "$work/missing" >/dev/null 2>"$work/err"
+check "missing losses.csv exits 2" test $? -eq 2
+check "missing names the file" grep -q "missing/losses.csv" "$work/err"
+
+for opt in "--nmax 0" "--fit-n 5:2" "--fit-eps 0:1" "--q 1,x" "--Q -3" "--bogus" "--scales 99"; do
+    # shellcheck disable=SC2086
+    "$TCPCHAOS" analyze "$work/r3" $opt >/dev/null 2>"$work/err"
+    check "bad option '$opt' exits 2" test $? -eq 2
+done
+"$TCPCHAOS" analyze >/dev/null 2>&1
+check "no directory exits 2" test $? -eq 2
+
+"$TCPCHAOS" analyze --help >"$work/out"
+check "--help exits 0" test $? -eq 0
+check "--help lists options" grep -q -- "--fit-eps A:B" "$work/out"
+
+echo "analyze.sh: $pass passed, $fails failed"
+test "$fails" -eq 0
