@@ -57,3 +57,10 @@ foreach(sh ${SH_TESTS})
   set_tests_properties(${dir}_${name} PROPERTIES ENVIRONMENT
     "TCPCHAOS=$<TARGET_FILE:tcpchaos>;TCPCHAOS_SRC=${CMAKE_SOURCE_DIR}")
 endforeach()
+# bench/bench_*.c: benchmarks, built but not registered as tests.
+file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/bench_*.c)
+foreach(src ${BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE tcpchaos_lib)
+endforeach()
