@@ -66,7 +66,7 @@ struct sym_saturation sym_detect_saturation(const struct sym_block *b, int nb)
     struct sym_saturation s = {0};
     /* Only lengths not limited by the sample size: there N(n) bends for a trivial reason. */
     int top = 0;
-    while (top < nb && (double)b[top].distinct * SYM_RHO <= (double)b[top].words)
+    while (top < nb && (double)b[top].distinct * SYM_RHO_SAT <= (double)b[top].words)
         top++;
     for (int from = 2; from + 3 <= top; from++) {
         struct fit_line lin;

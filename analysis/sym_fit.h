@@ -12,6 +12,9 @@
  * at most SYM_UNSEEN of N(n). */
 #define SYM_RHO 20.0
 #define SYM_UNSEEN 0.01
+/* Linear growth is looked for where N(n) <= T/SYM_RHO_SAT: beyond, N(n) bends toward T only
+ * because the sample is finite. */
+#define SYM_RHO_SAT 5.0
 
 struct sym_window {
     int lo, hi; /* word lengths, inclusive; hi < lo + 1: no fit possible */

@@ -8,6 +8,8 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fails=0
 pass=0
+# has FILE PATTERN: PATTERN occurs in FILE with all blanks and newlines removed (JSON paths).
+has() { tr -d ' \n' <"$1" | grep -q -- "$2"; }
 check() { # check NAME CONDITION...
     local name=$1
     shift
@@ -51,9 +53,11 @@ done
 check "no temporary directory left" test -z "$(ls -d "$work"/r3/analysis.* 2>/dev/null)"
 check "period 17 found" grep -q '"period": 17,' "$a/analysis.json"
 check "transient 300" grep -q '"transient": 300,' "$a/analysis.json"
-check "saturation detected" grep -A1 '"saturation"' "$a/analysis.json" | grep -q '"detected": true'
+check "saturation detected" has "$a/analysis.json" '"saturation":{"detected":true'
+check "N(n) = 317 (17 + 300 transient words)" grep -q '^20,2981,317,' "$a/words.csv"
+check "cells estimate" has "$a/analysis.json" '"cells_goy":{"N":[0-9]'
 check "loss surface from summary" grep -q '"source": "summary.json"' "$a/analysis.json"
-check "K0 fit window reported" grep -A12 '"topological_entropy"' "$a/analysis.json" | grep -q '"fit_n"'
+check "K0 fit window reported" has "$a/analysis.json" '"window":"auto","fit_n":\[1,[0-9]*\]'
 check "D0 reported" grep -q '"D0": [0-9]' "$a/analysis.json"
 if command -v gnuplot >/dev/null; then
     for f in topo ks renyi multifractal section dimensions; do
