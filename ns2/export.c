@@ -1,0 +1,227 @@
+/* export.c: write an ns-2.35 script for a scenario.
+ *
+ * The script: one node per scenario node (index order), two simplex links with DropTail per
+ * scenario link (so asymmetric directions export as they are), one Agent/TCP/Reno + TCPSink + FTP
+ * per flow with fid_ = K (1-based) and every struct tcp_params field set by its ns-2 name. It
+ * traces drops only (a Trace/Drop on each queue's drop head) into one file; a callback writes,
+ * after every drop line, the full-precision time and every flow's cwnd_ (tcpchaos-w line). At the
+ * end each flow's counters are written (tcpchaos-f lines). With trace_cwnd the agents also trace
+ * cwnd_ and ssthresh_ into the same file (same channel, so line order = event order). */
+#include "ns2/export.h"
+
+#include <inttypes.h>
+#include <stdarg.h>
+#include <string.h>
+
+static int fail(char *err, int errlen, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err, (size_t)errlen, fmt, ap);
+    va_end(ap);
+    return -1;
+}
+
+int ns2_export_check(const struct scenario *sc, char *err, int errlen)
+{
+    if (sc->seed < 1 || sc->seed >= 2147483647u)
+        return fail(err, errlen,
+                    "seed: %" PRIu64 " cannot be given to ns-2 ($defaultRNG seed takes"
+                    " 1 .. 2147483646)",
+                    sc->seed);
+    if (sc->duration <= 0) return fail(err, errlen, "duration: must be positive");
+    for (int i = 0; i < sc->nlinks; i++) {
+        const struct sc_link *l = &sc->links[i];
+        for (int j = 0; j < i; j++) {
+            const struct sc_link *m = &sc->links[j];
+            if ((m->a == l->a && m->b == l->b) || (m->a == l->b && m->b == l->a))
+                return fail(err, errlen,
+                            "line %d: links: a second link between %s and %s (ns-2"
+                            " keeps one link per node pair)",
+                            l->line, sc->nodes[l->a].name, sc->nodes[l->b].name);
+        }
+        for (int d = 0; d < 2; d++) {
+            if (l->limit[d] < 1)
+                return fail(err, errlen, "line %d: links: queue limit %d", l->line, l->limit[d]);
+            if (l->rate_bps[d] <= 0 || l->delay[d] < 0)
+                return fail(err, errlen, "line %d: links: rate/delay", l->line);
+        }
+    }
+    for (int k = 0; k < sc->nflows; k++) {
+        const struct sc_flow *f = &sc->flows[k];
+        if (f->tcp.boot_time_ >= 0)
+            return fail(err, errlen,
+                        "line %d: flow %s: boot_time_ cannot be exported: ns-2"
+                        " draws it from its RNG and no script can set it (remove boot_time_ to"
+                        " use the value ns-2 draws)",
+                        f->line, f->name);
+        if (f->tcp.windowOption_ != 1)
+            return fail(err, errlen, "line %d: flow %s: windowOption_ %d is not modelled", f->line,
+                        f->name, f->tcp.windowOption_);
+        if (f->src == f->dst)
+            return fail(err, errlen, "line %d: flow %s: sender and sink on one node", f->line,
+                        f->name);
+    }
+    return 0;
+}
+
+/* Seconds of an integer-ns time, exact in decimal ("0.2", "0.01", "20000"). */
+static const char *secs(tc_time t, char *buf, size_t len)
+{
+    int64_t s = t / TC_S, ns = t % TC_S;
+    if (ns < 0) { /* times here are never negative; keep the output sane anyway */
+        s -= 1;
+        ns += TC_S;
+    }
+    int n = snprintf(buf, len, "%" PRId64 ".%09" PRId64, s, ns);
+    while (n > 0 && buf[n - 1] == '0')
+        buf[--n] = '\0';
+    if (n > 0 && buf[n - 1] == '.') buf[--n] = '\0';
+    return buf;
+}
+
+static const char *tf(int v)
+{
+    return v ? "true" : "false";
+}
+
+static void write_tcp(FILE *out, int k, const struct tcp_params *p)
+{
+    const char *a = "tcp";
+    fprintf(out, "$%s(%d) set packetSize_ %d\n", a, k, p->packetSize_);
+    fprintf(out, "$%s(%d) set window_ %.17g\n", a, k, p->window_);
+    fprintf(out, "$%s(%d) set windowInit_ %.17g\n", a, k, p->windowInit_);
+    fprintf(out, "$%s(%d) set windowInitOption_ %d\n", a, k, p->windowInitOption_);
+    fprintf(out, "$%s(%d) set syn_ %s\n", a, k, tf(p->syn_));
+    fprintf(out, "$%s(%d) set delay_growth_ %s\n", a, k, tf(p->delay_growth_));
+    fprintf(out, "$%s(%d) set tcpTick_ %.17g\n", a, k, p->tcpTick_);
+    fprintf(out, "$%s(%d) set minrto_ %.17g\n", a, k, p->minrto_);
+    fprintf(out, "$%s(%d) set maxrto_ %.17g\n", a, k, p->maxrto_);
+    fprintf(out, "$%s(%d) set rtxcur_init_ %.17g\n", a, k, p->rtxcur_init_);
+    fprintf(out, "$%s(%d) set srtt_init_ %.17g\n", a, k, p->srtt_init_);
+    fprintf(out, "$%s(%d) set rttvar_init_ %.17g\n", a, k, p->rttvar_init_);
+    fprintf(out, "$%s(%d) set T_SRTT_BITS %d\n", a, k, p->T_SRTT_BITS);
+    fprintf(out, "$%s(%d) set T_RTTVAR_BITS %d\n", a, k, p->T_RTTVAR_BITS);
+    fprintf(out, "$%s(%d) set rttvar_exp_ %d\n", a, k, p->rttvar_exp_);
+    fprintf(out, "$%s(%d) set numdupacks_ %d\n", a, k, p->numdupacks_);
+    fprintf(out, "$%s(%d) set bugFix_ %s\n", a, k, tf(p->bugFix_));
+    fprintf(out, "$%s(%d) set bugfix_ss_ %d\n", a, k, p->bugfix_ss_);
+    fprintf(out, "$%s(%d) set precisionReduce_ %s\n", a, k, tf(p->precisionReduce_));
+    fprintf(out, "$%s(%d) set rfc2988_ %s\n", a, k, tf(p->rfc2988_));
+    fprintf(out, "$%s(%d) set singledup_ %d\n", a, k, p->singledup_);
+    fprintf(out, "$%s(%d) set exitFastRetrans_ %s\n", a, k, tf(p->exitFastRetrans_));
+    fprintf(out, "$%s(%d) set maxburst_ %d\n", a, k, p->maxburst_);
+    fprintf(out, "$%s(%d) set maxcwnd_ %d\n", a, k, p->maxcwnd_);
+    fprintf(out, "$%s(%d) set decrease_num_ %.17g\n", a, k, p->decrease_num_);
+    fprintf(out, "$%s(%d) set increase_num_ %.17g\n", a, k, p->increase_num_);
+    fprintf(out, "$%s(%d) set windowOption_ %d\n", a, k, p->windowOption_);
+    fprintf(out, "$%s(%d) set restart_bugfix_ %s\n", a, k, tf(p->restart_bugfix_));
+    fprintf(out, "$%s(%d) set slow_start_restart_ %s\n", a, k, tf(p->slow_start_restart_));
+    fprintf(out, "$%s(%d) set tcpip_base_hdr_size_ %d\n", a, k, p->tcpip_base_hdr_size_);
+    fprintf(out, "$%s(%d) set useHeaders_ %s\n", a, k, tf(p->useHeaders_));
+    fprintf(out, "$%s(%d) set timerfix_ %s\n", a, k, tf(p->timerfix_));
+    fprintf(out, "$%s(%d) set aggressive_maxburst_ %d\n", a, k, p->aggressive_maxburst_);
+    fprintf(out, "$%s(%d) set max_ssthresh_ %d\n", a, k, p->max_ssthresh_);
+}
+
+static void write_header(const struct scenario *sc, const struct ns2_export_opts *o, FILE *out)
+{
+    fprintf(out,
+            "# ns-2.35 script written by `tcpchaos export-ns2` from %s (scenario %s,"
+            " fnv1a64:%016" PRIx64 ").\n# Run: ns THIS.tcl   -> trace %s; then"
+            " `tcpchaos import-ns2 %s -o DIR`.\n\n",
+            sc->file, sc->name, sc->hash, o->trace_path, o->trace_path);
+    fprintf(out, "# Every TCP agent's boot_time_ is its draw at `$ns run`; reset them in flow"
+                 " order\n# (ns-2 walks [array names Node_], an order Tcl does not promise).\n"
+                 "set tc_reset_done 0\n"
+                 "Agent/TCP/Reno instproc reset {} {\n"
+                 "    global tc_reset_done tcp\n"
+                 "    if {!$tc_reset_done} {\n        set tc_reset_done 1\n"
+                 "        foreach k [lsort -integer [array names tcp]] { $tcp($k) cmd reset }\n"
+                 "    }\n}\n\n");
+    fprintf(out, "set ns [new Simulator]\n");
+    if (sc->seed != 1) fprintf(out, "$defaultRNG seed %" PRIu64 "\n", sc->seed);
+    fprintf(out, "set tf [open {%s} w]\n", o->trace_path);
+    fprintf(out, "puts $tf \"tcpchaos-meta scenario %s duration %.17g flows %d\"\n", sc->name,
+            tc_to_s(sc->duration), sc->nflows);
+    for (int i = 0; i < sc->nnodes; i++)
+        fprintf(out, "set n(%d) [$ns node]\nputs $tf \"tcpchaos-node %d %s\"\n", i, i,
+                sc->nodes[i].name);
+    for (int k = 0; k < sc->nflows; k++)
+        fprintf(out, "puts $tf \"tcpchaos-flow %d %s %d\"\n", k + 1, sc->flows[k].name,
+                sc->flows[k].tcp.packetSize_);
+}
+
+static void write_links(const struct scenario *sc, FILE *out)
+{
+    char b1[64];
+    fprintf(out, "\n# links: each direction a simplex DropTail link; drops traced only\n");
+    fprintf(out, "proc tc_trace_drops {from to} {\n"
+                 "    global ns tf n\n"
+                 "    set l [$ns link $n($from) $n($to)]\n"
+                 "    set t [$ns create-trace Drop $tf $n($from) $n($to)]\n"
+                 "    set dh [$l set drophead_]\n"
+                 "    $t target [$dh target]\n    $dh target $t\n"
+                 "    $t set callback_ 1\n"
+                 "    $t proc handle {line} { tc_windows }\n}\n");
+    for (int i = 0; i < sc->nlinks; i++) {
+        const struct sc_link *l = &sc->links[i];
+        for (int d = 0; d < 2; d++) {
+            int from = d ? l->b : l->a, to = d ? l->a : l->b;
+            fprintf(out, "$ns simplex-link $n(%d) $n(%d) %" PRId64 " %s DropTail\n", from, to,
+                    l->rate_bps[d], secs(l->delay[d], b1, sizeof b1));
+            fprintf(out, "$ns queue-limit $n(%d) $n(%d) %d\n", from, to, l->limit[d]);
+            if (l->cost != 1.0) fprintf(out, "$ns cost $n(%d) $n(%d) %.17g\n", from, to, l->cost);
+            fprintf(out, "tc_trace_drops %d %d\n", from, to);
+        }
+    }
+}
+
+static void write_flows(const struct scenario *sc, const struct ns2_export_opts *o, FILE *out)
+{
+    char b1[64];
+    for (int k = 1; k <= sc->nflows; k++) {
+        const struct sc_flow *f = &sc->flows[k - 1];
+        fprintf(out, "\n# flow %d: %s, %s -> %s\n", k, f->name, sc->nodes[f->src].name,
+                sc->nodes[f->dst].name);
+        fprintf(out, "set tcp(%d) [new Agent/TCP/Reno]\n$tcp(%d) set fid_ %d\n", k, k, k);
+        write_tcp(out, k, &f->tcp);
+        fprintf(out, "$ns attach-agent $n(%d) $tcp(%d)\n", f->src, k);
+        fprintf(out, "set sink(%d) [new Agent/TCPSink]\n$sink(%d) set packetSize_ %d\n", k, k,
+                f->sink_packetSize_);
+        fprintf(out, "$ns attach-agent $n(%d) $sink(%d)\n$ns connect $tcp(%d) $sink(%d)\n", f->dst,
+                k, k, k);
+        if (o->trace_cwnd)
+            fprintf(out, "$tcp(%d) attach $tf\n$tcp(%d) trace cwnd_\n$tcp(%d) trace ssthresh_\n", k,
+                    k, k);
+        fprintf(out, "set ftp(%d) [new Application/FTP]\n$ftp(%d) attach-agent $tcp(%d)\n", k, k,
+                k);
+        fprintf(out, "$ns at %s \"$ftp(%d) start\"\n", secs(f->start, b1, sizeof b1), k);
+        if (f->stop >= 0)
+            fprintf(out, "$ns at %s \"$ftp(%d) stop\"\n", secs(f->stop, b1, sizeof b1), k);
+    }
+}
+
+int ns2_export_write(const struct scenario *sc, const struct ns2_export_opts *o, FILE *out)
+{
+    char b1[64];
+    write_header(sc, o, out);
+    fprintf(
+        out,
+        "\n# after every drop line: exact time and every flow's cwnd_ (Tcl prints %%g)\n"
+        "proc tc_windows {} {\n    global ns tf tcp\n"
+        "    set s \"tcpchaos-w [$ns now]\"\n"
+        "    foreach k [lsort -integer [array names tcp]] { append s \" [$tcp($k) set cwnd_]\" }\n"
+        "    puts $tf $s\n}\n");
+    write_links(sc, out);
+    write_flows(sc, o, out);
+    fprintf(out, "\nproc finish {} {\n    global ns tf tcp\n"
+                 "    foreach k [lsort -integer [array names tcp]] {\n"
+                 "        set s \"tcpchaos-f $k\"\n"
+                 "        foreach v {ack_ ndatapack_ nrexmitpack_ nrexmit_ ndatabytes_} {\n"
+                 "            append s \" $v [$tcp($k) set $v]\"\n        }\n"
+                 "        puts $tf $s\n    }\n"
+                 "    puts $tf \"tcpchaos-end [$ns now]\"\n    close $tf\n    exit 0\n}\n");
+    fprintf(out, "$ns at %s \"finish\"\n$ns run\n", secs(sc->duration, b1, sizeof b1));
+    return ferror(out) ? -1 : 0;
+}
