@@ -13,6 +13,9 @@ struct command {
 
 static const struct command commands[] = {
     {"run", cmd_run, "run a scenario in the packet-level simulator"},
+    {"export-ns2", cmd_export_ns2, "write an ns-2.35 script equivalent to a scenario"},
+    {"import-ns2", cmd_import_ns2, "make a run directory from an ns-2 trace"},
+    {"compare", cmd_compare, "compare two run directories side by side"},
 };
 
 static void usage(FILE *fp)

@@ -147,9 +147,6 @@ static void write_header(const struct scenario *sc, const struct ns2_export_opts
     for (int i = 0; i < sc->nnodes; i++)
         fprintf(out, "set n(%d) [$ns node]\nputs $tf \"tcpchaos-node %d %s\"\n", i, i,
                 sc->nodes[i].name);
-    for (int k = 0; k < sc->nflows; k++)
-        fprintf(out, "puts $tf \"tcpchaos-flow %d %s %d\"\n", k + 1, sc->flows[k].name,
-                sc->flows[k].tcp.packetSize_);
 }
 
 static void write_links(const struct scenario *sc, FILE *out)
@@ -187,6 +184,10 @@ static void write_flows(const struct scenario *sc, const struct ns2_export_opts 
         fprintf(out, "set tcp(%d) [new Agent/TCP/Reno]\n$tcp(%d) set fid_ %d\n", k, k, k);
         write_tcp(out, k, &f->tcp);
         fprintf(out, "$ns attach-agent $n(%d) $tcp(%d)\n", f->src, k);
+        fprintf(out,
+                "puts $tf \"tcpchaos-flow %d %s %d [$tcp(%d) set agent_addr_]"
+                " [$tcp(%d) set agent_port_]\"\n",
+                k, f->name, f->tcp.packetSize_, k, k);
         fprintf(out, "set sink(%d) [new Agent/TCPSink]\n$sink(%d) set packetSize_ %d\n", k, k,
                 f->sink_packetSize_);
         fprintf(out, "$ns attach-agent $n(%d) $sink(%d)\n$ns connect $tcp(%d) $sink(%d)\n", f->dst,

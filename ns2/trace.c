@@ -1,0 +1,235 @@
+/* trace.c: the ns-2 trace reader (see trace.h for the line kinds). */
+#include "ns2/trace.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+void ns2_trace_init(struct ns2_trace *t)
+{
+    memset(t, 0, sizeof *t);
+    t->duration = -1;
+    for (int k = 0; k < SC_MAX_FLOWS; k++)
+        t->addr[k] = t->port[k] = -1;
+}
+
+void ns2_trace_free(struct ns2_trace *t)
+{
+    free(t->drops);
+    free(t->w);
+    free(t->wm);
+    free(t->cw);
+    ns2_trace_init(t);
+}
+
+static int grow(void **p, long *cap, long need, size_t size)
+{
+    if (need <= *cap) return 0;
+    long n = *cap ? *cap * 2 : 1024;
+    while (n < need)
+        n *= 2;
+    void *q = realloc(*p, (size_t)n * size);
+    if (!q) return -1;
+    *p = q;
+    *cap = n;
+    return 0;
+}
+
+struct rd {
+    const char *fname;
+    long line;
+    char *err;
+    int errlen;
+};
+
+static int bad(const struct rd *r, const char *field, const char *fmt, ...)
+{
+    char what[200];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(what, sizeof what, fmt, ap);
+    va_end(ap);
+    snprintf(r->err, (size_t)r->errlen, "%s:%ld: %s: %s", r->fname, r->line, field, what);
+    return -1;
+}
+
+static int num(const char *s, double *v)
+{
+    char *end;
+    errno = 0;
+    *v = strtod(s, &end);
+    return (end == s || *end || errno || !isfinite(*v)) ? -1 : 0;
+}
+
+static int inum(const char *s, long *v)
+{
+    char *end;
+    errno = 0;
+    *v = strtol(s, &end, 10);
+    return (end == s || *end || errno) ? -1 : 0;
+}
+
+/* "node.port" */
+static int addr_port(const char *s, long *node, long *port)
+{
+    char buf[64];
+    snprintf(buf, sizeof buf, "%s", s);
+    char *dot = strchr(buf, '.');
+    if (!dot) return -1;
+    *dot = '\0';
+    return inum(buf, node) || inum(dot + 1, port) ? -1 : 0;
+}
+
+static int flow_ok(struct ns2_trace *t, const struct rd *r, long k, const char *field)
+{
+    if (k < 1 || k > SC_MAX_FLOWS) return bad(r, field, "flow %ld out of 1..%d", k, SC_MAX_FLOWS);
+    if (k > t->nflows) t->nflows = (int)k;
+    return 0;
+}
+
+/* EVENT TIME FROM TO TYPE SIZE FLAGS FID SRC DST SEQNO UID */
+static int queue_line(struct ns2_trace *t, const struct rd *r, char **f, int n)
+{
+    if (n != 12) return bad(r, "queue event", "%d fields, expected 12", n);
+    double tm;
+    long from, to, size, fid, sa, sp, da, dp, seq, uid;
+    if (num(f[1], &tm) || tm < 0) return bad(r, "time", "'%s' is not a time", f[1]);
+    if (inum(f[2], &from) || inum(f[3], &to) || from < 0 || to < 0 || from >= SC_MAX_NODES ||
+        to >= SC_MAX_NODES)
+        return bad(r, "from/to", "'%s %s' are not node ids", f[2], f[3]);
+    if (inum(f[5], &size) || size < 0) return bad(r, "size", "'%s' is not a size", f[5]);
+    if (inum(f[7], &fid)) return bad(r, "fid", "'%s' is not an integer", f[7]);
+    if (addr_port(f[8], &sa, &sp) || addr_port(f[9], &da, &dp))
+        return bad(r, "src/dst", "'%s' '%s' are not node.port", f[8], f[9]);
+    if (inum(f[10], &seq)) return bad(r, "seqno", "'%s' is not an integer", f[10]);
+    if (inum(f[11], &uid)) return bad(r, "uid", "'%s' is not an integer", f[11]);
+    if (tm > t->end_time) t->end_time = tm;
+    if (flow_ok(t, r, fid, "fid")) return -1;
+    if (!strcmp(f[4], "tcp") && t->addr[fid - 1] < 0) /* learn the sender of a plain trace */
+        t->addr[fid - 1] = (int)sa, t->port[fid - 1] = (int)sp;
+    for (long node = from > to ? from : to; node >= t->nnodes; t->nnodes++)
+        ;
+    if (f[0][0] != 'd') return 0;
+    if (grow((void **)&t->drops, &t->cap_drops, t->ndrops + 1, sizeof *t->drops))
+        return bad(r, "memory", "out of memory");
+    struct ns2_drop *d = &t->drops[t->ndrops++];
+    memset(d, 0, sizeof *d);
+    d->time = tm, d->flow = (int)fid, d->seqno = (int)seq, d->from = (int)from, d->to = (int)to;
+    d->cw_mark = t->ncw;
+    return 0;
+}
+
+/* TIME SADDR SPORT DADDR DPORT NAME VALUE */
+static int var_line(struct ns2_trace *t, const struct rd *r, char **f, int n)
+{
+    if (n != 7) return bad(r, "variable trace", "%d fields, expected 7", n);
+    double tm, v;
+    long sa, sp, x;
+    if (num(f[0], &tm) || tm < 0) return bad(r, "time", "'%s' is not a time", f[0]);
+    if (inum(f[1], &sa) || inum(f[2], &sp) || inum(f[3], &x) || inum(f[4], &x))
+        return bad(r, "address", "'%s %s %s %s' are not integers", f[1], f[2], f[3], f[4]);
+    int is_cwnd = !strcmp(f[5], "cwnd_"), is_ss = !strcmp(f[5], "ssthresh_");
+    if (!is_cwnd && !is_ss) return 0;
+    if (num(f[6], &v)) return bad(r, f[5], "'%s' is not a number", f[6]);
+    if (grow((void **)&t->cw, &t->cap_cw, t->ncw + 1, sizeof *t->cw))
+        return bad(r, "memory", "out of memory");
+    struct ns2_cwnd *c = &t->cw[t->ncw++];
+    c->time = tm, c->flow = 0, c->file = t->nfiles, c->saddr = (int)sa, c->sport = (int)sp;
+    c->cwnd = is_cwnd ? v : NAN;
+    c->ssthresh = is_ss ? (int)v : -1;
+    if (tm > t->end_time) t->end_time = tm;
+    return 0;
+}
+
+static int tc_line(struct ns2_trace *t, const struct rd *r, char **f, int n)
+{
+    long k, a, p;
+    double v;
+    if (!strcmp(f[0], "tcpchaos-meta")) {
+        if (n != 7 || num(f[4], &v) || inum(f[6], &k)) return bad(r, "tcpchaos-meta", "malformed");
+        snprintf(t->scenario, sizeof t->scenario, "%s", f[2]);
+        t->duration = v;
+        return flow_ok(t, r, k, "flows");
+    }
+    if (!strcmp(f[0], "tcpchaos-node")) {
+        if (n != 3 || inum(f[1], &k) || k < 0 || k >= SC_MAX_NODES)
+            return bad(r, "tcpchaos-node", "malformed");
+        snprintf(t->node[k], SC_NAME_MAX, "%s", f[2]);
+        if (k >= t->nnodes) t->nnodes = (int)k + 1;
+        return 0;
+    }
+    if (!strcmp(f[0], "tcpchaos-flow")) {
+        long size;
+        if (n != 6 || inum(f[1], &k) || inum(f[3], &size) || inum(f[4], &a) || inum(f[5], &p))
+            return bad(r, "tcpchaos-flow", "malformed");
+        if (flow_ok(t, r, k, "flow")) return -1;
+        snprintf(t->flow[k - 1], SC_NAME_MAX, "%s", f[2]);
+        t->pkt_size[k - 1] = (int)size, t->addr[k - 1] = (int)a, t->port[k - 1] = (int)p;
+        return 0;
+    }
+    if (!strcmp(f[0], "tcpchaos-w")) {
+        if (t->ndrops == 0 || t->drops[t->ndrops - 1].w_n)
+            return bad(r, "tcpchaos-w", "not right after a drop line");
+        struct ns2_drop *d = &t->drops[t->ndrops - 1];
+        if (n < 3 || num(f[1], &v) || fabs(v - d->time) > 0.5e-6 + 1e-9)
+            return bad(r, "tcpchaos-w", "time does not match the drop line's");
+        if (grow((void **)&t->w, &t->cap_w, t->nw + n - 2, sizeof *t->w))
+            return bad(r, "memory", "out of memory");
+        d->time = v, d->w_off = t->nw, d->w_n = n - 2;
+        for (int i = 2; i < n; i++)
+            if (num(f[i], &t->w[t->nw++]))
+                return bad(r, "tcpchaos-w", "window '%s' is not a number", f[i]);
+        return 0;
+    }
+    if (!strcmp(f[0], "tcpchaos-f")) {
+        if (n != 12 || inum(f[1], &k) || flow_ok(t, r, k, "flow"))
+            return bad(r, "tcpchaos-f", "malformed");
+        struct ns2_final *fi = &t->fin[k - 1];
+        long *dst[] = {&fi->ack, &fi->ndatapack, &fi->nrexmitpack, &fi->nrexmit, &fi->ndatabytes};
+        static const char *key[] = {"ack_", "ndatapack_", "nrexmitpack_", "nrexmit_",
+                                    "ndatabytes_"};
+        for (int i = 0; i < 5; i++)
+            if (strcmp(f[2 + 2 * i], key[i]) || inum(f[3 + 2 * i], dst[i]))
+                return bad(r, "tcpchaos-f", "expected '%s N'", key[i]);
+        fi->have = 1;
+        return 0;
+    }
+    if (!strcmp(f[0], "tcpchaos-end")) {
+        if (n != 2 || num(f[1], &v)) return bad(r, "tcpchaos-end", "malformed");
+        if (t->duration < 0) t->duration = v;
+        return 0;
+    }
+    return bad(r, "line", "unknown tcpchaos line '%s'", f[0]);
+}
+
+int ns2_trace_read(struct ns2_trace *t, FILE *fp, const char *fname, char *err, int errlen)
+{
+    struct rd r = {fname, 0, err, errlen};
+    char buf[4096];
+    int rc = 0;
+    while (rc == 0 && fgets(buf, sizeof buf, fp)) {
+        r.line++;
+        size_t len = strlen(buf);
+        if (len == sizeof buf - 1 && buf[len - 1] != '\n')
+            return bad(&r, "line", "longer than %zu bytes", sizeof buf - 2);
+        char *f[64], *save = NULL;
+        int n = 0;
+        for (char *tok = strtok_r(buf, " \t\r\n", &save); tok && n < 64;
+             tok = strtok_r(NULL, " \t\r\n", &save))
+            f[n++] = tok;
+        if (n == 0) continue;
+        if (!strncmp(f[0], "tcpchaos-", 9))
+            rc = tc_line(t, &r, f, n);
+        else if (strlen(f[0]) == 1 && strchr("+-rdh", f[0][0]))
+            rc = queue_line(t, &r, f, n);
+        else if (n == 7)
+            rc = var_line(t, &r, f, n);
+        else
+            rc = bad(&r, "line", "not an ns-2 queue, variable or tcpchaos line");
+    }
+    if (rc == 0 && ferror(fp)) rc = bad(&r, "read", "%s", strerror(errno));
+    t->nfiles++;
+    return rc;
+}
