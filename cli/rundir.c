@@ -1,0 +1,182 @@
+/* rundir.c: run-directory reader for `tcpchaos compare`. */
+#include "cli/rundir.h"
+
+#include <errno.h>
+#include <jansson.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+const char *const rundir_ana_names[RD_NANA] = {"K0", "K1", "K2", "D0", "D2"};
+
+static int fail(char *err, int errlen, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err, (size_t)errlen, fmt, ap);
+    va_end(ap);
+    return -1;
+}
+
+/* header: time,flow,seqno,node,link,w1..wN */
+static int header(struct rundir *r, char *line, const char *path, char *err, int errlen)
+{
+    static const char *want[] = {"time", "flow", "seqno", "node", "link"};
+    char *save = NULL;
+    int i = 0;
+    for (char *tok = strtok_r(line, ",\r\n", &save); tok; tok = strtok_r(NULL, ",\r\n", &save)) {
+        if (i < 5 && strcmp(tok, want[i]))
+            return fail(err, errlen, "%s:1: header: column %d is '%s', expected '%s'", path, i + 1,
+                        tok, want[i]);
+        if (i >= 5 && (tok[0] != 'w' || atoi(tok + 1) != i - 4))
+            return fail(err, errlen, "%s:1: header: column %d is '%s', expected 'w%d'", path, i + 1,
+                        tok, i - 4);
+        i++;
+    }
+    if (i < 5 || i - 5 > SC_MAX_FLOWS)
+        return fail(err, errlen, "%s:1: header: %d columns", path, i);
+    r->nflows = i - 5;
+    return 0;
+}
+
+static int row(struct rundir *r, char *line, long ln, const char *path, char *err, int errlen)
+{
+    char *f[5 + SC_MAX_FLOWS + 1], *p = line;
+    int n = 0;
+    while (n < 5 + SC_MAX_FLOWS + 1) {
+        f[n++] = p;
+        char *c = strchr(p, ',');
+        if (!c) break;
+        *c = '\0';
+        p = c + 1;
+    }
+    p[strcspn(p, "\r\n")] = '\0';
+    if (n != 5 + r->nflows)
+        return fail(err, errlen, "%s:%ld: row: %d columns, expected %d", path, ln, n,
+                    5 + r->nflows);
+    struct rundir_loss *l = &r->loss[r->nloss];
+    char *end;
+    l->time = strtod(f[0], &end);
+    if (end == f[0] || *end) return fail(err, errlen, "%s:%ld: time: '%s'", path, ln, f[0]);
+    l->flow = (int)strtol(f[1], &end, 10);
+    if (end == f[1] || *end || l->flow < 1 || l->flow > r->nflows)
+        return fail(err, errlen, "%s:%ld: flow: '%s'", path, ln, f[1]);
+    l->seqno = strtol(f[2], &end, 10);
+    if (end == f[2] || *end) return fail(err, errlen, "%s:%ld: seqno: '%s'", path, ln, f[2]);
+    for (int k = 0; k < r->nflows; k++) {
+        double *w = &r->w[r->nloss * r->nflows + k];
+        *w = strtod(f[5 + k], &end);
+        if (end == f[5 + k] || *end)
+            return fail(err, errlen, "%s:%ld: w%d: '%s'", path, ln, k + 1, f[5 + k]);
+    }
+    r->nloss++;
+    return 0;
+}
+
+static int load_losses(struct rundir *r, char *err, int errlen)
+{
+    char path[4200], line[8192];
+    snprintf(path, sizeof path, "%s/losses.csv", r->path);
+    FILE *fp = fopen(path, "r");
+    if (!fp) return fail(err, errlen, "%s: %s", path, strerror(errno));
+    int rc = fgets(line, sizeof line, fp) ? header(r, line, path, err, errlen)
+                                          : fail(err, errlen, "%s:1: empty file", path);
+    long cap = 0, ln = 1;
+    while (rc == 0 && fgets(line, sizeof line, fp)) {
+        ln++;
+        if (r->nloss == cap) {
+            cap = cap ? 2 * cap : 4096;
+            void *a = realloc(r->loss, sizeof *r->loss * (size_t)cap);
+            if (a) r->loss = a;
+            void *b = realloc(r->w, sizeof *r->w * (size_t)cap * (size_t)(r->nflows + 1));
+            if (b) r->w = b;
+            if (!a || !b) {
+                rc = fail(err, errlen, "out of memory");
+                break;
+            }
+        }
+        rc = row(r, line, ln, path, err, errlen);
+    }
+    fclose(fp);
+    return rc;
+}
+
+static void val(struct rundir_val *v, json_t *j)
+{
+    v->have = json_is_number(j);
+    v->v = v->have ? json_number_value(j) : NAN;
+}
+
+static void load_summary(struct rundir *r)
+{
+    char path[4200];
+    snprintf(path, sizeof path, "%s/summary.json", r->path);
+    json_t *o = json_load_file(path, 0, NULL), *fl;
+    if (!o) return;
+    const char *eng = json_string_value(json_object_get(o, "engine"));
+    snprintf(r->engine, sizeof r->engine, "%s", eng ? eng : "?");
+    size_t i;
+    json_t *f;
+    fl = json_object_get(o, "flows");
+    json_array_foreach(fl, i, f)
+    {
+        if (i >= SC_MAX_FLOWS) break;
+        struct rundir_flow *rf = &r->flow[i];
+        const char *nm = json_string_value(json_object_get(f, "name"));
+        snprintf(rf->name, sizeof rf->name, "%s", nm ? nm : "");
+        val(&rf->share, json_object_get(f, "throughput_share"));
+        val(&rf->loss_rate, json_object_get(f, "loss_rate"));
+        val(&rf->timeouts, json_object_get(f, "timeouts"));
+        val(&rf->drops, json_object_get(f, "drops"));
+    }
+    json_decref(o);
+}
+
+/* analysis.json: accept {"K0": x, "K0_err": e}, {"K0": {"value": x, "error": e}}, and the same
+ * under a top-level "invariants" object. */
+static void load_analysis(struct rundir *r)
+{
+    char path[4200], key[32];
+    snprintf(path, sizeof path, "%s/analysis/analysis.json", r->path);
+    json_t *o = json_load_file(path, 0, NULL);
+    if (!o) return;
+    json_t *root = json_object_get(o, "invariants") ? json_object_get(o, "invariants") : o;
+    for (int i = 0; i < RD_NANA; i++) {
+        json_t *x = json_object_get(root, rundir_ana_names[i]);
+        if (json_is_object(x)) {
+            val(&r->ana[i], json_object_get(x, "value"));
+            json_t *e = json_object_get(x, "error");
+            val(&r->ana_err[i], e ? e : json_object_get(x, "err"));
+        } else {
+            val(&r->ana[i], x);
+            snprintf(key, sizeof key, "%s_err", rundir_ana_names[i]);
+            json_t *e = json_object_get(root, key);
+            snprintf(key, sizeof key, "%s_error", rundir_ana_names[i]);
+            val(&r->ana_err[i], e ? e : json_object_get(root, key));
+        }
+    }
+    json_decref(o);
+}
+
+int rundir_load(struct rundir *r, const char *dir, char *err, int errlen)
+{
+    memset(r, 0, sizeof *r);
+    snprintf(r->path, sizeof r->path, "%s", dir);
+    snprintf(r->engine, sizeof r->engine, "?");
+    if (load_losses(r, err, errlen)) {
+        rundir_free(r);
+        return -1;
+    }
+    load_summary(r);
+    load_analysis(r);
+    return 0;
+}
+
+void rundir_free(struct rundir *r)
+{
+    free(r->loss);
+    free(r->w);
+    r->loss = NULL;
+    r->w = NULL;
+}
