@@ -62,6 +62,8 @@ static inline int less(const struct hnode *a, const struct hnode *b)
 {
     if (a->time != b->time)
         return a->time < b->time;
+    if (a->clk != b->clk)
+        return a->clk < b->clk;
     if (a->stamp != b->stamp)
         return a->stamp < b->stamp;
     return a->seq < b->seq;
@@ -103,15 +105,16 @@ static void sift_down(struct sched *s, int slot)
     place(s, slot, &h);
 }
 
-void sched_set(struct sched *s, int id, tc_time time, tc_time stamp, uint64_t seq)
+void sched_set(struct sched *s, int id, tc_time time, double clk, tc_time stamp, uint64_t seq)
 {
     struct event *e = &s->ev[id];
     if (id == s->firing)
         s->firing = -1; /* re-armed while being dispatched: keep it */
     e->time = time;
+    e->clk = clk;
     e->stamp = stamp;
     e->seq = seq;
-    struct hnode h = {time, stamp, seq, id};
+    struct hnode h = {time, clk, stamp, seq, id};
     if (e->pos < 0) {
         place(s, s->n++, &h);
         sift_up(s, e->pos);

@@ -9,7 +9,12 @@
  * stays tiny (tens of entries) and nothing is allocated per packet. The key is
  * (time, stamp, seq): `stamp` is the simulated time at which the event was (logically)
  * scheduled and `seq` a global counter, so equal-time events run in the order they were
- * scheduled, as in ns-2. Ids are indices, so a scheduler can be copied with memcpy. */
+ * scheduled, as in ns-2. Ids are indices, so a scheduler can be copied with memcpy.
+ *
+ * Key = (time, clk, stamp, seq). `clk` is the event time computed in double precision exactly
+ * as ns-2.35 computes it (clock_ + delay, one addition per hop). It only matters when two
+ * integer times are equal: ns-2 then orders the events by the ulp-level rounding of its
+ * doubles, and so do we, deliberately (docs/ns2-compatibility.md). */
 #ifndef TC_SCHED_H
 #define TC_SCHED_H
 
@@ -19,6 +24,7 @@
 
 struct event {
     tc_time time;  /* when it fires */
+    double clk;    /* the same instant as ns-2's double clock would hold it (see below) */
     tc_time stamp; /* when it was scheduled */
     uint64_t seq;  /* scheduling order among equal stamps */
     int32_t pos;   /* heap slot, -1 when not scheduled */
@@ -28,7 +34,9 @@ struct event {
 
 /* A heap slot carries its event's key, so sifting never leaves the heap array. */
 struct hnode {
-    tc_time time, stamp;
+    tc_time time;
+    double clk;
+    tc_time stamp;
     uint64_t seq;
     int64_t id;
 };
@@ -46,11 +54,11 @@ void sched_free(struct sched *s);
 int sched_clone(struct sched *dst, const struct sched *src);
 int sched_event(struct sched *s, int kind, int owner); /* new idle event id, -1 on OOM */
 /* Arm (or move) event id to fire at time with the given scheduling stamp and seq. */
-void sched_set(struct sched *s, int id, tc_time time, tc_time stamp, uint64_t seq);
-/* Arm id at `time`, scheduled now: stamp = now, seq = next counter. */
-static inline void sched_at(struct sched *s, int id, tc_time time, tc_time now)
+void sched_set(struct sched *s, int id, tc_time time, double clk, tc_time stamp, uint64_t seq);
+/* Arm id at `time` (ns-2 clock clk), scheduled now: stamp = now, seq = next counter. */
+static inline void sched_at(struct sched *s, int id, tc_time time, double clk, tc_time now)
 {
-    sched_set(s, id, time, now, s->seq++);
+    sched_set(s, id, time, clk, now, s->seq++);
 }
 void sched_cancel(struct sched *s, int id);
 int sched_pop(struct sched *s); /* id of the earliest event, removed; -1 if empty */
@@ -70,6 +78,8 @@ static inline int sched_before(const struct event *a, const struct event *b)
 {
     if (a->time != b->time)
         return a->time < b->time;
+    if (a->clk != b->clk)
+        return a->clk < b->clk;
     if (a->stamp != b->stamp)
         return a->stamp < b->stamp;
     return a->seq < b->seq;

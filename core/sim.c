@@ -4,6 +4,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/rng.h"
+
 int32_t sim_new_packet(struct sim *s)
 {
     int32_t i = pool_get(&s->pool);
@@ -56,11 +58,15 @@ int sim_init(struct sim *s, const struct scenario *sc)
             ld->ev_deq = sched_event(&s->sched, EV_DEQ_TRACE, 2 * l + dir);
         }
     }
+    /* boot_time_ unset (< 0): what ns-2.35 draws from its default RNG for each agent */
+    double ticks[SC_MAX_FLOWS], drawn[SC_MAX_FLOWS];
+    for (int f = 0; f < sc->nflows; f++)
+        ticks[f] = sc->flows[f].tcp.tcpTick_;
+    if (rng_ns2_boot_times_seeded((uint32_t)sc->seed, sc->nflows, ticks, drawn) != 0)
+        goto oom;
     for (int f = 0; f < sc->nflows; f++) {
         const struct sc_flow *fl = &sc->flows[f];
-        /* boot_time_ < 0 means "as ns-2 draws it"; until the ns-2 RNG stream is wired in,
-         * flows start their tick clock at 0. */
-        double boot = fl->tcp.boot_time_ >= 0 ? fl->tcp.boot_time_ : 0.0;
+        double boot = fl->tcp.boot_time_ >= 0 ? fl->tcp.boot_time_ : drawn[f];
         struct tcp *t = &s->tcp[f];
         tcp_init(t, f, fl->src, fl->dst, &fl->tcp, boot);
         if (sink_init(&s->sink[f], f, fl->dst, fl->src, fl->sink_packetSize_))
@@ -74,13 +80,13 @@ int sim_init(struct sim *s, const struct scenario *sc)
     for (int f = 0; f < sc->nflows; f++)
         s->tcp[f].cc->init(s, &s->tcp[f]);
     for (int f = 0; f < sc->nflows; f++) {
-        sched_at(&s->sched, s->tcp[f].ev_start, sc->flows[f].start, 0);
+        sched_at(&s->sched, s->tcp[f].ev_start, sc->flows[f].start, tc_to_s(sc->flows[f].start), 0);
         if (sc->flows[f].stop >= 0)
-            sched_at(&s->sched, s->tcp[f].ev_stop, sc->flows[f].stop, 0);
+            sched_at(&s->sched, s->tcp[f].ev_stop, sc->flows[f].stop, tc_to_s(sc->flows[f].stop), 0);
     }
     s->ev_end = sched_event(&s->sched, EV_END, 0);
     s->ev_sample = sched_event(&s->sched, EV_SAMPLE, 0);
-    sched_at(&s->sched, s->ev_end, sc->duration, 0);
+    sched_at(&s->sched, s->ev_end, sc->duration, tc_to_s(sc->duration), 0);
     if (s->ev_end < 0 || s->ev_sample < 0)
         goto oom;
     return 0;
@@ -137,7 +143,7 @@ int sim_clone(struct sim *d, const struct sim *src)
 void sim_sample_every(struct sim *s, tc_time dt)
 {
     s->sample_dt = dt;
-    sched_at(&s->sched, s->ev_sample, s->now, s->now);
+    sched_at(&s->sched, s->ev_sample, s->now, tc_to_s(s->now), s->now);
 }
 
 static void dispatch(struct sim *s, const struct event *e)
@@ -151,7 +157,7 @@ static void dispatch(struct sim *s, const struct event *e)
     case EV_SAMPLE:
         if (s->hooks.sample)
             s->hooks.sample(s->hooks.ctx, s);
-        sched_at(&s->sched, s->ev_sample, s->now + s->sample_dt, s->now);
+        sched_at(&s->sched, s->ev_sample, s->now + s->sample_dt, tc_to_s(s->now + s->sample_dt), s->now);
         break;
     case EV_END: s->stopped = 1; break;
     }
@@ -166,6 +172,7 @@ int sim_run(struct sim *s, tc_time until)
         int id = sched_next(&s->sched);
         struct event e = s->sched.ev[id]; /* a copy: the handler may re-arm it */
         s->now = e.time;
+        s->now_clk = e.clk;
         s->cur_stamp = e.stamp;
         s->cur_seq = e.seq;
         s->events++;

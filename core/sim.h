@@ -35,6 +35,7 @@ struct sim_hooks {
 struct sim {
     const struct scenario *sc; /* not owned; immutable while running */
     tc_time now;
+    double now_clk;            /* now as ns-2's double clock holds it */
     tc_time cur_stamp;         /* key of the event being processed, for equal-time order */
     uint64_t cur_seq;
     struct sched sched;

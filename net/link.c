@@ -18,6 +18,7 @@ int link_init(struct linkdir *l, int from, int to, int64_t rate, tc_time delay, 
     l->rate_bps = rate;
     l->delay = delay;
     l->limit = limit;
+    l->delay_clk = tc_to_s(delay);
     l->mask = 63;
     l->ring = malloc(sizeof *l->ring * (l->mask + 1));
     return l->ring ? 0 : -1;
@@ -62,6 +63,8 @@ static int dequeued(const struct sim *s, const struct lentry *e)
         return e->start < s->now;
     if (!e->queued)
         return 1; /* it started on arrival, i.e. by an event processed already */
+    if (e->start_clk != s->now_clk)
+        return e->start_clk < s->now_clk;
     if (e->dq_stamp != s->cur_stamp)
         return e->dq_stamp < s->cur_stamp;
     /* ns-2 schedules a packet's line-free event right after its delivery, so it sorts after
@@ -103,6 +106,7 @@ int link_accept(struct sim *s, int d, int32_t pkt)
     e.dq_stamp = 0;
     e.dq_seq = 0;
     e.start = s->now;
+    e.start_clk = s->now_clk;
     if (l->tail != l->head) {
         const struct lentry *last = &l->ring[(l->tail - 1) & l->mask];
         /* busy, or freeing exactly now but the line-free event has not run yet */
@@ -110,6 +114,7 @@ int link_accept(struct sim *s, int d, int32_t pkt)
         if (last->end == s->now) {
             struct lentry probe = *last;
             probe.start = s->now; /* reuse dequeued(): was last's line-free event earlier? */
+            probe.start_clk = last->end_clk;
             probe.queued = 1;
             probe.dq_stamp = last->stamp;
             probe.dq_seq = last->seq;
@@ -118,6 +123,7 @@ int link_accept(struct sim *s, int d, int32_t pkt)
         if (line_busy) {
             e.queued = 1;
             e.start = last->end;
+            e.start_clk = last->end_clk;
             e.dq_stamp = last->stamp;
             e.dq_seq = last->seq;
         }
@@ -125,9 +131,13 @@ int link_accept(struct sim *s, int d, int32_t pkt)
     if (p->size != l->tx_size) {
         l->tx_size = p->size;
         l->tx_time = tc_txtime(p->size, l->rate_bps);
+        l->tx_clk = 8. * p->size / (double)l->rate_bps;
     }
     e.end = e.start + l->tx_time;
     e.deliver = e.end + l->delay;
+    /* ns-2 LinkDelay::recv: deliver at clock_ + (txt + delay_), line free at clock_ + txt */
+    e.end_clk = e.start_clk + l->tx_clk;
+    e.deliver_clk = e.start_clk + (l->tx_clk + l->delay_clk);
     e.stamp = e.start;
     e.seq = s->sched.seq++;
     int was_empty = l->tail == l->head;
@@ -136,7 +146,7 @@ int link_accept(struct sim *s, int d, int32_t pkt)
     if (e.queued && waiting + 1 > l->max_waiting)
         l->max_waiting = waiting + 1;
     if (was_empty)
-        sched_set(&s->sched, l->ev, e.deliver, e.stamp, e.seq);
+        sched_set(&s->sched, l->ev, e.deliver, e.deliver_clk, e.stamp, e.seq);
     if (s->hooks.queue) {
         if (!e.queued) {
             s->hooks.queue(s->hooks.ctx, s, '-', d, p);
@@ -144,7 +154,7 @@ int link_accept(struct sim *s, int d, int32_t pkt)
                 l->deq_trace = l->tail;
         } else if (!sched_pending(&s->sched, l->ev_deq)) {
             l->deq_trace = l->tail - 1;
-            sched_set(&s->sched, l->ev_deq, e.start, e.dq_stamp, e.dq_seq);
+            sched_set(&s->sched, l->ev_deq, e.start, e.start_clk, e.dq_stamp, e.dq_seq);
         }
     }
     return 1;
@@ -161,7 +171,7 @@ void link_deliver(struct sim *s, int d)
     l->departures++;
     if (l->head != l->tail) {
         const struct lentry *n = &l->ring[l->head & l->mask];
-        sched_set(&s->sched, l->ev, n->deliver, n->stamp, n->seq);
+        sched_set(&s->sched, l->ev, n->deliver, n->deliver_clk, n->stamp, n->seq);
     }
     if (s->hooks.queue)
         s->hooks.queue(s->hooks.ctx, s, 'r', d, &s->pool.pk[pkt]);
@@ -178,6 +188,6 @@ void link_deq_trace(struct sim *s, int d)
         l->deq_trace++;
     if (l->deq_trace != l->tail) {
         const struct lentry *n = &l->ring[l->deq_trace & l->mask];
-        sched_set(&s->sched, l->ev_deq, n->start, n->dq_stamp, n->dq_seq);
+        sched_set(&s->sched, l->ev_deq, n->start, n->start_clk, n->dq_stamp, n->dq_seq);
     }
 }

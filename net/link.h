@@ -27,6 +27,7 @@ struct lentry {
     int32_t pkt;
     int32_t queued;  /* 1: it waited; it was dequeued by the previous packet's end */
     tc_time start, end, deliver;
+    double start_clk, end_clk, deliver_clk; /* the same instants in ns-2's double clock */
     tc_time stamp;   /* when its delivery was (logically) scheduled: its start */
     uint64_t seq;
     tc_time dq_stamp; /* key of the previous packet's "line free" event, which dequeued it */
@@ -40,6 +41,8 @@ struct linkdir {
     int limit;         /* ns-2 Queue limit_ */
     int tx_size;       /* one-entry cache of the serialisation time of a size */
     tc_time tx_time;
+    double tx_clk;     /* ns-2: txt = 8. * size / bandwidth_ */
+    double delay_clk;  /* ns-2's delay_ */
     struct lentry *ring;
     uint32_t mask;     /* capacity - 1 (power of two) */
     uint32_t head, wait, tail; /* free-running indices, see the diagram */

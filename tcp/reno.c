@@ -33,8 +33,10 @@ void tcp_set_cwnd(struct sim *s, struct tcp *t, double v)
     if (t->started)
         t->cwnd_area += t->cwnd * tc_to_s(s->now - t->cwnd_since);
     t->cwnd_since = s->now;
+    double old = t->cwnd;
     t->cwnd = v;
-    if (s->hooks.cwnd)
+    /* ns-2's TracedDouble writes a trace line only when the value changes */
+    if (s->hooks.cwnd && v != old)
         s->hooks.cwnd(s->hooks.ctx, s, t->flow);
 }
 
@@ -54,16 +56,17 @@ double tcp_windowd(const struct tcp *t)
 
 static void set_rtx_timer(struct sim *s, struct tcp *t)
 {
-    tc_time rto = tc_from_s(rtt_timeout(t));
+    double rto = rtt_timeout(t);
     t->rtx_armed = 1;
-    t->rtx_time = s->now + rto;
+    t->rtx_time = s->now + tc_from_s(rto);
+    t->rtx_clk = s->now_clk + rto;
     t->rtx_stamp = s->now;
     t->rtx_seq = s->sched.seq++;
     const struct event *e = &s->sched.ev[t->ev_rtx];
     /* (an entry being dispatched right now is about to be removed: it cannot carry us) */
     if (!sched_pending(&s->sched, t->ev_rtx) || s->sched.firing == t->ev_rtx ||
         e->time > t->rtx_time)
-        sched_set(&s->sched, t->ev_rtx, t->rtx_time, t->rtx_stamp, t->rtx_seq);
+        sched_set(&s->sched, t->ev_rtx, t->rtx_time, t->rtx_clk, t->rtx_stamp, t->rtx_seq);
 }
 
 static void cancel_rtx_timer(struct sim *s, struct tcp *t)
@@ -77,8 +80,9 @@ void tcp_rtx_fired(struct sim *s, struct tcp *t)
     if (!t->rtx_armed)
         return;
     const struct event *e = &s->sched.ev[t->ev_rtx];
-    if (e->time != t->rtx_time || e->stamp != t->rtx_stamp || e->seq != t->rtx_seq) {
-        sched_set(&s->sched, t->ev_rtx, t->rtx_time, t->rtx_stamp, t->rtx_seq);
+    if (e->time != t->rtx_time || e->clk != t->rtx_clk || e->stamp != t->rtx_stamp ||
+        e->seq != t->rtx_seq) {
+        sched_set(&s->sched, t->ev_rtx, t->rtx_time, t->rtx_clk, t->rtx_stamp, t->rtx_seq);
         return;
     }
     t->rtx_armed = 0;
@@ -110,7 +114,7 @@ static void output(struct sim *s, struct tcp *t, int32_t seqno)
             t->rtt_active = 1;
             if (seqno > t->rtt_seq) {
                 t->rtt_seq = seqno;
-                t->rtt_ts = s->now;
+                t->rtt_ts = s->now_clk;
             }
         }
     } else {
@@ -174,7 +178,7 @@ static void newack(struct sim *s, struct tcp *t, const struct packet *ack)
     if (t->rtt_active && ack->seqno >= t->rtt_seq) {
         t->t_backoff = 1;
         t->rtt_active = 0;
-        rtt_update(t, s->now, s->now - t->rtt_ts);
+        rtt_update(t, s->now_clk, s->now_clk - t->rtt_ts);
     }
     newtimer(s, t, ack->seqno); /* timerfix_: after the RTT update */
 }

@@ -14,12 +14,12 @@ void rtt_init(struct tcp *t)
     t->t_backoff = 1;
 }
 
-void rtt_update(struct tcp *t, tc_time now, tc_time tao_ns)
+void rtt_update(struct tcp *t, double now, double tao)
 {
     const double tick = t->p.tcpTick_;
-    double tao = tc_to_s(tao_ns);
-    /* ns-2: the sample is counted in ticks of a clock that started at boot_time_ */
-    double sendtime = tc_to_s(now) - tao + t->boot_time;
+    /* ns-2: the sample is counted in ticks of a clock that started at boot_time_, in ns-2's
+     * double clock, so that int() truncates exactly where ns-2's does */
+    double sendtime = now - tao + t->boot_time;
     double tickoff = fmod(sendtime, tick);
     t->t_rtt = (int)((tao + tickoff) / tick);
     if (t->t_rtt < 1)

@@ -48,7 +48,7 @@ struct tcp {
     /* RTT estimator (ticks, fixed point as ns-2) and retransmission timer */
     int rtt_active;
     int32_t rtt_seq;
-    tc_time rtt_ts;
+    double rtt_ts;  /* ns-2 clock at the timed send */
     int t_rtt, t_srtt, t_rttvar, t_backoff;
     double t_rtxcur;
     double boot_time;
@@ -59,6 +59,7 @@ struct tcp {
      * per ACK. */
     int rtx_armed;
     tc_time rtx_time, rtx_stamp;
+    double rtx_clk;
     uint64_t rtx_seq;
     int started;
     /* statistics */
@@ -80,7 +81,7 @@ double tcp_windowd(const struct tcp *t);
 
 /* rtt.c: the RFC 2988 estimator in ns-2's fixed-point ticks */
 void rtt_init(struct tcp *t);
-void rtt_update(struct tcp *t, tc_time now, tc_time tao);
+void rtt_update(struct tcp *t, double now, double tao); /* ns-2 clock seconds */
 double rtt_timeout(const struct tcp *t);
 void rtt_backoff(struct tcp *t);
 
