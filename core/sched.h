@@ -68,6 +68,11 @@ int sched_pop(struct sched *s); /* id of the earliest event, removed; -1 if empt
 int sched_next(struct sched *s);
 void sched_done(struct sched *s);
 static inline int sched_pending(const struct sched *s, int id) { return s->ev[id].pos >= 0; }
+/* Pending and not the event being dispatched (which sched_done will remove unless re-armed). */
+static inline int sched_armed(const struct sched *s, int id)
+{
+    return s->ev[id].pos >= 0 && id != s->firing;
+}
 static inline int sched_empty(const struct sched *s) { return s->n == 0; }
 static inline const struct event *sched_top(const struct sched *s)
 {

@@ -64,8 +64,7 @@ static void set_rtx_timer(struct sim *s, struct tcp *t)
     t->rtx_seq = s->sched.seq++;
     const struct event *e = &s->sched.ev[t->ev_rtx];
     /* (an entry being dispatched right now is about to be removed: it cannot carry us) */
-    if (!sched_pending(&s->sched, t->ev_rtx) || s->sched.firing == t->ev_rtx ||
-        e->time > t->rtx_time)
+    if (!sched_armed(&s->sched, t->ev_rtx) || e->time > t->rtx_time)
         sched_set(&s->sched, t->ev_rtx, t->rtx_time, t->rtx_clk, t->rtx_stamp, t->rtx_seq);
 }
 
