@@ -8,7 +8,14 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O2 -g")
-set(CMAKE_C_FLAGS_RELEASE "-O2")
+set(CMAKE_C_FLAGS_RELEASE "-O3")
+# Link-time optimisation for release builds: the event path crosses files (link -> node ->
+# agent -> link); inlining across them is worth ~5%. No -ffast-math: results must not change.
+include(CheckIPOSupported)
+check_ipo_supported(RESULT TCPCHAOS_IPO OUTPUT ipo_msg LANGUAGES C)
+if(TCPCHAOS_IPO AND CMAKE_BUILD_TYPE STREQUAL "Release")
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+endif()
 
 option(TCPCHAOS_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 
