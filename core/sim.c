@@ -172,7 +172,7 @@ int sim_run(struct sim *s, tc_time until)
         int id = sched_next(&s->sched);
         struct event e = s->sched.ev[id]; /* a copy: the handler may re-arm it */
         s->now = e.time;
-        s->now_clk = e.clk;
+        s->now_clk = s->int_clock ? tc_to_s(e.time) : e.clk;
         s->cur_stamp = e.stamp;
         s->cur_seq = e.seq;
         s->events++;

@@ -50,6 +50,10 @@ struct sim {
     int64_t uid;               /* ns-2 packet uid counter */
     uint64_t events;
     int stopped;
+    /* 1: every ns-2 clock value is the exact image of its integer time (no double-clock
+     * rounding drift; equal times tie-break by stamp and seq only). For exact recurrence
+     * (tcpchaos orbit --clock integer); 0, ns-2.35's clock, is the default. */
+    int int_clock;
     struct sim_hooks hooks;
 };
 

@@ -3,6 +3,7 @@
  * emitting the fields with those values replaced by their dense rank. */
 #include "core/state.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -120,8 +121,9 @@ static void walk_tcp(struct walk *w, const struct sim *s, const struct tcp *t)
     put_i(w, t->last_cwnd_action);
     put_i(w, t->rtt_active);
     put_i(w, t->rtt_seq - base);
-    if (t->rtt_active) /* the timed send, as the integer instant the ns-2 clock stands for */
-        put_rel(w, tc_from_s(t->rtt_ts));
+    if (t->rtt_active) /* age of the timed send on the ns-2 clock (ns): only differences of it
+                          and the tick phase below are ever read */
+        put_i(w, llround((s->now_clk - t->rtt_ts) * 1e9));
     put_i(w, t->t_srtt);
     put_i(w, t->t_rttvar);
     put_i(w, t->t_backoff);
@@ -133,7 +135,6 @@ static void walk_tcp(struct walk *w, const struct sim *s, const struct tcp *t)
         put_rel(w, t->rtx_stamp);
         key_seq(w, t->rtx_seq);
     }
-    (void)s;
 }
 
 static void walk_sink(struct walk *w, const struct sink *k, int32_t base)
@@ -178,12 +179,17 @@ static void walk_link(struct walk *w, const struct sim *s, const struct linkdir 
     }
 }
 
+/* The retransmission timer's heap entry is left out: its true key is the sender's rtx_* fields
+ * (walk_tcp), and the entry is never later than that key (set_rtx_timer moves it earlier
+ * only), so when it fires early it merely re-arms itself with the true key, taking no seq, and
+ * when the timer is off it fires as a no-op. Either way the dynamics are those of the rtx_*
+ * fields alone. */
 static void walk_events(struct walk *w, const struct sim *s)
 {
     for (int id = 0; id < s->sched.nev; id++) {
         const struct event *e = &s->sched.ev[id];
-        if (id == s->ev_end)
-            continue; /* the end of the run is not part of the dynamics */
+        if (id == s->ev_end || e->kind == EV_RTX)
+            continue; /* the end of the run is not part of the dynamics; see below for RTX */
         int pending = e->pos >= 0;
         put_i(w, pending);
         if (pending) {

@@ -136,8 +136,8 @@ int link_accept(struct sim *s, int d, int32_t pkt)
     e.end = e.start + l->tx_time;
     e.deliver = e.end + l->delay;
     /* ns-2 LinkDelay::recv: deliver at clock_ + (txt + delay_), line free at clock_ + txt */
-    e.end_clk = e.start_clk + l->tx_clk;
-    e.deliver_clk = e.start_clk + (l->tx_clk + l->delay_clk);
+    e.end_clk = s->int_clock ? tc_to_s(e.end) : e.start_clk + l->tx_clk;
+    e.deliver_clk = s->int_clock ? tc_to_s(e.deliver) : e.start_clk + (l->tx_clk + l->delay_clk);
     e.stamp = e.start;
     e.seq = s->sched.seq++;
     int was_empty = l->tail == l->head;

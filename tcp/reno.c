@@ -59,7 +59,7 @@ static void set_rtx_timer(struct sim *s, struct tcp *t)
     double rto = rtt_timeout(t);
     t->rtx_armed = 1;
     t->rtx_time = s->now + tc_from_s(rto);
-    t->rtx_clk = s->now_clk + rto;
+    t->rtx_clk = s->int_clock ? tc_to_s(t->rtx_time) : s->now_clk + rto;
     t->rtx_stamp = s->now;
     t->rtx_seq = s->sched.seq++;
     const struct event *e = &s->sched.ev[t->ev_rtx];
