@@ -16,6 +16,7 @@ struct chaos_rec {
     size_t n, cap;
     tc_time *t;
     int16_t *flow; /* 0-based */
+    int16_t *dir;  /* link direction that dropped it */
     int32_t *seqno;
     double *w; /* n * nflows */
     int oom;

@@ -15,6 +15,7 @@ void chaos_rec_free(struct chaos_rec *r)
 {
     free(r->t);
     free(r->flow);
+    free(r->dir);
     free(r->seqno);
     free(r->w);
     memset(r, 0, sizeof *r);
@@ -33,13 +34,16 @@ static int rec_grow(struct chaos_rec *r, size_t need)
     int16_t *f = realloc(r->flow, c * sizeof *f);
     if (f)
         r->flow = f;
+    int16_t *dd = realloc(r->dir, c * sizeof *dd);
+    if (dd)
+        r->dir = dd;
     int32_t *q = realloc(r->seqno, c * sizeof *q);
     if (q)
         r->seqno = q;
     double *w = realloc(r->w, c * (size_t)r->nflows * sizeof *w);
     if (w)
         r->w = w;
-    if (!t || !f || !q || !w)
+    if (!t || !f || !dd || !q || !w)
         return -1;
     r->cap = c;
     return 0;
@@ -48,7 +52,6 @@ static int rec_grow(struct chaos_rec *r, size_t need)
 static void on_drop(void *ctx, const struct sim *s, int d, const struct packet *p)
 {
     struct chaos_rec *r = ctx;
-    (void)d;
     if (p->type != PKT_DATA || r->oom)
         return;
     if (rec_grow(r, r->n + 1) != 0) {
@@ -57,6 +60,7 @@ static void on_drop(void *ctx, const struct sim *s, int d, const struct packet *
     }
     r->t[r->n] = s->now;
     r->flow[r->n] = p->flow;
+    r->dir[r->n] = (int16_t)d;
     r->seqno[r->n] = p->seqno;
     for (int f = 0; f < r->nflows; f++)
         r->w[r->n * (size_t)r->nflows + (size_t)f] = s->tcp[f].cwnd;
@@ -79,6 +83,7 @@ int chaos_rec_copy(struct chaos_rec *d, const struct chaos_rec *s)
         return -1;
     memcpy(d->t, s->t, s->n * sizeof *s->t);
     memcpy(d->flow, s->flow, s->n * sizeof *s->flow);
+    memcpy(d->dir, s->dir, s->n * sizeof *s->dir);
     memcpy(d->seqno, s->seqno, s->n * sizeof *s->seqno);
     memcpy(d->w, s->w, s->n * (size_t)s->nflows * sizeof *s->w);
     d->n = s->n;

@@ -13,6 +13,10 @@ int cmd_analyze(int argc, char **argv);
 int cmd_export_ns2(int argc, char **argv);
 int cmd_import_ns2(int argc, char **argv);
 int cmd_compare(int argc, char **argv);
+int cmd_butterfly(int argc, char **argv);
+int cmd_lyapunov(int argc, char **argv);
+int cmd_basin(int argc, char **argv);
+int cmd_orbit(int argc, char **argv);
 
 /* An output directory that appears under its final name only when complete: files are written
  * into DIR.tmp.PID and the directory is renamed to DIR by outdir_commit(). */
