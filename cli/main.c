@@ -17,6 +17,7 @@ static const struct command commands[] = {
     {"export-ns2", cmd_export_ns2, "write an ns-2.35 script equivalent to a scenario"},
     {"import-ns2", cmd_import_ns2, "make a run directory from an ns-2 trace"},
     {"compare", cmd_compare, "compare two run directories side by side"},
+    {"butterfly", cmd_butterfly, "the butterfly effect: a perturbed twin of a running simulation"},
     {"orbit", cmd_orbit, "exact periodic orbits: transient, period, GOY cell count"},
 };
 
