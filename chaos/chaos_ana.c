@@ -56,6 +56,15 @@ int chaos_entropies(const struct chaos_rec *r, size_t from, size_t to, const cha
             e->hi[i] = f[i]->hi;
         }
     }
+    if (e->ok[2]) {
+        struct sym_window w = {e->lo[2], e->hi[2], 0};
+        struct fit_line fl;
+        if (sym_fit_window(res->blocks, res->nb, -1, w, &fl) == 0) {
+            e->ok0w = 1;
+            e->K0w = fl.slope;
+            e->K0w_se = fl.se_slope;
+        }
+    }
     rc = 0;
 done:
     free(in.time);

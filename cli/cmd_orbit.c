@@ -352,6 +352,8 @@ int cmd_orbit(int argc, char **argv)
     double lbar = nfound ? lsum / nfound : NAN;
     double expo = have_ent ? ent.K[0] / ent.K[2] : NAN;
     double N = have_ent && nfound ? pow(8.0 / M_PI * lbar * lbar, expo) : NAN;
+    double expo_w = have_ent && ent.ok0w ? ent.K0w / ent.K[2] : NAN;
+    double Nw = isfinite(expo_w) && nfound ? pow(8.0 / M_PI * lbar * lbar, expo_w) : NAN;
     /* orbits.csv, words.csv */
     FILE *fc = fopen(outdir_path(&od, "orbits.csv", path, sizeof path), "w");
     FILE *fw = fopen(outdir_path(&od, "words.csv", path, sizeof path), "w");
@@ -427,7 +429,15 @@ int cmd_orbit(int argc, char **argv)
         cc_json_num(fj, N);
         fprintf(fj, ", \"log10_N\": ");
         cc_json_num(fj, N > 0 ? log10(N) : NAN);
-        fprintf(fj, ", \"entropies_from\": \"condition 0, every loss event (analysis/)\"},\n");
+        fprintf(fj, ",\n    \"K2_fit_n\": [%d, %d], \"K0_over_K2_window\": ", ent.lo[2], ent.hi[2]);
+        cc_json_num(fj, ent.K0w);
+        fprintf(fj, ", \"K0_over_K2_window_se\": ");
+        cc_json_num(fj, ent.K0w_se);
+        fprintf(fj, ", \"N_same_window\": ");
+        cc_json_num(fj, Nw);
+        fprintf(fj, ", \"log10_N_same_window\": ");
+        cc_json_num(fj, Nw > 0 ? log10(Nw) : NAN);
+        fprintf(fj, ",\n    \"entropies_from\": \"condition 0, every loss event (analysis/)\"},\n");
         fprintf(fj, "  \"figures\": {\"rendered\": %s, \"notice\": \"%s\"},\n",
                 rendered ? "true" : "false", notice);
         fprintf(fj, "  \"complete\": %s\n}\n", complete ? "true" : "false");
@@ -460,8 +470,10 @@ int cmd_orbit(int argc, char **argv)
                        (unsigned long long)w->n);
         }
         if (have_ent)
-            printf("GOY: l = %.1f, K0 = %.4f, K2 = %.4f: N = (8/pi l^2)^(K0/K2) = %.3g\n", lbar,
-                   ent.K[0], ent.K[2], N);
+            printf("GOY: l = %.1f, K0 = %.4f (n %d..%d), K2 = %.4f (n %d..%d): N = (8/pi l^2)^(K0/K2) "
+                   "= %.3g; with K0 over K2's window (%.4f): N = %.3g\n",
+                   lbar, ent.K[0], ent.lo[0], ent.hi[0], ent.K[2], ent.lo[2], ent.hi[2], N, ent.K0w,
+                   Nw);
         printf("outputs: %s/\n", dir);
     }
     return complete ? EXIT_OK : 130;

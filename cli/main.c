@@ -18,6 +18,7 @@ static const struct command commands[] = {
     {"import-ns2", cmd_import_ns2, "make a run directory from an ns-2 trace"},
     {"compare", cmd_compare, "compare two run directories side by side"},
     {"butterfly", cmd_butterfly, "the butterfly effect: a perturbed twin of a running simulation"},
+    {"lyapunov", cmd_lyapunov, "Lyapunov exponent of the loss map, next to K1"},
     {"orbit", cmd_orbit, "exact periodic orbits: transient, period, GOY cell count"},
 };
 
