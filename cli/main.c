@@ -19,6 +19,7 @@ static const struct command commands[] = {
     {"compare", cmd_compare, "compare two run directories side by side"},
     {"butterfly", cmd_butterfly, "the butterfly effect: a perturbed twin of a running simulation"},
     {"lyapunov", cmd_lyapunov, "Lyapunov exponent of the loss map, next to K1"},
+    {"basin", cmd_basin, "cellular chaos: which perturbations converge back (Fig. 8)"},
     {"orbit", cmd_orbit, "exact periodic orbits: transient, period, GOY cell count"},
 };
 
