@@ -21,7 +21,7 @@ struct cc_common {
 };
 
 /* Long options every chaos command takes, to append to its own table (values 0x100..). */
-enum { CC_OUT = 'o', CC_SET = 0x100, CC_DURATION, CC_WORKERS, CC_NORENDER, CC_QUIET };
+enum { CC_OUT = 'o', CC_SET = 0x100, CC_DURATION, CC_WORKERS, CC_NORENDER, CC_QUIET = 'q' };
 #define CC_LONGOPTS                                                                             \
     {"output", required_argument, 0, CC_OUT}, {"set", required_argument, 0, CC_SET},            \
         {"duration", required_argument, 0, CC_DURATION},                                        \

@@ -232,7 +232,7 @@ int cmd_basin(int argc, char **argv)
     long seed = 1;
     int c, have_grid = 0;
     optind = 1;
-    while ((c = getopt_long(argc, argv, "o:h", opts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, "o:qh", opts, NULL)) != -1) {
         int r = cc_option(&cc, c, optarg);
         if (r < 0)
             return EXIT_BADINPUT;

@@ -317,7 +317,7 @@ int cmd_butterfly(int argc, char **argv)
     const char *flows = NULL;
     int c;
     optind = 1;
-    while ((c = getopt_long(argc, argv, "o:h", opts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, "o:qh", opts, NULL)) != -1) {
         int r = cc_option(&cc, c, optarg);
         if (r < 0)
             return EXIT_BADINPUT;

@@ -153,7 +153,7 @@ int cmd_lyapunov(int argc, char **argv)
     struct lopts o = {200, 60, 500 * TC_S, 90 * TC_S, 0.01, 10};
     int c;
     optind = 1;
-    while ((c = getopt_long(argc, argv, "o:h", opts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, "o:qh", opts, NULL)) != -1) {
         int r = cc_option(&cc, c, optarg);
         if (r < 0)
             return EXIT_BADINPUT;

@@ -232,7 +232,7 @@ int cmd_orbit(int argc, char **argv)
     long nics = 5, maxev = 200000, bits = 64;
     int int_clock = 1, keep = 0, c;
     optind = 1;
-    while ((c = getopt_long(argc, argv, "o:h", opts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, "o:qh", opts, NULL)) != -1) {
         int r = cc_option(&cc, c, optarg);
         if (r < 0)
             return EXIT_BADINPUT;
@@ -268,17 +268,15 @@ int cmd_orbit(int argc, char **argv)
         usage(stderr);
         return EXIT_BADINPUT;
     }
-    /* the run must not end before the orbit is found: a long default duration */
-    static const char *forever = "duration=1e9";
     int has_dur = 0;
     for (int i = 0; i < cc.nsets; i++)
         has_dur |= !strncmp(cc.sets[i], "duration=", 9);
-    if (!has_dur)
-        cc.sets[cc.nsets++] = forever;
     static struct scenario sc;
     int rc = cc_load(&cc, argv[optind], &sc);
     if (rc)
         return rc;
+    if (!has_dur) /* the run must not end before the orbit is found (--max-events bounds it) */
+        sc.duration = (tc_time)1000000000 * TC_S;
     char dbuf[512];
     const char *dir = cc_outdir(&cc, &sc, dbuf, sizeof dbuf);
     if (!dir)

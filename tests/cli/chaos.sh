@@ -1,0 +1,102 @@
+#!/usr/bin/env bash
+# chaos.sh: the chaos commands end to end (short runs): butterfly (outputs, delta 0 changes
+# nothing, byte-identical rerun), basin (1 and 2 workers give identical bytes), lyapunov,
+# orbit (known period of single-loss), Ctrl-C of a pool run (partial, marked incomplete), and
+# bad input (exit 2, message naming the option/file, no output directory).
+set -u
+TCPCHAOS=${TCPCHAOS:?path of the tcpchaos binary}
+SRC=${TCPCHAOS_SRC:-.}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fails=0
+pass=0
+check() { # check NAME CONDITION...
+    local name=$1
+    shift
+    if "$@"; then pass=$((pass + 1)); else echo "FAIL: $name"; fails=$((fails + 1)); fi
+}
+has() { tr -d ' \n' <"$1" | grep -q -- "$2"; }
+S3=$SRC/scenarios/paper-3tcp.cfg
+S1=$SRC/scenarios/single-loss.cfg
+
+# butterfly
+"$TCPCHAOS" butterfly "$S3" --at 120 --delta 0.01 --until 200 -o "$work/bf" >"$work/out" 2>&1
+check "butterfly exits 0" test $? -eq 0
+for f in butterfly.json divergence.csv trajectories.csv losses_ref.csv losses_twin.csv \
+    butterfly.gp divergence.gp; do
+    check "butterfly output $f" test -s "$work/bf/$f"
+done
+check "first differing loss reported" has "$work/bf/butterfly.json" '"first_differing_loss":{"index":[0-9]'
+check "divergence header" grep -q '^time,dist,dw1,dw2,dw3$' "$work/bf/divergence.csv"
+check "divergence starts at delta*sqrt(3)" grep -q '^120.000000000,0.01732050807568' "$work/bf/divergence.csv"
+if command -v gnuplot >/dev/null; then
+    check "figure butterfly.png" test -s "$work/bf/butterfly.png"
+    check "figure divergence.svg" test -s "$work/bf/divergence.svg"
+fi
+cp -r "$work/bf" "$work/bf1"
+"$TCPCHAOS" butterfly "$S3" --at 120 --delta 0.01 --until 200 -o "$work/bf" --no-render >/dev/null 2>&1
+"$TCPCHAOS" butterfly "$S3" --at 120 --delta 0.01 --until 200 -o "$work/bf2" --no-render >/dev/null 2>&1
+check "butterfly byte-identical rerun" diff -r "$work/bf" "$work/bf2"
+"$TCPCHAOS" butterfly "$S3" --at 120 --delta 0 --until 200 -o "$work/bf0" --no-render >/dev/null 2>&1
+check "delta 0: no differing loss" has "$work/bf0/butterfly.json" '"first_differing_loss":null'
+check "delta 0: distance 0" has "$work/bf0/butterfly.json" '"max_distance":0,'
+check "delta 0: identical loss streams" cmp "$work/bf0/losses_ref.csv" "$work/bf0/losses_twin.csv"
+
+# basin: identical results for 1 and 2 workers
+"$TCPCHAOS" basin "$S3" --at 120 --radius 0.002 --grid 3 --workers 1 -o "$work/b1" --no-render >/dev/null 2>&1
+check "basin exits 0" test $? -eq 0
+"$TCPCHAOS" basin "$S3" --at 120 --radius 0.002 --grid 3 --workers 2 -o "$work/b2" --no-render >/dev/null 2>&1
+check "basin 1 vs 2 workers identical" diff -r "$work/b1" "$work/b2"
+check "basin: 27 perturbations" has "$work/b1/basin.json" '"perturbations":27,"done":27'
+check "basin: the zero perturbation converges" grep -q '^13,0,0,0,0,0,1,' "$work/b1/basin.csv"
+"$TCPCHAOS" basin "$S3" --at 120 --radius 0.002 --samples 6 --workers 2 -o "$work/bs" --no-render >/dev/null 2>&1
+check "basin --samples" has "$work/bs/basin.json" '"samples":6,"seed":1'
+
+# lyapunov (short)
+"$TCPCHAOS" lyapunov "$S3" --duration 3000 --bases 8 --skip 500 --spacing 200 -o "$work/ly" --no-render >/dev/null 2>&1
+check "lyapunov exits 0" test $? -eq 0
+check "lyapunov exponent" has "$work/ly/lyapunov.json" '"lambda":{"mean":[0-9-]'
+check "K1 next to it" has "$work/ly/lyapunov.json" '"K1":{"K1":0\.[0-9]'
+check "lyapunov K1 analysis" test -s "$work/ly/analysis/analysis.json"
+
+# orbit: single-loss, integer clock: transient 48, period 3125 loss events
+"$TCPCHAOS" orbit "$S1" --ics 2 -o "$work/orb" --no-render >/dev/null 2>&1
+check "orbit exits 0" test $? -eq 0
+check "orbit period 3125" has "$work/orb/orbit.json" '"period":{"losses":3125,"instants":3125,"seconds":12372.180000000}'
+check "orbit confirmed" has "$work/orb/orbit.json" '"found":true,"confirmed":true'
+check "orbit independent of ic" has "$work/orb/orbit.json" '"period_independent_of_ic":true'
+"$TCPCHAOS" orbit "$S1" --ics 1 --hash-bits 10 --keep-states -o "$work/orb10" --no-render >/dev/null 2>&1
+check "orbit with collisions: same period" has "$work/orb10/orbit.json" '"period":{"losses":3125'
+check "orbit collisions counted" has "$work/orb10/orbit.json" '"hash_collisions":[1-9]'
+
+# Ctrl-C: a long basin run interrupted keeps what finished and says it is incomplete
+"$TCPCHAOS" basin "$S3" --at 120 --radius 0.01 --grid 9 --workers 2 -o "$work/bi" --no-render >/dev/null 2>&1 &
+pid=$!
+sleep 1.5
+kill -INT $pid
+wait $pid
+st=$?
+check "interrupted exit status 130" test $st -eq 130
+check "interrupted summary marked" has "$work/bi/basin.json" '"complete":false'
+check "interrupted: some results kept" test "$(wc -l <"$work/bi/basin.csv")" -gt 1
+check "no worker left" test -z "$(pgrep -P $$ -f 'tcpchaos basin' 2>/dev/null)"
+
+# bad input: exit 2, a message naming the problem, nothing written
+"$TCPCHAOS" butterfly "$S3" --delta abc -o "$work/bad1" 2>"$work/err"
+check "bad --delta exit 2" test $? -eq 2
+check "bad --delta message" grep -q -- '--delta' "$work/err"
+check "bad --delta no output" test ! -e "$work/bad1"
+"$TCPCHAOS" basin "$S3" --grid 3 --samples 4 -o "$work/bad2" 2>"$work/err"
+check "grid+samples exit 2" test $? -eq 2
+printf 'name = "x";\nduration = 10;\nlinks = ( { from = "a"; to = "b"; rate = "fast"; delay = "1ms"; } );\n' >"$work/bad.cfg"
+"$TCPCHAOS" orbit "$work/bad.cfg" -o "$work/bad3" 2>"$work/err"
+check "bad scenario exit 2" test $? -eq 2
+check "bad scenario names file:line" grep -q 'bad.cfg:[0-9]' "$work/err"
+check "bad scenario no output" test ! -e "$work/bad3"
+"$TCPCHAOS" lyapunov "$S3" --duration 100 --bases 5 -o "$work/bad4" 2>"$work/err"
+check "base points past the end: exit 2" test $? -eq 2
+"$TCPCHAOS" butterfly "$S3" --at 500 --until 400 -o "$work/bad5" 2>"$work/err"
+check "--at after --until: exit 2" test $? -eq 2
+
+echo "chaos.sh: $pass passed, $fails failed"
+test $fails -eq 0
