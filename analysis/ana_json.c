@@ -40,13 +40,15 @@ static json_t *symbols_obj(const struct ana_opts *o, const struct ana_result *r)
     json_object_set_new(s, "symbols", json_integer((json_int_t)r->m));
     json_object_set_new(s, "letters", json_integer(r->L));
     json_object_set_new(s, "nmax", json_integer(r->nb));
-    json_t *N = json_array(), *ws = json_array(), *wr = json_array();
+    json_t *N = json_array(), *un = json_array(), *ws = json_array(), *wr = json_array();
     for (int n = 1; n <= r->nb; n++) {
         json_array_append_new(N, json_integer((json_int_t)r->blocks[n - 1].distinct));
+        json_array_append_new(un, num(sym_unseen(&r->blocks[n - 1])));
         json_array_append_new(ws, json_boolean(sym_well_sampled(&r->blocks[n - 1], 0)));
         json_array_append_new(wr, json_boolean(sym_well_sampled(&r->blocks[n - 1], 1)));
     }
     json_object_set_new(s, "N", N);
+    json_object_set_new(s, "unseen_chao1", un);
     json_object_set_new(s, "well_sampled", ws);
     json_object_set_new(s, "well_sampled_rare", wr);
     json_t *kn = json_object();

@@ -13,7 +13,7 @@
 
 static const char *const figures[] = {"topo",         "ks",      "renyi",
                                       "multifractal", "section", "dimensions"};
-enum { NFIG = sizeof figures / sizeof figures[0] };
+enum { NFIG = sizeof figures / sizeof figures[0], KQ_COL = 10 };
 
 static FILE *script_begin(const char *dir, const char *name, const char *what)
 {
@@ -39,11 +39,11 @@ static int script_end(FILE *fp)
     return fclose(fp) != 0 || bad ? -1 : 0;
 }
 
-/* A column of words.csv: 1 n, 3 N(n), 9.. Kq(n) in --q order. */
+/* A column of words.csv: 1 n, 3 N(n), 10.. Kq(n) in --q order. */
 static int q_col(const struct ana_opts *o, double q)
 {
     for (int k = 0; k < o->nq; k++)
-        if (o->q[k] == q) return 9 + k;
+        if (o->q[k] == q) return KQ_COL + k;
     return 0;
 }
 
@@ -102,7 +102,7 @@ static int ks(const char *dir, const struct ana_opts *o, const struct ana_result
                 "set key top left\n");
     if (col) {
         fprintf(fp, "plot 1/0 notitle");
-        fit_term(fp, &r->kq[col - 9], col, "K1", 1);
+        fit_term(fp, &r->kq[col - KQ_COL], col, "K1", 1);
         fprintf(fp, "\n");
     } else {
         fprintf(fp, "set label 1 \"q = 1 not in --q\" at graph 0.5,0.5 center\nplot 1/0 "
@@ -120,7 +120,7 @@ static int renyi(const char *dir, const struct ana_opts *o, const struct ana_res
     for (int k = 0; k < o->nq; k++) {
         char name[32];
         snprintf(name, sizeof name, "K%g", o->q[k]);
-        fit_term(fp, &r->kq[k], 9 + k, name, k + 1);
+        fit_term(fp, &r->kq[k], KQ_COL + k, name, k + 1);
     }
     fprintf(fp, "\n");
     return script_end(fp);

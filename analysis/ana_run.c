@@ -87,16 +87,16 @@ static int words_out(const char *dir, const struct ana_opts *o, struct sym_index
 {
     FILE *fp = open_out(dir, "words.csv", err, errlen);
     if (!fp) return -1;
-    fprintf(fp, "n,words,distinct,singles,doubles,sampled,sampled_rare,lnN");
+    fprintf(fp, "n,words,distinct,singles,doubles,unseen_chao1,sampled,sampled_rare,lnN");
     for (int k = 0; k < o->nq; k++)
         fprintf(fp, ",K%g", o->q[k]);
     fprintf(fp, "\n");
     for (int n = 1; n <= r->nb; n++) {
         const struct sym_block *b = &r->blocks[n - 1];
-        fprintf(fp, "%d,%llu,%llu,%llu,%llu,%d,%d,%.10g", n, (unsigned long long)b->words,
+        fprintf(fp, "%d,%llu,%llu,%llu,%llu,%.10g,%d,%d,%.10g", n, (unsigned long long)b->words,
                 (unsigned long long)b->distinct, (unsigned long long)b->singles,
-                (unsigned long long)b->doubles, sym_well_sampled(b, 0), sym_well_sampled(b, 1),
-                log((double)b->distinct));
+                (unsigned long long)b->doubles, sym_unseen(b), sym_well_sampled(b, 0),
+                sym_well_sampled(b, 1), log((double)b->distinct));
         for (int k = 0; k < o->nq; k++)
             fprintf(fp, ",%.10g", b->renyi[k]);
         fprintf(fp, "\n");

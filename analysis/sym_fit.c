@@ -3,13 +3,16 @@
 
 #include <math.h>
 
+double sym_unseen(const struct sym_block *b)
+{
+    double n1 = (double)b->singles, n2 = (double)b->doubles;
+    return n2 > 0 ? n1 * n1 / (2 * n2) : n1 * (n1 - 1) / 2;
+}
+
 int sym_well_sampled(const struct sym_block *b, int rare_sensitive)
 {
     if ((double)b->distinct * SYM_RHO > (double)b->words) return 0;
-    if (!rare_sensitive) return 1;
-    double n1 = (double)b->singles, n2 = (double)b->doubles;
-    double unseen = n2 > 0 ? n1 * n1 / (2 * n2) : n1 * (n1 - 1) / 2;
-    return unseen <= SYM_UNSEEN * (double)b->distinct;
+    return !rare_sensitive || sym_unseen(b) <= SYM_UNSEEN * (double)b->distinct;
 }
 
 struct sym_window sym_window_auto(const struct sym_block *b, int nb, int rare_sensitive,

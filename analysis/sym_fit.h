@@ -9,9 +9,11 @@
 /* A word length is well sampled when there are at least SYM_RHO occurrences per distinct word
  * (bounds the plug-in bias of K1(n), about N/(2T), to 0.025) and, for measures that weigh
  * rare words (q < 1, N(n) itself), when the Chao1 estimate of unseen words, n1^2/(2 n2), is
- * at most SYM_UNSEEN of N(n). */
+ * at most SYM_UNSEEN of N(n). ln N(n) is then low by less than 0.1, and a slope only by how
+ * much that fraction changes across the window; chaotic sequences have rare words at every n,
+ * so a much stricter bound would keep only the lengths where all L^n words occur. */
 #define SYM_RHO 20.0
-#define SYM_UNSEEN 0.01
+#define SYM_UNSEEN 0.10
 /* Linear growth is looked for where N(n) <= T/SYM_RHO_SAT: beyond, N(n) bends toward T only
  * because the sample is finite. */
 #define SYM_RHO_SAT 5.0
@@ -21,6 +23,7 @@ struct sym_window {
     int user;   /* 1 if given by --fit-n */
 };
 
+double sym_unseen(const struct sym_block *b); /* Chao1: n1^2/(2 n2), n1(n1-1)/2 if n2 = 0 */
 int sym_well_sampled(const struct sym_block *b, int rare_sensitive);
 /* The longest run n = 1..hi of well-sampled lengths, capped below `sat_from` (0: none). */
 struct sym_window sym_window_auto(const struct sym_block *b, int nb, int rare_sensitive,
