@@ -27,7 +27,7 @@ static FILE *script_begin(const char *dir, const char *name, const char *what)
             "do for [fmt in \"png svg\"] {\n"
             "if (fmt eq \"png\") { set terminal pngcairo size 900,675 noenhanced font "
             "\"sans,11\" } else { set terminal svg size 900,675 noenhanced font \"sans,11\" }\n"
-            "set output \"%s.\".fmt\n",
+            "set output \"%s.\".fmt\nset samples 1001\n",
             name);
     return fp;
 }
@@ -54,7 +54,7 @@ static void inset_linear(FILE *fp, const struct ana_result *r)
                 "set xlabel \"n\"\nset ylabel \"\"\nset key top left\n");
     fprintf(fp,
             "plot \"words.csv\" skip 1 using 1:3 with points pt 7 lc 1 notitle, "
-            "(x >= %d && x <= %d ? %.10g * x + %.10g : 1/0) lc 2 lw 2 title "
+            "(x >= %d - 0.001 && x <= %d + 0.001 ? %.10g * x + %.10g : 1/0) lc 2 lw 2 title "
             "\"N(n) = %.4g n %+.4g\"\n",
             r->sat.from_n, r->sat.to_n, f->slope, f->intercept, f->slope, f->intercept);
 }
@@ -69,7 +69,7 @@ static int topo(const char *dir, const struct ana_result *r)
     fprintf(fp, "plot \"words.csv\" skip 1 using 1:3 with points pt 7 lc 1 title \"N(n)\"");
     if (r->k0.ok)
         fprintf(fp,
-                ", (x >= %d && x <= %d ? %.10g * %.10g**x : 1/0) lc 2 lw 2 title "
+                ", (x >= %d - 0.001 && x <= %d + 0.001 ? %.10g * %.10g**x : 1/0) lc 2 lw 2 title "
                 "\"K0 = %.3f +- %.3f:  N(n) = %.3f x %.3f^n\"",
                 r->k0.lo, r->k0.hi, exp(r->k0.f.intercept), exp(r->k0.f.slope), r->k0.f.slope,
                 r->k0.f.se_slope, exp(r->k0.f.intercept), exp(r->k0.f.slope));
@@ -87,7 +87,7 @@ static void fit_term(FILE *fp, const struct ana_fit *f, int col, const char *nam
             name);
     if (f->ok)
         fprintf(fp,
-                ", (x >= %d && x <= %d ? %.10g * x + %.10g : 1/0) lc %d lw 2 title "
+                ", (x >= %d - 0.001 && x <= %d + 0.001 ? %.10g * x + %.10g : 1/0) lc %d lw 2 title "
                 "\"%s = %.3f +- %.3f:  %s(n) = %.3f n %+.3f\"",
                 f->lo, f->hi, f->f.slope, f->f.intercept, lc, name, f->f.slope, f->f.se_slope, name,
                 f->f.slope, f->f.intercept);
@@ -99,7 +99,7 @@ static int ks(const char *dir, const struct ana_opts *o, const struct ana_result
     FILE *fp = script_begin(dir, "ks", "Kolmogorov-Sinai block entropy K1(n) (paper Figs. 5, 8)");
     if (!fp) return -1;
     fprintf(fp, "set title \"Shannon block entropy\"\nset xlabel \"n\"\nset ylabel \"K1(n)\"\n"
-                "set key top left\n");
+                "set key bottom right\n");
     if (col) {
         fprintf(fp, "plot 1/0 notitle");
         fit_term(fp, &r->kq[col - KQ_COL], col, "K1", 1);
@@ -116,7 +116,7 @@ static int renyi(const char *dir, const struct ana_opts *o, const struct ana_res
     FILE *fp = script_begin(dir, "renyi", "Renyi block entropies Kq(n) for every q");
     if (!fp) return -1;
     fprintf(fp, "set title \"Renyi block entropies\"\nset xlabel \"n\"\nset ylabel "
-                "\"Kq(n)\"\nset key top left\nplot 1/0 notitle");
+                "\"Kq(n)\"\nset key bottom right\nplot 1/0 notitle");
     for (int k = 0; k < o->nq; k++) {
         char name[32];
         snprintf(name, sizeof name, "K%g", o->q[k]);
