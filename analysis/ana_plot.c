@@ -161,7 +161,7 @@ static int section2(FILE *fp, const struct ana_input *in, const struct ana_resul
     double cx = med, cy = in->w[(first + pick) * 2 + 1];
     double h = r->extent > 0 ? r->extent / 40 : 1;
     fprintf(fp, "set multiplot\nset title \"Poincare section (2 flows)\"\nset xlabel \"w1\"\n"
-                "set ylabel \"w2\"\nset key top right\nset size ratio -1\n");
+                "set ylabel \"w2\"\nset key bottom left\nset size ratio -1\n");
     fprintf(fp,
             "set object 1 rectangle from %.10g,%.10g to %.10g,%.10g fs empty border lc "
             "rgb \"black\"\n",
