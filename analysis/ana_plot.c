@@ -14,6 +14,8 @@
 static const char *const figures[] = {"topo",         "ks",      "renyi",
                                       "multifractal", "section", "dimensions"};
 enum { NFIG = sizeof figures / sizeof figures[0], KQ_COL = 10 };
+/* An empty frame for a figure with nothing to show (gnuplot refuses a plot with no points). */
+#define PLACEHOLDER "set xrange [0:1]\nset yrange [0:1]\nplot -1 "
 
 static FILE *script_begin(const char *dir, const char *name, const char *what)
 {
@@ -105,7 +107,7 @@ static int ks(const char *dir, const struct ana_opts *o, const struct ana_result
         fit_term(fp, &r->kq[col - KQ_COL], col, "K1", 1);
         fprintf(fp, "\n");
     } else {
-        fprintf(fp, "set label 1 \"q = 1 not in --q\" at graph 0.5,0.5 center\nplot 1/0 "
+        fprintf(fp, "set label 1 \"q = 1 not in --q\" at graph 0.5,0.5 center\n" PLACEHOLDER
                     "notitle\n");
     }
     return script_end(fp);
@@ -223,7 +225,7 @@ static int section(const char *dir, const struct ana_input *in, const struct ana
     else if (in->nflows >= 3)
         rc = section3(fp, r, every);
     else
-        fprintf(fp, "set label 1 \"one flow: no section\" at graph 0.5,0.5 center\nplot 1/0 "
+        fprintf(fp, "set label 1 \"one flow: no section\" at graph 0.5,0.5 center\n" PLACEHOLDER
                     "notitle\n");
     if (rc != 0) {
         fclose(fp);
@@ -249,7 +251,7 @@ static int dimensions(const char *dir, const struct ana_result *r)
     FILE *fp = script_begin(dir, "dimensions", "box-counting D0 and correlation D2 (paper Fig. 4)");
     if (!fp) return -1;
     if (r->nscales == 0) {
-        fprintf(fp, "set label 1 \"no section to measure\" at graph 0.5,0.5 center\nplot 1/0 "
+        fprintf(fp, "set label 1 \"no section to measure\" at graph 0.5,0.5 center\n" PLACEHOLDER
                     "notitle\n");
         return script_end(fp);
     }

@@ -160,7 +160,7 @@ static int parse_opts(int argc, char **argv, struct ana_opts *o, const char **di
     return 0;
 }
 
-static int load(const char *dir, struct ana_input *in)
+static int load(const char *dir, struct ana_input *in, int *no_summary)
 {
     char path[4200], err[4400];
     snprintf(path, sizeof path, "%s/losses.csv", dir);
@@ -174,7 +174,7 @@ static int load(const char *dir, struct ana_input *in)
         fprintf(stderr, "tcpchaos analyze: %s\n", err);
         return EXIT_BADINPUT;
     }
-    if (rc > 0) fprintf(stderr, "tcpchaos analyze: note: %s: no loss surface known\n", err);
+    *no_summary = rc > 0;
     return 0;
 }
 
@@ -186,7 +186,8 @@ int cmd_analyze(int argc, char **argv)
     int rc = parse_opts(argc, argv, &o, &dir);
     if (rc) return rc < 0 ? EXIT_OK : rc;
     struct ana_input in = {0};
-    if ((rc = load(dir, &in)) != 0) {
+    int no_summary = 0;
+    if ((rc = load(dir, &in, &no_summary)) != 0) {
         ana_input_free(&in);
         return rc;
     }
@@ -222,8 +223,8 @@ int cmd_analyze(int argc, char **argv)
     } else {
         if (r->notice[0]) fprintf(stderr, "tcpchaos analyze: note: %s\n", r->notice);
         if (!r->has_Q)
-            fprintf(stderr, "tcpchaos analyze: note: loss surface omitted (no "
-                            "loss_surface.Q in summary.json, no --Q)\n");
+            fprintf(stderr, "tcpchaos analyze: note: loss surface omitted: %s/summary.json %s\n",
+                    dir, no_summary ? "not found (give --Q)" : "has no loss_surface.Q (give --Q)");
         printf("%s: %zu symbols, K0 = %.4f, written %s/\n", dir, r->m,
                r->k0.ok ? r->k0.f.slope : NAN, out);
     }

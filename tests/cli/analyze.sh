@@ -85,7 +85,7 @@ echo '{"engine": "ns2", "loss_surface": null}' >"$work/r2/summary.json"
 "$TCPCHAOS" analyze "$work/r2" --no-render --skip 10 --nmax 12 --fit-n 1:3 --q 1,2 \
     >/dev/null 2>"$work/err"
 check "two flows exit 0" test $? -eq 0
-check "loss surface omitted notice" grep -q 'loss surface omitted' "$work/err"
+check "loss surface omitted notice" grep -q 'loss surface omitted: .*has no loss_surface.Q' "$work/err"
 check "skip applied" grep -q '"skipped": 20,' "$work/r2/analysis/analysis.json"
 check "user window" grep -q '"window": "user"' "$work/r2/analysis/analysis.json"
 check "Q override" bash -c "'$TCPCHAOS' analyze '$work/r2' --no-render --Q 101 >/dev/null 2>&1 &&
