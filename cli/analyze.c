@@ -178,6 +178,53 @@ static int load(const char *dir, struct ana_input *in, int *no_summary)
     return 0;
 }
 
+static void line(const char *name, const struct ana_fit *f, const char *range)
+{
+    if (f->ok)
+        printf("  %-4s = %.4f +- %.4f   (%s, %s)\n", name, f->f.slope, f->f.se_slope, range,
+               f->user ? "user" : "auto");
+    else
+        printf("  %-4s   not measured (%s: too short)\n", name, range);
+}
+
+static void entropy(const char *name, const struct ana_fit *f)
+{
+    char range[64];
+    snprintf(range, sizeof range, "n %d..%d", f->lo, f->hi);
+    line(name, f, range);
+}
+
+static void dimension(const char *name, const struct ana_fit *f, const struct ana_result *r)
+{
+    char range[64] = "no scales";
+    if (f->lo >= 0 && f->hi < r->nscales && f->lo <= f->hi)
+        snprintf(range, sizeof range, "eps %.4g..%.4g", r->scales[f->hi].eps, r->scales[f->lo].eps);
+    line(name, f, range);
+}
+
+/* The headline numbers on stdout; everything is in analysis.json. */
+static void summary(const struct ana_opts *o, const struct ana_result *r, const char *out)
+{
+    printf("%zu symbols over %d flows (%zu events skipped)\n", r->m, r->L, r->skipped);
+    entropy("K0", &r->k0);
+    for (int k = 0; k < o->nq; k++) {
+        char name[16];
+        snprintf(name, sizeof name, "K%g", o->q[k]);
+        if (o->q[k] != 0) entropy(name, &r->kq[k]);
+    }
+    if (r->sat.detected)
+        printf("  N(n) grows linearly from n = %d: %.1f n %+.1f\n", r->sat.from_n, r->sat.lin.slope,
+               r->sat.lin.intercept);
+    if (r->period.found)
+        printf("  period %zu after a transient of %zu symbols\n", r->period.period,
+               r->period.transient);
+    if (r->nscales) {
+        dimension("D0", &r->d0, r);
+        dimension("D2", &r->d2, r);
+    }
+    printf("written %s/\n", out);
+}
+
 int cmd_analyze(int argc, char **argv)
 {
     struct ana_opts o;
@@ -225,8 +272,7 @@ int cmd_analyze(int argc, char **argv)
         if (!r->has_Q)
             fprintf(stderr, "tcpchaos analyze: note: loss surface omitted: %s/summary.json %s\n",
                     dir, no_summary ? "not found (give --Q)" : "has no loss_surface.Q (give --Q)");
-        printf("%s: %zu symbols, K0 = %.4f, written %s/\n", dir, r->m,
-               r->k0.ok ? r->k0.f.slope : NAN, out);
+        summary(&o, r, out);
     }
     free(r);
     ana_input_free(&in);
