@@ -36,28 +36,43 @@ static uint64_t mix(uint64_t x)
     return x ^ (x >> 31);
 }
 
+/* Cells are keyed by the first point that fell in them, so the table costs 16 bytes a slot
+ * whatever the dimension; the point's cell is recomputed to compare. */
+struct grid {
+    const double *pts;
+    int dim;
+    const double *lo;
+    double inv;
+};
+
+static void cell_of(const struct grid *g, size_t i, int64_t *c)
+{
+    const double *p = g->pts + i * (size_t)g->dim;
+    for (int d = 0; d < g->dim; d++)
+        c[d] = (int64_t)floor((p[d] - g->lo[d]) * g->inv);
+}
+
 struct table {
     size_t cap, used;
-    int64_t *key; /* cap * dim cell coordinates */
+    size_t *rep; /* first point of the cell */
     uint64_t *count;
 };
 
-/* Adds the point's cell; returns its new count. */
-static uint64_t table_add(struct table *t, const int64_t *c, int dim)
+/* Adds point i, whose cell is c; returns the cell's new count. */
+static uint64_t table_add(struct table *t, const struct grid *g, size_t i, const int64_t *c)
 {
     uint64_t h = 0x9e3779b97f4a7c15ULL;
-    for (int d = 0; d < dim; d++)
+    for (int d = 0; d < g->dim; d++)
         h = mix(h ^ (uint64_t)c[d]);
-    size_t i = h & (t->cap - 1);
-    for (;;) {
-        int64_t *k = t->key + i * (size_t)dim;
-        if (t->count[i] == 0) {
-            memcpy(k, c, (size_t)dim * sizeof *c);
+    int64_t k[FRAC_MAX_DIM];
+    for (size_t s = h & (t->cap - 1);; s = (s + 1) & (t->cap - 1)) {
+        if (t->count[s] == 0) {
+            t->rep[s] = i;
             t->used++;
-            return ++t->count[i];
+            return ++t->count[s];
         }
-        if (!memcmp(k, c, (size_t)dim * sizeof *c)) return ++t->count[i];
-        i = (i + 1) & (t->cap - 1);
+        cell_of(g, t->rep[s], k);
+        if (!memcmp(k, c, (size_t)g->dim * sizeof *c)) return ++t->count[s];
     }
 }
 
@@ -75,29 +90,29 @@ int frac_count(const double *pts, size_t n, int dim, const double *eps, int neps
     t.cap = 16;
     while (t.cap < 2 * n)
         t.cap <<= 1;
-    t.key = malloc(t.cap * (size_t)dim * sizeof *t.key);
+    t.rep = malloc(t.cap * sizeof *t.rep);
     t.count = malloc(t.cap * sizeof *t.count);
-    if (!t.key || !t.count) {
-        free(t.key);
+    if (!t.rep || !t.count) {
+        free(t.rep);
         free(t.count);
         return -1;
     }
     for (int k = 0; k < neps; k++) {
         memset(t.count, 0, t.cap * sizeof *t.count);
         t.used = 0;
-        double pairs = 0, inv = 1 / eps[k];
+        struct grid g = {pts, dim, lo, 1 / eps[k]};
+        double pairs = 0;
         for (size_t i = 0; i < n; i++) {
             int64_t c[FRAC_MAX_DIM];
-            for (int d = 0; d < dim; d++)
-                c[d] = (int64_t)floor((pts[i * (size_t)dim + (size_t)d] - lo[d]) * inv);
-            /* c-th point in a box adds c - 1 ordered pairs twice: sum c(c-1) */
-            pairs += 2.0 * (double)(table_add(&t, c, dim) - 1);
+            cell_of(&g, i, c);
+            /* the c-th point in a box adds c - 1 unordered pairs: sum c(c-1) counts ordered */
+            pairs += 2.0 * (double)(table_add(&t, &g, i, c) - 1);
         }
         out[k].eps = eps[k];
         out[k].boxes = t.used;
         out[k].s2 = n > 1 ? pairs / ((double)n * (double)(n - 1)) : 0;
     }
-    free(t.key);
+    free(t.rep);
     free(t.count);
     return 0;
 }

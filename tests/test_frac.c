@@ -103,6 +103,23 @@ static void test_segment(void **st)
     free(p);
 }
 
+/* A square embedded in 6 dimensions (any dimension works; the cells are hashed). */
+static void test_plane_in_6d(void **st)
+{
+    (void)st;
+    double *p = malloc(6 * NPTS * sizeof *p);
+    uint64_t seed = 4;
+    for (size_t i = 0; i < NPTS; i++) {
+        double a = unif(&seed), b = unif(&seed);
+        const double v[6] = {a, b, a + b, a - b, 0.5 * a, 2 * b};
+        for (int k = 0; k < 6; k++)
+            p[6 * i + (size_t)k] = v[k];
+    }
+    struct dims d = measure(p, NPTS, 6);
+    assert_true(fabs(d.d0 - 2) < 0.05);
+    free(p);
+}
+
 /* Middle-thirds Cantor set (ln 2 / ln 3 = 0.631): random ternary digits 0 or 2. */
 static void test_cantor(void **st)
 {
@@ -167,6 +184,7 @@ int main(void)
         cmocka_unit_test(test_counts_exact), cmocka_unit_test(test_projection),
         cmocka_unit_test(test_sierpinski),   cmocka_unit_test(test_square),
         cmocka_unit_test(test_segment),      cmocka_unit_test(test_cantor),
+        cmocka_unit_test(test_plane_in_6d),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
