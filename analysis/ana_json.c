@@ -126,8 +126,8 @@ static json_t *period_obj(const struct ana_opts *o, const struct ana_result *r)
     /* Grebogi-Ott-Yorke: N ~ (8/pi l^2)^(K0/K2) */
     int k2 = find_q(o, 2);
     if (r->k0.ok && k2 >= 0 && r->kq[k2].ok && r->kq[k2].f.slope > 0) {
-        double l = (double)p->period, e = r->k0.f.slope / r->kq[k2].f.slope;
-        double lg = e * log10(8 / M_PI * l * l);
+        double K0 = r->k0.f.slope, K2 = r->kq[k2].f.slope;
+        double lg = sym_goy_log10_cells((double)p->period, K0, K2), e = K0 / K2;
         json_object_set_new(j, "cells_goy",
                             json_pack("{s:o,s:o,s:o}", "N", num(pow(10, lg)), "log10_N", num(lg),
                                       "exponent_K0_over_K2", num(e)));

@@ -47,5 +47,8 @@ struct sym_period {
     size_t period, transient, tail; /* tail = m - transient symbols are periodic */
 };
 int sym_find_period(const uint8_t *s, size_t m, size_t min_match, struct sym_period *out);
+/* Grebogi-Ott-Yorke estimate of the number of attractive cells from a period l:
+ * log10 N = (K0/K2) log10(8/pi l^2). NaN unless K2 > 0. */
+double sym_goy_log10_cells(double l, double K0, double K2);
 
 #endif

@@ -2,6 +2,7 @@
  * sequence gives, for every suffix of length k, its smallest period k - pi[k-1]. */
 #include "analysis/sym.h"
 
+#include <math.h>
 #include <stdlib.h>
 
 int sym_find_period(const uint8_t *s, size_t m, size_t min_match, struct sym_period *out)
@@ -32,4 +33,10 @@ int sym_find_period(const uint8_t *s, size_t m, size_t min_match, struct sym_per
     }
     free(pi);
     return 0;
+}
+
+double sym_goy_log10_cells(double l, double K0, double K2)
+{
+    if (!(K2 > 0) || !(l > 0)) return NAN;
+    return K0 / K2 * log10(8 / M_PI * l * l);
 }

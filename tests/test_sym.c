@@ -166,6 +166,16 @@ static void test_period_with_transient(void **st)
     free(s);
 }
 
+/* The paper's 2-flow numbers: l = 1744, K0 = 0.54, K2 = 0.39 give N ~ 3e9 cells. */
+static void test_goy(void **st)
+{
+    (void)st;
+    double lg = sym_goy_log10_cells(1744, 0.54, 0.39);
+    assert_true(fabs(lg - 0.54 / 0.39 * log10(8 / M_PI * 1744.0 * 1744.0)) < 1e-12);
+    assert_true(lg > 9.3 && lg < 9.7); /* 3e9 as the paper says, to its rounding */
+    assert_true(isnan(sym_goy_log10_cells(1744, 0.54, 0)));
+}
+
 static void test_bernoulli(void **st)
 {
     (void)st;
@@ -272,7 +282,7 @@ int main(void)
         cmocka_unit_test(test_scan_order_and_x), cmocka_unit_test(test_counts_brute_force),
         cmocka_unit_test(test_iid_uniform),      cmocka_unit_test(test_golden_mean),
         cmocka_unit_test(test_period17),         cmocka_unit_test(test_period_with_transient),
-        cmocka_unit_test(test_bernoulli),
+        cmocka_unit_test(test_bernoulli),        cmocka_unit_test(test_goy),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
