@@ -58,15 +58,14 @@ int sched_event(struct sched *s, int kind, int owner)
     return s->nev++;
 }
 
-static inline int less(const struct hnode *a, const struct hnode *b)
+struct sched;
+static inline int tie(const struct sched *s, const struct hnode *a, const struct hnode *b);
+
+#define less(a, b) ((a)->time != (b)->time ? (a)->time < (b)->time : tie(s, (a), (b)))
+
+static inline int tie(const struct sched *s, const struct hnode *a, const struct hnode *b)
 {
-    if (a->time != b->time)
-        return a->time < b->time;
-    if (a->clk != b->clk)
-        return a->clk < b->clk;
-    if (a->stamp != b->stamp)
-        return a->stamp < b->stamp;
-    return a->seq < b->seq;
+    return sched_before(&s->ev[a->id], &s->ev[b->id]);
 }
 
 static inline void place(struct sched *s, int slot, const struct hnode *h)
@@ -114,7 +113,7 @@ void sched_set(struct sched *s, int id, tc_time time, double clk, tc_time stamp,
     e->clk = clk;
     e->stamp = stamp;
     e->seq = seq;
-    struct hnode h = {time, clk, stamp, seq, id};
+    struct hnode h = {time, id};
     if (e->pos < 0) {
         place(s, s->n++, &h);
         sift_up(s, e->pos);

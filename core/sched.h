@@ -1,6 +1,6 @@
 /* sched.h: the event scheduler, a binary min-heap of persistent events.
  *
- *   heap[]:  [ 0 ][ 1 ][ 2 ][ 3 ][ 4 ] ...   {key, id}; children of slot i are 2i+1, 2i+2
+ *   heap[]:  [ 0 ][ 1 ][ 2 ][ 3 ][ 4 ] ...   {time, id}; children of slot i are 2i+1, 2i+2
  *              |
  *              v id
  *   ev[id]:  { time, stamp, seq | kind, owner | pos }   pos = slot in heap[], -1 if idle
@@ -32,12 +32,10 @@ struct event {
     int32_t owner; /* index of the object it belongs to */
 };
 
-/* A heap slot carries its event's key, so sifting never leaves the heap array. */
+/* A heap slot carries its event's time, so sifting rarely leaves the heap array: the rest of
+ * the key is looked up only to break a tie of equal times. */
 struct hnode {
     tc_time time;
-    double clk;
-    tc_time stamp;
-    uint64_t seq;
     int64_t id;
 };
 
