@@ -54,6 +54,18 @@ static int grow(struct linkdir *l)
     return 0;
 }
 
+/* Did a line-free event at the current time, with ns-2 clock clk and scheduling key
+ * (stamp, seq), run before the event now being processed? ns-2 schedules a packet's line-free
+ * event right after its delivery, so on an equal key it sorts after. */
+static int freed_before(const struct sim *s, double clk, tc_time stamp, uint64_t seq)
+{
+    if (clk != s->now_clk)
+        return clk < s->now_clk;
+    if (stamp != s->cur_stamp)
+        return stamp < s->cur_stamp;
+    return seq < s->cur_seq;
+}
+
 /* Has entry e left the queue (begun serialisation) before the event now being processed?
  * Entries whose start is in the past have; for start == now it depends on which of "the
  * previous packet's line-free event" and the current event ns-2 would have run first. */
@@ -63,13 +75,7 @@ static int dequeued(const struct sim *s, const struct lentry *e)
         return e->start < s->now;
     if (!e->queued)
         return 1; /* it started on arrival, i.e. by an event processed already */
-    if (e->start_clk != s->now_clk)
-        return e->start_clk < s->now_clk;
-    if (e->dq_stamp != s->cur_stamp)
-        return e->dq_stamp < s->cur_stamp;
-    /* ns-2 schedules a packet's line-free event right after its delivery, so it sorts after
-     * any event with the same scheduling key. */
-    return e->dq_seq < s->cur_seq;
+    return freed_before(s, e->start_clk, e->dq_stamp, e->dq_seq);
 }
 
 int link_accept(struct sim *s, int d, int32_t pkt)
@@ -110,21 +116,14 @@ int link_accept(struct sim *s, int d, int32_t pkt)
     if (l->tail != l->head) {
         const struct lentry *last = &l->ring[(l->tail - 1) & l->mask];
         /* busy, or freeing exactly now but the line-free event has not run yet */
-        int line_busy = last->end > s->now;
-        if (last->end == s->now) {
-            struct lentry probe = *last;
-            probe.start = s->now; /* reuse dequeued(): was last's line-free event earlier? */
-            probe.start_clk = last->end_clk;
-            probe.queued = 1;
-            probe.dq_stamp = last->stamp;
-            probe.dq_seq = last->seq;
-            line_busy = !dequeued(s, &probe);
-        }
+        int line_busy = last->end > s->now ||
+                        (last->end == s->now &&
+                         !freed_before(s, last->end_clk, last->start, last->seq));
         if (line_busy) {
             e.queued = 1;
             e.start = last->end;
             e.start_clk = last->end_clk;
-            e.dq_stamp = last->stamp;
+            e.dq_stamp = last->start;
             e.dq_seq = last->seq;
         }
     }
@@ -134,11 +133,9 @@ int link_accept(struct sim *s, int d, int32_t pkt)
         l->tx_clk = 8. * p->size / (double)l->rate_bps;
     }
     e.end = e.start + l->tx_time;
-    e.deliver = e.end + l->delay;
     /* ns-2 LinkDelay::recv: deliver at clock_ + (txt + delay_), line free at clock_ + txt */
     e.end_clk = e.start_clk + l->tx_clk;
     e.deliver_clk = e.start_clk + (l->tx_clk + l->delay_clk);
-    e.stamp = e.start;
     e.seq = s->sched.seq++;
     int was_empty = l->tail == l->head;
     l->ring[l->tail & l->mask] = e;
@@ -146,7 +143,7 @@ int link_accept(struct sim *s, int d, int32_t pkt)
     if (e.queued && waiting + 1 > l->max_waiting)
         l->max_waiting = waiting + 1;
     if (was_empty)
-        sched_set(&s->sched, l->ev, e.deliver, e.deliver_clk, e.stamp, e.seq);
+        sched_set(&s->sched, l->ev, e.end + l->delay, e.deliver_clk, e.start, e.seq);
     if (s->hooks.queue) {
         if (!e.queued) {
             s->hooks.queue(s->hooks.ctx, s, '-', d, p);
@@ -171,7 +168,7 @@ void link_deliver(struct sim *s, int d)
     l->departures++;
     if (l->head != l->tail) {
         const struct lentry *n = &l->ring[l->head & l->mask];
-        sched_set(&s->sched, l->ev, n->deliver, n->deliver_clk, n->stamp, n->seq);
+        sched_set(&s->sched, l->ev, n->end + l->delay, n->deliver_clk, n->start, n->seq);
     }
     if (s->hooks.queue)
         s->hooks.queue(s->hooks.ctx, s, 'r', d, &s->pool.pk[pkt]);

@@ -26,10 +26,9 @@
 struct lentry {
     int32_t pkt;
     int32_t queued;  /* 1: it waited; it was dequeued by the previous packet's end */
-    tc_time start, end, deliver;
+    tc_time start, end; /* delivery is at end + the link's delay */
     double start_clk, end_clk, deliver_clk; /* the same instants in ns-2's double clock */
-    tc_time stamp;   /* when its delivery was (logically) scheduled: its start */
-    uint64_t seq;
+    uint64_t seq;    /* its delivery was (logically) scheduled at `start`, with this seq */
     tc_time dq_stamp; /* key of the previous packet's "line free" event, which dequeued it */
     uint64_t dq_seq;
 };
