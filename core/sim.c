@@ -13,8 +13,9 @@ int32_t sim_new_packet(struct sim *s)
         s->stopped = -1; /* out of memory: end the run, reported by the caller */
         return -1;
     }
-    memset(&s->pool.pk[i], 0, sizeof s->pool.pk[i]);
-    s->pool.pk[i].uid = s->uid++;
+    struct packet *p = &s->pool.pk[i];
+    p->pad = 0;
+    p->uid = s->uid++; /* every other field is set by the sender */
     return i;
 }
 

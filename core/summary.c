@@ -25,7 +25,7 @@ int summary_from_sim(struct run_stats *st, const struct sim *s, double wall)
         fs->fast_retransmits = t->nfastrx;
         fs->drops = t->drops;
         double active = t->started ? t_end - tc_to_s(t->active_since) : 0;
-        double area = t->cwnd_area + (t->started ? t->cwnd * (t_end - tc_to_s(t->cwnd_since)) : 0);
+        double area = (t->cwnd_area + (t->started ? t->cwnd * (double)(s->now - t->cwnd_since) : 0)) / 1e9;
         fs->mean_cwnd = active > 0 ? area / active : 0;
         /* in-order data packets at the sink, minus the SYN, times the payload */
         int64_t data = (int64_t)k->next - (t->p.syn_ ? 1 : 0);

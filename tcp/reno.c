@@ -31,7 +31,7 @@ void tcp_init(struct tcp *t, int flow, int node, int peer, const struct tcp_para
 void tcp_set_cwnd(struct sim *s, struct tcp *t, double v)
 {
     if (t->started)
-        t->cwnd_area += t->cwnd * tc_to_s(s->now - t->cwnd_since);
+        t->cwnd_area += t->cwnd * (double)(s->now - t->cwnd_since); /* packet-ns */
     t->cwnd_since = s->now;
     double old = t->cwnd;
     t->cwnd = v;
@@ -57,8 +57,12 @@ double tcp_windowd(const struct tcp *t)
 static void set_rtx_timer(struct sim *s, struct tcp *t)
 {
     double rto = rtt_timeout(t);
+    if (rto != t->rto_cached) { /* the RTO changes rarely; its ns value is worth keeping */
+        t->rto_cached = rto;
+        t->rto_ns = tc_from_s(rto);
+    }
     t->rtx_armed = 1;
-    t->rtx_time = s->now + tc_from_s(rto);
+    t->rtx_time = s->now + t->rto_ns;
     t->rtx_clk = s->now_clk + rto;
     t->rtx_stamp = s->now;
     t->rtx_seq = s->sched.seq++;

@@ -60,11 +60,13 @@ struct tcp {
     int rtx_armed;
     tc_time rtx_time, rtx_stamp;
     double rtx_clk;
+    double rto_cached;
+    tc_time rto_ns;
     uint64_t rtx_seq;
     int started;
     /* statistics */
     uint64_t ndatapack, nrexmitpack, nackpack, nrexmit, nfastrx, drops;
-    double cwnd_area; /* integral of cwnd_ dt (s), for the time-average */
+    double cwnd_area; /* integral of cwnd_ dt (packet-ns), for the time-average */
     tc_time cwnd_since, active_since;
 };
 
