@@ -25,7 +25,8 @@ static void run_usage(FILE *fp)
           "      --set KEY=VALUE  override any scenario setting, e.g. tcp.windowInit_=1,\n"
           "                       flows.tcp2.start=0.5, links.r0-r1.limit=80 (repeatable)\n"
           "      --cwnd MODE      cwnd.csv: 'every' change, a sample interval DT (s), or 'off'\n"
-          "      --ns2-trace FILE also write an ns-2 queue trace (+ - r d lines) to FILE\n"
+          "      --ns2-trace FILE also write an ns-2 queue trace (+ - r d lines) to FILE,\n"
+          "                       byte-compatible with ns-2.35's trace-all; '-' for stdout\n"
           "  -q, --quiet          no per-flow table on stdout\n"
           "  -h, --help           this help\n\n"
           "Outputs: DIR/losses.csv, DIR/summary.json, DIR/cwnd.csv (docs/formats.md).\n"
@@ -74,7 +75,11 @@ static int run_to_dir(const struct scenario *sc, const char *dir, int quiet)
         tr.cwnd = open_in(&od, "cwnd.csv");
         tr.cwnd_grid = sc->cwnd == CWND_GRID;
     }
-    if (sc->ns2_trace[0]) {
+    int ns2_stdout = !strcmp(sc->ns2_trace, "-");
+    FILE *report = ns2_stdout ? stderr : stdout; /* stdout carries the trace then */
+    if (ns2_stdout) {
+        tr.ns2 = stdout;
+    } else if (sc->ns2_trace[0]) {
         if (af_open(&ns2, sc->ns2_trace) != 0) {
             fprintf(stderr, "tcpchaos run: cannot write %s: %s\n", sc->ns2_trace, strerror(errno));
             goto done;
@@ -127,6 +132,8 @@ static int run_to_dir(const struct scenario *sc, const char *dir, int quiet)
     if (ns2.fp) {
         ok &= af_close(&ns2, 1) == 0;
         tr.ns2 = NULL;
+    } else if (ns2_stdout) {
+        ok &= fflush(stdout) == 0;
     }
     if (!ok || outdir_commit(&od) != 0) {
         fprintf(stderr, "tcpchaos run: writing %s failed: %s\n", dir, strerror(errno));
@@ -134,11 +141,12 @@ static int run_to_dir(const struct scenario *sc, const char *dir, int quiet)
         goto done;
     }
     if (!quiet) {
-        printf("%s: %.0f simulated s, %llu loss events, %.2f s wall (%.1fM events/s)\n",
-               sc->name, st.sim_seconds, (unsigned long long)st.losses, wall,
-               wall > 0 ? (double)st.events / wall / 1e6 : 0);
-        summary_print(stdout, sc, &st);
-        printf("outputs: %s/ (losses.csv, summary.json%s)\n", dir, sc->cwnd ? ", cwnd.csv" : "");
+        fprintf(report, "%s: %.0f simulated s, %llu loss events, %.2f s wall (%.1fM events/s)\n",
+                sc->name, st.sim_seconds, (unsigned long long)st.losses, wall,
+                wall > 0 ? (double)st.events / wall / 1e6 : 0);
+        summary_print(report, sc, &st);
+        fprintf(report, "outputs: %s/ (losses.csv, summary.json%s)\n", dir,
+                sc->cwnd ? ", cwnd.csv" : "");
     }
     summary_release(&st);
     rc = EXIT_OK;

@@ -14,7 +14,7 @@ int32_t sim_new_packet(struct sim *s)
         return -1;
     }
     struct packet *p = &s->pool.pk[i];
-    p->pad = 0;
+    p->flags = 0;
     p->uid = s->uid++; /* every other field is set by the sender */
     return i;
 }

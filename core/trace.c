@@ -3,6 +3,7 @@
 #include "core/trace.h"
 
 #include <inttypes.h>
+#include <math.h>
 #include <string.h>
 
 static void put_time(FILE *fp, tc_time t)
@@ -85,20 +86,31 @@ static void on_sample(void *ctx, const struct sim *s)
     trace_cwnd_sample(ctx, s->now, w);
 }
 
-/* ns-2 Trace::format: "op time from to type size flags fid src.port dst.port seqno uid".
- * Agents are numbered as the exported ns-2 script attaches them: sender of flow f is port
- * 2f at its node... we print node.flow, which ns-2 scripts keep distinct per flow. */
+/* ns-2 Trace::format, deliberately the same bytes: "op time from to type size flags fid
+ * src.port dst.port seqno uid", the time rounded to the microsecond (BaseTrace::round) and
+ * printed %.15g. Ports are numbered per node in attach order, sender then sink for each flow in
+ * turn, as `tcpchaos export-ns2` attaches them; fid is the 1-based flow. */
 static void on_queue(void *ctx, const struct sim *s, char what, int d, const struct packet *p)
 {
     struct tracer *tr = ctx;
     const struct linkdir *l = &s->dirs[d];
-    fprintf(tr->ns2, "%c %.15g %d %d %s %d ------- %d %d.%d %d.%d %d %" PRId64 "\n", what,
-            tc_to_s(s->now), l->from, l->to, p->type == PKT_DATA ? "tcp" : "ack", p->size,
-            p->flow + 1, p->src, p->flow, p->dst, p->flow, p->seqno, p->uid);
+    int data = p->type == PKT_DATA;
+    int sport = data ? tr->sport[p->flow] : tr->dport[p->flow];
+    int dport = data ? tr->dport[p->flow] : tr->sport[p->flow];
+    double t = floor(tc_to_s(s->now) * 1e6 + 0.5) / 1e6;
+    const char *flags = (p->flags & PKT_F_CONG_ACTION) ? "---A---" : "-------";
+    fprintf(tr->ns2, "%c %.15g %d %d %s %d %s %d %d.%d %d.%d %d %" PRId64 "\n", what, t, l->from,
+            l->to, data ? "tcp" : "ack", p->size, flags, p->flow + 1, p->src, sport, p->dst, dport,
+            p->seqno, p->uid);
 }
 
 void trace_attach(struct tracer *tr, struct sim *s)
 {
+    int nagents[SC_MAX_NODES] = {0};
+    for (int f = 0; f < tr->sc->nflows; f++) {
+        tr->sport[f] = nagents[tr->sc->flows[f].src]++;
+        tr->dport[f] = nagents[tr->sc->flows[f].dst]++;
+    }
     s->hooks.ctx = tr;
     s->hooks.drop = on_drop;
     s->hooks.cwnd = (tr->cwnd && !tr->cwnd_grid) ? on_cwnd : NULL;

@@ -15,6 +15,7 @@ struct tracer {
     FILE *ns2;      /* NULL: off */
     int cwnd_grid;  /* cwnd file is a sample grid rather than every change */
     uint64_t nlosses;
+    int sport[SC_MAX_FLOWS], dport[SC_MAX_FLOWS]; /* ns-2 agent ports, for the ns-2 trace */
     int failed;     /* a write failed */
 };
 

@@ -104,6 +104,11 @@ static void output(struct sim *s, struct tcp *t, int32_t seqno)
     p->src = (int16_t)t->node;
     p->dst = (int16_t)t->peer;
     p->ts = s->now;
+    /* ns-2: with SetCWRonRetransmit_ (default true) even a retransmission carries it */
+    if (t->cong_action) {
+        p->flags |= PKT_F_CONG_ACTION;
+        t->cong_action = 0;
+    }
     if (seqno == 0 && t->p.syn_)
         p->size = t->p.tcpip_base_hdr_size_; /* the SYN carries no data */
     else

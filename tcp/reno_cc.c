@@ -96,6 +96,8 @@ static void slowdown(struct sim *s, struct tcp *t, int how)
     }
     if (t->ssthresh < 2)
         t->ssthresh = 2;
+    if (how & (CLOSE_CWND_HALF | CLOSE_CWND_RESTART | CLOSE_CWND_ONE))
+        t->cong_action = 1;
     t->first_decrease = 0;
 }
 

@@ -80,6 +80,7 @@ void sink_recv(struct sim *s, struct sink *k, int32_t pkt)
     }
     /* reuse the data packet as its ACK */
     p->type = PKT_ACK;
+    p->flags = 0;
     p->seqno = k->next - 1;
     p->size = k->ack_size;
     p->src = (int16_t)k->node;

@@ -45,6 +45,7 @@ struct tcp {
     int ssthresh;  /* ssthresh_ (an int in ns-2) */
     double wnd_init;
     int first_decrease, last_cwnd_action;
+    int cong_action; /* mark the next new packet (ns-2 cong_action_, a trace flag only) */
     /* RTT estimator (ticks, fixed point as ns-2) and retransmission timer */
     int rtt_active;
     int32_t rtt_seq;
