@@ -186,8 +186,9 @@ static void write_flows(const struct scenario *sc, const struct ns2_export_opts 
         fprintf(out, "$ns attach-agent $n(%d) $tcp(%d)\n", f->src, k);
         fprintf(out,
                 "puts $tf \"tcpchaos-flow %d %s %d [$tcp(%d) set agent_addr_]"
-                " [$tcp(%d) set agent_port_]\"\n",
-                k, f->name, f->tcp.packetSize_, k, k);
+                " [$tcp(%d) set agent_port_] %s %d\"\n",
+                k, f->name, f->tcp.packetSize_, k, k, secs(f->start, b1, sizeof b1),
+                f->tcp.syn_ ? 1 : 0);
         fprintf(out, "set sink(%d) [new Agent/TCPSink]\n$sink(%d) set packetSize_ %d\n", k, k,
                 f->sink_packetSize_);
         fprintf(out, "$ns attach-agent $n(%d) $sink(%d)\n$ns connect $tcp(%d) $sink(%d)\n", f->dst,

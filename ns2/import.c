@@ -61,22 +61,32 @@ static json_t *int_or_null(int have, long v)
     return have ? json_integer(v) : json_null();
 }
 
+/* As `tcpchaos run` (core/summary.c): acked = ack_ + 1; throughput = data packets acked (less the
+ * SYN) x payload over the time since the flow's start; share = throughput / total. ns-2's counts
+ * are the sender's (the sink's in-order count may be up to a window ahead). */
 static json_t *flows_json(const struct ns2_trace *t, const struct scenario *sc, double dur)
 {
-    long drops[SC_MAX_FLOWS] = {0}, acked_sum = 0;
-    int all_fin = 1;
+    long drops[SC_MAX_FLOWS] = {0};
+    double thr[SC_MAX_FLOWS] = {0}, tot = 0;
+    int all_fin = 1, size[SC_MAX_FLOWS];
     for (long i = 0; i < t->ndrops; i++)
         drops[t->drops[i].flow - 1]++;
     for (int k = 0; k < t->nflows; k++) {
-        all_fin &= t->fin[k].have;
-        acked_sum += t->fin[k].have ? t->fin[k].ack : 0;
+        const struct ns2_final *f = &t->fin[k];
+        size[k] = t->pkt_size[k]           ? t->pkt_size[k]
+                  : (sc && k < sc->nflows) ? sc->flows[k].tcp.packetSize_
+                                           : 0;
+        double start = t->start[k];
+        if (!t->pkt_size[k] && sc && k < sc->nflows) start = tc_to_s(sc->flows[k].start);
+        long data = f->ack + 1 - t->syn[k];
+        if (f->have && size[k] > 0 && dur > start && data > 0)
+            thr[k] = 8.0 * (double)data * size[k] / (dur - start);
+        all_fin &= f->have && size[k] > 0;
+        tot += thr[k];
     }
     json_t *arr = json_array();
     for (int k = 0; k < t->nflows; k++) {
         const struct ns2_final *f = &t->fin[k];
-        int size = t->pkt_size[k]           ? t->pkt_size[k]
-                   : (sc && k < sc->nflows) ? sc->flows[k].tcp.packetSize_
-                                            : 0;
         char nm[SC_NAME_MAX + 8];
         if (t->flow[k][0])
             snprintf(nm, sizeof nm, "%s", t->flow[k]);
@@ -89,16 +99,13 @@ static json_t *flows_json(const struct ns2_trace *t, const struct scenario *sc, 
         json_object_set_new(o, "name", json_string(nm));
         json_object_set_new(o, "packets_sent", int_or_null(f->have, f->ndatapack));
         json_object_set_new(o, "retransmits", int_or_null(f->have, f->nrexmitpack));
-        json_object_set_new(o, "acked", int_or_null(f->have, f->ack));
+        json_object_set_new(o, "acked", int_or_null(f->have, f->ack + 1));
         json_object_set_new(o, "drops", json_integer(drops[k]));
         json_object_set_new(o, "timeouts", int_or_null(f->have, f->nrexmit));
         json_object_set_new(o, "fast_retransmits", json_null());
         json_object_set_new(o, "mean_cwnd", json_null());
-        json_object_set_new(
-            o, "throughput_bps",
-            num_or_null(f->have && size > 0 && dur > 0, (double)f->ack * size * 8.0 / dur));
-        json_object_set_new(o, "throughput_share",
-                            num_or_null(all_fin && acked_sum > 0, (double)f->ack / acked_sum));
+        json_object_set_new(o, "throughput_bps", num_or_null(f->have && size[k] > 0, thr[k]));
+        json_object_set_new(o, "throughput_share", num_or_null(all_fin && tot > 0, thr[k] / tot));
         json_object_set_new(
             o, "loss_rate",
             num_or_null(f->have && f->ndatapack > 0, (double)drops[k] / f->ndatapack));

@@ -12,7 +12,7 @@ void ns2_trace_init(struct ns2_trace *t)
     memset(t, 0, sizeof *t);
     t->duration = -1;
     for (int k = 0; k < SC_MAX_FLOWS; k++)
-        t->addr[k] = t->port[k] = -1;
+        t->addr[k] = t->port[k] = -1, t->syn[k] = 1;
 }
 
 void ns2_trace_free(struct ns2_trace *t)
@@ -161,10 +161,13 @@ static int tc_line(struct ns2_trace *t, const struct rd *r, char **f, int n)
         return 0;
     }
     if (!strcmp(f[0], "tcpchaos-flow")) {
-        long size;
-        if (n != 6 || inum(f[1], &k) || inum(f[3], &size) || inum(f[4], &a) || inum(f[5], &p))
+        long size, syn = 1;
+        double start = 0;
+        if ((n != 6 && n != 8) || inum(f[1], &k) || inum(f[3], &size) || inum(f[4], &a) ||
+            inum(f[5], &p) || (n == 8 && (num(f[6], &start) || inum(f[7], &syn))))
             return bad(r, "tcpchaos-flow", "malformed");
         if (flow_ok(t, r, k, "flow")) return -1;
+        t->start[k - 1] = start, t->syn[k - 1] = (int)syn;
         snprintf(t->flow[k - 1], SC_NAME_MAX, "%s", f[2]);
         t->pkt_size[k - 1] = (int)size, t->addr[k - 1] = (int)a, t->port[k - 1] = (int)p;
         return 0;

@@ -43,6 +43,8 @@ struct ns2_trace {
     char flow[SC_MAX_FLOWS][SC_NAME_MAX];
     int pkt_size[SC_MAX_FLOWS];
     int addr[SC_MAX_FLOWS], port[SC_MAX_FLOWS]; /* sender agent address (-1: unknown) */
+    double start[SC_MAX_FLOWS];                 /* FTP start (tcpchaos-flow), else 0 */
+    int syn[SC_MAX_FLOWS];                      /* syn_ (tcpchaos-flow), else 1 as ns-2's default */
     struct ns2_final fin[SC_MAX_FLOWS];
     struct ns2_drop *drops;
     long ndrops, cap_drops;
