@@ -11,6 +11,7 @@
 
 #include <inttypes.h>
 #include <stdarg.h>
+#include <stdlib.h>
 #include <string.h>
 
 static int fail(char *err, int errlen, const char *fmt, ...)
@@ -65,18 +66,16 @@ int ns2_export_check(const struct scenario *sc, char *err, int errlen)
     return 0;
 }
 
-/* Seconds of an integer-ns time, exact in decimal ("0.2", "0.01", "20000"). */
+/* Seconds of a time, in the shortest decimal that reads back as the same double ("0.2", "0.01",
+ * "20000"): the double ns-2 gets from Tcl is then the one tc_to_s gives. */
 static const char *secs(tc_time t, char *buf, size_t len)
 {
-    int64_t s = t / TC_S, ns = t % TC_S;
-    if (ns < 0) { /* times here are never negative; keep the output sane anyway */
-        s -= 1;
-        ns += TC_S;
+    double v = tc_to_s(t);
+    for (int prec = 0; prec <= 12; prec++) {
+        snprintf(buf, len, "%.*f", prec, v);
+        if (strtod(buf, NULL) == v) return buf;
     }
-    int n = snprintf(buf, len, "%" PRId64 ".%09" PRId64, s, ns);
-    while (n > 0 && buf[n - 1] == '0')
-        buf[--n] = '\0';
-    if (n > 0 && buf[n - 1] == '.') buf[--n] = '\0';
+    snprintf(buf, len, "%.17g", v);
     return buf;
 }
 
