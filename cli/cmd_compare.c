@@ -157,6 +157,8 @@ static int report(const struct rundir *a, const struct rundir *b, int as_json)
                 printf("  %-26s n/a (run tcpchaos analyze)\n", r.name);
             else
                 row_text(&r, NULL);
+            if (a->ana_err[i].have || b->ana_err[i].have)
+                printf("  %-26s %14.3g %14.3g\n", "  +-", a->ana_err[i].v, b->ana_err[i].v);
         }
         printf("loss-word Jensen-Shannon divergence (bits):");
         for (int n = 1; n <= CMP_MAX_WORD; n++)

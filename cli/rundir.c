@@ -133,29 +133,31 @@ static void load_summary(struct rundir *r)
     json_decref(o);
 }
 
-/* analysis.json: accept {"K0": x, "K0_err": e}, {"K0": {"value": x, "error": e}}, and the same
- * under a top-level "invariants" object. */
+static void val_se(struct rundir *r, int i, json_t *obj, const char *key)
+{
+    val(&r->ana[i], json_object_get(obj, key));
+    val(&r->ana_err[i], json_object_get(obj, "se"));
+}
+
+/* analysis/analysis.json of `tcpchaos analyze`: K0 = topological_entropy.K0, K1 and K2 = the
+ * renyi entry with q = 1, 2 (Kq), D0 and D2 = dimensions.D0.D0 and dimensions.D2.D2; each with
+ * its fit's standard error "se". */
 static void load_analysis(struct rundir *r)
 {
-    char path[4200], key[32];
+    char path[4200];
     snprintf(path, sizeof path, "%s/analysis/analysis.json", r->path);
-    json_t *o = json_load_file(path, 0, NULL);
+    json_t *o = json_load_file(path, 0, NULL), *x;
     if (!o) return;
-    json_t *root = json_object_get(o, "invariants") ? json_object_get(o, "invariants") : o;
-    for (int i = 0; i < RD_NANA; i++) {
-        json_t *x = json_object_get(root, rundir_ana_names[i]);
-        if (json_is_object(x)) {
-            val(&r->ana[i], json_object_get(x, "value"));
-            json_t *e = json_object_get(x, "error");
-            val(&r->ana_err[i], e ? e : json_object_get(x, "err"));
-        } else {
-            val(&r->ana[i], x);
-            snprintf(key, sizeof key, "%s_err", rundir_ana_names[i]);
-            json_t *e = json_object_get(root, key);
-            snprintf(key, sizeof key, "%s_error", rundir_ana_names[i]);
-            val(&r->ana_err[i], e ? e : json_object_get(root, key));
-        }
+    val_se(r, RD_K0, json_object_get(o, "topological_entropy"), "K0");
+    size_t i;
+    json_array_foreach(json_object_get(o, "renyi"), i, x)
+    {
+        double q = json_number_value(json_object_get(x, "q"));
+        if (q == 1.0 || q == 2.0) val_se(r, q == 1.0 ? RD_K1 : RD_K2, x, "Kq");
     }
+    json_t *dims = json_object_get(o, "dimensions");
+    val_se(r, RD_D0, json_object_get(dims, "D0"), "D0");
+    val_se(r, RD_D2, json_object_get(dims, "D2"), "D2");
     json_decref(o);
 }
 
