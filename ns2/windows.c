@@ -5,6 +5,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* A separate `trace cwnd_` file prints times with 5 decimals (rounded to nearest), so a change at
+ * the drop's instant may print up to 5 us later: take changes up to half a unit after the drop.
+ * (The next ACK arrives at least one ACK serialisation later, 32 us at 10 Mb/s.) */
+#define NS2_CWND_HALF_UNIT 5e-6
+
 static int resolve_flows(struct ns2_trace *t, char *err, int errlen)
 {
     for (long i = 0; i < t->ncw; i++) {
@@ -69,7 +74,8 @@ int ns2_trace_finish(struct ns2_trace *t, char *err, int errlen)
         }
         for (; im < nmain && im < d->cw_mark; im++) /* same file: exact event order */
             apply(cur, &t->cw[im]);
-        for (; is < t->ncw && t->cw[is].time <= d->time; is++) /* other file: by time */
+        for (; is < t->ncw && t->cw[is].time <= d->time + NS2_CWND_HALF_UNIT;
+             is++) /* other file: by time */
             apply(cur, &t->cw[is]);
         memcpy(w, cur, sizeof *w * (size_t)n);
     }

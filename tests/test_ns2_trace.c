@@ -89,16 +89,16 @@ static void expect_error(const char *text, const char *want)
     char err[256] = "";
     ns2_trace_init(&t);
     assert_int_equal(parse(&t, text, err, sizeof err), -1);
-    if (!strstr(err, want))
-        fail_msg("error '%s' lacks '%s'", err, want);
+    if (!strstr(err, want)) fail_msg("error '%s' lacks '%s'", err, want);
     ns2_trace_free(&t);
 }
 
 static void test_errors(void **st)
 {
     (void)st;
-    expect_error("+ 0.5 0 1 tcp 552 ------- 1 0.0 2.0 7 10\nd 1 0 1 tcp 552 ------- 1 0.0 2.0 x 4\n",
-                 "x.tr:2: seqno");
+    expect_error(
+        "+ 0.5 0 1 tcp 552 ------- 1 0.0 2.0 7 10\nd 1 0 1 tcp 552 ------- 1 0.0 2.0 x 4\n",
+        "x.tr:2: seqno");
     expect_error("d 1 0 1 tcp 552 ------- 1 0.0 2.0 4\n", "x.tr:1: queue event: 11 fields");
     expect_error("hello world\n", "x.tr:1: line");
     expect_error("d -1 0 1 tcp 552 ------- 1 0.0 2.0 4 4\n", "x.tr:1: time");
@@ -111,12 +111,38 @@ static void test_errors(void **st)
     expect_error("0.0 5 5 2 0 cwnd_ 1.000\n", "no flow sends from 5.5");
 }
 
+/* windows from a separate cwnd_ file: matched by time, its 10 us print rounding allowed for */
+static void test_separate_cwnd_file(void **st)
+{
+    (void)st;
+    static const char tr[] = "+ 0.5 0 1 tcp 552 ------- 1 0.0 1.0 7 10\n"
+                             "d 0.828096 0 1 tcp 552 ------- 1 0.0 1.0 22 36\n"
+                             "d 0.9 0 1 tcp 552 ------- 1 0.0 1.0 23 37\n";
+    static const char cw[] = "0.00000  0  0  1  0  cwnd_ 1.000 \n"
+                             "0.82368  0  0  1  0  cwnd_ 11.000\n"
+                             "0.82810  0  0  1  0  cwnd_ 12.000\n" /* the drop's instant */
+                             "0.90001  0  0  1  0  cwnd_ 13.000\n";
+    struct ns2_trace t;
+    char err[256] = "";
+    ns2_trace_init(&t);
+    FILE *a = fmemopen((void *)tr, strlen(tr), "r"), *b = fmemopen((void *)cw, strlen(cw), "r");
+    assert_int_equal(ns2_trace_read(&t, a, "t.tr", err, sizeof err), 0);
+    assert_int_equal(ns2_trace_read(&t, b, "c.tr", err, sizeof err), 0);
+    fclose(a);
+    fclose(b);
+    assert_int_equal(ns2_trace_finish(&t, err, sizeof err), 0);
+    assert_true(ns2_drop_w(&t, 0, 0) == 12.0);
+    assert_true(ns2_drop_w(&t, 1, 0) == 12.0); /* 0.90001 is after 0.9 + 5 us */
+    ns2_trace_free(&t);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_plain_trace),
         cmocka_unit_test(test_exported_trace),
         cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_separate_cwnd_file),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
