@@ -26,6 +26,8 @@ static int write_losses(const struct ns2_trace *t, const struct scenario *sc, FI
     fputc('\n', fp);
     for (long i = 0; i < t->ndrops; i++) {
         const struct ns2_drop *d = &t->drops[i];
+        if (!d->is_data) /* as tcpchaos run: losses.csv lists data-packet losses */
+            continue;
         char a[32], b[32];
         const char *from = node_name(t, sc, d->from, a, sizeof a);
         fprintf(fp, "%.9f,%d,%d,%s,%s-%s", d->time, d->flow, d->seqno, from, from,
@@ -70,7 +72,7 @@ static json_t *flows_json(const struct ns2_trace *t, const struct scenario *sc, 
     double thr[SC_MAX_FLOWS] = {0}, tot = 0;
     int all_fin = 1, size[SC_MAX_FLOWS];
     for (long i = 0; i < t->ndrops; i++)
-        drops[t->drops[i].flow - 1]++;
+        drops[t->drops[i].flow - 1] += t->drops[i].is_data;
     for (int k = 0; k < t->nflows; k++) {
         const struct ns2_final *f = &t->fin[k];
         size[k] = t->pkt_size[k]           ? t->pkt_size[k]
@@ -119,14 +121,14 @@ static json_t *queues_json(const struct ns2_trace *t, const struct scenario *sc)
     json_t *arr = json_array();
     /* one entry per direction that dropped, in order of first drop */
     int seen[SC_MAX_LINKS * 2][2], nseen = 0;
-    long cnt[SC_MAX_LINKS * 2] = {0};
+    long cnt[SC_MAX_LINKS * 2] = {0}, dcnt[SC_MAX_LINKS * 2] = {0};
     for (long i = 0; i < t->ndrops; i++) {
         int j = 0;
         while (j < nseen && (seen[j][0] != t->drops[i].from || seen[j][1] != t->drops[i].to))
             j++;
         if (j == nseen && nseen < SC_MAX_LINKS * 2)
             seen[nseen][0] = t->drops[i].from, seen[nseen][1] = t->drops[i].to, nseen++;
-        if (j < nseen) cnt[j]++;
+        if (j < nseen) cnt[j]++, dcnt[j] += t->drops[i].is_data;
     }
     for (int j = 0; j < nseen; j++) {
         char a[32], b[32], name[80];
@@ -136,6 +138,7 @@ static json_t *queues_json(const struct ns2_trace *t, const struct scenario *sc)
         json_object_set_new(o, "link", json_string(name));
         json_object_set_new(o, "limit", json_null());
         json_object_set_new(o, "drops", json_integer(cnt[j]));
+        json_object_set_new(o, "data_drops", json_integer(dcnt[j]));
         json_object_set_new(o, "max_occupancy", json_null());
         json_array_append_new(arr, o);
     }

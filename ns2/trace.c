@@ -117,6 +117,7 @@ static int queue_line(struct ns2_trace *t, const struct rd *r, char **f, int n)
     struct ns2_drop *d = &t->drops[t->ndrops++];
     memset(d, 0, sizeof *d);
     d->time = tm, d->flow = (int)fid, d->seqno = (int)seq, d->from = (int)from, d->to = (int)to;
+    d->is_data = !strcmp(f[4], "tcp");
     d->cw_mark = t->ncw;
     return 0;
 }

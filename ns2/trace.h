@@ -16,6 +16,7 @@ struct ns2_drop {
     int flow;    /* fid, 1-based */
     int seqno;
     int from, to; /* ns-2 node ids */
+    int is_data;  /* type "tcp": a loss event; ACK drops only count in summary.json queues */
     int w_n;      /* > 0: windows given by a tcpchaos-w line, at w_off in ns2_trace.w */
     long w_off;
     long cw_mark; /* cwnd records read from the drop's own file before it */
