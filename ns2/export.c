@@ -11,6 +11,7 @@
 
 #include <inttypes.h>
 #include <stdarg.h>
+#include <stdlib.h>
 #include <string.h>
 
 static int fail(char *err, int errlen, const char *fmt, ...)
@@ -65,18 +66,16 @@ int ns2_export_check(const struct scenario *sc, char *err, int errlen)
     return 0;
 }
 
-/* Seconds of an integer-ns time, exact in decimal ("0.2", "0.01", "20000"). */
+/* Seconds of a time, in the shortest decimal that reads back as the same double ("0.2", "0.01",
+ * "20000"): the double ns-2 gets from Tcl is then the one tc_to_s gives. */
 static const char *secs(tc_time t, char *buf, size_t len)
 {
-    int64_t s = t / TC_S, ns = t % TC_S;
-    if (ns < 0) { /* times here are never negative; keep the output sane anyway */
-        s -= 1;
-        ns += TC_S;
+    double v = tc_to_s(t);
+    for (int prec = 0; prec <= 12; prec++) {
+        snprintf(buf, len, "%.*f", prec, v);
+        if (strtod(buf, NULL) == v) return buf;
     }
-    int n = snprintf(buf, len, "%" PRId64 ".%09" PRId64, s, ns);
-    while (n > 0 && buf[n - 1] == '0')
-        buf[--n] = '\0';
-    if (n > 0 && buf[n - 1] == '.') buf[--n] = '\0';
+    snprintf(buf, len, "%.17g", v);
     return buf;
 }
 
@@ -186,8 +185,9 @@ static void write_flows(const struct scenario *sc, const struct ns2_export_opts 
         fprintf(out, "$ns attach-agent $n(%d) $tcp(%d)\n", f->src, k);
         fprintf(out,
                 "puts $tf \"tcpchaos-flow %d %s %d [$tcp(%d) set agent_addr_]"
-                " [$tcp(%d) set agent_port_]\"\n",
-                k, f->name, f->tcp.packetSize_, k, k);
+                " [$tcp(%d) set agent_port_] %s %d\"\n",
+                k, f->name, f->tcp.packetSize_, k, k, secs(f->start, b1, sizeof b1),
+                f->tcp.syn_ ? 1 : 0);
         fprintf(out, "set sink(%d) [new Agent/TCPSink]\n$sink(%d) set packetSize_ %d\n", k, k,
                 f->sink_packetSize_);
         fprintf(out, "$ns attach-agent $n(%d) $sink(%d)\n$ns connect $tcp(%d) $sink(%d)\n", f->dst,
