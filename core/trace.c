@@ -87,8 +87,8 @@ static void on_sample(void *ctx, const struct sim *s)
 }
 
 /* ns-2 Trace::format, deliberately the same bytes: "op time from to type size flags fid
- * src.port dst.port seqno uid", the time rounded to the microsecond (BaseTrace::round) and
- * printed %.15g. Ports are numbered per node in attach order, sender then sink for each flow in
+ * src.port dst.port seqno uid", the time (ns-2's double clock, which we carry alongside the
+ * integer one) rounded to the microsecond (BaseTrace::round) and printed %.15g. Ports are numbered per node in attach order, sender then sink for each flow in
  * turn, as `tcpchaos export-ns2` attaches them; fid is the 1-based flow. */
 static void on_queue(void *ctx, const struct sim *s, char what, int d, const struct packet *p)
 {
@@ -97,7 +97,7 @@ static void on_queue(void *ctx, const struct sim *s, char what, int d, const str
     int data = p->type == PKT_DATA;
     int sport = data ? tr->sport[p->flow] : tr->dport[p->flow];
     int dport = data ? tr->dport[p->flow] : tr->sport[p->flow];
-    double t = floor(tc_to_s(s->now) * 1e6 + 0.5) / 1e6;
+    double t = floor(s->now_clk * 1e6 + 0.5) / 1e6; /* ns-2 prints its own clock */
     const char *flags = (p->flags & PKT_F_CONG_ACTION) ? "---A---" : "-------";
     fprintf(tr->ns2, "%c %.15g %d %d %s %d %s %d %d.%d %d.%d %d %" PRId64 "\n", what, t, l->from,
             l->to, data ? "tcp" : "ack", p->size, flags, p->flow + 1, p->src, sport, p->dst, dport,

@@ -129,10 +129,16 @@ int link_accept(struct sim *s, int d, int32_t pkt)
     }
     if (p->size != l->tx_size) {
         l->tx_size = p->size;
-        l->tx_time = tc_txtime(p->size, l->rate_bps);
         l->tx_clk = 8. * p->size / (double)l->rate_bps;
     }
-    e.end = e.start + l->tx_time;
+    if (!e.queued) { /* a new busy period starts exactly now */
+        l->end_ns = e.start;
+        l->end_rem = 0;
+    }
+    int64_t num = l->end_rem + (int64_t)p->size * 8 * 1000000000; /* ns * rate */
+    l->end_ns += num / l->rate_bps;
+    l->end_rem = num % l->rate_bps;
+    e.end = l->end_ns + (2 * l->end_rem >= l->rate_bps);
     /* ns-2 LinkDelay::recv: deliver at clock_ + (txt + delay_), line free at clock_ + txt */
     e.end_clk = e.start_clk + l->tx_clk;
     e.deliver_clk = e.start_clk + (l->tx_clk + l->delay_clk);

@@ -38,9 +38,13 @@ struct linkdir {
     int64_t rate_bps;
     tc_time delay;
     int limit;         /* ns-2 Queue limit_ */
-    int tx_size;       /* one-entry cache of the serialisation time of a size */
-    tc_time tx_time;
-    double tx_clk;     /* ns-2: txt = 8. * size / bandwidth_ */
+    double tx_clk;     /* ns-2: txt = 8. * size / bandwidth_, cached for tx_size */
+    int tx_size;
+    /* The exact end of the last serialisation is end_ns + end_rem/rate_bps: back-to-back
+     * packets accumulate exact times, so a rate whose packet time is not a whole number of ns
+     * does not drift (each end is the exact time rounded to the nearest ns). */
+    tc_time end_ns;
+    int64_t end_rem;
     double delay_clk;  /* ns-2's delay_ */
     struct lentry *ring;
     uint32_t mask;     /* capacity - 1 (power of two) */

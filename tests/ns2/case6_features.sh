@@ -3,9 +3,8 @@
 # minrto_/packetSize_/singledup_/windowInitOption_, an FTP stop, seed 7, a 1.5 Mb/s line whose
 # serialisation time of a 1040-byte packet is not a whole number of ns). Checks that the export
 # runs in ns-2 and imports, that winner and per-flow drops/timeouts agree to 10% (or 10 events),
-# and prints the first differing loss event. TCPCHAOS_NS2_STRICT=1 also requires every loss event
-# to be identical, which needs ns-2's double clock to order and time events
-# (docs/ns2-compatibility.md, 5a and 5i).
+# and prints the first differing loss event, and requires every loss event to be identical
+# (docs/ns2-compatibility.md, 5a).
 . "$(dirname "$0")/common.bash"
 both ns2-features.cfg feat
 python3 - "$WORK/feat.json" <<'PY' || FAILED=1
@@ -22,5 +21,5 @@ for f in c["flows"]:
           f" timeouts {f['timeouts']['a']:.0f}/{f['timeouts']['b']:.0f}")
 sys.exit(bad)
 PY
-if [ "${TCPCHAOS_NS2_STRICT:-0}" = 1 ]; then same_losses feat; fi
+same_losses feat
 finish
