@@ -12,15 +12,18 @@ static void usage(FILE *fp)
 {
     fprintf(fp,
             "usage: tcpchaos export-ns2 SCENARIO [-o FILE.tcl] [--trace FILE] [--cwnd] "
+            "[--trace-all FILE] "
             "[--set KEY=VALUE]...\n"
             "  Writes an ns-2.35 script (stdout without -o). Running it (`ns FILE.tcl`) writes\n"
             "  the trace FILE (default: FILE.tcl with .tr, or ns2.tr) for `tcpchaos import-ns2`.\n"
-            "  --cwnd also traces every agent's cwnd_ and ssthresh_ (large for long runs).\n");
+            "  --cwnd also traces every agent's cwnd_ and ssthresh_ (large for long runs).\n"
+            "  --trace-all FILE also writes ns-2's own `$ns trace-all` queue trace to FILE\n"
+            "  (compare it with `tcpchaos run --ns2-trace`).\n");
 }
 
 int cmd_export_ns2(int argc, char **argv)
 {
-    const char *scen = NULL, *out = NULL, *trace = NULL;
+    const char *scen = NULL, *out = NULL, *trace = NULL, *trace_all = NULL;
     const char *sets[64];
     int nsets = 0, cwnd = 0;
     for (int i = 1; i < argc; i++) {
@@ -35,6 +38,8 @@ int cmd_export_ns2(int argc, char **argv)
             trace = argv[++i];
         } else if (!strcmp(a, "--cwnd")) {
             cwnd = 1;
+        } else if (!strcmp(a, "--trace-all") && more) {
+            trace_all = argv[++i];
         } else if (!strcmp(a, "--set") && more && nsets < 64) {
             sets[nsets++] = argv[++i];
         } else if (a[0] != '-' && !scen) {
@@ -72,7 +77,13 @@ int cmd_export_ns2(int argc, char **argv)
         free(sc);
         return EXIT_BADINPUT;
     }
-    struct ns2_export_opts o = {trace, cwnd};
+    if (trace_all && strpbrk(trace_all, "{}\\\n")) {
+        fprintf(stderr, "tcpchaos export-ns2: --trace-all path '%s' has a Tcl-special character\n",
+                trace_all);
+        free(sc);
+        return EXIT_BADINPUT;
+    }
+    struct ns2_export_opts o = {trace, cwnd, trace_all};
     int rc = EXIT_OK;
     if (out) {
         struct afile f;

@@ -141,6 +141,8 @@ static void write_header(const struct scenario *sc, const struct ns2_export_opts
     fprintf(out, "set ns [new Simulator]\n");
     if (sc->seed != 1) fprintf(out, "$defaultRNG seed %" PRIu64 "\n", sc->seed);
     fprintf(out, "set tf [open {%s} w]\n", o->trace_path);
+    if (o->trace_all) /* before any link exists, so that every queue is traced */
+        fprintf(out, "set af [open {%s} w]\n$ns trace-all $af\n", o->trace_all);
     fprintf(out, "puts $tf \"tcpchaos-meta scenario %s duration %.17g flows %d\"\n", sc->name,
             tc_to_s(sc->duration), sc->nflows);
     for (int i = 0; i < sc->nnodes; i++)
@@ -216,8 +218,10 @@ int ns2_export_write(const struct scenario *sc, const struct ns2_export_opts *o,
         "    puts $tf $s\n}\n");
     write_links(sc, out);
     write_flows(sc, o, out);
-    fprintf(out, "\nproc finish {} {\n    global ns tf tcp\n"
-                 "    foreach k [lsort -integer [array names tcp]] {\n"
+    fprintf(out, "\nproc finish {} {\n    global ns tf tcp\n");
+    if (o->trace_all)
+        fprintf(out, "    global af\n    $ns flush-trace\n    close $af\n");
+    fprintf(out, "    foreach k [lsort -integer [array names tcp]] {\n"
                  "        set s \"tcpchaos-f $k\"\n"
                  "        foreach v {ack_ ndatapack_ nrexmitpack_ nrexmit_ ndatabytes_} {\n"
                  "            append s \" $v [$tcp($k) set $v]\"\n        }\n"

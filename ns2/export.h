@@ -10,6 +10,7 @@
 struct ns2_export_opts {
     const char *trace_path; /* file the script writes (a Tcl string; no quoting done) */
     int trace_cwnd;         /* also `trace cwnd_` and `ssthresh_` of every agent (big file) */
+    const char *trace_all;  /* NULL, or a file for ns-2's own `$ns trace-all` (+ - r d lines) */
 };
 
 /* 0 if every feature of sc can be exported faithfully, else -1 and a message naming the feature

@@ -63,7 +63,7 @@ static char *export_text(const struct scenario *sc, int cwnd)
     char *buf = NULL;
     size_t len = 0;
     FILE *fp = open_memstream(&buf, &len);
-    struct ns2_export_opts o = {"out.tr", cwnd};
+    struct ns2_export_opts o = {"out.tr", cwnd, NULL};
     assert_int_equal(ns2_export_write(sc, &o, fp), 0);
     fclose(fp);
     return buf;
