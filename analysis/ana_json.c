@@ -40,13 +40,15 @@ static json_t *symbols_obj(const struct ana_opts *o, const struct ana_result *r)
     json_object_set_new(s, "symbols", json_integer((json_int_t)r->m));
     json_object_set_new(s, "letters", json_integer(r->L));
     json_object_set_new(s, "nmax", json_integer(r->nb));
-    json_t *N = json_array(), *ws = json_array(), *wr = json_array();
+    json_t *N = json_array(), *un = json_array(), *ws = json_array(), *wr = json_array();
     for (int n = 1; n <= r->nb; n++) {
         json_array_append_new(N, json_integer((json_int_t)r->blocks[n - 1].distinct));
+        json_array_append_new(un, num(sym_unseen(&r->blocks[n - 1])));
         json_array_append_new(ws, json_boolean(sym_well_sampled(&r->blocks[n - 1], 0)));
         json_array_append_new(wr, json_boolean(sym_well_sampled(&r->blocks[n - 1], 1)));
     }
     json_object_set_new(s, "N", N);
+    json_object_set_new(s, "unseen_chao1", un);
     json_object_set_new(s, "well_sampled", ws);
     json_object_set_new(s, "well_sampled_rare", wr);
     json_t *kn = json_object();
@@ -124,8 +126,8 @@ static json_t *period_obj(const struct ana_opts *o, const struct ana_result *r)
     /* Grebogi-Ott-Yorke: N ~ (8/pi l^2)^(K0/K2) */
     int k2 = find_q(o, 2);
     if (r->k0.ok && k2 >= 0 && r->kq[k2].ok && r->kq[k2].f.slope > 0) {
-        double l = (double)p->period, e = r->k0.f.slope / r->kq[k2].f.slope;
-        double lg = e * log10(8 / M_PI * l * l);
+        double K0 = r->k0.f.slope, K2 = r->kq[k2].f.slope;
+        double lg = sym_goy_log10_cells((double)p->period, K0, K2), e = K0 / K2;
         json_object_set_new(j, "cells_goy",
                             json_pack("{s:o,s:o,s:o}", "N", num(pow(10, lg)), "log10_N", num(lg),
                                       "exponent_K0_over_K2", num(e)));

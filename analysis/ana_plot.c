@@ -13,7 +13,9 @@
 
 static const char *const figures[] = {"topo",         "ks",      "renyi",
                                       "multifractal", "section", "dimensions"};
-enum { NFIG = sizeof figures / sizeof figures[0] };
+enum { NFIG = sizeof figures / sizeof figures[0], KQ_COL = 10 };
+/* An empty frame for a figure with nothing to show (gnuplot refuses a plot with no points). */
+#define PLACEHOLDER "set xrange [0:1]\nset yrange [0:1]\nplot -1 "
 
 static FILE *script_begin(const char *dir, const char *name, const char *what)
 {
@@ -27,7 +29,7 @@ static FILE *script_begin(const char *dir, const char *name, const char *what)
             "do for [fmt in \"png svg\"] {\n"
             "if (fmt eq \"png\") { set terminal pngcairo size 900,675 noenhanced font "
             "\"sans,11\" } else { set terminal svg size 900,675 noenhanced font \"sans,11\" }\n"
-            "set output \"%s.\".fmt\n",
+            "set output \"%s.\".fmt\nset samples 1001\n",
             name);
     return fp;
 }
@@ -39,11 +41,11 @@ static int script_end(FILE *fp)
     return fclose(fp) != 0 || bad ? -1 : 0;
 }
 
-/* A column of words.csv: 1 n, 3 N(n), 9.. Kq(n) in --q order. */
+/* A column of words.csv: 1 n, 3 N(n), 10.. Kq(n) in --q order. */
 static int q_col(const struct ana_opts *o, double q)
 {
     for (int k = 0; k < o->nq; k++)
-        if (o->q[k] == q) return 9 + k;
+        if (o->q[k] == q) return KQ_COL + k;
     return 0;
 }
 
@@ -54,7 +56,7 @@ static void inset_linear(FILE *fp, const struct ana_result *r)
                 "set xlabel \"n\"\nset ylabel \"\"\nset key top left\n");
     fprintf(fp,
             "plot \"words.csv\" skip 1 using 1:3 with points pt 7 lc 1 notitle, "
-            "(x >= %d && x <= %d ? %.10g * x + %.10g : 1/0) lc 2 lw 2 title "
+            "(x >= %d - 0.001 && x <= %d + 0.001 ? %.10g * x + %.10g : 1/0) lc 2 lw 2 title "
             "\"N(n) = %.4g n %+.4g\"\n",
             r->sat.from_n, r->sat.to_n, f->slope, f->intercept, f->slope, f->intercept);
 }
@@ -69,7 +71,7 @@ static int topo(const char *dir, const struct ana_result *r)
     fprintf(fp, "plot \"words.csv\" skip 1 using 1:3 with points pt 7 lc 1 title \"N(n)\"");
     if (r->k0.ok)
         fprintf(fp,
-                ", (x >= %d && x <= %d ? %.10g * %.10g**x : 1/0) lc 2 lw 2 title "
+                ", (x >= %d - 0.001 && x <= %d + 0.001 ? %.10g * %.10g**x : 1/0) lc 2 lw 2 title "
                 "\"K0 = %.3f +- %.3f:  N(n) = %.3f x %.3f^n\"",
                 r->k0.lo, r->k0.hi, exp(r->k0.f.intercept), exp(r->k0.f.slope), r->k0.f.slope,
                 r->k0.f.se_slope, exp(r->k0.f.intercept), exp(r->k0.f.slope));
@@ -87,7 +89,7 @@ static void fit_term(FILE *fp, const struct ana_fit *f, int col, const char *nam
             name);
     if (f->ok)
         fprintf(fp,
-                ", (x >= %d && x <= %d ? %.10g * x + %.10g : 1/0) lc %d lw 2 title "
+                ", (x >= %d - 0.001 && x <= %d + 0.001 ? %.10g * x + %.10g : 1/0) lc %d lw 2 title "
                 "\"%s = %.3f +- %.3f:  %s(n) = %.3f n %+.3f\"",
                 f->lo, f->hi, f->f.slope, f->f.intercept, lc, name, f->f.slope, f->f.se_slope, name,
                 f->f.slope, f->f.intercept);
@@ -99,13 +101,13 @@ static int ks(const char *dir, const struct ana_opts *o, const struct ana_result
     FILE *fp = script_begin(dir, "ks", "Kolmogorov-Sinai block entropy K1(n) (paper Figs. 5, 8)");
     if (!fp) return -1;
     fprintf(fp, "set title \"Shannon block entropy\"\nset xlabel \"n\"\nset ylabel \"K1(n)\"\n"
-                "set key top left\n");
+                "set key bottom right\n");
     if (col) {
         fprintf(fp, "plot 1/0 notitle");
-        fit_term(fp, &r->kq[col - 9], col, "K1", 1);
+        fit_term(fp, &r->kq[col - KQ_COL], col, "K1", 1);
         fprintf(fp, "\n");
     } else {
-        fprintf(fp, "set label 1 \"q = 1 not in --q\" at graph 0.5,0.5 center\nplot 1/0 "
+        fprintf(fp, "set label 1 \"q = 1 not in --q\" at graph 0.5,0.5 center\n" PLACEHOLDER
                     "notitle\n");
     }
     return script_end(fp);
@@ -116,11 +118,11 @@ static int renyi(const char *dir, const struct ana_opts *o, const struct ana_res
     FILE *fp = script_begin(dir, "renyi", "Renyi block entropies Kq(n) for every q");
     if (!fp) return -1;
     fprintf(fp, "set title \"Renyi block entropies\"\nset xlabel \"n\"\nset ylabel "
-                "\"Kq(n)\"\nset key top left\nplot 1/0 notitle");
+                "\"Kq(n)\"\nset key bottom right\nplot 1/0 notitle");
     for (int k = 0; k < o->nq; k++) {
         char name[32];
         snprintf(name, sizeof name, "K%g", o->q[k]);
-        fit_term(fp, &r->kq[k], 9 + k, name, k + 1);
+        fit_term(fp, &r->kq[k], KQ_COL + k, name, k + 1);
     }
     fprintf(fp, "\n");
     return script_end(fp);
@@ -161,7 +163,7 @@ static int section2(FILE *fp, const struct ana_input *in, const struct ana_resul
     double cx = med, cy = in->w[(first + pick) * 2 + 1];
     double h = r->extent > 0 ? r->extent / 40 : 1;
     fprintf(fp, "set multiplot\nset title \"Poincare section (2 flows)\"\nset xlabel \"w1\"\n"
-                "set ylabel \"w2\"\nset key top right\nset size ratio -1\n");
+                "set ylabel \"w2\"\nset key bottom left\nset size ratio -1\n");
     fprintf(fp,
             "set object 1 rectangle from %.10g,%.10g to %.10g,%.10g fs empty border lc "
             "rgb \"black\"\n",
@@ -223,7 +225,7 @@ static int section(const char *dir, const struct ana_input *in, const struct ana
     else if (in->nflows >= 3)
         rc = section3(fp, r, every);
     else
-        fprintf(fp, "set label 1 \"one flow: no section\" at graph 0.5,0.5 center\nplot 1/0 "
+        fprintf(fp, "set label 1 \"one flow: no section\" at graph 0.5,0.5 center\n" PLACEHOLDER
                     "notitle\n");
     if (rc != 0) {
         fclose(fp);
@@ -249,7 +251,7 @@ static int dimensions(const char *dir, const struct ana_result *r)
     FILE *fp = script_begin(dir, "dimensions", "box-counting D0 and correlation D2 (paper Fig. 4)");
     if (!fp) return -1;
     if (r->nscales == 0) {
-        fprintf(fp, "set label 1 \"no section to measure\" at graph 0.5,0.5 center\nplot 1/0 "
+        fprintf(fp, "set label 1 \"no section to measure\" at graph 0.5,0.5 center\n" PLACEHOLDER
                     "notitle\n");
         return script_end(fp);
     }

@@ -170,10 +170,13 @@ static void walk_link(struct walk *w, const struct sim *s, const struct linkdir 
                 key_seq(w, e->dq_seq);
             }
         }
-        if (i + 1 == l->tail && e->end > w->now) /* only the last entry's end is ever read */
+        if (i + 1 == l->tail && e->end > w->now) { /* only the last entry's end is ever read */
             key_tc(w, e->end, e->end_clk);
-        key_tc(w, e->deliver, e->deliver_clk);
-        put_rel(w, e->stamp);
+            put_rel(w, l->end_ns); /* the exact end of the busy period, for the next packet */
+            put_i(w, l->end_rem);
+        }
+        key_tc(w, e->end + l->delay, e->deliver_clk);
+        put_rel(w, e->start); /* the delivery's scheduling stamp */
         key_seq(w, e->seq);
         walk_packet(w, s, &s->pool.pk[e->pkt]);
     }

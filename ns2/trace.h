@@ -16,6 +16,7 @@ struct ns2_drop {
     int flow;    /* fid, 1-based */
     int seqno;
     int from, to; /* ns-2 node ids */
+    int is_data;  /* type "tcp": a loss event; ACK drops only count in summary.json queues */
     int w_n;      /* > 0: windows given by a tcpchaos-w line, at w_off in ns2_trace.w */
     long w_off;
     long cw_mark; /* cwnd records read from the drop's own file before it */
@@ -43,6 +44,8 @@ struct ns2_trace {
     char flow[SC_MAX_FLOWS][SC_NAME_MAX];
     int pkt_size[SC_MAX_FLOWS];
     int addr[SC_MAX_FLOWS], port[SC_MAX_FLOWS]; /* sender agent address (-1: unknown) */
+    double start[SC_MAX_FLOWS];                 /* FTP start (tcpchaos-flow), else 0 */
+    int syn[SC_MAX_FLOWS];                      /* syn_ (tcpchaos-flow), else 1 as ns-2's default */
     struct ns2_final fin[SC_MAX_FLOWS];
     struct ns2_drop *drops;
     long ndrops, cap_drops;

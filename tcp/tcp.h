@@ -45,6 +45,7 @@ struct tcp {
     int ssthresh;  /* ssthresh_ (an int in ns-2) */
     double wnd_init;
     int first_decrease, last_cwnd_action;
+    int cong_action; /* mark the next new packet (ns-2 cong_action_, a trace flag only) */
     /* RTT estimator (ticks, fixed point as ns-2) and retransmission timer */
     int rtt_active;
     int32_t rtt_seq;
@@ -60,11 +61,13 @@ struct tcp {
     int rtx_armed;
     tc_time rtx_time, rtx_stamp;
     double rtx_clk;
+    double rto_cached;
+    tc_time rto_ns;
     uint64_t rtx_seq;
     int started;
     /* statistics */
     uint64_t ndatapack, nrexmitpack, nackpack, nrexmit, nfastrx, drops;
-    double cwnd_area; /* integral of cwnd_ dt (s), for the time-average */
+    double cwnd_area; /* integral of cwnd_ dt (packet-ns), for the time-average */
     tc_time cwnd_since, active_since;
 };
 
