@@ -12,8 +12,7 @@ int chaos_entropies(const struct chaos_rec *r, size_t from, size_t to, const cha
                     size_t errlen)
 {
     memset(e, 0, sizeof *e);
-    if (to > r->n)
-        to = r->n;
+    if (to > r->n) to = r->n;
     size_t n = to > from ? to - from : 0;
     struct ana_input in = {.nflows = r->nflows, .n = n};
     snprintf(in.engine, sizeof in.engine, "packet");
@@ -35,16 +34,13 @@ int chaos_entropies(const struct chaos_rec *r, size_t from, size_t to, const cha
     struct ana_opts o;
     ana_opts_default(&o);
     o.render = render;
-    if (ana_run(&o, &in, dir, res, err, errlen) != 0)
-        goto done;
+    if (ana_run(&o, &in, dir, res, err, errlen) != 0) goto done;
     e->symbols = res->m;
     snprintf(e->notice, sizeof e->notice, "%s", res->notice);
     const struct ana_fit *f[3] = {&res->k0, NULL, NULL};
     for (int k = 0; k < o.nq; k++) {
-        if (o.q[k] == 1)
-            f[1] = &res->kq[k];
-        if (o.q[k] == 2)
-            f[2] = &res->kq[k];
+        if (o.q[k] == 1) f[1] = &res->kq[k];
+        if (o.q[k] == 2) f[2] = &res->kq[k];
     }
     for (int i = 0; i < 3; i++) {
         e->K[i] = e->se[i] = NAN;

@@ -20,21 +20,18 @@ struct htab {
 
 static int ht_grow(struct htab *h)
 {
-    if (h->head && h->n < h->cap && h->n * 2 < h->mask + 1)
-        return 0;
+    if (h->head && h->n < h->cap && h->n * 2 < h->mask + 1) return 0;
     if (h->n == h->cap) {
         size_t c = h->cap ? h->cap * 2 : 4096;
         struct point *p = realloc(h->pt, c * sizeof *p);
-        if (!p)
-            return -1;
+        if (!p) return -1;
         h->pt = p;
         h->cap = c;
     }
     if (!h->head || h->n * 2 >= h->mask + 1) {
         size_t slots = h->mask ? (h->mask + 1) * 2 : 8192;
         int64_t *hd = malloc(slots * sizeof *hd);
-        if (!hd)
-            return -1;
+        if (!hd) return -1;
         for (size_t i = 0; i < slots; i++)
             hd[i] = -1;
         free(h->head);
@@ -61,16 +58,14 @@ static int replay(const struct scenario *sc, int int_clock, size_t point, struct
 {
     struct sim s;
     struct chaos_rec rec;
-    if (sim_init(&s, sc) != 0)
-        return -1;
+    if (sim_init(&s, sc) != 0) return -1;
     s.int_clock = int_clock;
     chaos_rec_init(&rec, s.nflows);
     chaos_rec_attach(&rec, &s);
     int rc = 0;
     for (size_t k = 0; k <= point && rc == 0; k++)
         rc = chaos_next_loss(&s, &rec, TC_NEVER) ? -1 : 0;
-    if (rc == 0)
-        rc = state_serialize(&s, b);
+    if (rc == 0) rc = state_serialize(&s, b);
     chaos_rec_free(&rec);
     sim_free(&s);
     return rc;
@@ -86,8 +81,7 @@ static uint64_t hash_of(const struct state_buf *b, int bits)
 static int advance(struct sim *s, struct chaos_rec *rec, size_t points, struct state_buf *b)
 {
     for (size_t k = 0; k < points; k++)
-        if (chaos_next_loss(s, rec, TC_NEVER))
-            return -1;
+        if (chaos_next_loss(s, rec, TC_NEVER)) return -1;
     return state_serialize(s, b);
 }
 
@@ -106,21 +100,18 @@ static int keep(struct kept *k, const struct state_buf *b)
         while (c < k->n + b->n)
             c *= 2;
         uint64_t *v = realloc(k->v, c * sizeof *v);
-        if (!v)
-            return -1;
+        if (!v) return -1;
         k->v = v;
         k->cap = c;
     }
     if (k->noff + 2 > k->offcap) {
         size_t c = k->offcap ? k->offcap * 2 : 4096;
         size_t *o = realloc(k->off, c * sizeof *o);
-        if (!o)
-            return -1;
+        if (!o) return -1;
         k->off = o;
         k->offcap = c;
     }
-    if (k->noff == 0)
-        k->off[k->noff++] = 0;
+    if (k->noff == 0) k->off[k->noff++] = 0;
     memcpy(k->v + k->n, b->v, b->n * sizeof *b->v);
     k->n += b->n;
     k->off[k->noff++] = k->n;
@@ -137,10 +128,8 @@ static int kept_equal(const struct kept *k, size_t i, const struct state_buf *b)
 static int same_as(const struct scenario *sc, const struct orbit_opts *o, const struct kept *k,
                    size_t i, const struct state_buf *cur, struct state_buf *tmp)
 {
-    if (o->keep_states)
-        return kept_equal(k, i, cur);
-    if (replay(sc, o->int_clock, i, tmp) != 0)
-        return -1;
+    if (o->keep_states) return kept_equal(k, i, cur);
+    if (replay(sc, o->int_clock, i, tmp) != 0) return -1;
     return state_equal(tmp, cur);
 }
 
@@ -148,8 +137,7 @@ int orbit_find(const struct scenario *sc, const struct orbit_opts *o, struct orb
 {
     memset(r, 0, sizeof *r);
     struct sim s;
-    if (sim_init(&s, sc) != 0)
-        return -1;
+    if (sim_init(&s, sc) != 0) return -1;
     s.int_clock = o->int_clock;
     chaos_rec_init(&r->rec, s.nflows);
     chaos_rec_attach(&r->rec, &s);
@@ -158,22 +146,19 @@ int orbit_find(const struct scenario *sc, const struct orbit_opts *o, struct orb
     struct state_buf cur, old;
     state_buf_init(&cur);
     state_buf_init(&old);
-    tc_time *tpt = NULL;   /* time of each point */
-    size_t *npt = NULL;    /* losses up to and including each point */
+    tc_time *tpt = NULL; /* time of each point */
+    size_t *npt = NULL;  /* losses up to and including each point */
     int rc = 0;
     for (size_t k = 0; !r->found; k++) {
-        if (r->rec.n >= o->max_events || chaos_next_loss(&s, &r->rec, TC_NEVER))
-            break;
+        if (r->rec.n >= o->max_events || chaos_next_loss(&s, &r->rec, TC_NEVER)) break;
         if (ht_grow(&h) != 0 || state_serialize(&s, &cur) != 0 || r->rec.oom) {
             rc = -1;
             break;
         }
         size_t *np = realloc(npt, h.cap * sizeof *np);
         tc_time *tp = np ? realloc(tpt, h.cap * sizeof *tp) : NULL;
-        if (np)
-            npt = np;
-        if (tp)
-            tpt = tp;
+        if (np) npt = np;
+        if (tp) tpt = tp;
         if (!np || !tp || (o->keep_states && keep(&kp, &cur) != 0)) {
             rc = -1;
             break;
@@ -183,8 +168,7 @@ int orbit_find(const struct scenario *sc, const struct orbit_opts *o, struct orb
         uint64_t hv = hash_of(&cur, o->hash_bits);
         /* the chain runs newest first: walk it to the oldest match, the first recurrence */
         for (int64_t i = h.head[hv & h.mask]; i >= 0 && !r->found; i = h.pt[i].next) {
-            if (h.pt[i].hash != hv)
-                continue;
+            if (h.pt[i].hash != hv) continue;
             int eq = same_as(sc, o, &kp, (size_t)i, &cur, &old);
             if (eq < 0) {
                 rc = -1;
@@ -203,8 +187,7 @@ int orbit_find(const struct scenario *sc, const struct orbit_opts *o, struct orb
             r->t_period = tpt[k] - tpt[i];
             r->state_words = cur.n;
         }
-        if (rc)
-            break;
+        if (rc) break;
         h.pt[h.n].hash = hv;
         h.pt[h.n].next = h.head[hv & h.mask];
         h.head[hv & h.mask] = (int64_t)h.n;
@@ -245,8 +228,7 @@ size_t orbit_least_rotation(const uint8_t *s, size_t n)
         for (size_t k = 0; k < n; k++) {
             uint8_t a = s[(c + k) % n], b = s[(best + k) % n];
             if (a != b) {
-                if (a < b)
-                    best = c;
+                if (a < b) best = c;
                 break;
             }
         }

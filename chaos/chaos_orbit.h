@@ -22,13 +22,13 @@ struct orbit_opts {
 };
 
 struct orbit_result {
-    int found, confirmed;        /* cycle found; and it repeated over one more period */
-    size_t first_point, points;  /* cycle starts at loss instant i, has this many instants */
-    size_t transient, period;    /* in loss events: losses up to and incl. instant i; per cycle */
-    tc_time t_first, t_period;   /* time of instant i; cycle duration */
-    size_t collisions;           /* hash hits rejected by full comparison */
-    size_t state_words;          /* size of the serialised state at instant i */
-    struct chaos_rec rec;        /* every loss, from 0 to the end of the confirming period */
+    int found, confirmed;       /* cycle found; and it repeated over one more period */
+    size_t first_point, points; /* cycle starts at loss instant i, has this many instants */
+    size_t transient, period;   /* in loss events: losses up to and incl. instant i; per cycle */
+    tc_time t_first, t_period;  /* time of instant i; cycle duration */
+    size_t collisions;          /* hash hits rejected by full comparison */
+    size_t state_words;         /* size of the serialised state at instant i */
+    struct chaos_rec rec;       /* every loss, from 0 to the end of the confirming period */
     int oom;
 };
 

@@ -14,8 +14,7 @@ FILE *chaos_gp_begin(const char *dir, const char *name, const char *what)
     char path[4200];
     snprintf(path, sizeof path, "%s/%s.gp", dir, name);
     FILE *fp = fopen(path, "w");
-    if (!fp)
-        return NULL;
+    if (!fp) return NULL;
     fprintf(fp, "# %s.gp: %s\n# Regenerate in this directory: gnuplot %s.gp\n", name, what, name);
     fprintf(fp, "set datafile separator \",\"\nset datafile missing \"nan\"\n");
     fprintf(fp,
@@ -37,42 +36,39 @@ int chaos_gp_end(FILE *fp)
 static int run_gnuplot(const char *prog, const char *dir, const char *script)
 {
     pid_t pid = fork();
-    if (pid < 0)
-        return 127;
+    if (pid < 0) return 127;
     if (pid == 0) {
         int null = open("/dev/null", O_WRONLY);
         if (null >= 0) {
             dup2(null, 1);
             dup2(null, 2);
         }
-        if (chdir(dir) != 0)
-            _exit(126);
+        if (chdir(dir) != 0) _exit(126);
         execlp(prog, prog, script, (char *)NULL);
         _exit(127);
     }
     int st;
     while (waitpid(pid, &st, 0) < 0)
-        if (errno != EINTR)
-            return 127;
+        if (errno != EINTR) return 127;
     return WIFEXITED(st) ? WEXITSTATUS(st) : 128;
 }
 
 int chaos_gp_render(const char *dir, const char *const *names, char *notice, size_t len)
 {
     const char *prog = getenv("TCPCHAOS_GNUPLOT");
-    if (!prog || !*prog)
-        prog = "gnuplot";
+    if (!prog || !*prog) prog = "gnuplot";
     for (int i = 0; names[i]; i++) {
         char script[256];
         snprintf(script, sizeof script, "%s.gp", names[i]);
         int st = run_gnuplot(prog, dir, script);
         if (st == 127) {
-            snprintf(notice, len, "%s not found: data and gnuplot scripts written, figures not rendered",
-                     prog);
+            snprintf(notice, len,
+                     "%s not found: data and gnuplot scripts written, figures not rendered", prog);
             return 0;
         }
         if (st != 0) {
-            snprintf(notice, len, "%s failed on %s (status %d): figures incomplete", prog, script, st);
+            snprintf(notice, len, "%s failed on %s (status %d): figures incomplete", prog, script,
+                     st);
             return 0;
         }
     }

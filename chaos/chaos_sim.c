@@ -23,28 +23,21 @@ void chaos_rec_free(struct chaos_rec *r)
 
 static int rec_grow(struct chaos_rec *r, size_t need)
 {
-    if (need <= r->cap)
-        return 0;
+    if (need <= r->cap) return 0;
     size_t c = r->cap ? r->cap * 2 : 1024;
     while (c < need)
         c *= 2;
     tc_time *t = realloc(r->t, c * sizeof *t);
-    if (t)
-        r->t = t;
+    if (t) r->t = t;
     int16_t *f = realloc(r->flow, c * sizeof *f);
-    if (f)
-        r->flow = f;
+    if (f) r->flow = f;
     int16_t *dd = realloc(r->dir, c * sizeof *dd);
-    if (dd)
-        r->dir = dd;
+    if (dd) r->dir = dd;
     int32_t *q = realloc(r->seqno, c * sizeof *q);
-    if (q)
-        r->seqno = q;
+    if (q) r->seqno = q;
     double *w = realloc(r->w, c * (size_t)r->nflows * sizeof *w);
-    if (w)
-        r->w = w;
-    if (!t || !f || !dd || !q || !w)
-        return -1;
+    if (w) r->w = w;
+    if (!t || !f || !dd || !q || !w) return -1;
     r->cap = c;
     return 0;
 }
@@ -52,8 +45,7 @@ static int rec_grow(struct chaos_rec *r, size_t need)
 static void on_drop(void *ctx, const struct sim *s, int d, const struct packet *p)
 {
     struct chaos_rec *r = ctx;
-    if (p->type != PKT_DATA || r->oom)
-        return;
+    if (p->type != PKT_DATA || r->oom) return;
     if (rec_grow(r, r->n + 1) != 0) {
         r->oom = 1;
         return;
@@ -77,10 +69,8 @@ void chaos_rec_attach(struct chaos_rec *r, struct sim *s)
 int chaos_rec_copy(struct chaos_rec *d, const struct chaos_rec *s)
 {
     chaos_rec_init(d, s->nflows);
-    if (s->n == 0)
-        return 0;
-    if (rec_grow(d, s->n) != 0)
-        return -1;
+    if (s->n == 0) return 0;
+    if (rec_grow(d, s->n) != 0) return -1;
     memcpy(d->t, s->t, s->n * sizeof *s->t);
     memcpy(d->flow, s->flow, s->n * sizeof *s->flow);
     memcpy(d->dir, s->dir, s->n * sizeof *s->dir);
@@ -93,8 +83,7 @@ int chaos_rec_copy(struct chaos_rec *d, const struct chaos_rec *s)
 int chaos_step(struct sim *s)
 {
     const struct event *top = sched_top(&s->sched);
-    if (s->stopped || !top)
-        return 1;
+    if (s->stopped || !top) return 1;
     return sim_run(s, top->time);
 }
 
@@ -103,20 +92,16 @@ int chaos_next_loss(struct sim *s, const struct chaos_rec *r, tc_time until)
     size_t n0 = r->n;
     for (;;) {
         const struct event *top = sched_top(&s->sched);
-        if (s->stopped || !top || top->time > until)
-            return 1;
-        if (sim_run(s, top->time))
-            return 1;
-        if (r->n > n0)
-            return 0;
+        if (s->stopped || !top || top->time > until) return 1;
+        if (sim_run(s, top->time)) return 1;
+        if (r->n > n0) return 0;
     }
 }
 
 void chaos_perturb(struct sim *s, const double *dw)
 {
     for (int f = 0; f < s->nflows; f++)
-        if (dw[f] != 0)
-            tcp_set_cwnd(s, &s->tcp[f], s->tcp[f].cwnd + dw[f]);
+        if (dw[f] != 0) tcp_set_cwnd(s, &s->tcp[f], s->tcp[f].cwnd + dw[f]);
 }
 
 double chaos_distance(const struct sim *a, const struct sim *b, double *d)
@@ -124,8 +109,7 @@ double chaos_distance(const struct sim *a, const struct sim *b, double *d)
     double sum = 0;
     for (int f = 0; f < a->nflows; f++) {
         double x = b->tcp[f].cwnd - a->tcp[f].cwnd;
-        if (d)
-            d[f] = x;
+        if (d) d[f] = x;
         sum += x * x;
     }
     return sqrt(sum);

@@ -16,8 +16,8 @@ struct worker {
     struct wrun *run;
     int idx;
     pid_t pid;
-    int cmd, res;    /* our ends: write task ids, read results; -1 when closed */
-    int64_t task;    /* outstanding task, -1: none */
+    int cmd, res; /* our ends: write task ids, read results; -1 when closed */
+    int64_t task; /* outstanding task, -1: none */
     unsigned char *buf;
     size_t n, cap;
     int eof, exited, finished, status;
@@ -43,8 +43,7 @@ int wp_out_put(struct wp_out *o, const void *p, size_t n)
         while (c < o->n + n)
             c *= 2;
         unsigned char *d = realloc(o->data, c);
-        if (!d)
-            return -1;
+        if (!d) return -1;
         o->data = d;
         o->cap = c;
     }
@@ -71,10 +70,8 @@ static int write_full(int fd, const void *p, size_t n)
     const char *c = p;
     while (n) {
         ssize_t k = write(fd, c, n);
-        if (k < 0 && errno == EINTR)
-            continue;
-        if (k <= 0)
-            return -1;
+        if (k < 0 && errno == EINTR) continue;
+        if (k <= 0) return -1;
         c += k;
         n -= (size_t)k;
     }
@@ -87,10 +84,8 @@ static ssize_t read_full(int fd, void *p, size_t n)
     size_t got = 0;
     while (got < n) {
         ssize_t k = read(fd, c + got, n - got);
-        if (k < 0 && errno == EINTR)
-            continue;
-        if (k <= 0)
-            break;
+        if (k < 0 && errno == EINTR) continue;
+        if (k <= 0) break;
         got += (size_t)k;
     }
     return (ssize_t)got;
@@ -107,8 +102,7 @@ static void child_main(int cmd, int res, wp_task_fn fn, void *ctx)
     sigprocmask(SIG_SETMASK, &none, NULL);
     for (;;) {
         uint64_t task;
-        if (read_full(cmd, &task, sizeof task) != (ssize_t)sizeof task)
-            _exit(0);
+        if (read_full(cmd, &task, sizeof task) != (ssize_t)sizeof task) _exit(0);
         struct wp_out out = {0};
         int st = fn(ctx, (size_t)task, &out);
         uint64_t hdr[3] = {task, (uint64_t)(int64_t)st, (uint64_t)out.n};
@@ -120,11 +114,9 @@ static void child_main(int cmd, int res, wp_task_fn fn, void *ctx)
 
 static void progress(struct wrun *r, int final)
 {
-    if (!r->o->progress)
-        return;
+    if (!r->o->progress) return;
     double now = wall();
-    if (!final && now - r->last < 0.2)
-        return;
+    if (!final && now - r->last < 0.2) return;
     r->last = now;
     size_t done = r->p->ndone, n = r->p->ntasks;
     int width = 30, fill = n ? (int)(width * done / n) : width;
@@ -144,15 +136,13 @@ static void stop_all(struct wrun *r)
             close(w->cmd);
             w->cmd = -1;
         }
-        if (!w->exited && w->pid > 0)
-            kill(w->pid, SIGTERM);
+        if (!w->exited && w->pid > 0) kill(w->pid, SIGTERM);
     }
 }
 
 static void assign(struct wrun *r, struct worker *w)
 {
-    if (w->cmd < 0)
-        return;
+    if (w->cmd < 0) return;
     if (r->stopping || r->next >= r->p->ntasks) {
         close(w->cmd);
         w->cmd = -1;
@@ -168,30 +158,27 @@ static void assign(struct wrun *r, struct worker *w)
 
 static void finish(struct wrun *r, struct worker *w)
 {
-    if (w->finished || !w->eof || !w->exited)
-        return;
+    if (w->finished || !w->eof || !w->exited) return;
     w->finished = 1;
     r->live--;
     if (w->task >= 0 && !r->stopping) {
-        snprintf(r->p->err, sizeof r->p->err, "worker %d (pid %ld) died during task %lld (status %d)",
-                 w->idx, (long)w->pid, (long long)w->task, w->status);
+        snprintf(r->p->err, sizeof r->p->err,
+                 "worker %d (pid %ld) died during task %lld (status %d)", w->idx, (long)w->pid,
+                 (long long)w->task, w->status);
         r->failed = 1;
         stop_all(r);
     }
-    if (r->live == 0)
-        ev_break(r->loop, EVBREAK_ALL);
+    if (r->live == 0) ev_break(r->loop, EVBREAK_ALL);
 }
 
 static void take_frames(struct wrun *r, struct worker *w)
 {
     for (;;) {
         uint64_t hdr[3];
-        if (w->n < sizeof hdr)
-            return;
+        if (w->n < sizeof hdr) return;
         memcpy(hdr, w->buf, sizeof hdr);
         size_t len = (size_t)hdr[2], whole = sizeof hdr + len;
-        if (w->n < whole)
-            return;
+        if (w->n < whole) return;
         size_t task = (size_t)hdr[0];
         if (task < r->p->ntasks && !r->p->res[task].done) {
             struct wp_result *res = &r->p->res[task];
@@ -242,10 +229,8 @@ static void on_readable(struct ev_loop *loop, ev_io *io, int revents)
             take_frames(r, w);
             continue;
         }
-        if (k < 0 && errno == EINTR)
-            continue;
-        if (k < 0 && (errno == EAGAIN || errno == EWOULDBLOCK))
-            return;
+        if (k < 0 && errno == EINTR) continue;
+        if (k < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return;
         ev_io_stop(loop, io); /* EOF (or an error): the worker is gone */
         close(w->res);
         w->res = -1;
@@ -284,8 +269,7 @@ static int spawn(struct wrun *r, int i, wp_task_fn fn, void *ctx)
 {
     struct worker *w = &r->w[i];
     int cp[2], rp[2];
-    if (pipe(cp) != 0)
-        return -1;
+    if (pipe(cp) != 0) return -1;
     if (pipe(rp) != 0) {
         close(cp[0]);
         close(cp[1]);
@@ -299,10 +283,8 @@ static int spawn(struct wrun *r, int i, wp_task_fn fn, void *ctx)
     }
     if (pid == 0) {
         for (int j = 0; j < i; j++) { /* the other workers' pipes: keep their EOFs working */
-            if (r->w[j].cmd >= 0)
-                close(r->w[j].cmd);
-            if (r->w[j].res >= 0)
-                close(r->w[j].res);
+            if (r->w[j].cmd >= 0) close(r->w[j].cmd);
+            if (r->w[j].res >= 0) close(r->w[j].res);
         }
         close(cp[1]);
         close(rp[0]);
@@ -331,11 +313,9 @@ int wp_run(struct wp *p, size_t ntasks, wp_task_fn fn, void *ctx, const struct w
     }
     struct wrun r = {.p = p, .o = o};
     r.nw = o->workers > 0 ? o->workers : wp_default_workers();
-    if ((size_t)r.nw > ntasks)
-        r.nw = ntasks ? (int)ntasks : 1;
+    if ((size_t)r.nw > ntasks) r.nw = ntasks ? (int)ntasks : 1;
     p->workers = r.nw;
-    if (ntasks == 0)
-        return WP_DONE;
+    if (ntasks == 0) return WP_DONE;
     r.loop = ev_default_loop(0);
     r.w = calloc((size_t)r.nw, sizeof *r.w);
     if (!r.loop || !r.w) {
@@ -352,8 +332,7 @@ int wp_run(struct wp *p, size_t ntasks, wp_task_fn fn, void *ctx, const struct w
     }
     int started = 0;
     for (; started < r.nw; started++)
-        if (spawn(&r, started, fn, ctx) != 0)
-            break;
+        if (spawn(&r, started, fn, ctx) != 0) break;
     if (started == 0) {
         snprintf(p->err, sizeof p->err, "cannot fork a worker: %s", strerror(errno));
         free(r.w);
@@ -387,20 +366,15 @@ int wp_run(struct wp *p, size_t ntasks, wp_task_fn fn, void *ctx, const struct w
     ev_signal_stop(r.loop, &r.sigterm);
     for (int i = 0; i < r.nw; i++) {
         struct worker *w = &r.w[i];
-        if (ev_is_active(&w->io))
-            ev_io_stop(r.loop, &w->io);
-        if (ev_is_active(&w->cw))
-            ev_child_stop(r.loop, &w->cw);
-        if (w->cmd >= 0)
-            close(w->cmd);
-        if (w->res >= 0)
-            close(w->res);
+        if (ev_is_active(&w->io)) ev_io_stop(r.loop, &w->io);
+        if (ev_is_active(&w->cw)) ev_child_stop(r.loop, &w->cw);
+        if (w->cmd >= 0) close(w->cmd);
+        if (w->res >= 0) close(w->res);
         free(w->buf);
     }
     free(r.w);
     sigaction(SIGPIPE, &oldpipe, NULL);
-    if (r.failed)
-        return WP_FAILED;
+    if (r.failed) return WP_FAILED;
     if (r.interrupted || p->ndone < ntasks) {
         if (!p->err[0])
             snprintf(p->err, sizeof p->err, "interrupted: %zu of %zu tasks finished", p->ndone,

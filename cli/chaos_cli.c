@@ -21,7 +21,9 @@ int cc_option(struct cc_common *o, int c, const char *arg)
 {
     long n;
     switch (c) {
-    case CC_OUT: o->out = arg; return 1;
+    case CC_OUT:
+        o->out = arg;
+        return 1;
     case CC_SET:
     case CC_DURATION:
         if (o->nsets == CC_MAX_SETS) {
@@ -36,13 +38,17 @@ int cc_option(struct cc_common *o, int c, const char *arg)
         }
         return 1;
     case CC_WORKERS:
-        if (cc_long(o, "workers", arg, 1, 1024, &n) != 0)
-            return -1;
+        if (cc_long(o, "workers", arg, 1, 1024, &n) != 0) return -1;
         o->workers = (int)n;
         return 1;
-    case CC_NORENDER: o->render = 0; return 1;
-    case CC_QUIET: o->quiet = 1; return 1;
-    default: return 0;
+    case CC_NORENDER:
+        o->render = 0;
+        return 1;
+    case CC_QUIET:
+        o->quiet = 1;
+        return 1;
+    default:
+        return 0;
     }
 }
 
@@ -58,8 +64,7 @@ int cc_load(struct cc_common *o, const char *file, struct scenario *sc)
 
 const char *cc_outdir(struct cc_common *o, const struct scenario *sc, char *buf, size_t len)
 {
-    if (o->out)
-        return o->out;
+    if (o->out) return o->out;
     if (mkdir("runs", 0777) != 0 && errno != EEXIST) {
         fprintf(stderr, "tcpchaos %s: cannot create runs/: %s\n", o->cmd, strerror(errno));
         return NULL;
@@ -75,8 +80,8 @@ int cc_double(const struct cc_common *o, const char *opt, const char *s, double 
     errno = 0;
     double x = strtod(s, &end);
     if (end == s || *end || errno || !isfinite(x) || x < lo || x > hi) {
-        fprintf(stderr, "tcpchaos %s: --%s: expected a number in [%g, %g], got '%s'\n", o->cmd,
-                opt, lo, hi, s);
+        fprintf(stderr, "tcpchaos %s: --%s: expected a number in [%g, %g], got '%s'\n", o->cmd, opt,
+                lo, hi, s);
         return -1;
     }
     *v = x;
@@ -111,8 +116,7 @@ int cc_write_losses(const char *path, const struct scenario *sc, const struct ch
                     size_t from, size_t to)
 {
     FILE *fp = fopen(path, "w");
-    if (!fp)
-        return -1;
+    if (!fp) return -1;
     struct tracer tr = {.sc = sc, .losses = fp};
     trace_headers(&tr);
     for (size_t i = from; i < to && i < r->n; i++) {

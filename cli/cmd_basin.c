@@ -26,8 +26,7 @@ static void usage(FILE *fp)
           "  --grid K        K points per flow, K^N perturbations (default 7)\n"
           "  --samples M     M uniform random perturbations instead of a grid\n"
           "  --seed S        seed of --samples (default 1)\n"
-          "  --halvings H    compare after every window was halved H times (default 1)\n"
-          CC_HELP
+          "  --halvings H    compare after every window was halved H times (default 1)\n" CC_HELP
           "  -h, --help      this help\n\n"
           "Outputs in DIR: basin.json, basin.csv (every perturbation), fraction.csv (converging\n"
           "fraction vs |dw|), trajectory.csv, basin.gp/.png/.svg (Fig. 8).\n"
@@ -75,8 +74,7 @@ static void perturbation(const struct bopts *o, int n, size_t i, double *dw)
 static int all_halved(const struct sim *s, const uint64_t *h0, long times)
 {
     for (int f = 0; f < s->nflows; f++)
-        if (chaos_halvings(s, f) < h0[f] + (uint64_t)times)
-            return 0;
+        if (chaos_halvings(s, f) < h0[f] + (uint64_t)times) return 0;
     return 1;
 }
 
@@ -90,8 +88,7 @@ static int task(void *ctx, size_t i, struct wp_out *out)
     const struct job *j = ctx;
     struct sim ref, twin;
     struct outcome oc = {0, 0, 0, 0};
-    if (sim_clone(&ref, j->base) != 0)
-        return -1;
+    if (sim_clone(&ref, j->base) != 0) return -1;
     if (sim_clone(&twin, j->base) != 0) {
         sim_free(&ref);
         return -1;
@@ -140,38 +137,41 @@ static int write_script(const char *dir, const struct scenario *sc, const struct
                         const double *w0)
 {
     FILE *fp = chaos_gp_begin(dir, "basin", "paper Fig. 8: the attractive cell of the base point");
-    if (!fp)
-        return -1;
+    if (!fp) return -1;
     int n = sc->nflows;
     double r = o->radius * 1.1;
     fprintf(fp, "set title \"perturbations that follow the reference after all windows halved\"\n");
     /* perturbed point = w0 + dw; columns of basin.csv: 1 task, 2.. dw, then norm, linf, conv */
     int cc = 2 + n + 2;
     if (n >= 3) {
-        fprintf(fp, "set xlabel \"w1\"\nset ylabel \"w2\"\nset zlabel \"w3\"\nset view 60,30\n"
-                    "set xrange [%.17g:%.17g]\nset yrange [%.17g:%.17g]\nset zrange [%.17g:%.17g]\n"
-                    "set key top left\n",
+        fprintf(fp,
+                "set xlabel \"w1\"\nset ylabel \"w2\"\nset zlabel \"w3\"\nset view 60,30\n"
+                "set xrange [%.17g:%.17g]\nset yrange [%.17g:%.17g]\nset zrange [%.17g:%.17g]\n"
+                "set key top left\n",
                 w0[0] - r, w0[0] + r, w0[1] - r, w0[1] + r, w0[2] - r, w0[2] + r);
-        fprintf(fp, "splot \"basin.csv\" skip 1 using (column(%d)==0 ? %.17g+$2 : 1/0):(%.17g+$3):"
-                    "(%.17g+$4) with points pt 6 ps 0.4 lc rgb \"#bbbbbb\" title \"diverges\", "
-                    "\"basin.csv\" skip 1 using (column(%d)==1 ? %.17g+$2 : 1/0):(%.17g+$3):"
-                    "(%.17g+$4) with points pt 7 ps 0.7 lc rgb \"#cc0000\" title \"basin of "
-                    "attraction\", \"trajectory.csv\" skip 1 using 2:3:4 with linespoints pt 7 "
-                    "ps 0.3 lw 2 lc rgb \"#00aa00\" title \"trajectory\"\n",
+        fprintf(fp,
+                "splot \"basin.csv\" skip 1 using (column(%d)==0 ? %.17g+$2 : 1/0):(%.17g+$3):"
+                "(%.17g+$4) with points pt 6 ps 0.4 lc rgb \"#bbbbbb\" title \"diverges\", "
+                "\"basin.csv\" skip 1 using (column(%d)==1 ? %.17g+$2 : 1/0):(%.17g+$3):"
+                "(%.17g+$4) with points pt 7 ps 0.7 lc rgb \"#cc0000\" title \"basin of "
+                "attraction\", \"trajectory.csv\" skip 1 using 2:3:4 with linespoints pt 7 "
+                "ps 0.3 lw 2 lc rgb \"#00aa00\" title \"trajectory\"\n",
                 cc, w0[0], w0[1], w0[2], cc, w0[0], w0[1], w0[2]);
     } else {
         int y = n >= 2 ? 3 : 2;
         double w1 = n >= 2 ? w0[1] : 0;
-        fprintf(fp, "set xlabel \"w1\"\nset ylabel \"%s\"\nset xrange [%.17g:%.17g]\n"
-                    "set yrange [%.17g:%.17g]\nset key top left\n",
+        fprintf(fp,
+                "set xlabel \"w1\"\nset ylabel \"%s\"\nset xrange [%.17g:%.17g]\n"
+                "set yrange [%.17g:%.17g]\nset key top left\n",
                 n >= 2 ? "w2" : "w1", w0[0] - r, w0[0] + r, (n >= 2 ? w1 : w0[0]) - r,
                 (n >= 2 ? w1 : w0[0]) + r);
-        fprintf(fp, "plot \"basin.csv\" skip 1 using (column(%d)==0 ? %.17g+$2 : 1/0):(%.17g+$%d) "
-                    "with points pt 6 ps 0.4 lc rgb \"#bbbbbb\" title \"diverges\", \"basin.csv\" "
-                    "skip 1 using (column(%d)==1 ? %.17g+$2 : 1/0):(%.17g+$%d) with points pt 7 "
-                    "ps 0.7 lc rgb \"#cc0000\" title \"basin of attraction\", \"trajectory.csv\" "
-                    "skip 1 using 2:%d with linespoints pt 7 ps 0.3 lw 2 lc rgb \"#00aa00\" "
-                    "title \"trajectory\"\n",
+        fprintf(fp,
+                "plot \"basin.csv\" skip 1 using (column(%d)==0 ? %.17g+$2 : 1/0):(%.17g+$%d) "
+                "with points pt 6 ps 0.4 lc rgb \"#bbbbbb\" title \"diverges\", \"basin.csv\" "
+                "skip 1 using (column(%d)==1 ? %.17g+$2 : 1/0):(%.17g+$%d) with points pt 7 "
+                "ps 0.7 lc rgb \"#cc0000\" title \"basin of attraction\", \"trajectory.csv\" "
+                "skip 1 using 2:%d with linespoints pt 7 ps 0.3 lw 2 lc rgb \"#00aa00\" "
+                "title \"trajectory\"\n",
                 cc, w0[0], n >= 2 ? w1 : w0[0], y, cc, w0[0], n >= 2 ? w1 : w0[0], y, y);
     }
     return chaos_gp_end(fp);
@@ -196,8 +196,7 @@ static void on_cwnd(void *ctx, const struct sim *s, int f)
 static int write_trajectory(const char *path, const struct sim *base, tc_time until)
 {
     FILE *fp = fopen(path, "w");
-    if (!fp)
-        return -1;
+    if (!fp) return -1;
     fprintf(fp, "time");
     for (int f = 0; f < base->nflows; f++)
         fprintf(fp, ",w%d", f + 1);
@@ -220,12 +219,15 @@ static int write_trajectory(const char *path, const struct sim *base, tc_time un
 
 int cmd_basin(int argc, char **argv)
 {
-    static const struct option opts[] = {
-        {"at", required_argument, 0, 'a'},       {"radius", required_argument, 0, 'r'},
-        {"grid", required_argument, 0, 'g'},     {"samples", required_argument, 0, 'm'},
-        {"seed", required_argument, 0, 'S'},     {"halvings", required_argument, 0, 'H'},
-        {"help", no_argument, 0, 'h'},           CC_LONGOPTS,
-        {0, 0, 0, 0}};
+    static const struct option opts[] = {{"at", required_argument, 0, 'a'},
+                                         {"radius", required_argument, 0, 'r'},
+                                         {"grid", required_argument, 0, 'g'},
+                                         {"samples", required_argument, 0, 'm'},
+                                         {"seed", required_argument, 0, 'S'},
+                                         {"halvings", required_argument, 0, 'H'},
+                                         {"help", no_argument, 0, 'h'},
+                                         CC_LONGOPTS,
+                                         {0, 0, 0, 0}};
     struct cc_common cc;
     cc_init(&cc, "basin");
     struct bopts o = {120 * TC_S, 0.002, 7, 0, 1, 1};
@@ -234,23 +236,36 @@ int cmd_basin(int argc, char **argv)
     optind = 1;
     while ((c = getopt_long(argc, argv, "o:qh", opts, NULL)) != -1) {
         int r = cc_option(&cc, c, optarg);
-        if (r < 0)
-            return EXIT_BADINPUT;
-        if (r > 0)
-            continue;
+        if (r < 0) return EXIT_BADINPUT;
+        if (r > 0) continue;
         int bad = 0;
         switch (c) {
-        case 'a': bad = cc_time(&cc, "at", optarg, &o.at); break;
-        case 'r': bad = cc_double(&cc, "radius", optarg, 0, 1e6, &o.radius); break;
-        case 'g': bad = cc_long(&cc, "grid", optarg, 1, 1000000, &o.grid), have_grid = 1; break;
-        case 'm': bad = cc_long(&cc, "samples", optarg, 1, 100000000, &o.samples); break;
-        case 'S': bad = cc_long(&cc, "seed", optarg, 0, 1L << 62, &seed); break;
-        case 'H': bad = cc_long(&cc, "halvings", optarg, 1, 1000, &o.halvings); break;
-        case 'h': usage(stdout); return EXIT_OK;
-        default: usage(stderr); return EXIT_BADINPUT;
-        }
-        if (bad)
+        case 'a':
+            bad = cc_time(&cc, "at", optarg, &o.at);
+            break;
+        case 'r':
+            bad = cc_double(&cc, "radius", optarg, 0, 1e6, &o.radius);
+            break;
+        case 'g':
+            bad = cc_long(&cc, "grid", optarg, 1, 1000000, &o.grid), have_grid = 1;
+            break;
+        case 'm':
+            bad = cc_long(&cc, "samples", optarg, 1, 100000000, &o.samples);
+            break;
+        case 'S':
+            bad = cc_long(&cc, "seed", optarg, 0, 1L << 62, &seed);
+            break;
+        case 'H':
+            bad = cc_long(&cc, "halvings", optarg, 1, 1000, &o.halvings);
+            break;
+        case 'h':
+            usage(stdout);
+            return EXIT_OK;
+        default:
+            usage(stderr);
             return EXIT_BADINPUT;
+        }
+        if (bad) return EXIT_BADINPUT;
     }
     if (optind != argc - 1) {
         usage(stderr);
@@ -263,8 +278,7 @@ int cmd_basin(int argc, char **argv)
     o.seed = (uint64_t)seed;
     static struct scenario sc;
     int rc = cc_load(&cc, argv[optind], &sc);
-    if (rc)
-        return rc;
+    if (rc) return rc;
     if (o.at >= sc.duration) {
         fprintf(stderr, "tcpchaos basin: --at %g s is not before the end of the run (%g s)\n",
                 tc_to_s(o.at), tc_to_s(sc.duration));
@@ -272,15 +286,15 @@ int cmd_basin(int argc, char **argv)
     }
     double ntasks_d = o.samples ? (double)o.samples : pow((double)o.grid, sc.nflows);
     if (ntasks_d > 1e8) {
-        fprintf(stderr, "tcpchaos basin: --grid %ld with %d flows is %.3g perturbations (max 1e8)\n",
+        fprintf(stderr,
+                "tcpchaos basin: --grid %ld with %d flows is %.3g perturbations (max 1e8)\n",
                 o.grid, sc.nflows, ntasks_d);
         return EXIT_BADINPUT;
     }
     size_t ntasks = (size_t)ntasks_d;
     char dbuf[512];
     const char *dir = cc_outdir(&cc, &sc, dbuf, sizeof dbuf);
-    if (!dir)
-        return EXIT_FAIL;
+    if (!dir) return EXIT_FAIL;
     struct sim base;
     if (sim_init(&base, &sc) != 0) {
         fprintf(stderr, "tcpchaos basin: out of memory\n");
@@ -321,8 +335,7 @@ int cmd_basin(int argc, char **argv)
         fprintf(fp, ",norm,linf,converged,t_compare,dist_at_compare\n");
         for (size_t i = 0; i < ntasks; i++) {
             const struct wp_result *res = &pool.res[i];
-            if (!res->done || res->status != 0 || res->n != sizeof(struct outcome))
-                continue;
+            if (!res->done || res->status != 0 || res->n != sizeof(struct outcome)) continue;
             struct outcome oc;
             memcpy(&oc, res->data, sizeof oc);
             double dw[SC_MAX_FLOWS], nrm = 0, inf = 0;
@@ -338,8 +351,7 @@ int cmd_basin(int argc, char **argv)
                     oc.dist);
             ndone++;
             nended += oc.ended;
-            if (oc.ended)
-                continue;
+            if (oc.ended) continue;
             int b = rmax > 0 ? (int)(nrm / rmax * NBINS) : 0;
             b = b >= NBINS ? NBINS - 1 : b;
             bin_n[b]++;
@@ -370,13 +382,13 @@ int cmd_basin(int argc, char **argv)
     char notice[256] = "figures not rendered (--no-render)";
     int rendered = 0;
     static const char *const figs[] = {"basin", NULL};
-    if (!bad && cc.render)
-        rendered = chaos_gp_render(od.tmp, figs, notice, sizeof notice);
+    if (!bad && cc.render) rendered = chaos_gp_render(od.tmp, figs, notice, sizeof notice);
     int complete = prc == WP_DONE;
     FILE *fj = fopen(outdir_path(&od, "basin.json", path, sizeof path), "w");
     bad |= !fj;
     if (fj) {
-        fprintf(fj, "{\n  \"program\": \"tcpchaos\", \"version\": \"%s\", \"command\": \"basin\",\n",
+        fprintf(fj,
+                "{\n  \"program\": \"tcpchaos\", \"version\": \"%s\", \"command\": \"basin\",\n",
                 TCPCHAOS_VERSION);
         fprintf(fj, "  \"scenario\": {\"name\": \"%s\", \"hash\": \"fnv1a64:%016llx\"},\n", sc.name,
                 (unsigned long long)sc.hash);
@@ -385,12 +397,14 @@ int cmd_basin(int argc, char **argv)
             fprintf(fj, "%s%.17g", f ? ", " : "", w0[f]);
         fprintf(fj, "], \"radius\": %.17g, ", o.radius);
         if (o.samples)
-            fprintf(fj, "\"samples\": %ld, \"seed\": %llu, ", o.samples, (unsigned long long)o.seed);
+            fprintf(fj, "\"samples\": %ld, \"seed\": %llu, ", o.samples,
+                    (unsigned long long)o.seed);
         else
             fprintf(fj, "\"grid\": %ld, ", o.grid);
         fprintf(fj, "\"halvings\": %ld,\n", o.halvings);
-        fprintf(fj, "  \"perturbations\": %zu, \"done\": %ld, \"converged\": %ld, \"run_ended\": %ld, "
-                    "\"fraction\": ",
+        fprintf(fj,
+                "  \"perturbations\": %zu, \"done\": %ld, \"converged\": %ld, \"run_ended\": %ld, "
+                "\"fraction\": ",
                 ntasks, ndone, nconv, nended);
         cc_json_num(fj, ndone - nended > 0 ? (double)nconv / (double)(ndone - nended) : NAN);
         fprintf(fj, ",\n  \"largest_converging\": {\"norm\": ");
@@ -414,8 +428,7 @@ int cmd_basin(int argc, char **argv)
         outdir_abort(&od);
         return EXIT_FAIL;
     }
-    if (!rendered && cc.render)
-        fprintf(stderr, "tcpchaos basin: %s\n", notice);
+    if (!rendered && cc.render) fprintf(stderr, "tcpchaos basin: %s\n", notice);
     if (!cc.quiet) {
         printf("%s: %ld of %ld perturbations (|dw|inf <= %g) converge after every window was "
                "halved %ld time(s)\n",

@@ -45,14 +45,16 @@ static int parse_flows(const struct cc_common *cc, const char *s, int nflows, do
     snprintf(buf, sizeof buf, "%s", s);
     for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
         long f;
-        if (cc_long(cc, "flows", tok, 1, nflows, &f) != 0)
-            return -1;
+        if (cc_long(cc, "flows", tok, 1, nflows, &f) != 0) return -1;
         dw[f - 1] = delta;
     }
     return 0;
 }
 
-static void put_time(FILE *fp, tc_time t) { fprintf(fp, "%.9f", tc_to_s(t)); }
+static void put_time(FILE *fp, tc_time t)
+{
+    fprintf(fp, "%.9f", tc_to_s(t));
+}
 
 /* First index where the loss streams differ (time, flow or seqno), or -1. */
 static long first_difference(const struct chaos_rec *a, const struct chaos_rec *b)
@@ -68,40 +70,43 @@ static int scripts(const char *dir, const struct scenario *sc, const struct bopt
                    double t_depart, double t_first)
 {
     FILE *fp = chaos_gp_begin(dir, "butterfly", "paper Fig. 2b: reference and perturbed windows");
-    if (!fp)
-        return -1;
+    if (!fp) return -1;
     int n = sc->nflows;
-    fprintf(fp, "set title \"butterfly effect: +%g packets at t = %g s\"\nset xlabel \"time (s)\"\n"
-                "set ylabel \"cwnd (packets)\"\nset key top left\n"
-                "set arrow 1 from %g, graph 0 to %g, graph 1 nohead lc rgb \"#000000\" dt 2\n"
-                "set label 1 \"perturbation\" at %g, graph 0.97 left offset 0.5,0\n",
+    fprintf(fp,
+            "set title \"butterfly effect: +%g packets at t = %g s\"\nset xlabel \"time (s)\"\n"
+            "set ylabel \"cwnd (packets)\"\nset key top left\n"
+            "set arrow 1 from %g, graph 0 to %g, graph 1 nohead lc rgb \"#000000\" dt 2\n"
+            "set label 1 \"perturbation\" at %g, graph 0.97 left offset 0.5,0\n",
             o->delta, tc_to_s(o->at), tc_to_s(o->at), tc_to_s(o->at), tc_to_s(o->at));
     fprintf(fp, "plot ");
     for (int f = 0; f < n; f++)
-        fprintf(fp, "%s\"trajectories.csv\" skip 1 using 1:%d with lines lw 1.5 lc %d title \"%s\", "
-                    "\"trajectories.csv\" skip 1 using 1:%d with lines lw 1 dt 2 lc %d title \"%s "
-                    "(perturbed)\"",
-                f ? ", " : "", 2 + f, f + 1, sc->flows[f].name, 2 + n + f, f + 1, sc->flows[f].name);
+        fprintf(fp,
+                "%s\"trajectories.csv\" skip 1 using 1:%d with lines lw 1.5 lc %d title \"%s\", "
+                "\"trajectories.csv\" skip 1 using 1:%d with lines lw 1 dt 2 lc %d title \"%s "
+                "(perturbed)\"",
+                f ? ", " : "", 2 + f, f + 1, sc->flows[f].name, 2 + n + f, f + 1,
+                sc->flows[f].name);
     fputc('\n', fp);
-    if (chaos_gp_end(fp) != 0)
-        return -1;
+    if (chaos_gp_end(fp) != 0) return -1;
     fp = chaos_gp_begin(dir, "divergence", "distance of the twins' windows, log scale");
-    if (!fp)
-        return -1;
+    if (!fp) return -1;
     fprintf(fp, "set title \"|dw(t)| between the twins\"\nset xlabel \"time (s)\"\n"
                 "set ylabel \"|dw| (packets)\"\nset logscale y\nset key bottom right\n");
     if (isfinite(t_first))
-        fprintf(fp, "set arrow 1 from %.9g, graph 0 to %.9g, graph 1 nohead lc rgb \"#cc0000\" dt 2\n"
-                    "set label 1 \"first differing loss\" at %.9g, graph 0.05 left offset 0.5,0\n",
+        fprintf(fp,
+                "set arrow 1 from %.9g, graph 0 to %.9g, graph 1 nohead lc rgb \"#cc0000\" dt 2\n"
+                "set label 1 \"first differing loss\" at %.9g, graph 0.05 left offset 0.5,0\n",
                 t_first, t_first, t_first);
     if (isfinite(t_depart))
-        fprintf(fp, "set arrow 2 from %.9g, graph 0 to %.9g, graph 1 nohead lc rgb \"#0000cc\" dt 2\n"
-                    "set label 2 \"%s departs\" at %.9g, graph 0.12 left offset 0.5,0\n",
+        fprintf(fp,
+                "set arrow 2 from %.9g, graph 0 to %.9g, graph 1 nohead lc rgb \"#0000cc\" dt 2\n"
+                "set label 2 \"%s departs\" at %.9g, graph 0.12 left offset 0.5,0\n",
                 t_depart, t_depart, sc->flows[dom].name, t_depart);
     fprintf(fp, "plot \"divergence.csv\" skip 1 using 1:($2 > 0 ? $2 : 1/0) with lines lw 1.5 "
                 "title \"|dw|\"");
-    fprintf(fp, ", \"divergence.csv\" skip 1 using 1:(abs(column(%d)) > 0 ? abs(column(%d)) : 1/0) "
-                "with lines lw 1 title \"|dw_%d| (dominant)\"\n",
+    fprintf(fp,
+            ", \"divergence.csv\" skip 1 using 1:(abs(column(%d)) > 0 ? abs(column(%d)) : 1/0) "
+            "with lines lw 1 title \"|dw_%d| (dominant)\"\n",
             3 + dom, 3 + dom, dom + 1);
     return chaos_gp_end(fp);
 }
@@ -112,8 +117,7 @@ static int experiment(const struct scenario *sc, const struct bopts *o, struct c
     struct sim ref, twin;
     struct chaos_rec rr, rt;
     int n = sc->nflows, rc = EXIT_FAIL, have_twin = 0;
-    if (sim_init(&ref, sc) != 0)
-        return EXIT_FAIL;
+    if (sim_init(&ref, sc) != 0) return EXIT_FAIL;
     chaos_rec_init(&rr, n);
     chaos_rec_init(&rt, n);
     chaos_rec_attach(&rr, &ref);
@@ -125,8 +129,7 @@ static int experiment(const struct scenario *sc, const struct bopts *o, struct c
     char path[4200];
     FILE *ft = fopen(outdir_path(&od, "trajectories.csv", path, sizeof path), "w");
     FILE *fd = fopen(outdir_path(&od, "divergence.csv", path, sizeof path), "w");
-    if (!ft || !fd)
-        goto fail;
+    if (!ft || !fd) goto fail;
     fprintf(ft, "time");
     for (int f = 0; f < n; f++)
         fprintf(ft, ",w%d_ref", f + 1);
@@ -149,8 +152,7 @@ static int experiment(const struct scenario *sc, const struct bopts *o, struct c
         goto fail;
     }
     for (tc_time t = 0;; t += o->dt) {
-        if (t > o->until)
-            t = o->until;
+        if (t > o->until) t = o->until;
         int at_or_after = t >= o->at;
         if (!have_twin && t >= o->at) {
             sim_run(&ref, o->at);
@@ -164,8 +166,7 @@ static int experiment(const struct scenario *sc, const struct bopts *o, struct c
             chaos_perturb(&twin, o->dw);
         }
         sim_run(&ref, t);
-        if (have_twin)
-            sim_run(&twin, t);
+        if (have_twin) sim_run(&twin, t);
         const struct sim *tw = have_twin ? &twin : &ref;
         put_time(ft, t);
         for (int f = 0; f < n; f++)
@@ -187,13 +188,11 @@ static int experiment(const struct scenario *sc, const struct bopts *o, struct c
             ts[k++] = t;
             nmean++;
         }
-        if (t >= o->until)
-            break;
+        if (t >= o->until) break;
     }
     int dom = 0;
     for (int f = 1; f < n; f++)
-        if (mean[f] > mean[dom])
-            dom = f;
+        if (mean[f] > mean[dom]) dom = f;
     double t_depart = NAN;
     for (size_t i = 0; i < k; i++)
         if (adw[i * (size_t)n + (size_t)dom] > o->depart) {
@@ -221,12 +220,11 @@ static int experiment(const struct scenario *sc, const struct bopts *o, struct c
     char notice[256] = "figures not rendered (--no-render)";
     int rendered = 0;
     static const char *const figs[] = {"butterfly", "divergence", NULL};
-    if (!bad && cc->render)
-        rendered = chaos_gp_render(od.tmp, figs, notice, sizeof notice);
+    if (!bad && cc->render) rendered = chaos_gp_render(od.tmp, figs, notice, sizeof notice);
     FILE *fj = fopen(outdir_path(&od, "butterfly.json", path, sizeof path), "w");
-    if (!fj)
-        goto fail;
-    fprintf(fj, "{\n  \"program\": \"tcpchaos\", \"version\": \"%s\", \"command\": \"butterfly\",\n",
+    if (!fj) goto fail;
+    fprintf(fj,
+            "{\n  \"program\": \"tcpchaos\", \"version\": \"%s\", \"command\": \"butterfly\",\n",
             TCPCHAOS_VERSION);
     fprintf(fj, "  \"scenario\": {\"name\": \"%s\", \"hash\": \"fnv1a64:%016llx\"},\n", sc->name,
             (unsigned long long)sc->hash);
@@ -234,12 +232,12 @@ static int experiment(const struct scenario *sc, const struct bopts *o, struct c
             tc_to_s(o->at), tc_to_s(o->until), tc_to_s(o->dt), o->delta);
     fprintf(fj, "  \"perturbed_flows\": [");
     for (int f = 0, c = 0; f < n; f++)
-        if (o->dw[f] != 0 || o->delta == 0)
-            fprintf(fj, "%s%d", c++ ? ", " : "", f + 1);
+        if (o->dw[f] != 0 || o->delta == 0) fprintf(fj, "%s%d", c++ ? ", " : "", f + 1);
     fprintf(fj, "],\n  \"losses_before_perturbation\": %zu,\n", nbefore);
     fprintf(fj, "  \"losses\": {\"reference\": %zu, \"twin\": %zu},\n", rr.n, rt.n);
     if (first >= 0) {
-        fprintf(fj, "  \"first_differing_loss\": {\"index\": %ld, \"event\": %ld, ", first, first + 1);
+        fprintf(fj, "  \"first_differing_loss\": {\"index\": %ld, \"event\": %ld, ", first,
+                first + 1);
         if ((size_t)first < rr.n)
             fprintf(fj, "\"reference\": {\"time_s\": %.9f, \"flow\": %d, \"seqno\": %d}, ",
                     tc_to_s(rr.t[first]), rr.flow[first] + 1, rr.seqno[first]);
@@ -263,10 +261,8 @@ static int experiment(const struct scenario *sc, const struct bopts *o, struct c
             rendered ? "true" : "false", rendered ? "" : notice);
     bad |= ferror(fj) != 0;
     bad |= fclose(fj) != 0;
-    if (bad || outdir_commit(&od) != 0)
-        goto fail;
-    if (!rendered && cc->render)
-        fprintf(stderr, "tcpchaos butterfly: %s\n", notice);
+    if (bad || outdir_commit(&od) != 0) goto fail;
+    if (!rendered && cc->render) fprintf(stderr, "tcpchaos butterfly: %s\n", notice);
     if (!cc->quiet) {
         printf("%s: +%g at t = %g s, followed to %g s\n", sc->name, o->delta, tc_to_s(o->at),
                tc_to_s(o->until));
@@ -287,15 +283,12 @@ static int experiment(const struct scenario *sc, const struct bopts *o, struct c
     rc = EXIT_OK;
     goto out;
 fail:
-    if (ft)
-        fclose(ft);
-    if (fd)
-        fclose(fd);
+    if (ft) fclose(ft);
+    if (fd) fclose(fd);
     fprintf(stderr, "tcpchaos butterfly: writing %s failed\n", dir);
     outdir_abort(&od);
 out:
-    if (have_twin)
-        sim_free(&twin);
+    if (have_twin) sim_free(&twin);
     sim_free(&ref);
     chaos_rec_free(&rr);
     chaos_rec_free(&rt);
@@ -304,52 +297,54 @@ out:
 
 int cmd_butterfly(int argc, char **argv)
 {
-    static const struct option opts[] = {
-        {"at", required_argument, 0, 'a'},     {"delta", required_argument, 0, 'D'},
-        {"until", required_argument, 0, 'u'},  {"flows", required_argument, 0, 'f'},
-        {"dt", required_argument, 0, 't'},     {"depart", required_argument, 0, 'x'},
-        {"help", no_argument, 0, 'h'},         CC_LONGOPTS,
-        {0, 0, 0, 0}};
+    static const struct option opts[] = {{"at", required_argument, 0, 'a'},
+                                         {"delta", required_argument, 0, 'D'},
+                                         {"until", required_argument, 0, 'u'},
+                                         {"flows", required_argument, 0, 'f'},
+                                         {"dt", required_argument, 0, 't'},
+                                         {"depart", required_argument, 0, 'x'},
+                                         {"help", no_argument, 0, 'h'},
+                                         CC_LONGOPTS,
+                                         {0, 0, 0, 0}};
     struct cc_common cc;
     cc_init(&cc, "butterfly");
-    struct bopts o = {.at = 120 * TC_S, .until = 400 * TC_S, .dt = TC_S / 10, .delta = 0.01,
-                      .depart = 1.0};
+    struct bopts o = {
+        .at = 120 * TC_S, .until = 400 * TC_S, .dt = TC_S / 10, .delta = 0.01, .depart = 1.0};
     const char *flows = NULL;
     int c;
     optind = 1;
     while ((c = getopt_long(argc, argv, "o:qh", opts, NULL)) != -1) {
         int r = cc_option(&cc, c, optarg);
-        if (r < 0)
-            return EXIT_BADINPUT;
-        if (r > 0)
-            continue;
+        if (r < 0) return EXIT_BADINPUT;
+        if (r > 0) continue;
         switch (c) {
         case 'a':
-            if (cc_time(&cc, "at", optarg, &o.at))
-                return EXIT_BADINPUT;
+            if (cc_time(&cc, "at", optarg, &o.at)) return EXIT_BADINPUT;
             break;
         case 'u':
-            if (cc_time(&cc, "until", optarg, &o.until))
-                return EXIT_BADINPUT;
+            if (cc_time(&cc, "until", optarg, &o.until)) return EXIT_BADINPUT;
             break;
         case 't':
             if (cc_time(&cc, "dt", optarg, &o.dt) || o.dt <= 0) {
-                if (o.dt <= 0)
-                    fprintf(stderr, "tcpchaos butterfly: --dt: must be positive\n");
+                if (o.dt <= 0) fprintf(stderr, "tcpchaos butterfly: --dt: must be positive\n");
                 return EXIT_BADINPUT;
             }
             break;
         case 'D':
-            if (cc_double(&cc, "delta", optarg, -1e6, 1e6, &o.delta))
-                return EXIT_BADINPUT;
+            if (cc_double(&cc, "delta", optarg, -1e6, 1e6, &o.delta)) return EXIT_BADINPUT;
             break;
         case 'x':
-            if (cc_double(&cc, "depart", optarg, 0, 1e9, &o.depart))
-                return EXIT_BADINPUT;
+            if (cc_double(&cc, "depart", optarg, 0, 1e9, &o.depart)) return EXIT_BADINPUT;
             break;
-        case 'f': flows = optarg; break;
-        case 'h': usage(stdout); return EXIT_OK;
-        default: usage(stderr); return EXIT_BADINPUT;
+        case 'f':
+            flows = optarg;
+            break;
+        case 'h':
+            usage(stdout);
+            return EXIT_OK;
+        default:
+            usage(stderr);
+            return EXIT_BADINPUT;
         }
     }
     if (optind != argc - 1) {
@@ -358,10 +353,8 @@ int cmd_butterfly(int argc, char **argv)
     }
     static struct scenario sc;
     int rc = cc_load(&cc, argv[optind], &sc);
-    if (rc)
-        return rc;
-    if (o.until > sc.duration)
-        o.until = sc.duration;
+    if (rc) return rc;
+    if (o.until > sc.duration) o.until = sc.duration;
     if (o.at >= o.until) {
         fprintf(stderr, "tcpchaos butterfly: --at %g s must be before --until/the end, %g s\n",
                 tc_to_s(o.at), tc_to_s(o.until));
@@ -372,8 +365,7 @@ int cmd_butterfly(int argc, char **argv)
         return EXIT_BADINPUT;
     }
     if (flows) {
-        if (parse_flows(&cc, flows, sc.nflows, o.delta, o.dw) != 0)
-            return EXIT_BADINPUT;
+        if (parse_flows(&cc, flows, sc.nflows, o.delta, o.dw) != 0) return EXIT_BADINPUT;
     } else {
         for (int f = 0; f < sc.nflows; f++)
             o.dw[f] = o.delta;

@@ -26,9 +26,8 @@ static void usage(FILE *fp)
           "  --spacing S     between base points, s (default 90)\n"
           "  --delta D       |dw0|, packets, spread equally over the flows (default 0.01)\n"
           "  --horizon K     follow at most K loss events (default 60)\n"
-          "  --saturate X    |dw| at which growth stops being measured, packets (default 10)\n"
-          CC_HELP
-          "  -h, --help      this help\n\n"
+          "  --saturate X    |dw| at which growth stops being measured, packets (default "
+          "10)\n" CC_HELP "  -h, --help      this help\n\n"
           "Outputs in DIR: lyapunov.json, lyapunov.csv (mean ln(|dw_k|/|dw0|) per loss event k),\n"
           "bases.csv, losses.csv (reference), analysis/ (K1), lyapunov.gp/.png/.svg.\n"
           "Exit status: 0 done, 1 failure, 2 bad input, 130 interrupted (partial, marked).\n",
@@ -54,8 +53,7 @@ static int task(void *ctx, size_t i, struct wp_out *out)
     const struct lopts *o = j->o;
     struct sim ref, twin;
     struct chaos_rec rr, rt;
-    if (sim_clone(&ref, &j->base[i]) != 0)
-        return -1;
+    if (sim_clone(&ref, &j->base[i]) != 0) return -1;
     if (sim_clone(&twin, &j->base[i]) != 0) {
         sim_free(&ref);
         return -1;
@@ -65,8 +63,7 @@ static int task(void *ctx, size_t i, struct wp_out *out)
     chaos_rec_attach(&rr, &ref);
     chaos_rec_attach(&rt, &twin);
     double dw[SC_MAX_FLOWS], *d = malloc(((size_t)o->horizon + 1) * sizeof *d);
-    if (!d)
-        return -1;
+    if (!d) return -1;
     for (int f = 0; f < ref.nflows; f++)
         dw[f] = o->delta / sqrt((double)ref.nflows);
     chaos_perturb(&twin, dw);
@@ -75,14 +72,12 @@ static int task(void *ctx, size_t i, struct wp_out *out)
         d[k] = -1;
     size_t n0 = rr.n;
     while (rr.n - n0 < (size_t)o->horizon) {
-        if (chaos_next_loss(&ref, &rr, TC_NEVER))
-            break;
+        if (chaos_next_loss(&ref, &rr, TC_NEVER)) break;
         sim_run(&twin, ref.now);
         double x = chaos_distance(&ref, &twin, NULL);
         for (size_t k = rr.n - n0; k >= 1 && k <= (size_t)o->horizon && d[k] < 0; k--)
             d[k] = x; /* several losses in one instant share its distance */
-        if (x >= o->sat)
-            break;
+        if (x >= o->sat) break;
     }
     int bad = wp_out_put(out, d, ((size_t)o->horizon + 1) * sizeof *d);
     free(d);
@@ -126,14 +121,15 @@ static struct base_stat base_exponent(const double *d, const struct lopts *o)
 static int write_script(const char *dir, double lam, double K1)
 {
     FILE *fp = chaos_gp_begin(dir, "lyapunov", "growth of |dw| per loss event, and K1");
-    if (!fp)
-        return -1;
-    fprintf(fp, "set title \"mean ln(|dw_k|/|dw_0|) over base points\"\nset xlabel \"loss events k\"\n"
-                "set ylabel \"<ln(|dw_k|/|dw_0|)>\"\nset key top left\n");
+    if (!fp) return -1;
+    fprintf(fp,
+            "set title \"mean ln(|dw_k|/|dw_0|) over base points\"\nset xlabel \"loss events k\"\n"
+            "set ylabel \"<ln(|dw_k|/|dw_0|)>\"\nset key top left\n");
     fprintf(fp, "plot \"lyapunov.csv\" skip 1 using 1:2:3 with yerrorbars pt 7 ps 0.6 title "
                 "\"measured (unsaturated base points)\"");
     if (isfinite(lam))
-        fprintf(fp, ", %.10g * x with lines lw 1.5 title \"<lambda> k, <lambda> = %.3f\"", lam, lam);
+        fprintf(fp, ", %.10g * x with lines lw 1.5 title \"<lambda> k, <lambda> = %.3f\"", lam,
+                lam);
     if (isfinite(K1))
         fprintf(fp, ", %.10g * x with lines lw 1.5 dt 2 title \"K1 k, K1 = %.3f\"", K1, K1);
     fputc('\n', fp);
@@ -142,12 +138,15 @@ static int write_script(const char *dir, double lam, double K1)
 
 int cmd_lyapunov(int argc, char **argv)
 {
-    static const struct option opts[] = {
-        {"bases", required_argument, 0, 'm'},   {"skip", required_argument, 0, 's'},
-        {"spacing", required_argument, 0, 'p'}, {"delta", required_argument, 0, 'D'},
-        {"horizon", required_argument, 0, 'k'}, {"saturate", required_argument, 0, 'x'},
-        {"help", no_argument, 0, 'h'},          CC_LONGOPTS,
-        {0, 0, 0, 0}};
+    static const struct option opts[] = {{"bases", required_argument, 0, 'm'},
+                                         {"skip", required_argument, 0, 's'},
+                                         {"spacing", required_argument, 0, 'p'},
+                                         {"delta", required_argument, 0, 'D'},
+                                         {"horizon", required_argument, 0, 'k'},
+                                         {"saturate", required_argument, 0, 'x'},
+                                         {"help", no_argument, 0, 'h'},
+                                         CC_LONGOPTS,
+                                         {0, 0, 0, 0}};
     struct cc_common cc;
     cc_init(&cc, "lyapunov");
     struct lopts o = {200, 60, 500 * TC_S, 90 * TC_S, 0.01, 10};
@@ -155,15 +154,19 @@ int cmd_lyapunov(int argc, char **argv)
     optind = 1;
     while ((c = getopt_long(argc, argv, "o:qh", opts, NULL)) != -1) {
         int r = cc_option(&cc, c, optarg);
-        if (r < 0)
-            return EXIT_BADINPUT;
-        if (r > 0)
-            continue;
+        if (r < 0) return EXIT_BADINPUT;
+        if (r > 0) continue;
         int bad = 0;
         switch (c) {
-        case 'm': bad = cc_long(&cc, "bases", optarg, 1, 1000000, &o.bases); break;
-        case 'k': bad = cc_long(&cc, "horizon", optarg, 1, 100000, &o.horizon); break;
-        case 's': bad = cc_time(&cc, "skip", optarg, &o.skip); break;
+        case 'm':
+            bad = cc_long(&cc, "bases", optarg, 1, 1000000, &o.bases);
+            break;
+        case 'k':
+            bad = cc_long(&cc, "horizon", optarg, 1, 100000, &o.horizon);
+            break;
+        case 's':
+            bad = cc_time(&cc, "skip", optarg, &o.skip);
+            break;
         case 'p':
             bad = cc_time(&cc, "spacing", optarg, &o.spacing);
             if (!bad && o.spacing <= 0) {
@@ -171,13 +174,20 @@ int cmd_lyapunov(int argc, char **argv)
                 bad = 1;
             }
             break;
-        case 'D': bad = cc_double(&cc, "delta", optarg, 1e-300, 1e6, &o.delta); break;
-        case 'x': bad = cc_double(&cc, "saturate", optarg, 1e-300, 1e9, &o.sat); break;
-        case 'h': usage(stdout); return EXIT_OK;
-        default: usage(stderr); return EXIT_BADINPUT;
-        }
-        if (bad)
+        case 'D':
+            bad = cc_double(&cc, "delta", optarg, 1e-300, 1e6, &o.delta);
+            break;
+        case 'x':
+            bad = cc_double(&cc, "saturate", optarg, 1e-300, 1e9, &o.sat);
+            break;
+        case 'h':
+            usage(stdout);
+            return EXIT_OK;
+        default:
+            usage(stderr);
             return EXIT_BADINPUT;
+        }
+        if (bad) return EXIT_BADINPUT;
     }
     if (optind != argc - 1) {
         usage(stderr);
@@ -185,19 +195,18 @@ int cmd_lyapunov(int argc, char **argv)
     }
     static struct scenario sc;
     int rc = cc_load(&cc, argv[optind], &sc);
-    if (rc)
-        return rc;
+    if (rc) return rc;
     tc_time last = o.skip + (tc_time)(o.bases - 1) * o.spacing;
     if (last >= sc.duration) {
-        fprintf(stderr, "tcpchaos lyapunov: the last base point (%g s = --skip + (--bases - 1) * "
-                        "--spacing) is not before the end of the run (%g s)\n",
+        fprintf(stderr,
+                "tcpchaos lyapunov: the last base point (%g s = --skip + (--bases - 1) * "
+                "--spacing) is not before the end of the run (%g s)\n",
                 tc_to_s(last), tc_to_s(sc.duration));
         return EXIT_BADINPUT;
     }
     char dbuf[512];
     const char *dir = cc_outdir(&cc, &sc, dbuf, sizeof dbuf);
-    if (!dir)
-        return EXIT_FAIL;
+    if (!dir) return EXIT_FAIL;
     /* the reference: one run, cloned at every base point */
     struct sim ref;
     struct chaos_rec rr;
@@ -212,8 +221,7 @@ int cmd_lyapunov(int argc, char **argv)
     long nb = 0;
     for (; nb < o.bases; nb++) {
         sim_run(&ref, o.skip + (tc_time)nb * o.spacing);
-        if (sim_clone(&bases[nb], &ref) != 0)
-            break;
+        if (sim_clone(&bases[nb], &ref) != 0) break;
         memset(&bases[nb].hooks, 0, sizeof bases[nb].hooks);
     }
     sim_run(&ref, sc.duration);
@@ -250,13 +258,11 @@ int cmd_lyapunov(int argc, char **argv)
     long nl = 0, nconv = 0, nsat = 0, ndone = 0;
     for (long i = 0; i < o.bases; i++) {
         const struct wp_result *res = &pool.res[i];
-        if (!res->done || res->status != 0 || res->n != (H + 1) * sizeof(double))
-            continue;
+        if (!res->done || res->status != 0 || res->n != (H + 1) * sizeof(double)) continue;
         ndone++;
         const double *d = (const double *)(const void *)res->data;
         bs[i] = base_exponent(d, &o);
-        if (!bs[i].ok)
-            continue;
+        if (!bs[i].ok) continue;
         if (bs[i].converged) {
             nconv++;
             continue;
@@ -273,7 +279,8 @@ int cmd_lyapunov(int argc, char **argv)
         }
     }
     double lam = nl ? ls / (double)nl : NAN;
-    double lam_se = nl > 1 ? sqrt((ls2 - ls * ls / (double)nl) / (double)(nl - 1) / (double)nl) : NAN;
+    double lam_se =
+        nl > 1 ? sqrt((ls2 - ls * ls / (double)nl) / (double)(nl - 1) / (double)nl) : NAN;
     /* second estimate: slope of the ensemble mean over k while at least half are unsaturated */
     double fx[4096], fy[4096], lam_fit = NAN, lam_fit_se = NAN;
     size_t nf = 0, kfit = 0;
@@ -294,12 +301,12 @@ int cmd_lyapunov(int argc, char **argv)
     if (fp) {
         fprintf(fp, "k,mean_ln_growth,se,bases\n0,0,0,%ld\n", nl);
         for (size_t k = 1; k <= H; k++) {
-            if (cnt[k] == 0)
-                break;
+            if (cnt[k] == 0) break;
             double m = sum[k] / (double)cnt[k];
-            double se = cnt[k] > 1 ? sqrt(fmax(0, (sum2[k] - sum[k] * m) / (double)(cnt[k] - 1)) /
-                                          (double)cnt[k])
-                                   : NAN;
+            double se =
+                cnt[k] > 1
+                    ? sqrt(fmax(0, (sum2[k] - sum[k] * m) / (double)(cnt[k] - 1)) / (double)cnt[k])
+                    : NAN;
             fprintf(fp, "%zu,%.10g,%.10g,%ld\n", k, m, se, cnt[k]);
         }
         bad |= fclose(fp) != 0;
@@ -331,19 +338,20 @@ int cmd_lyapunov(int argc, char **argv)
     char notice[256] = "figures not rendered (--no-render)";
     int rendered = 0;
     static const char *const figs[] = {"lyapunov", NULL};
-    if (!bad && cc.render)
-        rendered = chaos_gp_render(od.tmp, figs, notice, sizeof notice);
+    if (!bad && cc.render) rendered = chaos_gp_render(od.tmp, figs, notice, sizeof notice);
     int complete = prc == WP_DONE;
     FILE *fj = fopen(outdir_path(&od, "lyapunov.json", path, sizeof path), "w");
     bad |= !fj;
     if (fj) {
-        fprintf(fj, "{\n  \"program\": \"tcpchaos\", \"version\": \"%s\", \"command\": \"lyapunov\",\n",
+        fprintf(fj,
+                "{\n  \"program\": \"tcpchaos\", \"version\": \"%s\", \"command\": \"lyapunov\",\n",
                 TCPCHAOS_VERSION);
         fprintf(fj, "  \"scenario\": {\"name\": \"%s\", \"hash\": \"fnv1a64:%016llx\"},\n", sc.name,
                 (unsigned long long)sc.hash);
         fprintf(fj, "  \"duration_s\": %.9f, \"loss_events\": %zu,\n", tc_to_s(sc.duration), rr.n);
-        fprintf(fj, "  \"bases\": {\"requested\": %ld, \"done\": %ld, \"converged_to_reference\": %ld, "
-                    "\"measured\": %ld, \"saturated\": %ld, \"first_s\": %.9f, \"spacing_s\": %.9f},\n",
+        fprintf(fj,
+                "  \"bases\": {\"requested\": %ld, \"done\": %ld, \"converged_to_reference\": %ld, "
+                "\"measured\": %ld, \"saturated\": %ld, \"first_s\": %.9f, \"spacing_s\": %.9f},\n",
                 o.bases, ndone, nconv, nl, nsat, tc_to_s(o.skip), tc_to_s(o.spacing));
         fprintf(fj, "  \"delta\": %.17g, \"horizon\": %ld, \"saturate\": %.17g,\n", o.delta,
                 o.horizon, o.sat);
@@ -351,20 +359,24 @@ int cmd_lyapunov(int argc, char **argv)
         cc_json_num(fj, lam);
         fprintf(fj, ", \"se\": ");
         cc_json_num(fj, lam_se);
-        fprintf(fj, ", \"per\": \"loss event\", \"definition\": \"mean over base points of "
-                    "ln(|dw_n|/|dw_0|)/n, n = loss events until |dw| >= saturate (or horizon)\"},\n");
+        fprintf(fj,
+                ", \"per\": \"loss event\", \"definition\": \"mean over base points of "
+                "ln(|dw_n|/|dw_0|)/n, n = loss events until |dw| >= saturate (or horizon)\"},\n");
         fprintf(fj, "  \"lambda_ensemble_fit\": {\"slope\": ");
         cc_json_num(fj, lam_fit);
         fprintf(fj, ", \"se\": ");
         cc_json_num(fj, lam_fit_se);
-        fprintf(fj, ", \"k\": [0, %zu], \"definition\": \"slope of <ln(|dw_k|/|dw_0|)> vs k while at "
-                    "least half of the base points are unsaturated\"},\n", kfit);
+        fprintf(fj,
+                ", \"k\": [0, %zu], \"definition\": \"slope of <ln(|dw_k|/|dw_0|)> vs k while at "
+                "least half of the base points are unsaturated\"},\n",
+                kfit);
         fprintf(fj, "  \"K1\": {\"K1\": ");
         cc_json_num(fj, K1);
         fprintf(fj, ", \"se\": ");
         cc_json_num(fj, K1se);
-        fprintf(fj, ", \"fit_n\": [%d, %d], \"symbols\": %zu, \"from\": \"reference, losses after "
-                    "--skip (analysis/)\"},\n",
+        fprintf(fj,
+                ", \"fit_n\": [%d, %d], \"symbols\": %zu, \"from\": \"reference, losses after "
+                "--skip (analysis/)\"},\n",
                 bad ? 0 : ent.lo[1], bad ? 0 : ent.hi[1], bad ? (size_t)0 : ent.symbols);
         fprintf(fj, "  \"lambda_minus_K1\": ");
         cc_json_num(fj, lam - K1);
@@ -380,13 +392,14 @@ int cmd_lyapunov(int argc, char **argv)
         outdir_abort(&od);
         return EXIT_FAIL;
     }
-    if (!rendered && cc.render)
-        fprintf(stderr, "tcpchaos lyapunov: %s\n", notice);
+    if (!rendered && cc.render) fprintf(stderr, "tcpchaos lyapunov: %s\n", notice);
     if (!cc.quiet) {
-        printf("%s: %ld base points (%ld converged to the reference, %ld measured, %ld saturated)\n",
-               sc.name, ndone, nconv, nl, nsat);
+        printf(
+            "%s: %ld base points (%ld converged to the reference, %ld measured, %ld saturated)\n",
+            sc.name, ndone, nconv, nl, nsat);
         printf("lambda = %.4f +- %.4f per loss event (ensemble-mean slope %.4f +- %.4f, k <= %zu); "
-               "K1 = %.4f +- %.4f\n", lam, lam_se, lam_fit, lam_fit_se, kfit, K1, K1se);
+               "K1 = %.4f +- %.4f\n",
+               lam, lam_se, lam_fit, lam_fit_se, kfit, K1, K1se);
         printf("outputs: %s/\n", dir);
     }
     return complete ? EXIT_OK : 130;

@@ -19,20 +19,21 @@
 
 static void usage(FILE *fp)
 {
-    fputs("usage: tcpchaos orbit SCENARIO [options]\n"
-          "Exact periodic-orbit detection: hash the whole relative state at every loss instant,\n"
-          "confirm the first recurrence by full comparison and by one more period.\n\n"
-          "  --ics K           initial conditions (start times, initial windows; default 5)\n"
-          "  --max-events M    give up after M loss events per condition (default 200000)\n"
-          "  --clock MODE      'integer' (exact integer-time clock, default) or 'ns2' (ns-2.35's\n"
-          "                    double clock: recurrences of the integer state need not persist)\n"
-          "  --hash-bits B     hash width (default 64; fewer forces collisions: for tests)\n"
-          "  --keep-states     confirm from stored states instead of replaying (for tests)\n" CC_HELP
-          "  -h, --help        this help\n\n"
-          "Outputs in DIR: orbit.json, orbits.csv, words.csv, losses.csv (condition 0),\n"
-          "section.csv + orbit.gp/.png/.svg, analysis/ (entropies for the GOY estimate).\n"
-          "Exit status: 0 done, 1 failure, 2 bad input, 130 interrupted (partial, marked).\n",
-          fp);
+    fputs(
+        "usage: tcpchaos orbit SCENARIO [options]\n"
+        "Exact periodic-orbit detection: hash the whole relative state at every loss instant,\n"
+        "confirm the first recurrence by full comparison and by one more period.\n\n"
+        "  --ics K           initial conditions (start times, initial windows; default 5)\n"
+        "  --max-events M    give up after M loss events per condition (default 200000)\n"
+        "  --clock MODE      'integer' (exact integer-time clock, default) or 'ns2' (ns-2.35's\n"
+        "                    double clock: recurrences of the integer state need not persist)\n"
+        "  --hash-bits B     hash width (default 64; fewer forces collisions: for tests)\n"
+        "  --keep-states     confirm from stored states instead of replaying (for tests)\n" CC_HELP
+        "  -h, --help        this help\n\n"
+        "Outputs in DIR: orbit.json, orbits.csv, words.csv, losses.csv (condition 0),\n"
+        "section.csv + orbit.gp/.png/.svg, analysis/ (entropies for the GOY estimate).\n"
+        "Exit status: 0 done, 1 failure, 2 bad input, 130 interrupted (partial, marked).\n",
+        fp);
 }
 
 struct job {
@@ -45,8 +46,7 @@ struct job {
 static void ic_scenario(const struct scenario *base, int k, struct scenario *sc)
 {
     *sc = *base;
-    if (k == 0)
-        return;
+    if (k == 0) return;
     for (int f = 0; f < sc->nflows; f++) {
         sc->flows[f].start += (tc_time)((k * (2 * f + 3)) % 17) * (TC_S / 10);
         sc->flows[f].tcp.windowInit_ = 1 + k % 4;
@@ -62,7 +62,8 @@ struct wire {
 static int put_rec(struct wp_out *out, const struct chaos_rec *r)
 {
     size_t n = r->n, nf = (size_t)r->nflows;
-    return wp_out_put(out, r->t, n * sizeof *r->t) || wp_out_put(out, r->flow, n * sizeof *r->flow) ||
+    return wp_out_put(out, r->t, n * sizeof *r->t) ||
+           wp_out_put(out, r->flow, n * sizeof *r->flow) ||
            wp_out_put(out, r->dir, n * sizeof *r->dir) ||
            wp_out_put(out, r->seqno, n * sizeof *r->seqno) ||
            wp_out_put(out, r->w, n * nf * sizeof *r->w);
@@ -72,14 +73,13 @@ static int task(void *ctx, size_t k, struct wp_out *out)
 {
     const struct job *j = ctx;
     struct scenario *sc = malloc(sizeof *sc);
-    if (!sc)
-        return -1;
+    if (!sc) return -1;
     ic_scenario(j->base, (int)k, sc);
     struct orbit_result r;
     int rc = orbit_find(sc, &j->oo, &r);
-    struct wire w = {r.found, r.confirmed, r.oom || rc != 0, r.rec.nflows, r.first_point,
-                     r.points, r.transient, r.period, r.collisions, r.state_words, r.rec.n,
-                     r.t_first, r.t_period};
+    struct wire w = {r.found,  r.confirmed, r.oom || rc != 0, r.rec.nflows, r.first_point,
+                     r.points, r.transient, r.period,         r.collisions, r.state_words,
+                     r.rec.n,  r.t_first,   r.t_period};
     int bad = wp_out_put(out, &w, sizeof w) || put_rec(out, &r.rec);
     orbit_result_free(&r);
     free(sc);
@@ -96,13 +96,11 @@ struct ic {
 static int unpack(const struct wp_result *res, struct ic *ic)
 {
     memset(ic, 0, sizeof *ic);
-    if (!res->done || res->status != 0 || res->n < sizeof ic->w)
-        return -1;
+    if (!res->done || res->status != 0 || res->n < sizeof ic->w) return -1;
     memcpy(&ic->w, res->data, sizeof ic->w);
     size_t n = ic->w.n, nf = (size_t)ic->w.nflows;
     size_t need = sizeof ic->w + n * (8 + 2 + 2 + 4 + 8 * nf);
-    if (res->n != need)
-        return -1;
+    if (res->n != need) return -1;
     const unsigned char *p = res->data + sizeof ic->w;
     chaos_rec_init(&ic->rec, (int)nf);
     ic->rec.t = malloc((n ? n : 1) * 8);
@@ -110,8 +108,7 @@ static int unpack(const struct wp_result *res, struct ic *ic)
     ic->rec.dir = malloc((n ? n : 1) * 2);
     ic->rec.seqno = malloc((n ? n : 1) * 4);
     ic->rec.w = malloc((n ? n : 1) * 8 * nf);
-    if (!ic->rec.t || !ic->rec.flow || !ic->rec.dir || !ic->rec.seqno || !ic->rec.w)
-        return -1;
+    if (!ic->rec.t || !ic->rec.flow || !ic->rec.dir || !ic->rec.seqno || !ic->rec.w) return -1;
     memcpy(ic->rec.t, p, n * 8), p += n * 8;
     memcpy(ic->rec.flow, p, n * 2), p += n * 2;
     memcpy(ic->rec.dir, p, n * 2), p += n * 2;
@@ -123,13 +120,11 @@ static int unpack(const struct wp_result *res, struct ic *ic)
 
 static int same_word(const struct ic *a, const struct ic *b)
 {
-    if (!a->w.found || !b->w.found || a->w.period != b->w.period)
-        return 0;
+    if (!a->w.found || !b->w.found || a->w.period != b->w.period) return 0;
     size_t l = a->w.period;
     const int16_t *x = a->rec.flow + a->w.transient, *y = b->rec.flow + b->w.transient;
     for (size_t k = 0; k < l; k++)
-        if (x[(a->rot + k) % l] != y[(b->rot + k) % l])
-            return 0;
+        if (x[(a->rot + k) % l] != y[(b->rot + k) % l]) return 0;
     return 1;
 }
 
@@ -137,8 +132,7 @@ static size_t rotation(const struct ic *ic)
 {
     size_t l = ic->w.period;
     uint8_t *s = malloc(l ? l : 1);
-    if (!s)
-        return 0;
+    if (!s) return 0;
     for (size_t k = 0; k < l; k++)
         s[k] = (uint8_t)ic->rec.flow[ic->w.transient + k];
     size_t r = orbit_least_rotation(s, l);
@@ -149,8 +143,7 @@ static size_t rotation(const struct ic *ic)
 static void json_ic(FILE *fp, const struct scenario *base, int k, const struct ic *ic, int last)
 {
     struct scenario *sc = malloc(sizeof *sc);
-    if (!sc)
-        return;
+    if (!sc) return;
     ic_scenario(base, k, sc);
     fprintf(fp, "    {\"ic\": %d, \"start_s\": [", k);
     for (int f = 0; f < sc->nflows; f++)
@@ -160,29 +153,26 @@ static void json_ic(FILE *fp, const struct scenario *base, int k, const struct i
         fprintf(fp, "%s%.9g", f ? ", " : "", sc->flows[f].tcp.windowInit_);
     const struct wire *w = &ic->w;
     fprintf(fp, "],\n     \"found\": %s, \"confirmed\": %s, \"loss_events\": %llu,\n",
-            w->found ? "true" : "false", w->confirmed ? "true" : "false",
-            (unsigned long long)w->n);
+            w->found ? "true" : "false", w->confirmed ? "true" : "false", (unsigned long long)w->n);
     if (w->found)
         fprintf(fp,
                 "     \"transient\": {\"losses\": %llu, \"instants\": %llu, \"seconds\": %.9f},\n"
                 "     \"period\": {\"losses\": %llu, \"instants\": %llu, \"seconds\": %.9f},\n"
                 "     \"same_cycle_as_ic\": %d, ",
                 (unsigned long long)w->transient, (unsigned long long)w->first_point + 1,
-                tc_to_s(w->t_first), (unsigned long long)w->period,
-                (unsigned long long)w->points, tc_to_s(w->t_period), ic->cls);
+                tc_to_s(w->t_first), (unsigned long long)w->period, (unsigned long long)w->points,
+                tc_to_s(w->t_period), ic->cls);
     else
         fprintf(fp, "     \"transient\": null, \"period\": null, \"same_cycle_as_ic\": null, ");
     fprintf(fp, "\"hash_collisions\": %llu, \"state_words\": %llu}%s\n",
-            (unsigned long long)w->collisions, (unsigned long long)w->state_words,
-            last ? "" : ",");
+            (unsigned long long)w->collisions, (unsigned long long)w->state_words, last ? "" : ",");
     free(sc);
 }
 
 static int write_section(const char *path, const struct ic *ic)
 {
     FILE *fp = fopen(path, "w");
-    if (!fp)
-        return -1;
+    if (!fp) return -1;
     const struct chaos_rec *r = &ic->rec;
     fprintf(fp, "time,flow");
     for (int f = 0; f < r->nflows; f++)
@@ -202,11 +192,11 @@ static int write_section(const char *path, const struct ic *ic)
 static int write_script(const char *dir, const struct ic *ic)
 {
     FILE *fp = chaos_gp_begin(dir, "orbit", "the periodic orbit of condition 0 on the section");
-    if (!fp)
-        return -1;
+    if (!fp) return -1;
     int pc = 3 + ic->rec.nflows, two = ic->rec.nflows > 1; /* the 'periodic' column */
-    fprintf(fp, "set title \"periodic orbit (condition 0): period %llu loss events, transient %llu\"\n"
-                "set xlabel \"%s\"\nset ylabel \"%s\"\nset key top right\n",
+    fprintf(fp,
+            "set title \"periodic orbit (condition 0): period %llu loss events, transient %llu\"\n"
+            "set xlabel \"%s\"\nset ylabel \"%s\"\nset key top right\n",
             (unsigned long long)ic->w.period, (unsigned long long)ic->w.transient,
             two ? "w1 at loss events (packets)" : "time (s)",
             two ? "w2 at loss events (packets)" : "w1 at loss events (packets)");
@@ -222,11 +212,14 @@ static int write_script(const char *dir, const struct ic *ic)
 
 int cmd_orbit(int argc, char **argv)
 {
-    static const struct option opts[] = {
-        {"ics", required_argument, 0, 'k'},       {"max-events", required_argument, 0, 'm'},
-        {"clock", required_argument, 0, 'c'},     {"hash-bits", required_argument, 0, 'b'},
-        {"keep-states", no_argument, 0, 'K'},     {"help", no_argument, 0, 'h'},
-        CC_LONGOPTS,                              {0, 0, 0, 0}};
+    static const struct option opts[] = {{"ics", required_argument, 0, 'k'},
+                                         {"max-events", required_argument, 0, 'm'},
+                                         {"clock", required_argument, 0, 'c'},
+                                         {"hash-bits", required_argument, 0, 'b'},
+                                         {"keep-states", no_argument, 0, 'K'},
+                                         {"help", no_argument, 0, 'h'},
+                                         CC_LONGOPTS,
+                                         {0, 0, 0, 0}};
     struct cc_common cc;
     cc_init(&cc, "orbit");
     long nics = 5, maxev = 200000, bits = 64;
@@ -234,22 +227,17 @@ int cmd_orbit(int argc, char **argv)
     optind = 1;
     while ((c = getopt_long(argc, argv, "o:qh", opts, NULL)) != -1) {
         int r = cc_option(&cc, c, optarg);
-        if (r < 0)
-            return EXIT_BADINPUT;
-        if (r > 0)
-            continue;
+        if (r < 0) return EXIT_BADINPUT;
+        if (r > 0) continue;
         switch (c) {
         case 'k':
-            if (cc_long(&cc, "ics", optarg, 1, MAX_ICS, &nics))
-                return EXIT_BADINPUT;
+            if (cc_long(&cc, "ics", optarg, 1, MAX_ICS, &nics)) return EXIT_BADINPUT;
             break;
         case 'm':
-            if (cc_long(&cc, "max-events", optarg, 1, 100000000, &maxev))
-                return EXIT_BADINPUT;
+            if (cc_long(&cc, "max-events", optarg, 1, 100000000, &maxev)) return EXIT_BADINPUT;
             break;
         case 'b':
-            if (cc_long(&cc, "hash-bits", optarg, 1, 64, &bits))
-                return EXIT_BADINPUT;
+            if (cc_long(&cc, "hash-bits", optarg, 1, 64, &bits)) return EXIT_BADINPUT;
             break;
         case 'c':
             if (!strcmp(optarg, "integer") || !strcmp(optarg, "ns2")) {
@@ -259,9 +247,15 @@ int cmd_orbit(int argc, char **argv)
             fprintf(stderr, "tcpchaos orbit: --clock: expected 'integer' or 'ns2', got '%s'\n",
                     optarg);
             return EXIT_BADINPUT;
-        case 'K': keep = 1; break;
-        case 'h': usage(stdout); return EXIT_OK;
-        default: usage(stderr); return EXIT_BADINPUT;
+        case 'K':
+            keep = 1;
+            break;
+        case 'h':
+            usage(stdout);
+            return EXIT_OK;
+        default:
+            usage(stderr);
+            return EXIT_BADINPUT;
         }
     }
     if (optind != argc - 1) {
@@ -273,14 +267,12 @@ int cmd_orbit(int argc, char **argv)
         has_dur |= !strncmp(cc.sets[i], "duration=", 9);
     static struct scenario sc;
     int rc = cc_load(&cc, argv[optind], &sc);
-    if (rc)
-        return rc;
+    if (rc) return rc;
     if (!has_dur) /* the run must not end before the orbit is found (--max-events bounds it) */
         sc.duration = (tc_time)1000000000 * TC_S;
     char dbuf[512];
     const char *dir = cc_outdir(&cc, &sc, dbuf, sizeof dbuf);
-    if (!dir)
-        return EXIT_FAIL;
+    if (!dir) return EXIT_FAIL;
     struct job job = {&sc, {(size_t)maxev, (int)bits, int_clock, keep}};
     struct wp pool;
     struct wp_opts wo = {cc.workers, isatty(2) && !cc.quiet, "orbit"};
@@ -377,15 +369,13 @@ int cmd_orbit(int argc, char **argv)
             fputc('\n', fw);
         }
     }
-    if (fc)
-        bad |= fclose(fc) != 0;
-    if (fw)
-        bad |= fclose(fw) != 0;
+    if (fc) bad |= fclose(fc) != 0;
+    if (fw) bad |= fclose(fw) != 0;
     char notice[256] = "";
     int rendered = 0;
     if (have && ics[0].rec.n) {
-        bad |= cc_write_losses(outdir_path(&od, "losses.csv", path, sizeof path), &sc,
-                               &ics[0].rec, 0, ics[0].rec.n) != 0;
+        bad |= cc_write_losses(outdir_path(&od, "losses.csv", path, sizeof path), &sc, &ics[0].rec,
+                               0, ics[0].rec.n) != 0;
         bad |= write_section(outdir_path(&od, "section.csv", path, sizeof path), &ics[0]) != 0;
         bad |= write_script(od.tmp, &ics[0]) != 0;
         static const char *const figs[] = {"orbit", NULL};
@@ -398,7 +388,8 @@ int cmd_orbit(int argc, char **argv)
     if (!fj) {
         bad = 1;
     } else {
-        fprintf(fj, "{\n  \"program\": \"tcpchaos\", \"version\": \"%s\", \"command\": \"orbit\",\n",
+        fprintf(fj,
+                "{\n  \"program\": \"tcpchaos\", \"version\": \"%s\", \"command\": \"orbit\",\n",
                 TCPCHAOS_VERSION);
         fprintf(fj, "  \"scenario\": {\"name\": \"%s\", \"hash\": \"fnv1a64:%016llx\"},\n", sc.name,
                 (unsigned long long)sc.hash);
@@ -407,8 +398,9 @@ int cmd_orbit(int argc, char **argv)
         fprintf(fj, "  \"ics\": [\n");
         for (long k = 0; k < nics; k++)
             json_ic(fj, &sc, (int)k, &ics[k], k == nics - 1);
-        fprintf(fj, "  ],\n  \"found\": %d, \"period_independent_of_ic\": %s, "
-                    "\"same_cycle_for_all_ics\": %s,\n",
+        fprintf(fj,
+                "  ],\n  \"found\": %d, \"period_independent_of_ic\": %s, "
+                "\"same_cycle_for_all_ics\": %s,\n",
                 nfound, nfound == nics && same_period ? "true" : "false",
                 nfound == nics && same_cycle ? "true" : "false");
         fprintf(fj, "  \"cells_goy\": {\"l_mean\": ");
@@ -444,18 +436,18 @@ int cmd_orbit(int argc, char **argv)
     }
     for (long k = 0; k < nics; k++)
         chaos_rec_free(&ics[k].rec);
-    free(ics);
     if (bad || outdir_commit(&od) != 0) {
         fprintf(stderr, "tcpchaos orbit: writing %s failed\n", dir);
         outdir_abort(&od);
+        free(ics);
         return EXIT_FAIL;
     }
-    if (notice[0] && cc.render)
-        fprintf(stderr, "tcpchaos orbit: %s\n", notice);
+    if (notice[0] && cc.render) fprintf(stderr, "tcpchaos orbit: %s\n", notice);
     if (!cc.quiet) {
         printf("%s: %d/%ld initial conditions periodic (clock %s)\n", sc.name, nfound, nics,
                int_clock ? "integer" : "ns2");
-        printf("  ic  transient(losses)  transient(s)  period(losses)  period(s)  confirmed  cycle\n");
+        printf(
+            "  ic  transient(losses)  transient(s)  period(losses)  period(s)  confirmed  cycle\n");
         for (long k = 0; k < nics; k++) {
             const struct wire *w = &ics[k].w;
             if (w->found)
@@ -468,11 +460,13 @@ int cmd_orbit(int argc, char **argv)
                        (unsigned long long)w->n);
         }
         if (have_ent)
-            printf("GOY: l = %.1f, K0 = %.4f (n %d..%d), K2 = %.4f (n %d..%d): N = (8/pi l^2)^(K0/K2) "
-                   "= %.3g; with K0 over K2's window (%.4f): N = %.3g\n",
-                   lbar, ent.K[0], ent.lo[0], ent.hi[0], ent.K[2], ent.lo[2], ent.hi[2], N, ent.K0w,
-                   Nw);
+            printf(
+                "GOY: l = %.1f, K0 = %.4f (n %d..%d), K2 = %.4f (n %d..%d): N = (8/pi l^2)^(K0/K2) "
+                "= %.3g; with K0 over K2's window (%.4f): N = %.3g\n",
+                lbar, ent.K[0], ent.lo[0], ent.hi[0], ent.K[2], ent.lo[2], ent.hi[2], N, ent.K0w,
+                Nw);
         printf("outputs: %s/\n", dir);
     }
+    free(ics);
     return complete ? EXIT_OK : 130;
 }

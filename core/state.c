@@ -19,14 +19,12 @@ struct walk {
 
 static int grow(void **p, size_t *cap, size_t need, size_t size)
 {
-    if (need <= *cap)
-        return 0;
+    if (need <= *cap) return 0;
     size_t c = *cap ? *cap : 256;
     while (c < need)
         c *= 2;
     void *q = realloc(*p, c * size);
-    if (!q)
-        return -1;
+    if (!q) return -1;
     *p = q;
     *cap = c;
     return 0;
@@ -35,8 +33,7 @@ static int grow(void **p, size_t *cap, size_t need, size_t size)
 static void put(struct walk *w, uint64_t v)
 {
     struct state_buf *b = w->b;
-    if (w->mode != EMIT || b->oom)
-        return;
+    if (w->mode != EMIT || b->oom) return;
     if (grow((void **)&b->v, &b->cap, b->n + 1, sizeof *b->v)) {
         b->oom = 1;
         return;
@@ -44,8 +41,14 @@ static void put(struct walk *w, uint64_t v)
     b->v[b->n++] = v;
 }
 
-static void put_i(struct walk *w, int64_t v) { put(w, (uint64_t)v); }
-static void put_rel(struct walk *w, tc_time t) { put_i(w, t - w->now); }
+static void put_i(struct walk *w, int64_t v)
+{
+    put(w, (uint64_t)v);
+}
+static void put_rel(struct walk *w, tc_time t)
+{
+    put_i(w, t - w->now);
+}
 static void put_d(struct walk *w, double d)
 {
     uint64_t u;
@@ -62,8 +65,7 @@ static int cmp_u64(const void *a, const void *b)
 static int cmp_tc(const void *a, const void *b)
 {
     const struct state_tc *x = a, *y = b;
-    if (x->t != y->t)
-        return (x->t > y->t) - (x->t < y->t);
+    if (x->t != y->t) return (x->t > y->t) - (x->t < y->t);
     return (x->clk > y->clk) - (x->clk < y->clk);
 }
 
@@ -220,8 +222,7 @@ static size_t uniq_u64(uint64_t *a, size_t n)
 {
     size_t k = 0;
     for (size_t i = 0; i < n; i++)
-        if (k == 0 || a[i] != a[k - 1])
-            a[k++] = a[i];
+        if (k == 0 || a[i] != a[k - 1]) a[k++] = a[i];
     return k;
 }
 
@@ -229,12 +230,14 @@ static size_t uniq_tc(struct state_tc *a, size_t n)
 {
     size_t k = 0;
     for (size_t i = 0; i < n; i++)
-        if (k == 0 || cmp_tc(&a[i], &a[k - 1]) != 0)
-            a[k++] = a[i];
+        if (k == 0 || cmp_tc(&a[i], &a[k - 1]) != 0) a[k++] = a[i];
     return k;
 }
 
-void state_buf_init(struct state_buf *b) { memset(b, 0, sizeof *b); }
+void state_buf_init(struct state_buf *b)
+{
+    memset(b, 0, sizeof *b);
+}
 
 void state_buf_free(struct state_buf *b)
 {
@@ -279,10 +282,8 @@ int state_equal(const struct state_buf *a, const struct state_buf *b)
 
 int state_copy(struct state_buf *d, const struct state_buf *s)
 {
-    if (grow((void **)&d->v, &d->cap, s->n ? s->n : 1, sizeof *d->v))
-        return -1;
-    if (s->n)
-        memcpy(d->v, s->v, s->n * sizeof *s->v);
+    if (grow((void **)&d->v, &d->cap, s->n ? s->n : 1, sizeof *d->v)) return -1;
+    if (s->n) memcpy(d->v, s->v, s->n * sizeof *s->v);
     d->n = s->n;
     return 0;
 }

@@ -24,7 +24,10 @@ struct state_buf {
     /* scratch for the ranks, kept to avoid allocating per call */
     uint64_t *seqs;
     size_t nseq, seqcap;
-    struct state_tc { int64_t t; double clk; } *tcs;
+    struct state_tc {
+        int64_t t;
+        double clk;
+    } * tcs;
     size_t ntc, tccap;
     int oom;
 };

@@ -27,8 +27,7 @@ static struct scenario *load(const char *file, const char *dur)
     snprintf(set, sizeof set, "duration=%s", dur);
     const char *sets[] = {set};
     int rc = scenario_load(&sc, file, sets, 1, err, sizeof err);
-    if (rc)
-        fprintf(stderr, "%s\n", err);
+    if (rc) fprintf(stderr, "%s\n", err);
     assert_int_equal(rc, 0);
     return &sc;
 }
@@ -216,8 +215,7 @@ static int sim_task(void *ctx, size_t i, struct wp_out *out)
 {
     const struct sim *base = ctx;
     struct sim s;
-    if (sim_clone(&s, base) != 0)
-        return -1;
+    if (sim_clone(&s, base) != 0) return -1;
     double dw[SC_MAX_FLOWS] = {0};
     dw[i % (size_t)s.nflows] = 0.01 * (double)(i + 1);
     chaos_perturb(&s, dw);
@@ -262,8 +260,7 @@ static void pool_workers(void **st)
 static int failing_task(void *ctx, size_t i, struct wp_out *out)
 {
     (void)ctx;
-    if (i == 3)
-        abort(); /* a crashing worker */
+    if (i == 3) abort(); /* a crashing worker */
     return wp_out_put(out, &i, sizeof i);
 }
 
@@ -280,10 +277,10 @@ static void pool_worker_dies(void **st)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(clone_identity),     cmocka_unit_test(zero_perturbation),
-        cmocka_unit_test(lossless_constant),  cmocka_unit_test(orbit_known_period),
-        cmocka_unit_test(orbit_none),         cmocka_unit_test(rotation),
-        cmocka_unit_test(pool_workers),       cmocka_unit_test(pool_worker_dies),
+        cmocka_unit_test(clone_identity),    cmocka_unit_test(zero_perturbation),
+        cmocka_unit_test(lossless_constant), cmocka_unit_test(orbit_known_period),
+        cmocka_unit_test(orbit_none),        cmocka_unit_test(rotation),
+        cmocka_unit_test(pool_workers),      cmocka_unit_test(pool_worker_dies),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
