@@ -44,6 +44,12 @@ int cc_option(struct cc_common *o, int c, const char *arg)
     case CC_NORENDER:
         o->render = 0;
         return 1;
+    case CC_MODEL:
+        fprintf(stderr,
+                "tcpchaos %s: --model: the fluid+phase model is not part of this build yet "
+                "(it lands with `tcpchaos model`)\n",
+                o->cmd);
+        return -1;
     case CC_QUIET:
         o->quiet = 1;
         return 1;

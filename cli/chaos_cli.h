@@ -21,11 +21,20 @@ struct cc_common {
 };
 
 /* Long options every chaos command takes, to append to its own table (values 0x100..). */
-enum { CC_OUT = 'o', CC_SET = 0x100, CC_DURATION, CC_WORKERS, CC_NORENDER, CC_QUIET = 'q' };
+enum {
+    CC_OUT = 'o',
+    CC_SET = 0x100,
+    CC_DURATION,
+    CC_WORKERS,
+    CC_NORENDER,
+    CC_MODEL,
+    CC_QUIET = 'q'
+};
 #define CC_LONGOPTS                                                                                \
     {"output", required_argument, 0, CC_OUT}, {"set", required_argument, 0, CC_SET},               \
         {"duration", required_argument, 0, CC_DURATION},                                           \
-        {"workers", required_argument, 0, CC_WORKERS}, {"no-render", no_argument, 0, CC_NORENDER}, \
+        {"workers", required_argument, 0, CC_WORKERS}, {"model", no_argument, 0, CC_MODEL},        \
+        {"no-render", no_argument, 0, CC_NORENDER},                                                \
     {                                                                                              \
         "quiet", no_argument, 0, CC_QUIET                                                          \
     }
@@ -35,6 +44,7 @@ enum { CC_OUT = 'o', CC_SET = 0x100, CC_DURATION, CC_WORKERS, CC_NORENDER, CC_QU
     "      --duration S     simulated seconds available to the runs\n"                             \
     "      --workers N      worker processes (default: one per CPU)\n"                             \
     "      --no-render      write data and gnuplot scripts, do not run gnuplot\n"                  \
+    "      --model          run on the fluid+phase model (not in this build yet: exit 2)\n"        \
     "      --quiet          no result lines on stdout\n"
 
 void cc_init(struct cc_common *o, const char *cmd);

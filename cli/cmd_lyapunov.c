@@ -53,17 +53,21 @@ static int task(void *ctx, size_t i, struct wp_out *out)
     const struct lopts *o = j->o;
     struct sim ref, twin;
     struct chaos_rec rr, rt;
-    if (sim_clone(&ref, &j->base[i]) != 0) return -1;
+    double dw[SC_MAX_FLOWS], *d = malloc(((size_t)o->horizon + 1) * sizeof *d);
+    if (!d) return -1;
+    if (sim_clone(&ref, &j->base[i]) != 0) {
+        free(d);
+        return -1;
+    }
     if (sim_clone(&twin, &j->base[i]) != 0) {
         sim_free(&ref);
+        free(d);
         return -1;
     }
     chaos_rec_init(&rr, ref.nflows);
     chaos_rec_init(&rt, ref.nflows);
     chaos_rec_attach(&rr, &ref);
     chaos_rec_attach(&rt, &twin);
-    double dw[SC_MAX_FLOWS], *d = malloc(((size_t)o->horizon + 1) * sizeof *d);
-    if (!d) return -1;
     for (int f = 0; f < ref.nflows; f++)
         dw[f] = o->delta / sqrt((double)ref.nflows);
     chaos_perturb(&twin, dw);

@@ -98,5 +98,10 @@ check "base points past the end: exit 2" test $? -eq 2
 "$TCPCHAOS" butterfly "$S3" --at 500 --until 400 -o "$work/bad5" 2>"$work/err"
 check "--at after --until: exit 2" test $? -eq 2
 
+"$TCPCHAOS" basin "$S3" --model -o "$work/bad6" 2>"$work/err"
+check "--model (not built yet): exit 2" test $? -eq 2
+check "--model message" grep -q -- '--model' "$work/err"
+check "--model no output" test ! -e "$work/bad6"
+
 echo "chaos.sh: $pass passed, $fails failed"
 test $fails -eq 0
