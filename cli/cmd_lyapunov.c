@@ -122,18 +122,28 @@ static struct base_stat base_exponent(const double *d, const struct lopts *o)
     return b;
 }
 
-static int write_script(const char *dir, double lam, double K1)
+static int write_script(const char *dir, double lam, double lam_fit, double K1, double ymax)
 {
     FILE *fp = chaos_gp_begin(dir, "lyapunov", "growth of |dw| per loss event, and K1");
     if (!fp) return -1;
+    /* twice as far as the steepest line takes to reach saturation */
+    double slope = isfinite(lam) && lam > 0 ? lam : isfinite(K1) && K1 > 0 ? K1 : 1;
     fprintf(fp,
             "set title \"mean ln(|dw_k|/|dw_0|) over base points\"\nset xlabel \"loss events k\"\n"
-            "set ylabel \"<ln(|dw_k|/|dw_0|)>\"\nset key top left\n");
-    fprintf(fp, "plot \"lyapunov.csv\" skip 1 using 1:2:3 with yerrorbars pt 7 ps 0.6 title "
-                "\"measured (unsaturated base points)\"");
+            "set ylabel \"<ln(|dw_k|/|dw_0|)>\"\nset key top left\nset xrange [0:%.0f]\n"
+            "set yrange [-1:%.10g]\n",
+            ceil(2 * ymax / slope) + 1, ymax + 1.5);
+    fprintf(fp,
+            "plot \"lyapunov.csv\" skip 1 using 1:2:3 with yerrorbars pt 7 ps 0.6 title "
+            "\"ensemble mean (saturated points held)\", %.10g with lines lc rgb \"#888888\" dt 3 "
+            "title \"saturation ln(X/|dw_0|)\"",
+            ymax);
     if (isfinite(lam))
         fprintf(fp, ", %.10g * x with lines lw 1.5 title \"<lambda> k, <lambda> = %.3f\"", lam,
                 lam);
+    if (isfinite(lam_fit))
+        fprintf(fp, ", %.10g * x with lines lw 1.5 dt 4 title \"ensemble slope %.3f\"", lam_fit,
+                lam_fit);
     if (isfinite(K1))
         fprintf(fp, ", %.10g * x with lines lw 1.5 dt 2 title \"K1 k, K1 = %.3f\"", K1, K1);
     fputc('\n', fp);
@@ -275,8 +285,9 @@ int cmd_lyapunov(int argc, char **argv)
         ls += bs[i].lambda;
         ls2 += bs[i].lambda * bs[i].lambda;
         nl++;
-        for (long k = 1; k <= bs[i].n; k++) {
-            double y = log(d[k] / d[0]);
+        /* the ensemble: a saturated base point keeps its saturated value (no drop-out bias) */
+        for (long k = 1; k <= (bs[i].saturated ? o.horizon : bs[i].n); k++) {
+            double y = log(d[k <= bs[i].n ? k : bs[i].n] / d[0]);
             sum[k] += y;
             sum2[k] += y * y;
             cnt[k]++;
@@ -285,11 +296,15 @@ int cmd_lyapunov(int argc, char **argv)
     double lam = nl ? ls / (double)nl : NAN;
     double lam_se =
         nl > 1 ? sqrt((ls2 - ls * ls / (double)nl) / (double)(nl - 1) / (double)nl) : NAN;
-    /* second estimate: slope of the ensemble mean over k while at least half are unsaturated */
+    /* second estimate: slope of the ensemble mean over k while it is below half the
+     * saturation level ln(X/|dw0|) (the linear regime) */
     double fx[4096], fy[4096], lam_fit = NAN, lam_fit_se = NAN;
     size_t nf = 0, kfit = 0;
     fx[nf] = 0, fy[nf++] = 0;
-    for (size_t k = 1; k <= H && nf < 4096 && nl > 0 && 2 * cnt[k] >= nl; k++) {
+    double half = 0.5 * log(o.sat / o.delta);
+    for (size_t k = 1; k <= H && nf < 4096 && cnt[k] > 0 &&
+                       sum[k - 1] / (double)(cnt[k - 1] ? cnt[k - 1] : 1) < half;
+         k++) {
         fx[nf] = (double)k;
         fy[nf++] = sum[k] / (double)cnt[k];
         kfit = k;
@@ -338,7 +353,7 @@ int cmd_lyapunov(int argc, char **argv)
         bad = 1;
     }
     double K1 = !bad && ent.ok[1] ? ent.K[1] : NAN, K1se = !bad && ent.ok[1] ? ent.se[1] : NAN;
-    bad |= write_script(od.tmp, lam, K1) != 0;
+    bad |= write_script(od.tmp, lam, lam_fit, K1, log(o.sat / o.delta)) != 0;
     char notice[256] = "figures not rendered (--no-render)";
     int rendered = 0;
     static const char *const figs[] = {"lyapunov", NULL};
@@ -371,8 +386,8 @@ int cmd_lyapunov(int argc, char **argv)
         fprintf(fj, ", \"se\": ");
         cc_json_num(fj, lam_fit_se);
         fprintf(fj,
-                ", \"k\": [0, %zu], \"definition\": \"slope of <ln(|dw_k|/|dw_0|)> vs k while at "
-                "least half of the base points are unsaturated\"},\n",
+                ", \"k\": [0, %zu], \"definition\": \"slope of <ln(|dw_k|/|dw_0|)> (a saturated "
+                "base point held at its value) vs k, below half of ln(saturate/delta)\"},\n",
                 kfit);
         fprintf(fj, "  \"K1\": {\"K1\": ");
         cc_json_num(fj, K1);
