@@ -20,7 +20,9 @@ struct outdir {
     char final[4096];
     char tmp[4200];
 };
-int outdir_begin(struct outdir *o, const char *final); /* 0 or -1 with errno */
+/* 0, or -1 with errno: ENOTDIR (DIR is a file), EEXIST (DIR is a non-empty directory that is
+ * not an output of ours: it is never replaced), or the mkdir error. */
+int outdir_begin(struct outdir *o, const char *final);
 /* Full path of NAME inside the temporary directory (static buffer per call site not kept). */
 const char *outdir_path(const struct outdir *o, const char *name, char *buf, size_t len);
 int outdir_commit(struct outdir *o); /* replaces an existing DIR */

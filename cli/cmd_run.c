@@ -63,8 +63,11 @@ static int run_to_dir(const struct scenario *sc, const char *dir, int quiet)
 {
     struct outdir od;
     if (outdir_begin(&od, dir) != 0) {
-        fprintf(stderr, "tcpchaos run: cannot create %s: %s\n", dir, strerror(errno));
-        return EXIT_FAIL;
+        int bad = errno == EEXIST || errno == ENOTDIR;
+        fprintf(stderr, "tcpchaos run: %s: %s\n", dir,
+                errno == EEXIST ? "exists and is not a tcpchaos output directory; not replacing it"
+                                : strerror(errno));
+        return bad ? EXIT_BADINPUT : EXIT_FAIL;
     }
     struct tracer tr = {.sc = sc};
     struct afile ns2 = {0};

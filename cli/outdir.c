@@ -3,6 +3,7 @@
 #define _XOPEN_SOURCE 700
 #include "cli/cli.h"
 
+#include <dirent.h>
 #include <errno.h>
 #include <ftw.h>
 #include <stdio.h>
@@ -20,6 +21,37 @@ static int rm_entry(const char *path, const struct stat *sb, int flag, struct FT
 
 static void rm_tree(const char *path) { nftw(path, rm_entry, 16, FTW_DEPTH | FTW_PHYS); }
 
+/* May DIR be replaced? Only if it is absent, empty, or an earlier output of ours. */
+static int replaceable(const char *dir)
+{
+    struct stat st;
+    if (stat(dir, &st) != 0)
+        return errno == ENOENT ? 0 : -1;
+    if (!S_ISDIR(st.st_mode)) {
+        errno = ENOTDIR;
+        return -1;
+    }
+    char path[4200];
+    static const char *const marks[] = {"summary.json", "analysis.json", NULL};
+    for (const char *const *m = marks; *m; m++) {
+        snprintf(path, sizeof path, "%s/%s", dir, *m);
+        if (access(path, F_OK) == 0)
+            return 0;
+    }
+    DIR *d = opendir(dir);
+    if (!d)
+        return -1;
+    int n = 0;
+    for (struct dirent *e; (e = readdir(d));)
+        n += strcmp(e->d_name, ".") && strcmp(e->d_name, "..");
+    closedir(d);
+    if (n) {
+        errno = EEXIST; /* someone else's directory: never delete it */
+        return -1;
+    }
+    return 0;
+}
+
 int outdir_begin(struct outdir *o, const char *final)
 {
     size_t n = strlen(final);
@@ -31,6 +63,8 @@ int outdir_begin(struct outdir *o, const char *final)
     }
     memcpy(o->final, final, n);
     o->final[n] = '\0';
+    if (replaceable(o->final) != 0)
+        return -1;
     snprintf(o->tmp, sizeof o->tmp, "%s.tmp.%ld", o->final, (long)getpid());
     rm_tree(o->tmp);
     return mkdir(o->tmp, 0777);

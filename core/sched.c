@@ -65,7 +65,14 @@ static inline int tie(const struct sched *s, const struct hnode *a, const struct
 
 static inline int tie(const struct sched *s, const struct hnode *a, const struct hnode *b)
 {
-    return sched_before(&s->ev[a->id], &s->ev[b->id]);
+    const struct event *x = &s->ev[a->id], *y = &s->ev[b->id];
+    if (sched_before(x, y))
+        return 1;
+    if (sched_before(y, x))
+        return 0;
+    /* Equal keys: the lower id, i.e. the event created first. Only a link's delivery and its
+     * own dequeue-trace event can tie (ns-2 schedules the delivery first); ev < ev_deq. */
+    return a->id < b->id;
 }
 
 static inline void place(struct sched *s, int slot, const struct hnode *h)

@@ -49,7 +49,7 @@ struct tp_desc {
 static const struct tp_desc tp_table[] = {
     TPI(packetSize_),  TPD(window_),        TPD(windowInit_),     TPI(windowInitOption_),
     TPB(syn_),         TPB(delay_growth_),  TPD(tcpTick_),        TPD(minrto_),
-    TPD(maxrto_),      TPD(rtxcur_init_),   TPD(srtt_init_),      TPD(rttvar_init_),
+    TPD(maxrto_),      TPD(rtxcur_init_),   TPI(srtt_init_),      TPI(rttvar_init_),
     TPI(T_SRTT_BITS),  TPI(T_RTTVAR_BITS),  TPI(rttvar_exp_),     TPI(numdupacks_),
     TPB(bugFix_),      TPI(bugfix_ss_),     TPB(precisionReduce_), TPB(rfc2988_),
     TPI(singledup_),   TPB(exitFastRetrans_), TPI(maxburst_),     TPI(maxcwnd_),
@@ -564,7 +564,7 @@ static int apply_override(struct ctx *c, config_t *cfg, const char *ov)
     snprintf(buf, sizeof buf, "%s", ov);
     char *eq = strchr(buf, '=');
     if (!eq || eq == buf) {
-        snprintf(c->err, (size_t)c->errlen, "--set %s: expected key=value", ov);
+        snprintf(c->err, (size_t)c->errlen, "%s: --set %s: expected key=value", c->file, ov);
         return -1;
     }
     *eq = '\0';
@@ -581,7 +581,7 @@ static int apply_override(struct ctx *c, config_t *cfg, const char *ov)
             child = (*seg && !*end) ? config_setting_get_elem(cur, (unsigned)k)
                                     : list_elem_by_name(cur, seg);
             if (!child) {
-                snprintf(c->err, (size_t)c->errlen, "--set %s: no list entry \"%s\"", ov, seg);
+                snprintf(c->err, (size_t)c->errlen, "%s: --set %s: no list entry \"%s\"", c->file, ov, seg);
                 return -1;
             }
         } else if (config_setting_is_group(cur)) {
@@ -589,19 +589,30 @@ static int apply_override(struct ctx *c, config_t *cfg, const char *ov)
             if (!child)
                 child = config_setting_add(cur, seg, next ? CONFIG_TYPE_GROUP : infer_type(value));
             if (!child) {
-                snprintf(c->err, (size_t)c->errlen, "--set %s: bad key \"%s\"", ov, seg);
+                snprintf(c->err, (size_t)c->errlen, "%s: --set %s: bad key \"%s\"", c->file, ov, seg);
                 return -1;
             }
         } else {
-            snprintf(c->err, (size_t)c->errlen, "--set %s: \"%s\" is not a group or list", ov, seg);
+            snprintf(c->err, (size_t)c->errlen, "%s: --set %s: \"%s\" is not a group or list", c->file, ov,
+                     seg);
             return -1;
         }
         cur = child;
         seg = next;
     }
-    if (set_value(cur, value) != 0) {
-        snprintf(c->err, (size_t)c->errlen, "--set %s: value \"%s\" does not fit the setting's type",
-                 ov, value);
+    int t = config_setting_type(cur);
+    if ((t == CONFIG_TYPE_INT || t == CONFIG_TYPE_INT64) && infer_type(value) == CONFIG_TYPE_FLOAT &&
+        config_setting_parent(cur) && config_setting_is_group(config_setting_parent(cur))) {
+        /* `duration = 10;` --set duration=2.5: a number is a number */
+        config_setting_t *parent = config_setting_parent(cur);
+        char name[256];
+        snprintf(name, sizeof name, "%s", config_setting_name(cur));
+        config_setting_remove(parent, name);
+        cur = config_setting_add(parent, name, CONFIG_TYPE_FLOAT);
+    }
+    if (!cur || set_value(cur, value) != 0) {
+        snprintf(c->err, (size_t)c->errlen, "%s: --set %s: value \"%s\" does not fit the setting's type",
+                 c->file, ov, value);
         return -1;
     }
     return 0;
@@ -649,7 +660,8 @@ static int interpret(struct ctx *c, struct scenario *sc, config_t *cfg)
     if (sc->duration <= 0)
         return fail(c, config_setting_get_member(root, "duration"), "duration", "must be > 0");
     long seed;
-    if (get_int(c, root, "seed", "scenario", 0, 2147483647L, 1, &seed))
+    /* ns-2's RNG accepts seeds 1 .. 2^31-2 (0 would mean "from the clock") */
+    if (get_int(c, root, "seed", "scenario", 1, 2147483646L, 1, &seed))
         return -1;
     sc->seed = (uint64_t)seed;
 
@@ -679,7 +691,7 @@ static int interpret(struct ctx *c, struct scenario *sc, config_t *cfg)
     struct tcp_params base;
     tcp_params_ns2_defaults(&base);
     const config_setting_t *tcp = config_setting_get_member(root, "tcp");
-    if (tcp && apply_tcp_group(c, tcp, "tcp", &base))
+    if (tcp && (apply_tcp_group(c, tcp, "tcp", &base) || check_tcp(c, tcp, "tcp", &base)))
         return -1;
 
     const config_setting_t *flows = config_setting_get_member(root, "flows");

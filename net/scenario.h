@@ -24,7 +24,8 @@ struct tcp_params {
     int syn_;               /* seqno 0 is a 40-byte SYN */
     int delay_growth_;      /* cwnd = 1 until the SYN is acked */
     double tcpTick_;        /* timer granularity, s */
-    double minrto_, maxrto_, rtxcur_init_, srtt_init_, rttvar_init_;
+    double minrto_, maxrto_, rtxcur_init_;
+    int srtt_init_, rttvar_init_; /* integers in ns-2 (bound as int): seconds */
     int T_SRTT_BITS, T_RTTVAR_BITS, rttvar_exp_;
     int numdupacks_;
     int bugFix_, bugfix_ss_;

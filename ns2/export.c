@@ -97,8 +97,8 @@ static void write_tcp(FILE *out, int k, const struct tcp_params *p)
     fprintf(out, "$%s(%d) set minrto_ %.17g\n", a, k, p->minrto_);
     fprintf(out, "$%s(%d) set maxrto_ %.17g\n", a, k, p->maxrto_);
     fprintf(out, "$%s(%d) set rtxcur_init_ %.17g\n", a, k, p->rtxcur_init_);
-    fprintf(out, "$%s(%d) set srtt_init_ %.17g\n", a, k, p->srtt_init_);
-    fprintf(out, "$%s(%d) set rttvar_init_ %.17g\n", a, k, p->rttvar_init_);
+    fprintf(out, "$%s(%d) set srtt_init_ %d\n", a, k, p->srtt_init_);
+    fprintf(out, "$%s(%d) set rttvar_init_ %d\n", a, k, p->rttvar_init_);
     fprintf(out, "$%s(%d) set T_SRTT_BITS %d\n", a, k, p->T_SRTT_BITS);
     fprintf(out, "$%s(%d) set T_RTTVAR_BITS %d\n", a, k, p->T_RTTVAR_BITS);
     fprintf(out, "$%s(%d) set rttvar_exp_ %d\n", a, k, p->rttvar_exp_);

@@ -183,13 +183,30 @@ static json_t *summary_json(const struct ns2_trace *t, const struct ns2_import_s
     json_object_set_new(o, "scenario", s);
     json_object_set_new(o, "duration_s", json_real(dur));
     json_object_set_new(o, "loss_surface", bneck_json(src->bneck, t->nflows));
-    json_object_set_new(o, "flows", flows_json(t, sc, dur));
+    json_t *flows = flows_json(t, sc, dur);
+    json_object_set_new(o, "flows", flows);
+    /* the same keys as tcpchaos run's summary.json (core/summary.c) */
+    size_t i, best = 0;
+    double bt = -1;
+    json_t *f;
+    json_array_foreach(flows, i, f)
+    {
+        double th = json_number_value(json_object_get(f, "throughput_bps"));
+        if (th > bt) {
+            bt = th;
+            best = i;
+        }
+    }
+    json_object_set_new(o, "winner", json_integer((json_int_t)best + 1));
+    long nl = 0;
+    for (long k = 0; k < t->ndrops; k++)
+        nl += t->drops[k].is_data;
+    json_object_set_new(o, "losses", json_integer(nl));
     json_object_set_new(o, "queues", queues_json(t, sc));
     json_object_set_new(o, "events", json_null());
     json_object_set_new(o, "sim_seconds", json_real(dur));
-    json_object_set_new(o, "wall_seconds", json_null());
-    json_object_set_new(o, "events_per_second", json_null());
     json_object_set_new(o, "complete", json_true());
+    json_object_set_new(o, "timing", json_null());
     return o;
 }
 

@@ -111,6 +111,8 @@ static void output(struct sim *s, struct tcp *t, int32_t seqno)
     }
     if (seqno == 0 && t->p.syn_)
         p->size = t->p.tcpip_base_hdr_size_; /* the SYN carries no data */
+    else if (seqno == 0)
+        p->size = t->p.packetSize_; /* ns-2 output() adds headers only to seqno > 0: matched */
     else
         p->size = t->p.packetSize_ + (t->p.useHeaders_ ? t->p.tcpip_base_hdr_size_ : 0);
     int force_set_rtx_timer = t->highest_ack == t->maxseq; /* nothing outstanding */
@@ -178,6 +180,8 @@ static void newtimer(struct sim *s, struct tcp *t, int32_t ackno)
 
 static void newack(struct sim *s, struct tcp *t, const struct packet *ack)
 {
+    if (!t->p.timerfix_)
+        newtimer(s, t, ack->seqno); /* ns-2's old order: the timer before the RTT sample */
     t->dupacks = 0;
     t->last_ack = ack->seqno;
     t->highest_ack = t->last_ack;
@@ -188,7 +192,8 @@ static void newack(struct sim *s, struct tcp *t, const struct packet *ack)
         t->rtt_active = 0;
         rtt_update(t, s->now_clk, s->now_clk - t->rtt_ts);
     }
-    newtimer(s, t, ack->seqno); /* timerfix_: after the RTT update */
+    if (t->p.timerfix_)
+        newtimer(s, t, ack->seqno); /* after the RTT update */
 }
 
 static void dupack_action(struct sim *s, struct tcp *t)
@@ -282,6 +287,8 @@ void tcp_start(struct sim *s, struct tcp *t)
 
 void tcp_stop(struct sim *s, struct tcp *t)
 {
-    (void)s;
-    t->curseq = t->maxseq + 1; /* the application has nothing more to send */
+    /* ns-2's Application/FTP stop is `advance 0`: curseq_ = maxseq_, then send_much(). So the
+     * highest packet sent is never sent again, even if lost: matched deliberately. */
+    t->curseq = t->maxseq;
+    send_much(s, t, t->p.maxburst_);
 }
