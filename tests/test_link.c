@@ -1,0 +1,343 @@
+/* test_link.c: one link direction (net/link.c): ns-2 Queue/DropTail limit semantics, exact
+ * serialisation and delivery times in integer ns, FIFO delivery, statistics.
+ *
+ * A minimal scenario (nodes a, b; one link; one flow whose FTP starts long after the test
+ * window) is built in C; packets from sim_new_packet are offered with link_accept directly and
+ * the simulation is run with sim_run. Everything is observed through s.hooks. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "core/sim.h"
+
+static struct scenario sc;
+
+static void mk_scenario(int64_t rate, tc_time delay, int limit)
+{
+    memset(&sc, 0, sizeof sc);
+    snprintf(sc.file, sizeof sc.file, "test_link");
+    snprintf(sc.name, sizeof sc.name, "test_link");
+    sc.duration = 1000 * TC_S;
+    sc.nnodes = 2;
+    snprintf(sc.nodes[0].name, SC_NAME_MAX, "a");
+    snprintf(sc.nodes[1].name, SC_NAME_MAX, "b");
+    sc.nlinks = 1;
+    struct sc_link *l = &sc.links[0];
+    l->a = 0;
+    l->b = 1;
+    l->rate_bps[0] = l->rate_bps[1] = rate;
+    l->delay[0] = l->delay[1] = delay;
+    l->limit[0] = limit;
+    l->limit[1] = 1; /* ns-2 drops every arrival at limit 1: the sink's ACKs never reach the
+                      * (idle) sender, which would otherwise react to dupacks */
+    l->cost = 1;
+    sc.nflows = 1;
+    struct sc_flow *f = &sc.flows[0];
+    snprintf(f->name, SC_NAME_MAX, "f");
+    f->src = 0;
+    f->dst = 1;
+    f->start = 900 * TC_S; /* the agent stays idle during the tests */
+    f->stop = -1;
+    tcp_params_ns2_defaults(&f->tcp);
+    f->sink_packetSize_ = 40;
+}
+
+#define MAXREC 4096
+struct rec {
+    char what;
+    int d;
+    int32_t seqno;
+    int8_t type;
+    tc_time t;
+};
+static struct rec qrec[MAXREC];
+static int nq;
+static int32_t dropped[MAXREC];
+static int ndrop;
+
+static void on_queue(void *ctx, const struct sim *s, char what, int d, const struct packet *p)
+{
+    (void)ctx;
+    if (d != 0)
+        return; /* the ACKs the sink sends back travel on direction 1 */
+    assert_true(nq < MAXREC);
+    qrec[nq++] = (struct rec){what, d, p->seqno, p->type, s->now};
+}
+
+static void on_drop(void *ctx, const struct sim *s, int d, const struct packet *p)
+{
+    (void)ctx;
+    (void)s;
+    if (d == 0)
+        dropped[ndrop++] = p->seqno;
+}
+
+static struct sim S;
+
+static void start(int64_t rate, tc_time delay, int limit)
+{
+    mk_scenario(rate, delay, limit);
+    assert_int_equal(sim_init(&S, &sc), 0);
+    S.hooks.queue = on_queue;
+    S.hooks.drop = on_drop;
+    nq = ndrop = 0;
+}
+
+static int offer(int32_t seq, int size)
+{
+    int32_t i = sim_new_packet(&S);
+    assert_true(i >= 0);
+    struct packet *p = &S.pool.pk[i];
+    p->type = PKT_DATA;
+    p->flow = 0;
+    p->src = 0;
+    p->dst = 1;
+    p->size = size;
+    p->seqno = seq;
+    p->ts = S.now;
+    return link_accept(&S, 0, i);
+}
+
+/* the recorded events of one kind, in order */
+static int events(char what, struct rec *out, int max)
+{
+    int n = 0;
+    for (int i = 0; i < nq; i++)
+        if (qrec[i].what == what) {
+            assert_true(n < max);
+            out[n++] = qrec[i];
+        }
+    return n;
+}
+
+static void finish(void)
+{
+    sim_run(&S, S.now + 100 * TC_S);
+    assert_int_equal(S.pool.used, 0); /* every packet became an ACK, dropped and freed */
+    assert_int_equal(S.tcp[0].nackpack, 0);
+    assert_int_equal(S.tcp[0].ndatapack, 0);
+    sim_free(&S);
+}
+
+static void test_txtime(void **state)
+{
+    (void)state;
+    assert_int_equal(tc_txtime(552, 1000000), 4416000);
+    assert_int_equal(tc_txtime(40, 10000000), 32000);
+    assert_int_equal(tc_txtime(1040, 1000000), 8320000);
+    assert_int_equal(tc_txtime(552, 10000000), 441600);
+    assert_int_equal(tc_txtime(1500, 1000000000), 12000);
+    assert_int_equal(tc_txtime(1, 3), 2666666667); /* 8e9/3, rounded to nearest */
+    int64_t r;
+    assert_int_equal(tc_parse_rate("1Mb", &r), 0);
+    assert_int_equal(r, 1000000);
+    assert_int_equal(tc_parse_rate("10Mb", &r), 0);
+    assert_int_equal(r, 10000000);
+    assert_int_equal(tc_parse_rate("64kb", &r), 0);
+    assert_int_equal(r, 64000);
+    assert_int_not_equal(tc_parse_rate("1Mbx", &r), 0);
+    tc_time t;
+    assert_int_equal(tc_parse_time("200ms", &t), 0);
+    assert_int_equal(t, 200 * TC_MS);
+    assert_int_equal(tc_parse_time("0.2", &t), 0);
+    assert_int_equal(t, 200 * TC_MS);
+    assert_int_equal(tc_parse_time("50us", &t), 0);
+    assert_int_equal(t, 50 * TC_US);
+    assert_int_not_equal(tc_parse_time("5 parsecs", &t), 0);
+}
+
+/* limit 5, a burst of 12 at an idle link: 1 on the wire + 4 waiting accepted, 7 dropped. */
+static void test_droptail_burst(void **state)
+{
+    (void)state;
+    const tc_time tx = 4416000, delay = 10 * TC_MS;
+    start(1000000, delay, 5);
+    int acc = 0;
+    for (int i = 0; i < 12; i++) {
+        int ok = offer(i, 552);
+        assert_int_equal(ok, i < 5);
+        acc += ok;
+    }
+    assert_int_equal(acc, 5);
+    assert_int_equal(ndrop, 7);
+    for (int i = 0; i < 7; i++)
+        assert_int_equal(dropped[i], 5 + i);
+    const struct linkdir *l = &S.dirs[0];
+    assert_int_equal(l->arrivals, 12);
+    assert_int_equal(l->drops, 7);
+    assert_int_equal(l->data_drops, 7);
+    assert_int_equal(S.tcp[0].drops, 7);
+    assert_int_equal(link_waiting(l), 4);
+    assert_int_equal(l->max_waiting, 4);
+    struct rec r[64];
+    assert_int_equal(events('d', r, 64), 7);
+    assert_int_equal(events('+', r, 64), 12);
+    sim_run(&S, 1 * TC_S);
+    int n = events('r', r, 64);
+    assert_int_equal(n, 5);
+    for (int k = 0; k < 5; k++) {
+        assert_int_equal(r[k].seqno, k);
+        assert_int_equal(r[k].t, (k + 1) * tx + delay);
+    }
+    n = events('-', r, 64);
+    assert_int_equal(n, 5);
+    for (int k = 0; k < 5; k++) {
+        assert_int_equal(r[k].seqno, k);
+        assert_int_equal(r[k].t, k * tx); /* serialisation starts back to back */
+    }
+    assert_int_equal(S.dirs[0].departures, 5);
+    finish();
+}
+
+/* The packet on the wire does not count; as the line drains, room opens one by one. */
+static void test_droptail_draining(void **state)
+{
+    (void)state;
+    const tc_time tx = 4416000;
+    start(1000000, 10 * TC_MS, 5);
+    for (int i = 0; i < 5; i++)
+        assert_int_equal(offer(i, 552), 1);
+    assert_int_equal(offer(5, 552), 0);
+    /* just after packet 0 left the wire: 1 on the wire, 3 waiting */
+    sim_run(&S, tx + 1);
+    assert_int_equal(S.now, tx + 1);
+    assert_int_equal(offer(6, 552), 1);
+    assert_int_equal(offer(7, 552), 0);
+    /* just after 3*tx: packets 0..3 have started; 4 and 6 wait */
+    sim_run(&S, 3 * tx + 1);
+    assert_int_equal(offer(8, 552), 1);
+    assert_int_equal(offer(9, 552), 1);
+    assert_int_equal(offer(10, 552), 0);
+    assert_int_equal(ndrop, 3);
+    assert_int_equal(dropped[0], 5);
+    assert_int_equal(dropped[1], 7);
+    assert_int_equal(dropped[2], 10);
+    assert_int_equal(S.dirs[0].max_waiting, 4);
+    sim_run(&S, 2 * TC_S);
+    struct rec r[64];
+    int n = events('r', r, 64);
+    int32_t want[] = {0, 1, 2, 3, 4, 6, 8, 9};
+    assert_int_equal(n, 8);
+    for (int k = 0; k < n; k++) {
+        assert_int_equal(r[k].seqno, want[k]);
+        assert_int_equal(r[k].t, (k + 1) * tx + 10 * TC_MS);
+    }
+    finish();
+}
+
+/* limit 2: one on the wire, one waiting. limit 1: ns-2 drops everything (0 + 1 >= 1). */
+static void test_droptail_small_limits(void **state)
+{
+    (void)state;
+    start(1000000, TC_MS, 2);
+    assert_int_equal(offer(0, 552), 1);
+    assert_int_equal(offer(1, 552), 1);
+    assert_int_equal(offer(2, 552), 0);
+    finish();
+    start(1000000, TC_MS, 1);
+    assert_int_equal(offer(0, 552), 0);
+    assert_int_equal(offer(1, 552), 0);
+    assert_int_equal(ndrop, 2);
+    finish();
+}
+
+/* delivery = start + tx + delay, exactly, for idle and busy lines and mixed sizes */
+static void test_delivery_times(void **state)
+{
+    (void)state;
+    const tc_time delay = TC_MS;
+    start(10000000, delay, 50);
+    assert_int_equal(offer(0, 40), 1); /* idle: starts now (0) */
+    sim_run(&S, 5 * TC_MS);
+    assert_int_equal(offer(1, 40), 1); /* idle again at 5 ms */
+    sim_run(&S, 20 * TC_MS);
+    tc_time t0 = S.now;
+    assert_int_equal(offer(2, 552), 1);  /* 441600 ns at 10 Mb/s */
+    assert_int_equal(offer(3, 40), 1);   /* 32000 */
+    assert_int_equal(offer(4, 1040), 1); /* 832000 */
+    assert_int_equal(offer(5, 552), 1);  /* the size cache must not keep 1040's time */
+    sim_run(&S, TC_S);
+    struct rec r[16];
+    int n = events('r', r, 16);
+    assert_int_equal(n, 6);
+    tc_time want[6];
+    want[0] = 32000 + delay;
+    want[1] = 5 * TC_MS + 32000 + delay;
+    tc_time end = t0 + 441600;
+    want[2] = end + delay;
+    end += 32000;
+    want[3] = end + delay;
+    end += 832000;
+    want[4] = end + delay;
+    end += 441600;
+    want[5] = end + delay;
+    for (int k = 0; k < 6; k++) {
+        assert_int_equal(r[k].seqno, k);
+        if (r[k].t != want[k])
+            fail_msg("packet %d delivered at %lld ns, expected %lld", k, (long long)r[k].t,
+                     (long long)want[k]);
+    }
+    finish();
+}
+
+/* FIFO through ring growth and wrap-around: 50 packets, drained, then a burst of 300. */
+static void test_fifo_growth(void **state)
+{
+    (void)state;
+    const tc_time tx = 441600, delay = 3 * TC_MS; /* 552 B at 10 Mb/s */
+    start(10000000, delay, 1000);
+    for (int i = 0; i < 50; i++)
+        assert_int_equal(offer(i, 552), 1);
+    sim_run(&S, TC_S);
+    tc_time t0 = S.now;
+    for (int i = 50; i < 350; i++)
+        assert_int_equal(offer(i, 552), 1);
+    assert_int_equal(link_waiting(&S.dirs[0]), 299);
+    assert_int_equal(S.dirs[0].max_waiting, 299);
+    sim_run(&S, 2 * TC_S);
+    static struct rec r[1024];
+    int n = events('r', r, 1024);
+    assert_int_equal(n, 350);
+    for (int k = 0; k < 350; k++) {
+        assert_int_equal(r[k].seqno, k);
+        tc_time want = k < 50 ? (k + 1) * tx + delay : t0 + (k - 49) * tx + delay;
+        assert_int_equal(r[k].t, want);
+    }
+    assert_int_equal(ndrop, 0);
+    finish();
+}
+
+/* Direction 1 is b->a with the link's reverse limit; both directions share the rate/delay. */
+static void test_directions(void **state)
+{
+    (void)state;
+    start(1000000, 7 * TC_MS, 13);
+    assert_int_equal(S.ndirs, 2);
+    assert_int_equal(S.dirs[0].from, 0);
+    assert_int_equal(S.dirs[0].to, 1);
+    assert_int_equal(S.dirs[0].limit, 13);
+    assert_int_equal(S.dirs[1].from, 1);
+    assert_int_equal(S.dirs[1].to, 0);
+    assert_int_equal(S.dirs[1].limit, 1);
+    assert_int_equal(S.dirs[1].delay, 7 * TC_MS);
+    assert_int_equal(route_next(&S.route, 0, 1), 0);
+    assert_int_equal(route_next(&S.route, 1, 0), 1);
+    finish();
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_txtime),          cmocka_unit_test(test_droptail_burst),
+        cmocka_unit_test(test_droptail_draining), cmocka_unit_test(test_droptail_small_limits),
+        cmocka_unit_test(test_delivery_times),  cmocka_unit_test(test_fifo_growth),
+        cmocka_unit_test(test_directions),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
