@@ -1,0 +1,577 @@
+/* test_tcp.c: the Reno sender (tcp/reno.c, tcp/reno_cc.c, tcp/rtt.c) against ns-2.35's rules.
+ *
+ *  - a loss-free flow settles at the bottleneck rate (scenarios/single-noloss.cfg);
+ *  - slow start doubles cwnd_ every round trip (scenarios/test-slowstart.cfg);
+ *  - congestion avoidance adds ~1 packet per round trip (scenarios/test-ca.cfg);
+ *  - every cwnd_ assignment, observed through hooks.cwnd, follows opencwnd()/slowdown():
+ *    +1 per new ACK below ssthresh_, +1/cwnd_ above; fast retransmit halves to
+ *    int(int(w)/2) (precisionReduce_ false) or w/2 (true); a timeout sets cwnd_ = 1,
+ *    ssthresh_ = max(2, int(w/2)), backs the timer off and goes back to highest_ack_ + 1;
+ *  - the RTT estimator and RTO (rtt_update/rtt_timeout/rtt_backoff) in isolation, against
+ *    hand-computed ns-2 fixed-point values. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "core/sim.h"
+
+static struct scenario sc;
+
+static void load(const char *rel, const char *const *ov, int nov)
+{
+    char path[2048], err[1024];
+    const char *src = getenv("TCPCHAOS_SRC");
+    snprintf(path, sizeof path, "%s/%s", src ? src : ".", rel);
+    if (scenario_load(&sc, path, ov, nov, err, sizeof err) != 0)
+        fail_msg("cannot load %s: %s", path, err);
+}
+
+/* ---- cwnd trace ---- */
+struct cw {
+    tc_time t;
+    int flow;
+    double cwnd;
+    int ssthresh;
+};
+static struct cw *trace;
+static int ntrace, captrace;
+
+static void on_cwnd_record(void *ctx, const struct sim *s, int f)
+{
+    (void)ctx;
+    if (ntrace == captrace) {
+        captrace = captrace ? 2 * captrace : 4096;
+        trace = realloc(trace, sizeof *trace * (size_t)captrace);
+        assert_non_null(trace);
+    }
+    trace[ntrace++] = (struct cw){s->now, f, s->tcp[f].cwnd, s->tcp[f].ssthresh};
+}
+
+/* cwnd_ of flow 0 at time t (last assignment at or before t) */
+static double cwnd_at(tc_time t)
+{
+    double w = -1;
+    for (int i = 0; i < ntrace && trace[i].t <= t; i++)
+        if (trace[i].flow == 0)
+            w = trace[i].cwnd;
+    return w;
+}
+
+/* ---- 1. throughput of a loss-free flow ---- */
+static void test_noloss_throughput(void **state)
+{
+    (void)state;
+    load("scenarios/single-noloss.cfg", NULL, 0);
+    static struct sim s;
+    assert_int_equal(sim_init(&s, &sc), 0);
+    sim_run(&s, 10 * TC_S);
+    int32_t n1 = s.sink[0].next;
+    uint64_t b1 = s.sink[0].bytes;
+    sim_run(&s, 60 * TC_S);
+    int32_t n2 = s.sink[0].next;
+    uint64_t b2 = s.sink[0].bytes;
+    double payload_bps = 8.0 * 512 * (double)(n2 - n1) / 50.0;
+    double want = 1e6 * 512.0 / 552.0;
+    print_message("single-noloss: %.1f b/s of payload in [10,60] s (bottleneck %.1f)\n",
+                  payload_bps, want);
+    assert_true(fabs(payload_bps / want - 1) < 0.01);
+    /* the wire carries 552-byte packets at 1 Mb/s */
+    double wire_bps = 8.0 * (double)(b2 - b1) / 50.0;
+    assert_true(fabs(wire_bps / 1e6 - 1) < 0.01);
+    assert_int_equal(s.tcp[0].drops, 0);
+    assert_int_equal(s.tcp[0].nrexmitpack, 0);
+    for (int d = 0; d < s.ndirs; d++)
+        assert_int_equal(s.dirs[d].drops, 0);
+    sim_free(&s);
+}
+
+/* ---- 2. slow start doubles per RTT ---- */
+static void test_slowstart_doubling(void **state)
+{
+    (void)state;
+    load("scenarios/test-slowstart.cfg", NULL, 0);
+    static struct sim s;
+    assert_int_equal(sim_init(&s, &sc), 0);
+    ntrace = 0;
+    s.hooks.cwnd = on_cwnd_record;
+    sim_run(&s, sc.duration);
+    assert_int_equal(s.tcp[0].drops, 0);
+    /* RTT = 100 ms of propagation + ~0.1 ms of serialisation. The SYN is acked at ~0.1 s
+     * (cwnd_ 2); sample each round in its middle, when its ACK burst is over. */
+    double prev = 0;
+    for (int k = 0; k < 10; k++) {
+        tc_time t = 150 * TC_MS + k * 100 * TC_MS;
+        double w = cwnd_at(t);
+        print_message("slow start: cwnd_(%.2f s) = %g\n", tc_to_s(t), w);
+        assert_true(w == ldexp(1.0, k + 1)); /* 2, 4, 8, ..., 1024 */
+        if (k)
+            assert_true(w == 2 * prev);
+        prev = w;
+    }
+    /* and each step is one ACK's +1 */
+    for (int i = 2; i < ntrace; i++)
+        assert_true(trace[i].cwnd == trace[i - 1].cwnd + 1);
+    sim_free(&s);
+}
+
+/* ---- 3. congestion avoidance: ~1 packet per RTT ---- */
+static void test_ca_per_rtt(void **state)
+{
+    (void)state;
+    load("scenarios/test-ca.cfg", NULL, 0);
+    static struct sim s;
+    assert_int_equal(sim_init(&s, &sc), 0);
+    ntrace = 0;
+    s.hooks.cwnd = on_cwnd_record;
+    sim_run(&s, sc.duration);
+    /* the last decrease: the start of the loss-free congestion-avoidance epoch */
+    int last = -1;
+    for (int i = 1; i < ntrace; i++)
+        if (trace[i].cwnd < trace[i - 1].cwnd)
+            last = i;
+    assert_true(last > 0);
+    int ssth = s.tcp[0].ssthresh;
+    print_message("CA epoch from t=%.3f s, ssthresh_ %d\n", tc_to_s(trace[last].t), ssth);
+    assert_true(ssth >= 5 && ssth <= 20);
+    /* first time cwnd_ >= k, for integer k */
+    tc_time cross[64];
+    for (int k = 0; k < 64; k++)
+        cross[k] = -1;
+    for (int i = last; i < ntrace; i++)
+        for (int k = 1; k < 64; k++)
+            if (cross[k] < 0 && trace[i].cwnd >= k)
+                cross[k] = trace[i].t;
+    /* From ssthresh_+1 to the receiver window (40) the flight is cwnd_ packets and nothing is
+     * lost; one RTT is max(propagation + serialisation, cwnd_ packets at 1 Mb/s). */
+    const double P = 552 * 8 / 1e6, rtt0 = 0.110 + 552 * 8 / 1e7 + P + 40 * 8 / 1e7 + 40 * 8 / 1e6;
+    int checked = 0;
+    for (int k = ssth + 2; k < 40; k++) {
+        assert_true(cross[k] > 0 && cross[k + 1] > 0);
+        double dt = tc_to_s(cross[k + 1] - cross[k]);
+        double rtt = fmax(rtt0, (k + 0.5) * P);
+        if (fabs(dt / rtt - 1) > 0.1)
+            fail_msg("cwnd_ %d -> %d took %.4f s, one RTT is %.4f s", k, k + 1, dt, rtt);
+        checked++;
+    }
+    assert_true(checked >= 20);
+    assert_int_equal(s.tcp[0].drops, 17); /* all in the first window */
+    sim_free(&s);
+    (void)cross;
+}
+
+/* ---- 4. every cwnd_ assignment follows ns-2's rules ---- */
+struct rules {
+    double prev[SC_MAX_FLOWS];
+    uint64_t fastrx[SC_MAX_FLOWS], rexmit[SC_MAX_FLOWS];
+    /* a reduction waiting for its retransmission to be sent (ssthresh_ is final by then) */
+    int at_syn[SC_MAX_FLOWS];
+    /* consecutive timeouts with no new ACK between them: the RTO doubles */
+    tc_time to_time[SC_MAX_FLOWS], to_interval[SC_MAX_FLOWS];
+    int32_t to_ack[SC_MAX_FLOWS];
+    int to_chain[SC_MAX_FLOWS];
+    int n_backoff_chk, n_fr_frac;
+    int pending[SC_MAX_FLOWS]; /* 0 none, 1 fast retransmit, 2 timeout */
+    int want_ssthresh[SC_MAX_FLOWS], backoff_before[SC_MAX_FLOWS];
+    int n_ss, n_ca, n_fr, n_to, n_syn, n_frsent, n_tosent;
+    char err[512];
+};
+
+static int halfwin_int(const struct tcp *t, double w)
+{
+    int win = (int)w + t->dupwnd;
+    if (win > (int)t->p.window_)
+        win = (int)t->p.window_;
+    return win / 2;
+}
+
+static double halfwin_prec(const struct tcp *t, double w)
+{
+    double win = w + t->dupwnd;
+    if (win > t->p.window_)
+        win = t->p.window_;
+    return win / 2;
+}
+
+#define RULE(cond, ...)                                                                            \
+    do {                                                                                           \
+        if (!(cond) && !r->err[0])                                                                 \
+            snprintf(r->err, sizeof r->err, __VA_ARGS__);                                          \
+    } while (0)
+
+static void on_cwnd_rules(void *ctx, const struct sim *s, int f)
+{
+    struct rules *r = ctx;
+    const struct tcp *t = &s->tcp[f];
+    double w = r->prev[f], now = tc_to_s(s->now);
+    if (t->nfastrx != r->fastrx[f]) { /* RenoTcpAgent::dupack_action -> slowdown */
+        r->fastrx[f] = t->nfastrx;
+        r->n_fr++;
+        if (t->p.precisionReduce_) {
+            RULE(t->cwnd == halfwin_prec(t, w), "t=%.9f flow %d: fast retransmit from %.17g: "
+                 "cwnd_ %.17g, want windowd()/2 = %.17g", now, f + 1, w, t->cwnd,
+                 halfwin_prec(t, w));
+            r->want_ssthresh[f] = (int)halfwin_prec(t, w);
+            r->n_fr_frac += halfwin_prec(t, w) != (double)halfwin_int(t, w);
+        } else {
+            RULE(t->cwnd == (double)halfwin_int(t, w), "t=%.9f flow %d: fast retransmit from "
+                 "%.17g: cwnd_ %.17g, want int(int(w)/2) = %d", now, f + 1, w, t->cwnd,
+                 halfwin_int(t, w));
+            r->want_ssthresh[f] = halfwin_int(t, w);
+        }
+        if (r->want_ssthresh[f] < 2)
+            r->want_ssthresh[f] = 2;
+        r->pending[f] = 1;
+    } else if (t->nrexmit != r->rexmit[f]) { /* TcpAgent::timeout -> slowdown */
+        r->rexmit[f] = t->nrexmit;
+        r->n_to++;
+        RULE(t->cwnd == 1.0, "t=%.9f flow %d: timeout: cwnd_ %.17g, want 1", now, f + 1, t->cwnd);
+        RULE(t->dupwnd == 0, "t=%.9f flow %d: timeout with dupwnd_ %d", now, f + 1, t->dupwnd);
+        int h = t->p.precisionReduce_ ? (int)halfwin_prec(t, w) : halfwin_int(t, w);
+        r->want_ssthresh[f] = h < 2 ? 2 : h;
+        r->backoff_before[f] = t->t_backoff;
+        r->pending[f] = 2;
+        if (r->to_time[f] > 0 && t->highest_ack == r->to_ack[f]) {
+            tc_time iv = s->now - r->to_time[f];
+            if (r->to_chain[f] && iv < tc_from_s(t->p.maxrto_)) {
+                r->n_backoff_chk++;
+                RULE(llabs(iv - 2 * r->to_interval[f]) <= 2, "t=%.9f flow %d: back-to-back "
+                     "timeouts %.9f s apart after %.9f s: the RTO did not double", now, f + 1,
+                     tc_to_s(iv), tc_to_s(r->to_interval[f]));
+            }
+            r->to_interval[f] = iv;
+            r->to_chain[f] = 1;
+        } else {
+            r->to_chain[f] = 0;
+        }
+        r->to_time[f] = s->now;
+        r->to_ack[f] = t->highest_ack;
+    } else if (t->last_ack == 0 && t->p.delay_growth_ && ++r->at_syn[f] == 2) {
+        /* the SYN's ACK: opencwnd() (the first assignment, checked below), then
+         * cwnd_ = initial_window() */
+        r->n_syn++;
+        RULE(t->cwnd == t->wnd_init, "t=%.9f flow %d: SYN acked: cwnd_ %.17g, want %g", now,
+             f + 1, t->cwnd, t->wnd_init);
+    } else if (w < t->ssthresh) {
+        r->n_ss++;
+        RULE(t->cwnd == w + 1, "t=%.9f flow %d: slow start from %.17g (ssthresh_ %d): %.17g",
+             now, f + 1, w, t->ssthresh, t->cwnd);
+    } else {
+        r->n_ca++;
+        RULE(t->cwnd == w + t->p.increase_num_ / w, "t=%.9f flow %d: congestion avoidance from "
+             "%.17g: %.17g, want + 1/cwnd_", now, f + 1, w, t->cwnd);
+    }
+    r->prev[f] = t->cwnd;
+}
+
+static void on_queue_rules(void *ctx, const struct sim *s, char what, int d, const struct packet *p)
+{
+    (void)d;
+    struct rules *r = ctx;
+    if (what != '+' || p->type != PKT_DATA)
+        return;
+    int f = p->flow;
+    const struct tcp *t = &s->tcp[f];
+    if (!r->pending[f] || p->src != t->node)
+        return;
+    double now = tc_to_s(s->now);
+    /* the first packet the sender emits after the reduction is the retransmission */
+    RULE(p->seqno == t->last_ack + 1, "t=%.9f flow %d: first packet after a %s is %d, want "
+         "highest_ack_+1 = %d", now, f + 1, r->pending[f] == 1 ? "fast retransmit" : "timeout",
+         p->seqno, t->last_ack + 1);
+    RULE(t->ssthresh == r->want_ssthresh[f], "t=%.9f flow %d: after a %s ssthresh_ %d, want %d",
+         now, f + 1, r->pending[f] == 1 ? "fast retransmit" : "timeout", t->ssthresh,
+         r->want_ssthresh[f]);
+    RULE(sched_pending(&s->sched, t->ev_rtx), "t=%.9f flow %d: no retransmission timer", now,
+         f + 1);
+    tc_time rto = tc_from_s(rtt_timeout(t));
+    RULE(s->sched.ev[t->ev_rtx].time == s->now + rto, "t=%.9f flow %d: timer at %.9f, want "
+         "now + %.9f", now, f + 1, tc_to_s(s->sched.ev[t->ev_rtx].time), tc_to_s(rto));
+    if (r->pending[f] == 2) {
+        int b = r->backoff_before[f];
+        RULE(t->t_backoff == (b < 64 ? 2 * b : b), "t=%.9f flow %d: timeout: t_backoff_ %d -> %d",
+             now, f + 1, b, t->t_backoff);
+        RULE(t->t_seqno == p->seqno, "t=%.9f flow %d: timeout: t_seqno_ %d", now, f + 1,
+             t->t_seqno);
+        r->n_tosent++;
+    } else {
+        RULE(t->dupwnd == 0, "t=%.9f flow %d: dupwnd_ %d while sending the fast retransmission",
+             now, f + 1, t->dupwnd);
+        r->n_frsent++;
+    }
+    r->pending[f] = 0;
+}
+
+static void run_rules(const char *file, const char *const *ov, int nov, tc_time until,
+                      struct rules *r)
+{
+    load(file, ov, nov);
+    static struct sim s;
+    assert_int_equal(sim_init(&s, &sc), 0);
+    memset(r, 0, sizeof *r);
+    for (int f = 0; f < s.nflows; f++)
+        r->prev[f] = s.tcp[f].cwnd;
+    s.hooks.ctx = r;
+    s.hooks.cwnd = on_cwnd_rules;
+    s.hooks.queue = on_queue_rules;
+    sim_run(&s, until);
+    print_message("%s%s%s: %d slow-start, %d CA, %d SYN-acked, %d fast retransmits (%d sent), "
+                  "%d timeouts (%d sent), %d fractional halvings, %d backoff doublings checked\n",
+                  file, nov ? " --set " : "", nov ? ov[0] : "", r->n_ss, r->n_ca, r->n_syn,
+                  r->n_fr, r->n_frsent, r->n_to, r->n_tosent, r->n_fr_frac, r->n_backoff_chk);
+    if (r->err[0])
+        fail_msg("%s: %s", file, r->err);
+    assert_int_equal(r->n_syn, s.nflows);
+    sim_free(&s);
+}
+
+static void test_rules_single_loss_int(void **state)
+{
+    (void)state;
+    struct rules r;
+    run_rules("scenarios/single-loss.cfg", NULL, 0, 30 * TC_S, &r);
+    assert_true(r.n_fr >= 5);
+    assert_true(r.n_to >= 1);
+    assert_true(r.n_ca > 1000);
+    assert_int_equal(r.n_frsent, r.n_fr);
+    assert_int_equal(r.n_tosent, r.n_to);
+}
+
+static void test_rules_single_loss_precise(void **state)
+{
+    (void)state;
+    struct rules r;
+    const char *ov[] = {"tcp.precisionReduce_=true"};
+    run_rules("scenarios/single-loss.cfg", ov, 1, 30 * TC_S, &r);
+    assert_true(r.n_fr >= 5);
+    assert_true(r.n_fr_frac >= 1); /* some halving where w/2 != int(int(w)/2) */
+    assert_true(r.n_ca > 1000);
+}
+
+static void test_rules_ca_scenario(void **state)
+{
+    (void)state;
+    struct rules r;
+    run_rules("scenarios/test-ca.cfg", NULL, 0, 8 * TC_S, &r);
+    assert_int_equal(r.n_fr, 1); /* from 60, capped by window_ 40: cwnd_ 20 */
+    assert_int_equal(r.n_to, 1);
+}
+
+static void test_rules_paper3(void **state)
+{
+    (void)state;
+    struct rules r;
+    run_rules("scenarios/paper-3tcp.cfg", NULL, 0, 200 * TC_S, &r);
+    assert_true(r.n_fr >= 5);
+    assert_true(r.n_to >= 3);
+}
+
+/* No ACK ever arrives (scenarios/test-noack.cfg): timeouts at 3, 9, 21, 45, 93 s (RTO 3 s
+ * from rtxcur_init_, doubling), then every maxrto_ = 60 s. */
+static tc_time to_times[64];
+static int nto;
+static uint64_t nrexmit_seen;
+static void on_cwnd_timeouts(void *ctx, const struct sim *s, int f)
+{
+    on_cwnd_rules(ctx, s, f);
+    if (s->tcp[f].nrexmit != nrexmit_seen && nto < 64) {
+        nrexmit_seen = s->tcp[f].nrexmit;
+        to_times[nto++] = s->now;
+    }
+}
+
+static void test_timeout_backoff_noack(void **state)
+{
+    (void)state;
+    load("scenarios/test-noack.cfg", NULL, 0);
+    static struct sim s;
+    static struct rules r;
+    assert_int_equal(sim_init(&s, &sc), 0);
+    memset(&r, 0, sizeof r);
+    r.prev[0] = s.tcp[0].cwnd;
+    nto = 0;
+    nrexmit_seen = 0;
+    s.hooks.ctx = &r;
+    s.hooks.cwnd = on_cwnd_timeouts;
+    s.hooks.queue = on_queue_rules;
+    sim_run(&s, sc.duration);
+    if (r.err[0])
+        fail_msg("%s", r.err);
+    const tc_time want[] = {3 * TC_S, 9 * TC_S, 21 * TC_S, 45 * TC_S, 93 * TC_S,
+                            153 * TC_S, 213 * TC_S, 273 * TC_S};
+    for (int i = 0; i < nto; i++)
+        print_message("timeout %d at %.9f s, t_backoff_ now %d\n", i + 1, tc_to_s(to_times[i]),
+                      i == nto - 1 ? s.tcp[0].t_backoff : 0);
+    assert_int_equal(nto, 8);
+    for (int i = 0; i < 8; i++)
+        assert_int_equal(to_times[i], want[i]);
+    assert_int_equal(s.tcp[0].t_backoff, 64);
+    assert_int_equal(s.tcp[0].nrexmit, 8);
+    assert_int_equal(s.tcp[0].nackpack, 0);
+    assert_int_equal(s.tcp[0].highest_ack, -1);
+    assert_true(s.tcp[0].cwnd == 1.0);
+    assert_int_equal(s.tcp[0].ssthresh, 2);
+    assert_int_equal(s.tcp[0].ndatapack, 9); /* the SYN and 8 retransmissions of it */
+    assert_int_equal(s.sink[0].received, 9);
+    assert_int_equal(s.dirs[1].drops, 9); /* every ACK, at r->s */
+    assert_true(r.n_backoff_chk >= 3);
+    sim_free(&s);
+}
+
+/* ---- 5. RTT estimator and RTO, in isolation ---- */
+static void mk_tcp(struct tcp *t, double boot)
+{
+    struct tcp_params p;
+    tcp_params_ns2_defaults(&p);
+    tcp_init(t, 0, 0, 1, &p, boot);
+}
+
+static void test_rtt_init(void **state)
+{
+    (void)state;
+    struct tcp t;
+    mk_tcp(&t, 0.005);
+    assert_int_equal(t.t_srtt, 0);                 /* int(srtt_init_/tcpTick_) << 3 */
+    assert_int_equal(t.t_rttvar, 1200 << 2);       /* int(12/0.01) << 2 */
+    assert_true(t.t_rtxcur == 3.0);
+    assert_int_equal(t.t_backoff, 1);
+    assert_true(rtt_timeout(&t) == 3.0);
+}
+
+static void test_rtt_samples(void **state)
+{
+    (void)state;
+    struct tcp t;
+    mk_tcp(&t, 0.005); /* the tick clock is half a tick off: tickoff is ~0.005 s */
+    struct {
+        tc_time tao;
+        int rtt, srtt, rttvar, rtx;
+    } want[] = {
+        {500 * TC_MS, 50, 400, 100, 150}, /* first sample: srtt = rtt, rttvar = rtt/2 */
+        {300 * TC_MS, 30, 380, 95, 142},  /* d=-20: srtt 400-20; |d|-25 = -5 */
+        {800 * TC_MS, 80, 413, 105, 156}, /* d=33 */
+        {1 * TC_MS, 1, 363, 129, 174},    /* int(0.6) = 0, floored to 1 tick */
+    };
+    tc_time now = 10 * TC_S;
+    for (size_t i = 0; i < sizeof want / sizeof want[0]; i++) {
+        now += TC_S;
+        rtt_update(&t, now, want[i].tao);
+        assert_int_equal(t.t_rtt, want[i].rtt);
+        assert_int_equal(t.t_srtt, want[i].srtt);
+        assert_int_equal(t.t_rttvar, want[i].rttvar);
+        assert_true(t.t_rtxcur == want[i].rtx * 0.01);
+        assert_true(rtt_timeout(&t) == want[i].rtx * 0.01);
+    }
+    /* the tick offset of the send time counts: 95.2 ms sent 9.9 ms into a tick is 10 ticks */
+    mk_tcp(&t, 0.0);
+    rtt_update(&t, 1105100000, 95200000);
+    assert_int_equal(t.t_rtt, 10);
+    mk_tcp(&t, 0.0);
+    rtt_update(&t, 1097200000, 95200000); /* sent 2 ms into a tick: int(9.72) */
+    assert_int_equal(t.t_rtt, 9);
+    /* ns-2 keeps delta in a short: a 40000-tick sample against srtt 1 tick wraps */
+    mk_tcp(&t, 0.005);
+    t.t_srtt = 8;
+    t.t_rttvar = 2;
+    rtt_update(&t, 500 * TC_S, 400 * TC_S);
+    assert_int_equal(t.t_rtt, 40000);
+    assert_int_equal(t.t_srtt, 1);      /* 8 + (short)39999 <= 0 */
+    assert_int_equal(t.t_rttvar, 25539); /* 2 + 25537 */
+    assert_true(t.t_rtxcur == 25539 * 0.01);
+}
+
+static void test_rto_backoff(void **state)
+{
+    (void)state;
+    struct tcp t;
+    mk_tcp(&t, 0.005);
+    rtt_update(&t, 11 * TC_S, 500 * TC_MS); /* srtt 400, rttvar 100, rtxcur 1.5 s */
+    double want[] = {3, 6, 12, 24, 48, 60, 60, 60};
+    int wantb[] = {2, 4, 8, 16, 32, 64, 64, 64};
+    for (int i = 0; i < 8; i++) {
+        rtt_backoff(&t);
+        assert_int_equal(t.t_backoff, wantb[i]);
+        if (rtt_timeout(&t) != want[i])
+            fail_msg("backoff %d: RTO %.17g, want %g", i + 1, rtt_timeout(&t), want[i]);
+        if (i == 2) { /* t_backoff_ 8: not folded yet */
+            assert_int_equal(t.t_srtt, 400);
+            assert_int_equal(t.t_rttvar, 100);
+        }
+        if (i == 3) { /* t_backoff_ 16 > 8: srtt folded into rttvar */
+            assert_int_equal(t.t_srtt, 0);
+            assert_int_equal(t.t_rttvar, 150);
+        }
+    }
+    assert_int_equal(t.t_rttvar, 150); /* later folds add srtt 0 */
+    assert_true(t.t_rtxcur == 1.5);    /* backoff never touches rtxcur */
+    /* after the fold, the next sample restarts the estimator */
+    rtt_update(&t, 100 * TC_S, 300 * TC_MS);
+    assert_int_equal(t.t_srtt, 240);
+    assert_int_equal(t.t_rttvar, 60);
+    assert_true(t.t_rtxcur == 90 * 0.01);
+    assert_true(rtt_timeout(&t) == 90 * 0.01 * 64); /* still backed off: 57.6 s < 60 */
+    t.t_backoff = 1;                                 /* what newack() does */
+    assert_true(rtt_timeout(&t) == 0.9);
+}
+
+static void test_rto_clamps(void **state)
+{
+    (void)state;
+    struct tcp t;
+    mk_tcp(&t, 0.005);
+    rtt_update(&t, 11 * TC_S, 1 * TC_MS); /* 1 tick: srtt 8, rttvar 2, rtxcur 0.03 s */
+    assert_true(t.t_rtxcur == 3 * 0.01);
+    /* rfc2988_: minrto_ applies before the backoff */
+    assert_true(rtt_timeout(&t) == 0.2);
+    t.t_backoff = 2;
+    assert_true(rtt_timeout(&t) == 0.4);
+    t.t_backoff = 8;
+    assert_true(rtt_timeout(&t) == 1.6);
+    /* without rfc2988_: backoff first, then the minrto_ floor */
+    t.p.rfc2988_ = 0;
+    t.t_backoff = 2;
+    assert_true(rtt_timeout(&t) == 0.2);
+    t.t_backoff = 8;
+    assert_true(rtt_timeout(&t) == 0.03 * 8);
+    /* maxrto_ */
+    t.t_backoff = 4096;
+    assert_true(rtt_timeout(&t) == 60);
+    /* the 2 * tcpTick_ floor */
+    t.p.rfc2988_ = 1;
+    t.p.minrto_ = 0;
+    t.t_backoff = 1;
+    t.t_rtxcur = 0.005;
+    assert_true(rtt_timeout(&t) == 0.02);
+    /* rfc2988_ + backoff capped: t_backoff_ stops doubling at 64 once RTO >= maxrto_ */
+    mk_tcp(&t, 0.005);
+    t.t_rtxcur = 0.5;
+    for (int i = 0; i < 12; i++)
+        rtt_backoff(&t);
+    assert_int_equal(t.t_backoff, 128); /* 0.5 * 64 = 32 < 60: one more doubling */
+    assert_true(rtt_timeout(&t) == 60);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_noloss_throughput),
+        cmocka_unit_test(test_slowstart_doubling),
+        cmocka_unit_test(test_ca_per_rtt),
+        cmocka_unit_test(test_rules_single_loss_int),
+        cmocka_unit_test(test_rules_single_loss_precise),
+        cmocka_unit_test(test_rules_ca_scenario),
+        cmocka_unit_test(test_rules_paper3),
+        cmocka_unit_test(test_timeout_backoff_noack),
+        cmocka_unit_test(test_rtt_init),
+        cmocka_unit_test(test_rtt_samples),
+        cmocka_unit_test(test_rto_backoff),
+        cmocka_unit_test(test_rto_clamps),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
