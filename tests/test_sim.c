@@ -1,0 +1,350 @@
+/* test_sim.c: whole simulations (core/sim.c) on the paper's 3-flow network, 200 s.
+ *
+ *  - conservation: for every flow, data packets sent = received by the sink + dropped + in
+ *    flight (walking every direction's ring from head to tail), and the same for ACKs; every
+ *    queue's arrivals = departures + drops + held; no packet leaks from the pool;
+ *  - the statistics in struct run_stats (summary.json) add up;
+ *  - determinism: two runs give identical loss streams, and so does a run cut into many
+ *    sim_run chunks;
+ *  - sim_clone mid-run: original and clone continue with identical loss streams, equal to an
+ *    uninterrupted run, and the clone survives the original being freed. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "core/sim.h"
+#include "core/summary.h"
+
+static struct scenario sc;
+
+static void load(const char *rel)
+{
+    char path[2048], err[1024];
+    const char *src = getenv("TCPCHAOS_SRC");
+    snprintf(path, sizeof path, "%s/%s", src ? src : ".", rel);
+    if (scenario_load(&sc, path, NULL, 0, err, sizeof err) != 0)
+        fail_msg("cannot load %s: %s", path, err);
+}
+
+/* ---- a drop recorder ---- */
+struct drop {
+    tc_time t;
+    int64_t uid;
+    int32_t seqno;
+    int16_t flow;
+    int8_t type;
+    int8_t d;
+};
+struct drops {
+    struct drop *v;
+    int n, cap;
+    uint64_t by_flow[SC_MAX_FLOWS][2]; /* [flow][type] */
+};
+
+static void on_drop(void *ctx, const struct sim *s, int d, const struct packet *p)
+{
+    struct drops *r = ctx;
+    if (r->n == r->cap) {
+        r->cap = r->cap ? 2 * r->cap : 1024;
+        r->v = realloc(r->v, sizeof *r->v * (size_t)r->cap);
+        assert_non_null(r->v);
+    }
+    struct drop x;
+    memset(&x, 0, sizeof x); /* padding too: records are compared with memcmp */
+    x.t = s->now;
+    x.uid = p->uid;
+    x.seqno = p->seqno;
+    x.flow = p->flow;
+    x.type = p->type;
+    x.d = (int8_t)d;
+    r->v[r->n++] = x;
+    r->by_flow[p->flow][p->type]++;
+}
+
+static void drops_reset(struct drops *r)
+{
+    free(r->v);
+    memset(r, 0, sizeof *r);
+}
+
+static void same_drops(const struct drops *a, const struct drops *b, const char *what)
+{
+    int n = a->n < b->n ? a->n : b->n;
+    for (int i = 0; i < n; i++)
+        if (memcmp(&a->v[i], &b->v[i], sizeof a->v[i]) != 0)
+            fail_msg("%s: loss %d differs: t=%.9f flow %d seq %d vs t=%.9f flow %d seq %d", what,
+                     i, tc_to_s(a->v[i].t), a->v[i].flow, a->v[i].seqno, tc_to_s(b->v[i].t),
+                     b->v[i].flow, b->v[i].seqno);
+    if (a->n != b->n)
+        fail_msg("%s: %d losses vs %d", what, a->n, b->n);
+}
+
+/* ---- conservation ---- */
+static void check_conservation(const struct sim *s, const struct drops *r)
+{
+    uint64_t fly[SC_MAX_FLOWS][2];
+    memset(fly, 0, sizeof fly);
+    int32_t held = 0;
+    for (int d = 0; d < s->ndirs; d++) {
+        const struct linkdir *l = &s->dirs[d];
+        for (uint32_t i = l->head; i != l->tail; i++) {
+            const struct packet *p = &s->pool.pk[l->ring[i & l->mask].pkt];
+            assert_true(p->type == PKT_DATA || p->type == PKT_ACK);
+            assert_true(p->flow >= 0 && p->flow < s->nflows);
+            fly[p->flow][p->type]++;
+            held++;
+        }
+        /* per queue: everything that arrived left, was dropped, or is still held */
+        uint64_t in_ring = l->tail - l->head;
+        if (l->arrivals != l->departures + l->drops + in_ring)
+            fail_msg("t=%.3f dir %d: arrivals %llu != departures %llu + drops %llu + held %llu",
+                     tc_to_s(s->now), d, (unsigned long long)l->arrivals,
+                     (unsigned long long)l->departures, (unsigned long long)l->drops,
+                     (unsigned long long)in_ring);
+        assert_true(link_waiting(l) >= 0 && (uint32_t)link_waiting(l) <= in_ring);
+        assert_true(link_waiting(l) <= l->limit - 1);
+    }
+    uint64_t link_data_drops = 0, link_drops = 0, flow_drops = 0;
+    for (int d = 0; d < s->ndirs; d++) {
+        link_data_drops += s->dirs[d].data_drops;
+        link_drops += s->dirs[d].drops;
+    }
+    for (int f = 0; f < s->nflows; f++) {
+        const struct tcp *t = &s->tcp[f];
+        const struct sink *k = &s->sink[f];
+        flow_drops += t->drops;
+        assert_int_equal(t->drops, r->by_flow[f][PKT_DATA]);
+        uint64_t rhs = k->received + r->by_flow[f][PKT_DATA] + fly[f][PKT_DATA];
+        if (t->ndatapack != rhs)
+            fail_msg("t=%.3f flow %d: data sent %llu != received %llu + dropped %llu + in flight "
+                     "%llu", tc_to_s(s->now), f + 1, (unsigned long long)t->ndatapack,
+                     (unsigned long long)k->received,
+                     (unsigned long long)r->by_flow[f][PKT_DATA],
+                     (unsigned long long)fly[f][PKT_DATA]);
+        /* one ACK per data packet received */
+        uint64_t arhs = t->nackpack + r->by_flow[f][PKT_ACK] + fly[f][PKT_ACK];
+        if (k->received != arhs)
+            fail_msg("t=%.3f flow %d: ACKs sent %llu != received %llu + dropped %llu + in flight "
+                     "%llu", tc_to_s(s->now), f + 1, (unsigned long long)k->received,
+                     (unsigned long long)t->nackpack, (unsigned long long)r->by_flow[f][PKT_ACK],
+                     (unsigned long long)fly[f][PKT_ACK]);
+        /* sequence sanity */
+        assert_true(t->highest_ack < t->t_seqno);
+        assert_true(t->maxseq < t->t_seqno || t->t_seqno <= t->maxseq + 1);
+        assert_true(k->next - 1 >= t->highest_ack);
+        assert_true((uint64_t)(t->maxseq + 1) + t->nrexmitpack == t->ndatapack);
+    }
+    assert_int_equal(link_data_drops, flow_drops);
+    assert_int_equal(link_drops, (uint64_t)r->n);
+    assert_int_equal(s->pool.used, held);
+}
+
+static void test_conservation(void **state)
+{
+    (void)state;
+    load("scenarios/paper-3tcp.cfg");
+    static struct sim s;
+    static struct drops r;
+    drops_reset(&r);
+    assert_int_equal(sim_init(&s, &sc), 0);
+    s.hooks.ctx = &r;
+    s.hooks.drop = on_drop;
+    for (int k = 1; k <= 40; k++) {
+        sim_run(&s, k * 5 * TC_S);
+        check_conservation(&s, &r);
+    }
+    print_message("paper-3tcp 200 s: %d drops, pool %d packets in flight\n", r.n, s.pool.used);
+    assert_true(r.n > 50);
+    sim_free(&s);
+    drops_reset(&r);
+}
+
+/* ---- the run statistics add up ---- */
+struct area {
+    double area[SC_MAX_FLOWS], last[SC_MAX_FLOWS];
+    tc_time since[SC_MAX_FLOWS];
+};
+static void on_cwnd_area(void *ctx, const struct sim *s, int f)
+{
+    struct area *a = ctx;
+    if (s->tcp[f].started) {
+        a->area[f] += a->last[f] * tc_to_s(s->now - a->since[f]);
+    }
+    a->since[f] = s->now;
+    a->last[f] = s->tcp[f].cwnd;
+}
+
+static void test_summary_stats(void **state)
+{
+    (void)state;
+    load("scenarios/paper-3tcp.cfg");
+    static struct sim s;
+    static struct area a;
+    memset(&a, 0, sizeof a);
+    assert_int_equal(sim_init(&s, &sc), 0);
+    for (int f = 0; f < s.nflows; f++) {
+        a.last[f] = s.tcp[f].cwnd;
+        a.since[f] = sc.flows[f].start;
+    }
+    s.hooks.ctx = &a;
+    s.hooks.cwnd = on_cwnd_area;
+    tc_time end = 200 * TC_S;
+    sim_run(&s, end);
+    struct run_stats st;
+    assert_int_equal(summary_from_sim(&st, &s, 1.0), 0);
+    assert_true(st.sim_seconds == 200.0);
+    double tot = 0;
+    uint64_t fdrops = 0, qdata = 0, qdrops = 0;
+    for (int f = 0; f < s.nflows; f++) {
+        const struct flow_stats *fs = &st.flows[f];
+        const struct tcp *t = &s.tcp[f];
+        assert_int_equal(fs->sent, t->ndatapack);
+        assert_int_equal(fs->retransmits, t->nrexmitpack);
+        assert_int_equal(fs->drops, t->drops);
+        assert_int_equal(fs->timeouts, t->nrexmit);
+        assert_int_equal(fs->fast_retransmits, t->nfastrx);
+        assert_true(fs->acked <= fs->sent - fs->retransmits);
+        assert_true(fs->drops <= fs->sent);
+        /* mean_cwnd: the time average of cwnd_ over the flow's active time */
+        double area = a.area[f] + a.last[f] * tc_to_s(end - a.since[f]);
+        double active = tc_to_s(end - sc.flows[f].start);
+        double mean = area / active;
+        if (fabs(fs->mean_cwnd / mean - 1) > 1e-9)
+            fail_msg("flow %d: mean_cwnd %.17g, the trace integrates to %.17g", f + 1,
+                     fs->mean_cwnd, mean);
+        /* throughput: in-order payload at the sink over the active time */
+        double thr = 8.0 * 512 * (double)(s.sink[f].next - 1) / active;
+        if (fabs(fs->throughput_bps / thr - 1) > 1e-9)
+            fail_msg("flow %d: throughput %.17g, want %.17g", f + 1, fs->throughput_bps, thr);
+        tot += fs->throughput_bps;
+        fdrops += fs->drops;
+    }
+    /* the flows share a 1 Mb/s line of 552-byte packets carrying 512 bytes of payload */
+    print_message("total throughput %.1f b/s (line %.1f)\n", tot, 1e6 * 512 / 552);
+    assert_true(tot <= 1e6 * 512 / 552 * 1.001);
+    assert_true(tot >= 1e6 * 512 / 552 * 0.8);
+    for (int q = 0; q < st.nqueues; q++) {
+        qdata += st.queues[q].data_drops;
+        qdrops += st.queues[q].drops;
+        assert_true(st.queues[q].data_drops <= st.queues[q].drops);
+        assert_true(st.queues[q].max_occupancy <= st.queues[q].limit - 1);
+    }
+    assert_int_equal(qdata, fdrops);
+    assert_int_equal(qdrops, fdrops); /* the ACK path never overflows here */
+    assert_true(st.queues[0].max_occupancy == 99);      /* r0-r1 fills (limit 100) */
+    assert_string_equal(st.queues[0].link, "r0-r1");
+    summary_release(&st);
+    sim_free(&s);
+}
+
+/* ---- determinism ---- */
+static void run_recording(struct drops *r, tc_time chunk, uint64_t *events)
+{
+    static struct sim s;
+    drops_reset(r);
+    assert_int_equal(sim_init(&s, &sc), 0);
+    s.hooks.ctx = r;
+    s.hooks.drop = on_drop;
+    if (chunk <= 0) {
+        assert_int_equal(sim_run(&s, TC_NEVER), 1);
+    } else {
+        uint64_t rng = 12345;
+        while (!sim_run(&s, s.now + chunk * (tc_time)(1 + (rng % 7)))) {
+            rng = rng * 6364136223846793005ULL + 1442695040888963407ULL;
+            rng >>= 11;
+        }
+    }
+    assert_int_equal(s.now, sc.duration);
+    *events = s.events;
+    sim_free(&s);
+}
+
+static void test_two_runs_identical(void **state)
+{
+    (void)state;
+    load("scenarios/paper-3tcp.cfg");
+    sc.duration = 200 * TC_S;
+    static struct drops a, b, c;
+    uint64_t ea, eb, ec;
+    run_recording(&a, 0, &ea);
+    run_recording(&b, 0, &eb);
+    same_drops(&a, &b, "two runs");
+    assert_int_equal(ea, eb);
+    /* cut into ~1 ms..7 ms pieces: the stopping points must not matter */
+    run_recording(&c, TC_MS, &ec);
+    same_drops(&a, &c, "one run vs a chunked run");
+    assert_int_equal(ea, ec);
+    assert_true(a.n > 50);
+    drops_reset(&a);
+    drops_reset(&b);
+    drops_reset(&c);
+}
+
+static void test_clone_continues_identically(void **state)
+{
+    (void)state;
+    load("scenarios/paper-3tcp.cfg");
+    sc.duration = 200 * TC_S;
+    static struct sim s0, s1, s2;
+    static struct drops ref, r1, r2;
+    uint64_t ev;
+    /* reference: uninterrupted */
+    run_recording(&ref, 0, &ev);
+    int from = 0;
+    while (from < ref.n && ref.v[from].t <= 100 * TC_S + 123456789)
+        from++;
+    assert_true(from > 10 && from < ref.n - 10);
+
+    drops_reset(&r1);
+    drops_reset(&r2);
+    assert_int_equal(sim_init(&s1, &sc), 0);
+    s1.hooks.ctx = &r1;
+    s1.hooks.drop = on_drop;
+    sim_run(&s1, 100 * TC_S + 123456789); /* mid-run, between events */
+    assert_int_equal(r1.n, from);
+    drops_reset(&r1);
+    assert_int_equal(sim_clone(&s2, &s1), 0);
+    assert_ptr_not_equal(s2.dirs, s1.dirs);
+    assert_ptr_not_equal(s2.pool.pk, s1.pool.pk);
+    s2.hooks.ctx = &r2; /* hooks are copied as they are */
+    /* a second clone, to be run after its source is freed */
+    assert_int_equal(sim_clone(&s0, &s1), 0);
+    struct drops r0 = {0};
+    s0.hooks.ctx = &r0;
+
+    sim_run(&s1, TC_NEVER);
+    assert_int_equal(s2.now, 100 * TC_S + 123456789); /* running s1 did not move s2 */
+    sim_free(&s1);                                    /* s0 and s2 must not share anything */
+    sim_run(&s2, TC_NEVER);
+    sim_run(&s0, TC_NEVER);
+    same_drops(&r1, &r2, "original vs clone after the clone point");
+    same_drops(&r1, &r0, "original vs clone of a freed original");
+    struct drops tail = {.v = ref.v + from, .n = ref.n - from};
+    same_drops(&tail, &r1, "uninterrupted run vs original after cloning");
+    assert_int_equal(s0.events, ev);
+    assert_int_equal(s2.events, ev);
+    sim_free(&s2);
+    sim_free(&s0);
+    drops_reset(&r0);
+    drops_reset(&r1);
+    drops_reset(&r2);
+    drops_reset(&ref);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_conservation),
+        cmocka_unit_test(test_summary_stats),
+        cmocka_unit_test(test_two_runs_identical),
+        cmocka_unit_test(test_clone_continues_identically),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
