@@ -1,0 +1,469 @@
+#!/usr/bin/env bash
+# tests/cli/malformed.sh: a table of malformed scenarios and options for `tcpchaos run`.
+# Each case must: exit with status exactly 2; say on stderr FILE:LINE: FIELD (the scenario
+# file, the line of the offending setting, the field's path, e.g. links[1].rate) -- for an
+# error with no line in the file (a missing key, a bad --set) FILE and FIELD; and leave no
+# output directory at the -o path and no temporary directory behind.
+set -u
+BIN=${TCPCHAOS:?TCPCHAOS must point to the tcpchaos binary}
+SRC=${TCPCHAOS_SRC:-$(pwd)}
+cd "$SRC" || exit 1
+T=$(mktemp -d "${TMPDIR:-/tmp}/tcpchaos-malformed.XXXXXX")
+trap 'rm -rf "$T"' EXIT
+N=0 FAILS=0
+ROWS=()
+
+# case NAME LINE FIELD [extra run args...] < scenario
+#   LINE: the line the message must give, or - when the error has no line in the file
+case_() {
+  local name=$1 line=$2 field=$3; shift 3
+  N=$((N + 1))
+  local dir="$T/c$N" f="$T/c$N/scenario.cfg" out="$T/c$N/out"
+  mkdir -p "$dir"
+  cat > "$f"
+  "$BIN" run "$f" -o "$out" -q "$@" > "$dir/stdout" 2> "$dir/stderr"
+  local rc=$? why=""
+  local err; err=$(head -c 400 "$dir/stderr" | tr '\n' ' ')
+  [ $rc -eq 2 ] || why="$why exit=$rc;"
+  if [ "$line" = "-" ]; then
+    grep -qF -- "$f" "$dir/stderr" || why="$why file not named;"
+  else
+    grep -qF -- "$f:$line:" "$dir/stderr" || why="$why no '$f:$line:';"
+  fi
+  grep -qF -- "$field" "$dir/stderr" || why="$why field '$field' not named;"
+  [ ! -e "$out" ] || why="$why output directory exists;"
+  [ -z "$(ls -A "$dir" | grep -v -e '^scenario.cfg$' -e '^stdout$' -e '^stderr$')" ] || why="$why left: $(ls "$dir" | tr '\n' ' ');"
+  [ ! -s "$dir/stdout" ] || why="$why stdout not empty;"
+  if [ -z "$why" ]; then
+    ROWS+=("$(printf '%-3s %-36s %-4s %s' "$N" "$name" ok "${err#tcpchaos run: }")")
+  else
+    FAILS=$((FAILS + 1))
+    ROWS+=("$(printf '%-3s %-36s %-4s %s  [stderr: %s]' "$N" "$name" FAIL "$why" "$err")")
+  fi
+}
+
+case_ "syntax error" 4 "syntax" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+tcp = { packetSize_ = 512; };
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = 0.0; }
+);
+CFG
+
+case_ "missing duration" - "duration" <<'CFG'
+name = "m";
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+tcp = { packetSize_ = 512; };
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = 0.0; }
+);
+CFG
+
+case_ "negative duration" 2 "duration" <<'CFG'
+name = "m";
+duration = -5.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+tcp = { packetSize_ = 512; };
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = 0.0; }
+);
+CFG
+
+case_ "zero duration" 2 "duration" <<'CFG'
+name = "m";
+duration = 0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+tcp = { packetSize_ = 512; };
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = 0.0; }
+);
+CFG
+
+case_ "wrong type: duration=\"abc\"" 2 "duration" <<'CFG'
+name = "m";
+duration = "abc";
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+tcp = { packetSize_ = 512; };
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = 0.0; }
+);
+CFG
+
+case_ "unknown top-level key" 3 "durration" <<'CFG'
+name = "m";
+duration = 10.0;
+durration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = 0.0; }
+);
+CFG
+
+case_ "missing links" - "links" <<'CFG'
+name = "m";
+duration = 10.0;
+tcp = { packetSize_ = 512; };
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = 0.0; }
+);
+CFG
+
+case_ "links not a list" 3 "links" <<'CFG'
+name = "m";
+duration = 10.0;
+links = 5;
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = 0.0; }
+);
+CFG
+
+case_ "link missing from" 4 "links[0].from" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = 0.0; }
+);
+CFG
+
+case_ "unknown link key" 5 "links[1].bandwidth" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; bandwidth = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = 0.0; }
+);
+CFG
+
+case_ "malformed rate \"1Mbx\"" 5 "links[1].rate" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "1Mbx"; delay = "5ms"; }
+);
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = 0.0; }
+);
+CFG
+
+case_ "negative rate" 4 "links[0].rate" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "-1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = 0.0; }
+);
+CFG
+
+case_ "malformed delay \"10 parsecs\"" 4 "links[0].delay" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10 parsecs"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = 0.0; }
+);
+CFG
+
+case_ "limit 0" 4 "links[0].limit" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 0; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = 0.0; }
+);
+CFG
+
+case_ "limit of the wrong type" 5 "links[1].limit" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; limit = "big"; }
+);
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = 0.0; }
+);
+CFG
+
+case_ "link from == to" 5 "links[1]" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "b"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { name = "f1"; from = "a"; to = "b"; start = 0.0; }
+);
+CFG
+
+case_ "duplicate link (reversed)" 5 "links[1]" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "a"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { name = "f1"; from = "a"; to = "b"; start = 0.0; }
+);
+CFG
+
+case_ "missing flows" - "flows" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+tcp = { packetSize_ = 512; };
+CFG
+
+case_ "flow from unknown node" 8 "flows[0].from" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { name = "f1"; from = "x"; to = "c"; start = 0.0; }
+);
+CFG
+
+case_ "flow to == from" 8 "flows[0].to" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { name = "f1"; from = "a"; to = "a"; start = 0.0; }
+);
+CFG
+
+case_ "negative start" 8 "flows[0].start" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = -1.0; }
+);
+CFG
+
+case_ "start after duration" 8 "flows[0].start" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = 20.0; }
+);
+CFG
+
+case_ "stop before start" 8 "flows[0].stop" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = 2.0; stop = 1.0; }
+);
+CFG
+
+case_ "unknown tcp parameter" 7 "tcp.windowSize_" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+tcp = { packetSize_ = 512; windowSize_ = 3; };
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = 0.0; }
+);
+CFG
+
+case_ "refused ns-2 parameter timestamps_" 8 "flows[0].tcp.timestamps_" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = 0.0; tcp = { timestamps_ = true; }; }
+);
+CFG
+
+case_ "packetSize_ 0 (flow tcp group)" 8 "flows[0].tcp.packetSize_" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = 0.0; tcp = { packetSize_ = 0; }; }
+);
+CFG
+
+case_ "packetSize_ 0 (top-level tcp group)" 7 "tcp.packetSize_" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+tcp = { packetSize_ = 0; };
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = 0.0; }
+);
+CFG
+
+case_ "windowOption_ 2" 8 "flows[0].tcp.windowOption_" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = 0.0; tcp = { windowOption_ = 2; }; }
+);
+CFG
+
+case_ "non-integer integer parameter" 7 "tcp.numdupacks_" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+tcp = { numdupacks_ = 2.5; };
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = 0.0; }
+);
+CFG
+
+case_ "unsupported flow type" 8 "flows[0].type" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = 0.0; type = "Vegas"; }
+);
+CFG
+
+case_ "duplicate flow name" 9 "flows[1]" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = 0.0; },
+  { name = "f1"; from = "a"; to = "b"; start = 0.0; }
+);
+CFG
+
+case_ "no route (disconnected node)" 8 "flows[0]" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "c"; to = "d"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { name = "f1"; from = "a"; to = "d"; start = 0.0; }
+);
+CFG
+
+case_ "bad output.cwnd" 10 "output.cwnd" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = 0.0; }
+);
+output = { cwnd = "sometimes"; };
+CFG
+
+# a valid scenario, broken by options
+GOOD='name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = 0.0; }
+);'
+case_ "--set without '='" - "duration" --set duration <<<"$GOOD"
+case_ "--set flows.nosuch.start=1" - "flows.nosuch" --set flows.nosuch.start=1 <<<"$GOOD"
+case_ "--set duration=abc (type mismatch)" - "duration" --set duration=abc <<<"$GOOD"
+case_ "--set links.a-b.limit=0" 4 "links[0].limit" --set links.a-b.limit=0 <<<"$GOOD"
+case_ "--duration -5" 2 "duration" --duration -5 <<<"$GOOD"
+
+# the valid scenario itself runs (the table is not failing for an unrelated reason)
+printf '%s\n' "$GOOD" > "$T/good.cfg"
+"$BIN" run "$T/good.cfg" -o "$T/good" -q; rc=$?
+if [ $rc -ne 0 ] || [ ! -s "$T/good/summary.json" ]; then
+  FAILS=$((FAILS + 1)); ROWS+=("--  the valid base scenario            FAIL exit=$rc")
+fi
+
+printf '%-3s %-36s %-4s %s\n' "#" "case" "" "message (or what is wrong)"
+printf '%s\n' "${ROWS[@]}"
+echo "malformed.sh: $N cases, $FAILS failure(s)"
+[ "$N" -ge 20 ] && [ $FAILS -eq 0 ]
