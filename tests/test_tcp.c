@@ -424,6 +424,37 @@ static void test_timeout_backoff_noack(void **state)
     sim_free(&s);
 }
 
+/* Every cwnd_ assignment is observed (hooks.cwnd, hence cwnd.csv rows "time,flow,cwnd,
+ * ssthresh") with the ssthresh_ that goes with it. ns-2's slowdown() clamps ssthresh_ to >= 2
+ * before anything else runs, so no observer should see ssthresh_ < 2. */
+static int min_ssthresh;
+static tc_time min_ssthresh_t;
+static void on_cwnd_min_ssthresh(void *ctx, const struct sim *s, int f)
+{
+    (void)ctx;
+    if (s->tcp[f].ssthresh < min_ssthresh) {
+        min_ssthresh = s->tcp[f].ssthresh;
+        min_ssthresh_t = s->now;
+    }
+}
+
+static void test_cwnd_hook_ssthresh_clamped(void **state)
+{
+    (void)state;
+    load("scenarios/test-noack.cfg", NULL, 0);
+    static struct sim s;
+    assert_int_equal(sim_init(&s, &sc), 0);
+    min_ssthresh = 1 << 30;
+    s.hooks.cwnd = on_cwnd_min_ssthresh;
+    sim_run(&s, 10 * TC_S);
+    assert_int_equal(s.tcp[0].ssthresh, 2); /* the state itself is right */
+    if (min_ssthresh < 2)
+        fail_msg("hooks.cwnd saw ssthresh_ = %d at t=%.9f (timeout from cwnd_ 1): slowdown() "
+                 "assigns cwnd_ before clamping ssthresh_ to 2", min_ssthresh,
+                 tc_to_s(min_ssthresh_t));
+    sim_free(&s);
+}
+
 /* ---- 5. RTT estimator and RTO, in isolation ---- */
 static void mk_tcp(struct tcp *t, double boot)
 {
@@ -568,6 +599,7 @@ int main(void)
         cmocka_unit_test(test_rules_ca_scenario),
         cmocka_unit_test(test_rules_paper3),
         cmocka_unit_test(test_timeout_backoff_noack),
+        cmocka_unit_test(test_cwnd_hook_ssthresh_clamped),
         cmocka_unit_test(test_rtt_init),
         cmocka_unit_test(test_rtt_samples),
         cmocka_unit_test(test_rto_backoff),
