@@ -331,13 +331,44 @@ static void test_directions(void **state)
     finish();
 }
 
+/* A zero-delay line (delay = 0 is accepted by the scenario parser): packet k is delivered at
+ * the very instant packet k+1 begins serialisation. ns-2's LinkDelay::recv schedules k's
+ * delivery and then the queue's resume (which dequeues k+1, the "-" trace line) at that
+ * instant, so "r k" always precedes "- k+1". Both events must not tie in the heap. */
+static void test_zero_delay_trace_order(void **state)
+{
+    (void)state;
+    const tc_time tx = 4416000;
+    start(1000000, 0, 50);
+    for (int i = 0; i < 6; i++)
+        assert_int_equal(offer(i, 552), 1);
+    sim_run(&S, TC_S);
+    /* the events after the arrivals and the first "-" */
+    char got[64] = "", want[64] = "";
+    for (int i = 0; i < nq; i++)
+        if (qrec[i].t > 0) {
+            char e[8];
+            snprintf(e, sizeof e, "%c%d ", qrec[i].what, qrec[i].seqno);
+            strcat(got, e);
+            assert_int_equal(qrec[i].t % tx, 0);
+        }
+    for (int k = 0; k < 6; k++) {
+        char e[16];
+        snprintf(e, sizeof e, k < 5 ? "r%d -%d " : "r%d ", k, k + 1);
+        strcat(want, e);
+    }
+    if (strcmp(got, want) != 0)
+        fail_msg("zero-delay link, trace order\n got: %s\nwant: %s", got, want);
+    finish();
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_txtime),          cmocka_unit_test(test_droptail_burst),
         cmocka_unit_test(test_droptail_draining), cmocka_unit_test(test_droptail_small_limits),
         cmocka_unit_test(test_delivery_times),  cmocka_unit_test(test_fifo_growth),
-        cmocka_unit_test(test_directions),
+        cmocka_unit_test(test_directions),      cmocka_unit_test(test_zero_delay_trace_order),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
