@@ -455,6 +455,125 @@ static void test_cwnd_hook_ssthresh_clamped(void **state)
     sim_free(&s);
 }
 
+/* boot_time_ unset: docs/scenarios.md says it is "drawn from ns-2's default RNG stream
+ * (MRG32k3a, seed 12345) in agent-creation order, as ns-2 does" (TcpAgent::reset():
+ * boot_time_ = Random::uniform(tcp_tick_)). So each flow's tick-clock offset is in
+ * [0, tcpTick_) and, being successive draws, the three flows' offsets differ. */
+static void test_boot_time_default_drawn(void **state)
+{
+    (void)state;
+    static struct sim s;
+    const char *ov[] = {"tcp.boot_time_=0.004"};
+    load("scenarios/paper-3tcp.cfg", ov, 1); /* an explicit value is used as given */
+    assert_int_equal(sim_init(&s, &sc), 0);
+    for (int f = 0; f < s.nflows; f++)
+        assert_true(s.tcp[f].boot_time == 0.004);
+    sim_free(&s);
+    load("scenarios/paper-3tcp.cfg", NULL, 0);
+    for (int f = 0; f < sc.nflows; f++)
+        assert_true(sc.flows[f].tcp.boot_time_ < 0); /* unset in the file */
+    assert_int_equal(sim_init(&s, &sc), 0);
+    for (int f = 0; f < s.nflows; f++) {
+        double b = s.tcp[f].boot_time;
+        print_message("flow %d: boot_time_ %.17g\n", f + 1, b);
+        assert_true(b >= 0 && b < sc.flows[f].tcp.tcpTick_);
+    }
+    int distinct = s.tcp[0].boot_time != s.tcp[1].boot_time &&
+                   s.tcp[1].boot_time != s.tcp[2].boot_time &&
+                   s.tcp[0].boot_time != s.tcp[2].boot_time;
+    double b0 = s.tcp[0].boot_time;
+    sim_free(&s);
+    if (!distinct)
+        fail_msg("boot_time_ unset is not drawn: the flows share the tick-clock offset %g", b0);
+}
+
+/* timerfix_ (ns-2 TcpAgent::newack): true re-arms the retransmission timer after the RTT
+ * update, false before it (with the old RTO and the old backoff). The parameter is accepted
+ * by the scenario parser, so either it is honoured or the scenario must be refused. Checked at
+ * every new ACK that carries an RTT sample while data is outstanding: the state before the ACK
+ * is taken when it is delivered to the sender (hooks.queue 'r'), the timer right after
+ * newack() (hooks.cwnd, from opencwnd(), before send_much()). */
+struct tfx {
+    int have;
+    double rtxcur;
+    int backoff;
+    int checked, differ;
+    char err[256];
+};
+static struct tfx tfx;
+static void on_queue_timerfix(void *ctx, const struct sim *s, char what, int d, const struct packet *p)
+{
+    (void)ctx;
+    const struct tcp *t = &s->tcp[p->flow];
+    if (what == 'r' && p->type == PKT_ACK && s->dirs[d].to == t->node) {
+        tfx.have = 1;
+        tfx.rtxcur = t->t_rtxcur;
+        tfx.backoff = t->t_backoff;
+    }
+}
+static void on_cwnd_timerfix(void *ctx, const struct sim *s, int f)
+{
+    (void)ctx;
+    const struct tcp *t = &s->tcp[f];
+    if (!tfx.have || t->last_ack <= 0 || t->t_rtxcur == tfx.rtxcur ||
+        !sched_pending(&s->sched, t->ev_rtx)) {
+        tfx.have = 0;
+        return;
+    }
+    tfx.have = 0;
+    struct tcp old = *t;
+    old.t_rtxcur = tfx.rtxcur;
+    old.t_backoff = tfx.backoff;
+    tc_time want_after = s->now + tc_from_s(rtt_timeout(t));
+    tc_time want_before = s->now + tc_from_s(rtt_timeout(&old));
+    tc_time want = t->p.timerfix_ ? want_after : want_before;
+    tfx.checked++;
+    tfx.differ += want_after != want_before;
+    if (s->sched.ev[t->ev_rtx].time != want && !tfx.err[0])
+        snprintf(tfx.err, sizeof tfx.err, "timerfix_ %d, t=%.9f: timer at %.9f; with the RTO "
+                 "before the sample it is %.9f, after it %.9f", t->p.timerfix_, tc_to_s(s->now),
+                 tc_to_s(s->sched.ev[t->ev_rtx].time), tc_to_s(want_before), tc_to_s(want_after));
+}
+
+static void run_timerfix(const char *setting)
+{
+    char path[2048], err[1024];
+    const char *src = getenv("TCPCHAOS_SRC");
+    snprintf(path, sizeof path, "%s/scenarios/single-loss.cfg", src ? src : ".");
+    const char *ov[] = {setting};
+    if (scenario_load(&sc, path, ov, 1, err, sizeof err) != 0) {
+        /* refusing it is fine, if the message names it */
+        print_message("--set %s refused: %s\n", setting, err);
+        assert_non_null(strstr(err, "timerfix_"));
+        return;
+    }
+    static struct sim s;
+    assert_int_equal(sim_init(&s, &sc), 0);
+    memset(&tfx, 0, sizeof tfx);
+    s.hooks.queue = on_queue_timerfix;
+    s.hooks.cwnd = on_cwnd_timerfix;
+    sim_run(&s, 30 * TC_S);
+    sim_free(&s);
+    print_message("%s: %d RTT-sample ACKs checked, %d where the two orders differ\n", setting,
+                  tfx.checked, tfx.differ);
+    if (tfx.err[0])
+        fail_msg("%s", tfx.err);
+    assert_true(tfx.checked > 100);
+    assert_true(tfx.differ > 10);
+}
+
+static void test_timerfix_true(void **state)
+{
+    (void)state;
+    run_timerfix("tcp.timerfix_=true");
+}
+
+static void test_timerfix_false(void **state)
+{
+    (void)state;
+    run_timerfix("tcp.timerfix_=false");
+}
+
 /* ---- 5. RTT estimator and RTO, in isolation ---- */
 static void mk_tcp(struct tcp *t, double boot)
 {
@@ -600,6 +719,9 @@ int main(void)
         cmocka_unit_test(test_rules_paper3),
         cmocka_unit_test(test_timeout_backoff_noack),
         cmocka_unit_test(test_cwnd_hook_ssthresh_clamped),
+        cmocka_unit_test(test_boot_time_default_drawn),
+        cmocka_unit_test(test_timerfix_true),
+        cmocka_unit_test(test_timerfix_false),
         cmocka_unit_test(test_rtt_init),
         cmocka_unit_test(test_rtt_samples),
         cmocka_unit_test(test_rto_backoff),
