@@ -69,6 +69,22 @@ check "--duration 50: losses are a prefix of the 200 s run's" cmp -s "$T/d/losse
 check "--duration: no cwnd.csv unless asked" [ ! -e "$T/d/cwnd.csv" ]
 check "--duration changes the scenario hash" [ "$(json "$T/d/summary.json" "j['scenario']['hash']")" != "$(json "$T/a/summary.json" "j['scenario']['hash']")" ]
 
+# --duration S and --set of a time must work whatever number type the file happens to use:
+# `duration = 10;` is an integer to libconfig, yet --duration 2.5 is a valid duration.
+cat > "$T/int.cfg" <<'CFG'
+name = "int";
+duration = 10;
+links = ( { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; } );
+flows = ( { name = "f1"; from = "a"; to = "b"; start = 0; } );
+CFG
+"$BIN" run "$T/int.cfg" -o "$T/i1" --duration 2.5 -q 2>"$T/i1.err"; rc=$?
+check "--duration 2.5 on a file with 'duration = 10;' exits 0 ($rc: $(head -c 200 "$T/i1.err"))" [ $rc -eq 0 ]
+[ $rc -eq 0 ] && check "--duration 2.5 on an integer duration: duration_s 2.5" [ "$(json "$T/i1/summary.json" "j['duration_s']")" = "2.5" ]
+"$BIN" run "$T/int.cfg" -o "$T/i2" --set flows.f1.start=0.5 -q 2>"$T/i2.err"; rc=$?
+check "--set flows.f1.start=0.5 on 'start = 0;' exits 0 ($rc: $(head -c 200 "$T/i2.err"))" [ $rc -eq 0 ]
+"$BIN" run "$T/int.cfg" -o "$T/i3" --duration 3 -q; rc=$?
+check "--duration 3 on an integer duration exits 0" [ $rc -eq 0 ]
+
 # ---- 4. --set ----
 "$BIN" run "$SC" -o "$T/s" --duration 50 --set links.r0-r1.limit=50 --set flows.tcp2.start=0.5 --set tcp.precisionReduce_=true -q; rc=$?
 check "--set exits 0" [ $rc -eq 0 ]
