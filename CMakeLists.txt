@@ -8,7 +8,14 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O2 -g")
-set(CMAKE_C_FLAGS_RELEASE "-O2")
+set(CMAKE_C_FLAGS_RELEASE "-O3")
+# Link-time optimisation for release builds: the event path crosses files (link -> node ->
+# agent -> link); inlining across them is worth ~5%. No -ffast-math: results must not change.
+include(CheckIPOSupported)
+check_ipo_supported(RESULT TCPCHAOS_IPO OUTPUT ipo_msg LANGUAGES C)
+if(TCPCHAOS_IPO AND CMAKE_BUILD_TYPE STREQUAL "Release")
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+endif()
 
 option(TCPCHAOS_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 
@@ -68,4 +75,11 @@ foreach(sh ${SH_TESTS})
   add_test(NAME ${dir}_${name} COMMAND bash ${sh} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(${dir}_${name} PROPERTIES ENVIRONMENT
     "TCPCHAOS=$<TARGET_FILE:tcpchaos>;TCPCHAOS_SRC=${CMAKE_SOURCE_DIR}")
+endforeach()
+# bench/bench_*.c: benchmarks, built but not registered as tests.
+file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/bench_*.c)
+foreach(src ${BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE tcpchaos_lib)
 endforeach()

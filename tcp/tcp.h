@@ -48,15 +48,25 @@ struct tcp {
     /* RTT estimator (ticks, fixed point as ns-2) and retransmission timer */
     int rtt_active;
     int32_t rtt_seq;
-    tc_time rtt_ts;
+    double rtt_ts;  /* ns-2 clock at the timed send */
     int t_rtt, t_srtt, t_rttvar, t_backoff;
     double t_rtxcur;
     double boot_time;
     int ev_rtx, ev_start, ev_stop;
+    /* The retransmission timer is re-armed on nearly every ACK. Its heap entry is moved only
+     * when the expiry gets earlier; otherwise the true key is kept here and the entry, when it
+     * fires early, re-arms itself with it: same event order, one heap move per RTO instead of
+     * per ACK. */
+    int rtx_armed;
+    tc_time rtx_time, rtx_stamp;
+    double rtx_clk;
+    double rto_cached;
+    tc_time rto_ns;
+    uint64_t rtx_seq;
     int started;
     /* statistics */
     uint64_t ndatapack, nrexmitpack, nackpack, nrexmit, nfastrx, drops;
-    double cwnd_area; /* integral of cwnd_ dt (s), for the time-average */
+    double cwnd_area; /* integral of cwnd_ dt (packet-ns), for the time-average */
     tc_time cwnd_since, active_since;
 };
 
@@ -65,14 +75,15 @@ void tcp_init(struct tcp *t, int flow, int node, int peer, const struct tcp_para
 void tcp_start(struct sim *s, struct tcp *t);   /* FTP start: infinite backlog */
 void tcp_stop(struct sim *s, struct tcp *t);    /* FTP stop: no new data */
 void tcp_recv(struct sim *s, struct tcp *t, int32_t pkt); /* an ACK arrived */
-void tcp_timeout(struct sim *s, struct tcp *t); /* the retransmission timer fired */
+void tcp_rtx_fired(struct sim *s, struct tcp *t); /* the timer's heap entry fired */
+void tcp_timeout(struct sim *s, struct tcp *t); /* the retransmission timeout proper */
 void tcp_set_cwnd(struct sim *s, struct tcp *t, double v); /* every cwnd_ assignment */
 int tcp_window(const struct tcp *t);   /* Reno window(): int(cwnd_) + dupwnd_, <= wnd_ */
 double tcp_windowd(const struct tcp *t);
 
 /* rtt.c: the RFC 2988 estimator in ns-2's fixed-point ticks */
 void rtt_init(struct tcp *t);
-void rtt_update(struct tcp *t, tc_time now, tc_time tao);
+void rtt_update(struct tcp *t, double now, double tao); /* ns-2 clock seconds */
 double rtt_timeout(const struct tcp *t);
 void rtt_backoff(struct tcp *t);
 
