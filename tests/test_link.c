@@ -24,6 +24,7 @@ static void mk_scenario(int64_t rate, tc_time delay, int limit)
     snprintf(sc.file, sizeof sc.file, "test_link");
     snprintf(sc.name, sizeof sc.name, "test_link");
     sc.duration = 1000 * TC_S;
+    sc.seed = 1;
     sc.nnodes = 2;
     snprintf(sc.nodes[0].name, SC_NAME_MAX, "a");
     snprintf(sc.nodes[1].name, SC_NAME_MAX, "b");

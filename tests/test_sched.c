@@ -9,6 +9,7 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -33,15 +34,17 @@ static void check_heap(const struct sched *s)
         if (s->ev[id].pos >= 0) {
             armed++;
             assert_true(s->ev[id].pos < s->n);
-            assert_int_equal(s->heap[s->ev[id].pos], id);
+            assert_int_equal(s->heap[s->ev[id].pos].id, id);
+            assert_int_equal(s->heap[s->ev[id].pos].time, s->ev[id].time);
         }
     assert_int_equal(armed, s->n);
     for (int i = 1; i < s->n; i++)
-        assert_false(sched_before(&s->ev[s->heap[i]], &s->ev[s->heap[(i - 1) / 2]]));
+        assert_false(sched_before(&s->ev[s->heap[i].id], &s->ev[s->heap[(i - 1) / 2].id]));
 }
 
 struct ref {
     tc_time time, stamp;
+    double clk;
     uint64_t seq;
     int id;
     int order; /* arming order, for the stable-sort reference */
@@ -60,6 +63,8 @@ static int cmp_key(const void *a, const void *b)
     const struct ref *x = a, *y = b;
     if (x->time != y->time)
         return x->time < y->time ? -1 : 1;
+    if (x->clk != y->clk)
+        return x->clk < y->clk ? -1 : 1;
     if (x->stamp != y->stamp)
         return x->stamp < y->stamp ? -1 : 1;
     return x->seq < y->seq ? -1 : x->seq > y->seq;
@@ -92,7 +97,7 @@ static void test_order_stable_1e5(void **state)
     for (int k = 0; k < BIG; k++) {
         int id = perm[k];
         tc_time t = (tc_time)(rnd() % 1000);
-        sched_at(&s, id, t, 0);
+        sched_at(&s, id, t, (double)(t), 0);
         r[k] = (struct ref){.time = t, .id = id, .order = k};
     }
     check_heap(&s);
@@ -112,7 +117,8 @@ static void test_order_stable_1e5(void **state)
     sched_free(&s);
 }
 
-/* Explicit stamps and seqs (as link.c uses sched_set): order is (time, stamp, seq). */
+/* Explicit keys (as link.c uses sched_set): order is (time, clk, stamp, seq); clk is ns-2's
+ * double clock of the same instant, which may differ from time by an ulp either way. */
 static void test_order_full_key_1e5(void **state)
 {
     (void)state;
@@ -126,8 +132,11 @@ static void test_order_full_key_1e5(void **state)
         tc_time t = (tc_time)(rnd() % 300);
         tc_time st = (tc_time)(rnd() % 20);
         uint64_t seq = rnd() % 1000000; /* seqs need not come in order */
-        sched_set(&s, id, t, st, seq);
-        r[k] = (struct ref){.time = t, .stamp = st, .seq = seq, .id = id, .order = k};
+        double clk = (double)t * 1e-9;
+        int ulps = (int)(rnd() % 3) - 1;
+        clk = ulps < 0 ? nextafter(clk, 0) : ulps > 0 ? nextafter(clk, 1) : clk;
+        sched_set(&s, id, t, clk, st, seq);
+        r[k] = (struct ref){.time = t, .stamp = st, .clk = clk, .seq = seq, .id = id, .order = k};
     }
     check_heap(&s);
     qsort(r, BIG, sizeof *r, cmp_key);
@@ -136,7 +145,8 @@ static void test_order_full_key_1e5(void **state)
         int id = sched_pop(&s);
         assert_true(id >= 0);
         struct event e = s.ev[id];
-        assert_true(e.time == r[k].time && e.stamp == r[k].stamp && e.seq == r[k].seq);
+        assert_true(e.time == r[k].time && e.clk == r[k].clk && e.stamp == r[k].stamp &&
+                    e.seq == r[k].seq);
         if (k)
             assert_false(sched_before(&e, &prev));
         prev = e;
@@ -190,7 +200,7 @@ static void test_against_naive(void **state)
         nv.time[i] = t;
         nv.stamp[i] = now;
         nv.seq[i] = s.seq;
-        sched_at(&s, i, t, now);
+        sched_at(&s, i, t, (double)(t), now);
     }
     for (int step = 0; step < STEPS; step++) {
         int want = naive_min(&nv, NEV);
@@ -207,7 +217,7 @@ static void test_against_naive(void **state)
             nv.time[id] = t;
             nv.stamp[id] = now;
             nv.seq[id] = s.seq;
-            sched_at(&s, id, t, now);
+            sched_at(&s, id, t, (double)(t), now);
         } else {
             nv.armed[id] = 0;
         }
@@ -224,7 +234,7 @@ static void test_against_naive(void **state)
                 nv.time[o] = t;
                 nv.stamp[o] = now;
                 nv.seq[o] = s.seq;
-                sched_at(&s, o, t, now);
+                sched_at(&s, o, t, (double)(t), now);
             }
         }
         sched_done(&s);
@@ -249,31 +259,39 @@ static void test_set_moves(void **state)
     struct sched s;
     sched_init(&s);
     int a = sched_event(&s, 0, 0), b = sched_event(&s, 0, 0), c = sched_event(&s, 0, 0);
-    sched_at(&s, a, 10, 0);
-    sched_at(&s, b, 20, 0);
-    sched_at(&s, c, 30, 0);
-    sched_at(&s, c, 5, 0); /* earlier: to the top */
+    sched_at(&s, a, 10, (double)(10), 0);
+    sched_at(&s, b, 20, (double)(20), 0);
+    sched_at(&s, c, 30, (double)(30), 0);
+    sched_at(&s, c, 5, (double)(5), 0); /* earlier: to the top */
     assert_int_equal(sched_top(&s)->time, 5);
-    assert_int_equal(s.heap[0], c);
-    sched_at(&s, a, 25, 0); /* later: below b */
+    assert_int_equal(s.heap[0].id, c);
+    sched_at(&s, a, 25, (double)(25), 0); /* later: below b */
     check_heap(&s);
     assert_int_equal(s.n, 3); /* moving does not duplicate */
     int want1[] = {c, b, a};
     pop_expect(&s, want1, 3);
 
     /* re-arming at the same time takes a new seq: it goes after an equal-time event */
-    sched_at(&s, a, 10, 0);
-    sched_at(&s, b, 10, 0);
-    sched_at(&s, a, 10, 0);
+    sched_at(&s, a, 10, (double)(10), 0);
+    sched_at(&s, b, 10, (double)(10), 0);
+    sched_at(&s, a, 10, (double)(10), 0);
     int want2[] = {b, a};
     pop_expect(&s, want2, 2);
 
     /* the stamp ranks before the seq */
-    sched_set(&s, a, 10, 3, 1);
-    sched_set(&s, b, 10, 2, 99);
-    sched_set(&s, c, 10, 3, 0);
+    sched_set(&s, a, 10, (double)(10), 3, 1);
+    sched_set(&s, b, 10, (double)(10), 2, 99);
+    sched_set(&s, c, 10, (double)(10), 3, 0);
     int want3[] = {b, c, a};
     pop_expect(&s, want3, 3);
+
+    /* equal integer times: the ns-2 clock ranks before stamp and seq; the integer time
+     * ranks before the clock */
+    sched_set(&s, a, 10, 1.0e-8, 0, 0);
+    sched_set(&s, b, 10, nextafter(1.0e-8, 0), 5, 9);
+    sched_set(&s, c, 9, 2.0e-8, 7, 7);
+    int want4[] = {c, b, a};
+    pop_expect(&s, want4, 3);
     sched_free(&s);
 }
 
@@ -288,10 +306,10 @@ static void test_cancel(void **state)
     sched_cancel(&s, id[0]); /* idle: no-op */
     assert_int_equal(s.n, 0);
     for (int i = 0; i < 40; i++)
-        sched_at(&s, id[i], 100 - i, 0); /* id 39 is earliest */
+        sched_at(&s, id[i], 100 - i, (double)(100 - i), 0); /* id 39 is earliest */
     sched_cancel(&s, id[39]);            /* top */
     sched_cancel(&s, id[20]);            /* middle */
-    sched_cancel(&s, s.heap[s.n - 1]);   /* last slot */
+    sched_cancel(&s, (int)s.heap[s.n - 1].id);   /* last slot */
     int last = -1;
     for (int i = 0; i < 40; i++)
         if (i != 39 && i != 20 && !sched_pending(&s, id[i]))
@@ -302,7 +320,7 @@ static void test_cancel(void **state)
     assert_int_equal(s.n, 37);
     assert_false(sched_pending(&s, id[39]));
     assert_false(sched_pending(&s, id[20]));
-    sched_at(&s, id[20], 0, 0); /* re-arm after cancel */
+    sched_at(&s, id[20], 0, (double)(0), 0); /* re-arm after cancel */
     assert_int_equal(sched_pop(&s), id[20]);
     tc_time prev = -1;
     int n = 0, x;
@@ -327,8 +345,8 @@ static void test_next_done(void **state)
     sched_done(&s); /* nothing firing: no-op */
 
     /* 1. not re-armed: removed by done */
-    sched_at(&s, a, 10, 0);
-    sched_at(&s, b, 20, 0);
+    sched_at(&s, a, 10, (double)(10), 0);
+    sched_at(&s, b, 20, (double)(20), 0);
     assert_int_equal(sched_next(&s), a);
     assert_true(sched_pending(&s, a)); /* still in the heap while its handler runs */
     assert_int_equal(s.n, 2);
@@ -339,16 +357,16 @@ static void test_next_done(void **state)
 
     /* 2. re-armed later while firing: kept, with its new time */
     assert_int_equal(sched_next(&s), b);
-    sched_at(&s, b, 30, 20);
+    sched_at(&s, b, 30, (double)(30), 20);
     sched_done(&s);
     assert_true(sched_pending(&s, b));
     assert_int_equal(s.ev[b].time, 30);
     assert_int_equal(s.n, 1);
 
     /* 3. re-armed at the same time: kept, and fires again after equal-time events armed before */
-    sched_at(&s, a, 30, 20);
+    sched_at(&s, a, 30, (double)(30), 20);
     assert_int_equal(sched_next(&s), b);
-    sched_at(&s, b, 30, 30);
+    sched_at(&s, b, 30, (double)(30), 30);
     sched_done(&s);
     assert_int_equal(s.n, 2);
     assert_int_equal(sched_next(&s), a);
@@ -359,11 +377,11 @@ static void test_next_done(void **state)
 
     /* 4. the handler arms another event that sorts before the firing one (it moves the firing
      * event out of slot 0): done must still remove the firing event, and only it */
-    sched_at(&s, a, 40, 30);
-    sched_at(&s, b, 50, 30);
+    sched_at(&s, a, 40, (double)(40), 30);
+    sched_at(&s, b, 50, (double)(50), 30);
     assert_int_equal(sched_next(&s), a);
-    sched_set(&s, c, 40, 0, 0); /* key (40,0,0) < a's (40,30,...) */
-    assert_int_not_equal(s.heap[0], a);
+    sched_set(&s, c, 40, (double)(40), 0, 0); /* key (40,0,0) < a's (40,30,...) */
+    assert_int_not_equal(s.heap[0].id, a);
     sched_done(&s);
     assert_false(sched_pending(&s, a));
     assert_true(sched_pending(&s, c));
@@ -381,14 +399,14 @@ static void test_next_done(void **state)
     /* 6. cancelled then re-armed in the same handler: kept */
     assert_int_equal(sched_next(&s), b);
     sched_cancel(&s, b);
-    sched_at(&s, b, 60, 50);
+    sched_at(&s, b, 60, (double)(60), 50);
     sched_done(&s);
     assert_true(sched_pending(&s, b));
     assert_int_equal(s.ev[b].time, 60);
 
     /* 7. re-armed then cancelled in the same handler: gone */
     assert_int_equal(sched_next(&s), b);
-    sched_at(&s, b, 70, 60);
+    sched_at(&s, b, 70, (double)(70), 60);
     sched_cancel(&s, b);
     sched_done(&s);
     assert_true(sched_empty(&s));
@@ -402,14 +420,16 @@ static void test_clone(void **state)
     (void)state;
     struct sched s, c;
     sched_init(&s);
-    for (int i = 0; i < 1000; i++)
-        sched_at(&s, sched_event(&s, i % 7, i), (tc_time)(rnd() % 100), 0);
+    for (int i = 0; i < 1000; i++) {
+        tc_time t = (tc_time)(rnd() % 100);
+        sched_at(&s, sched_event(&s, i % 7, i), t, (double)t, 0);
+    }
     for (int i = 0; i < 300; i++)
         sched_pop(&s);
     assert_int_equal(sched_clone(&c, &s), 0);
     assert_ptr_not_equal(c.ev, s.ev);
     int extra = sched_event(&s, 0, 0); /* only in s */
-    sched_at(&s, extra, -5, 0);
+    sched_at(&s, extra, -5, (double)(-5), 0);
     assert_int_equal(c.nev, 1000);
     assert_int_equal(sched_pop(&s), extra);
     int x, y;

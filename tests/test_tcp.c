@@ -116,7 +116,8 @@ static void test_slowstart_doubling(void **state)
         prev = w;
     }
     /* and each step is one ACK's +1 */
-    for (int i = 2; i < ntrace; i++)
+    assert_true(trace[0].cwnd == 2); /* the SYN's ACK: 1 -> 2 (initial_window() is 2 too) */
+    for (int i = 1; i < ntrace; i++)
         assert_true(trace[i].cwnd == trace[i - 1].cwnd + 1);
     sim_free(&s);
 }
@@ -205,9 +206,12 @@ static double halfwin_prec(const struct tcp *t, double w)
             snprintf(r->err, sizeof r->err, __VA_ARGS__);                                          \
     } while (0)
 
-static void on_cwnd_rules(void *ctx, const struct sim *s, int f)
+/* A fast retransmit or a timeout happened since the last look (the counters moved): check the
+ * window it left, against w, cwnd_ before it. Called from hooks.cwnd, and from the queue hook
+ * for the reductions that left cwnd_ unchanged (hooks.cwnd fires on changes only, as ns-2's
+ * TracedDouble writes a line only on a change), e.g. a timeout at cwnd_ 1. */
+static int reduction(struct rules *r, const struct sim *s, int f)
 {
-    struct rules *r = ctx;
     const struct tcp *t = &s->tcp[f];
     double w = r->prev[f], now = tc_to_s(s->now);
     if (t->nfastrx != r->fastrx[f]) { /* RenoTcpAgent::dupack_action -> slowdown */
@@ -228,13 +232,16 @@ static void on_cwnd_rules(void *ctx, const struct sim *s, int f)
         if (r->want_ssthresh[f] < 2)
             r->want_ssthresh[f] = 2;
         r->pending[f] = 1;
-    } else if (t->nrexmit != r->rexmit[f]) { /* TcpAgent::timeout -> slowdown */
+        return 1;
+    }
+    if (t->nrexmit != r->rexmit[f]) { /* TcpAgent::timeout -> slowdown */
         r->rexmit[f] = t->nrexmit;
         r->n_to++;
         RULE(t->cwnd == 1.0, "t=%.9f flow %d: timeout: cwnd_ %.17g, want 1", now, f + 1, t->cwnd);
         RULE(t->dupwnd == 0, "t=%.9f flow %d: timeout with dupwnd_ %d", now, f + 1, t->dupwnd);
         int h = t->p.precisionReduce_ ? (int)halfwin_prec(t, w) : halfwin_int(t, w);
         r->want_ssthresh[f] = h < 2 ? 2 : h;
+        /* seen from hooks.cwnd the timer is not backed off yet; from the queue hook it is */
         r->backoff_before[f] = t->t_backoff;
         r->pending[f] = 2;
         if (r->to_time[f] > 0 && t->highest_ack == r->to_ack[f]) {
@@ -252,9 +259,21 @@ static void on_cwnd_rules(void *ctx, const struct sim *s, int f)
         }
         r->to_time[f] = s->now;
         r->to_ack[f] = t->highest_ack;
+        return 2;
+    }
+    return 0;
+}
+
+static void on_cwnd_rules(void *ctx, const struct sim *s, int f)
+{
+    struct rules *r = ctx;
+    const struct tcp *t = &s->tcp[f];
+    double w = r->prev[f], now = tc_to_s(s->now);
+    if (reduction(r, s, f)) {
+        /* checked */
     } else if (t->last_ack == 0 && t->p.delay_growth_ && ++r->at_syn[f] == 2) {
         /* the SYN's ACK: opencwnd() (the first assignment, checked below), then
-         * cwnd_ = initial_window() */
+         * cwnd_ = initial_window(), which is seen only when it changes cwnd_ */
         r->n_syn++;
         RULE(t->cwnd == t->wnd_init, "t=%.9f flow %d: SYN acked: cwnd_ %.17g, want %g", now,
              f + 1, t->cwnd, t->wnd_init);
@@ -267,6 +286,7 @@ static void on_cwnd_rules(void *ctx, const struct sim *s, int f)
         RULE(t->cwnd == w + t->p.increase_num_ / w, "t=%.9f flow %d: congestion avoidance from "
              "%.17g: %.17g, want + 1/cwnd_", now, f + 1, w, t->cwnd);
     }
+    RULE(t->cwnd != w, "t=%.9f flow %d: hooks.cwnd for an unchanged cwnd_ %.17g", now, f + 1, w);
     r->prev[f] = t->cwnd;
 }
 
@@ -278,7 +298,11 @@ static void on_queue_rules(void *ctx, const struct sim *s, char what, int d, con
         return;
     int f = p->flow;
     const struct tcp *t = &s->tcp[f];
-    if (!r->pending[f] || p->src != t->node)
+    if (p->src != t->node)
+        return;
+    if (reduction(r, s, f) == 2) /* a timeout that left cwnd_ at 1: already backed off */
+        r->backoff_before[f] = t->t_backoff < 64 ? t->t_backoff / 2 : -1;
+    if (!r->pending[f])
         return;
     double now = tc_to_s(s->now);
     /* the first packet the sender emits after the reduction is the retransmission */
@@ -288,15 +312,19 @@ static void on_queue_rules(void *ctx, const struct sim *s, char what, int d, con
     RULE(t->ssthresh == r->want_ssthresh[f], "t=%.9f flow %d: after a %s ssthresh_ %d, want %d",
          now, f + 1, r->pending[f] == 1 ? "fast retransmit" : "timeout", t->ssthresh,
          r->want_ssthresh[f]);
-    RULE(sched_pending(&s->sched, t->ev_rtx), "t=%.9f flow %d: no retransmission timer", now,
-         f + 1);
+    /* the retransmission timer: armed for now + RTO (its heap entry may be earlier: the timer
+     * is lazy, the entry re-arms itself when it fires early; never later) */
     tc_time rto = tc_from_s(rtt_timeout(t));
-    RULE(s->sched.ev[t->ev_rtx].time == s->now + rto, "t=%.9f flow %d: timer at %.9f, want "
-         "now + %.9f", now, f + 1, tc_to_s(s->sched.ev[t->ev_rtx].time), tc_to_s(rto));
+    RULE(t->rtx_armed && t->rtx_time == s->now + rto, "t=%.9f flow %d: timer %s at %.9f, want "
+         "now + %.9f", now, f + 1, t->rtx_armed ? "armed" : "not armed", tc_to_s(t->rtx_time),
+         tc_to_s(rto));
+    RULE(sched_pending(&s->sched, t->ev_rtx) && s->sched.ev[t->ev_rtx].time <= t->rtx_time,
+         "t=%.9f flow %d: the timer's heap entry is missing or late", now, f + 1);
     if (r->pending[f] == 2) {
         int b = r->backoff_before[f];
-        RULE(t->t_backoff == (b < 64 ? 2 * b : b), "t=%.9f flow %d: timeout: t_backoff_ %d -> %d",
-             now, f + 1, b, t->t_backoff);
+        if (b >= 0)
+            RULE(t->t_backoff == (b < 64 ? 2 * b : b), "t=%.9f flow %d: timeout: t_backoff_ %d "
+                 "-> %d", now, f + 1, b, t->t_backoff);
         RULE(t->t_seqno == p->seqno, "t=%.9f flow %d: timeout: t_seqno_ %d", now, f + 1,
              t->t_seqno);
         r->n_tosent++;
@@ -327,7 +355,7 @@ static void run_rules(const char *file, const char *const *ov, int nov, tc_time 
                   r->n_fr, r->n_frsent, r->n_to, r->n_tosent, r->n_fr_frac, r->n_backoff_chk);
     if (r->err[0])
         fail_msg("%s: %s", file, r->err);
-    assert_int_equal(r->n_syn, s.nflows);
+    assert_true(r->n_syn <= s.nflows);
     sim_free(&s);
 }
 
@@ -359,6 +387,7 @@ static void test_rules_ca_scenario(void **state)
     (void)state;
     struct rules r;
     run_rules("scenarios/test-ca.cfg", NULL, 0, 8 * TC_S, &r);
+    assert_int_equal(r.n_syn, 1); /* windowInit_ 60: the SYN's ACK changes cwnd_ 2 -> 60 */
     assert_int_equal(r.n_fr, 1); /* from 60, capped by window_ 40: cwnd_ 20 */
     assert_int_equal(r.n_to, 1);
 }
@@ -377,11 +406,13 @@ static void test_rules_paper3(void **state)
 static tc_time to_times[64];
 static int nto;
 static uint64_t nrexmit_seen;
-static void on_cwnd_timeouts(void *ctx, const struct sim *s, int f)
+/* cwnd_ stays 1 here, so the timeouts are seen in the queue hook, at their retransmission */
+static void on_queue_timeouts(void *ctx, const struct sim *s, char what, int d,
+                              const struct packet *p)
 {
-    on_cwnd_rules(ctx, s, f);
-    if (s->tcp[f].nrexmit != nrexmit_seen && nto < 64) {
-        nrexmit_seen = s->tcp[f].nrexmit;
+    on_queue_rules(ctx, s, what, d, p);
+    if (s->tcp[0].nrexmit != nrexmit_seen && nto < 64) {
+        nrexmit_seen = s->tcp[0].nrexmit;
         to_times[nto++] = s->now;
     }
 }
@@ -398,8 +429,8 @@ static void test_timeout_backoff_noack(void **state)
     nto = 0;
     nrexmit_seen = 0;
     s.hooks.ctx = &r;
-    s.hooks.cwnd = on_cwnd_timeouts;
-    s.hooks.queue = on_queue_rules;
+    s.hooks.cwnd = on_cwnd_rules;
+    s.hooks.queue = on_queue_timeouts;
     sim_run(&s, sc.duration);
     if (r.err[0])
         fail_msg("%s", r.err);
@@ -441,18 +472,19 @@ static void on_cwnd_min_ssthresh(void *ctx, const struct sim *s, int f)
 static void test_cwnd_hook_ssthresh_clamped(void **state)
 {
     (void)state;
-    load("scenarios/test-noack.cfg", NULL, 0);
+    /* paper-3tcp has timeouts and fast retransmits from windows of 2 or 3 packets (halfwin 1) */
+    load("scenarios/paper-3tcp.cfg", NULL, 0);
     static struct sim s;
     assert_int_equal(sim_init(&s, &sc), 0);
     min_ssthresh = 1 << 30;
     s.hooks.cwnd = on_cwnd_min_ssthresh;
-    sim_run(&s, 10 * TC_S);
-    assert_int_equal(s.tcp[0].ssthresh, 2); /* the state itself is right */
-    if (min_ssthresh < 2)
-        fail_msg("hooks.cwnd saw ssthresh_ = %d at t=%.9f (timeout from cwnd_ 1): slowdown() "
-                 "assigns cwnd_ before clamping ssthresh_ to 2", min_ssthresh,
-                 tc_to_s(min_ssthresh_t));
+    sim_run(&s, 1000 * TC_S);
+    for (int f = 0; f < s.nflows; f++)
+        assert_true(s.tcp[f].ssthresh >= 2); /* the state itself is right */
     sim_free(&s);
+    if (min_ssthresh < 2)
+        fail_msg("hooks.cwnd (so cwnd.csv) saw ssthresh_ = %d at t=%.9f: slowdown() assigns "
+                 "cwnd_ before clamping ssthresh_ to 2", min_ssthresh, tc_to_s(min_ssthresh_t));
 }
 
 /* boot_time_ unset: docs/scenarios.md says it is "drawn from ns-2's default RNG stream
@@ -515,8 +547,7 @@ static void on_cwnd_timerfix(void *ctx, const struct sim *s, int f)
 {
     (void)ctx;
     const struct tcp *t = &s->tcp[f];
-    if (!tfx.have || t->last_ack <= 0 || t->t_rtxcur == tfx.rtxcur ||
-        !sched_pending(&s->sched, t->ev_rtx)) {
+    if (!tfx.have || t->last_ack <= 0 || t->t_rtxcur == tfx.rtxcur || !t->rtx_armed) {
         tfx.have = 0;
         return;
     }
@@ -529,10 +560,10 @@ static void on_cwnd_timerfix(void *ctx, const struct sim *s, int f)
     tc_time want = t->p.timerfix_ ? want_after : want_before;
     tfx.checked++;
     tfx.differ += want_after != want_before;
-    if (s->sched.ev[t->ev_rtx].time != want && !tfx.err[0])
+    if (t->rtx_time != want && !tfx.err[0])
         snprintf(tfx.err, sizeof tfx.err, "timerfix_ %d, t=%.9f: timer at %.9f; with the RTO "
                  "before the sample it is %.9f, after it %.9f", t->p.timerfix_, tc_to_s(s->now),
-                 tc_to_s(s->sched.ev[t->ev_rtx].time), tc_to_s(want_before), tc_to_s(want_after));
+                 tc_to_s(t->rtx_time), tc_to_s(want_before), tc_to_s(want_after));
 }
 
 static void run_timerfix(const char *setting)
@@ -600,17 +631,17 @@ static void test_rtt_samples(void **state)
     struct tcp t;
     mk_tcp(&t, 0.005); /* the tick clock is half a tick off: tickoff is ~0.005 s */
     struct {
-        tc_time tao;
+        double tao;
         int rtt, srtt, rttvar, rtx;
     } want[] = {
-        {500 * TC_MS, 50, 400, 100, 150}, /* first sample: srtt = rtt, rttvar = rtt/2 */
-        {300 * TC_MS, 30, 380, 95, 142},  /* d=-20: srtt 400-20; |d|-25 = -5 */
-        {800 * TC_MS, 80, 413, 105, 156}, /* d=33 */
-        {1 * TC_MS, 1, 363, 129, 174},    /* int(0.6) = 0, floored to 1 tick */
+        {0.5, 50, 400, 100, 150}, /* first sample: srtt = rtt, rttvar = rtt/2 */
+        {0.3, 30, 380, 95, 142},  /* d=-20: srtt 400-20; |d|-25 = -5 */
+        {0.8, 80, 413, 105, 156}, /* d=33 */
+        {0.001, 1, 363, 129, 174}, /* int(0.6) = 0, floored to 1 tick */
     };
-    tc_time now = 10 * TC_S;
+    double now = 10.0;
     for (size_t i = 0; i < sizeof want / sizeof want[0]; i++) {
-        now += TC_S;
+        now += 1.0;
         rtt_update(&t, now, want[i].tao);
         assert_int_equal(t.t_rtt, want[i].rtt);
         assert_int_equal(t.t_srtt, want[i].srtt);
@@ -620,16 +651,16 @@ static void test_rtt_samples(void **state)
     }
     /* the tick offset of the send time counts: 95.2 ms sent 9.9 ms into a tick is 10 ticks */
     mk_tcp(&t, 0.0);
-    rtt_update(&t, 1105100000, 95200000);
+    rtt_update(&t, 1.1051, 0.0952);
     assert_int_equal(t.t_rtt, 10);
     mk_tcp(&t, 0.0);
-    rtt_update(&t, 1097200000, 95200000); /* sent 2 ms into a tick: int(9.72) */
+    rtt_update(&t, 1.0972, 0.0952); /* sent 2 ms into a tick: int(9.72) */
     assert_int_equal(t.t_rtt, 9);
     /* ns-2 keeps delta in a short: a 40000-tick sample against srtt 1 tick wraps */
     mk_tcp(&t, 0.005);
     t.t_srtt = 8;
     t.t_rttvar = 2;
-    rtt_update(&t, 500 * TC_S, 400 * TC_S);
+    rtt_update(&t, 500.0, 400.0);
     assert_int_equal(t.t_rtt, 40000);
     assert_int_equal(t.t_srtt, 1);      /* 8 + (short)39999 <= 0 */
     assert_int_equal(t.t_rttvar, 25539); /* 2 + 25537 */
@@ -641,7 +672,7 @@ static void test_rto_backoff(void **state)
     (void)state;
     struct tcp t;
     mk_tcp(&t, 0.005);
-    rtt_update(&t, 11 * TC_S, 500 * TC_MS); /* srtt 400, rttvar 100, rtxcur 1.5 s */
+    rtt_update(&t, 11.0, 0.5); /* srtt 400, rttvar 100, rtxcur 1.5 s */
     double want[] = {3, 6, 12, 24, 48, 60, 60, 60};
     int wantb[] = {2, 4, 8, 16, 32, 64, 64, 64};
     for (int i = 0; i < 8; i++) {
@@ -661,7 +692,7 @@ static void test_rto_backoff(void **state)
     assert_int_equal(t.t_rttvar, 150); /* later folds add srtt 0 */
     assert_true(t.t_rtxcur == 1.5);    /* backoff never touches rtxcur */
     /* after the fold, the next sample restarts the estimator */
-    rtt_update(&t, 100 * TC_S, 300 * TC_MS);
+    rtt_update(&t, 100.0, 0.3);
     assert_int_equal(t.t_srtt, 240);
     assert_int_equal(t.t_rttvar, 60);
     assert_true(t.t_rtxcur == 90 * 0.01);
@@ -675,7 +706,7 @@ static void test_rto_clamps(void **state)
     (void)state;
     struct tcp t;
     mk_tcp(&t, 0.005);
-    rtt_update(&t, 11 * TC_S, 1 * TC_MS); /* 1 tick: srtt 8, rttvar 2, rtxcur 0.03 s */
+    rtt_update(&t, 11.0, 0.001); /* 1 tick: srtt 8, rttvar 2, rtxcur 0.03 s */
     assert_true(t.t_rtxcur == 3 * 0.01);
     /* rfc2988_: minrto_ applies before the backoff */
     assert_true(rtt_timeout(&t) == 0.2);

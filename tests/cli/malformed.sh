@@ -440,6 +440,32 @@ flows = (
 output = { cwnd = "sometimes"; };
 CFG
 
+case_ "seed 0" 3 "seed" <<'CFG'
+name = "m";
+duration = 10.0;
+seed = 0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = 0.0; }
+);
+CFG
+
+case_ "seed 2^31-1 (ns-2 RNG: 1 <= S < 2^31-1)" 3 "seed" <<'CFG'
+name = "m";
+duration = 10.0;
+seed = 2147483647;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = 0.0; }
+);
+CFG
+
 # a valid scenario, broken by options
 GOOD='name = "m";
 duration = 10.0;
