@@ -137,6 +137,10 @@ check "--ns2-trace: + then one of - or d, r after -, per packet and hop" awk '
   $1 == "-" || $1 == "d" { if (st[k] != "+") { print "no +: " $0 > "/dev/stderr"; exit 1 } st[k] = $1; next }
   $1 == "r" { if (st[k] != "-") { print "r before -: " $0 > "/dev/stderr"; exit 1 } st[k] = "r"; next }
   END { for (k in st) if (st[k] == "+") open++; if (open > 450) { print open " unresolved" > "/dev/stderr"; exit 1 } }' "$T/trace.tr"
+# ns-2's Trace::format prints BaseTrace::round(t) = floor(t*1e6+0.5)/1e6 with %.15g: at most 6
+# decimals (docs/ns2-compatibility.md section 3); 552 B at 10 Mb/s is 441.6 us, so unrounded
+# times would show a 7th decimal
+check "--ns2-trace: times rounded to the microsecond as ns-2 prints them" awk '{ n = split($2, a, "."); if (n == 2 && length(a[2]) > 6) { print "line " NR ": " $0 > "/dev/stderr"; exit 1 } }' "$T/trace.tr"
 check "--ns2-trace: time order" awk 'NR>1 && $2+0 < prev {exit 1} {prev=$2+0}' "$T/trace.tr"
 check "--ns2-trace: losses unchanged by tracing" cmp -s "$T/n/losses.csv" <(awk -F, 'NR==1 || $1+0 <= 20' "$T/a/losses.csv")
 check "--ns2-trace: no temporaries left" no_temps
