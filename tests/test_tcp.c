@@ -605,6 +605,30 @@ static void test_timerfix_false(void **state)
     run_timerfix("tcp.timerfix_=false");
 }
 
+/* FTP stop (flow `stop`): ns-2.35's Application/FTP stop is `[$self agent] advance 0;
+ * [$self agent] close`, and TcpAgent "advance 0" with data already sent does
+ * advanceby(maxseq_ - curseq_): curseq_ = maxseq_, then send_much(). So after the stop no
+ * sequence number >= maxseq_ is sent by send_much, and a flow stopped mid-transfer ends with
+ * curseq_ == maxseq_ (at the stop instant). */
+static void test_ftp_stop(void **state)
+{
+    (void)state;
+    const char *ov[] = {"flows.tcp1.stop=2.5"};
+    load("scenarios/single-loss.cfg", ov, 1);
+    static struct sim s;
+    assert_int_equal(sim_init(&s, &sc), 0);
+    sim_run(&s, 2500 * TC_MS - 1);
+    int32_t maxseq = s.tcp[0].maxseq;
+    sim_run(&s, 2500 * TC_MS);
+    /* nothing else happens at exactly 2.5 s in this run: the stop is the last event */
+    assert_int_equal(s.tcp[0].maxseq, maxseq);
+    print_message("stopped at 2.5 s: maxseq_ %d, curseq_ %d\n", s.tcp[0].maxseq, s.tcp[0].curseq);
+    assert_int_equal(s.tcp[0].curseq, s.tcp[0].maxseq);
+    sim_run(&s, 30 * TC_S);
+    assert_true(s.tcp[0].maxseq < s.tcp[0].curseq + 1);
+    sim_free(&s);
+}
+
 /* ---- 5. RTT estimator and RTO, in isolation ---- */
 static void mk_tcp(struct tcp *t, double boot)
 {
@@ -753,6 +777,7 @@ int main(void)
         cmocka_unit_test(test_boot_time_default_drawn),
         cmocka_unit_test(test_timerfix_true),
         cmocka_unit_test(test_timerfix_false),
+        cmocka_unit_test(test_ftp_stop),
         cmocka_unit_test(test_rtt_init),
         cmocka_unit_test(test_rtt_samples),
         cmocka_unit_test(test_rto_backoff),
