@@ -62,11 +62,17 @@ static int nq;
 static int32_t dropped[MAXREC];
 static int ndrop;
 
+static int32_t acks[MAXREC];
+static int nacks;
+
 static void on_queue(void *ctx, const struct sim *s, char what, int d, const struct packet *p)
 {
     (void)ctx;
-    if (d != 0)
-        return; /* the ACKs the sink sends back travel on direction 1 */
+    if (d != 0) { /* the ACKs the sink sends back travel on direction 1 */
+        if (what == '+' && p->type == PKT_ACK && nacks < MAXREC)
+            acks[nacks++] = p->seqno;
+        return;
+    }
     assert_true(nq < MAXREC);
     qrec[nq++] = (struct rec){what, d, p->seqno, p->type, s->now};
 }
@@ -87,7 +93,7 @@ static void start(int64_t rate, tc_time delay, int limit)
     assert_int_equal(sim_init(&S, &sc), 0);
     S.hooks.queue = on_queue;
     S.hooks.drop = on_drop;
-    nq = ndrop = 0;
+    nq = ndrop = nacks = 0;
 }
 
 static int offer(int32_t seq, int size)
@@ -363,6 +369,44 @@ static void test_zero_delay_trace_order(void **state)
     finish();
 }
 
+/* The sink (ns-2 TCPSink + Acker): one cumulative ACK per data packet, carrying the highest
+ * in-order seqno; out-of-order packets are remembered, duplicates counted, and the ring that
+ * remembers them grows across a large gap. */
+static void test_sink_acks(void **state)
+{
+    (void)state;
+    start(10000000, TC_MS, 100000);
+    int32_t order[] = {0, 2, 3, 1, 5, 1, 4, 7, 700, 6, 9, 8};
+    int32_t want[] = {0, 0, 0, 3, 3, 3, 5, 5, 5, 7, 7, 9};
+    int n = (int)(sizeof order / sizeof order[0]);
+    for (int i = 0; i < n; i++) {
+        assert_int_equal(offer(order[i], 552), 1);
+        sim_run(&S, S.now + TC_MS * 10); /* deliver it before the next */
+    }
+    assert_int_equal(nacks, n);
+    for (int i = 0; i < n; i++)
+        if (acks[i] != want[i])
+            fail_msg("ACK %d: %d, want %d", i, acks[i], want[i]);
+    const struct sink *k = &S.sink[0];
+    assert_int_equal(k->received, (uint64_t)n);
+    assert_int_equal(k->dups, 1);
+    assert_int_equal(k->next, 10);
+    /* fill the gap up to 700 in reverse: nothing moves until 10 arrives */
+    for (int32_t q = 699; q >= 10; q--)
+        assert_int_equal(offer(q, 552), 1);
+    sim_run(&S, S.now + TC_S);
+    assert_int_equal(S.sink[0].next, 701);
+    assert_int_equal(acks[nacks - 1], 700);
+    assert_int_equal(acks[nacks - 2], 9);
+    assert_int_equal(S.sink[0].dups, 1);
+    /* an old duplicate after all that */
+    assert_int_equal(offer(3, 552), 1);
+    sim_run(&S, S.now + TC_S);
+    assert_int_equal(acks[nacks - 1], 700);
+    assert_int_equal(S.sink[0].dups, 2);
+    finish();
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -370,6 +414,7 @@ int main(void)
         cmocka_unit_test(test_droptail_draining), cmocka_unit_test(test_droptail_small_limits),
         cmocka_unit_test(test_delivery_times),  cmocka_unit_test(test_fifo_growth),
         cmocka_unit_test(test_directions),      cmocka_unit_test(test_zero_delay_trace_order),
+        cmocka_unit_test(test_sink_acks),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -338,6 +338,69 @@ static void test_clone_continues_identically(void **state)
     drops_reset(&ref);
 }
 
+/* Static shortest-path routing with link costs: a diamond a-b-d / a-c-d. */
+static void test_routes(void **state)
+{
+    (void)state;
+    static struct scenario d;
+    memset(&d, 0, sizeof d);
+    d.nnodes = 4; /* a b c d */
+    int ends[4][2] = {{0, 1}, {0, 2}, {1, 3}, {2, 3}};
+    for (int l = 0; l < 4; l++) {
+        d.links[l].a = ends[l][0];
+        d.links[l].b = ends[l][1];
+        d.links[l].cost = 1;
+    }
+    d.nlinks = 4;
+    struct route rt;
+    int path[8];
+    assert_int_equal(route_compute(&rt, &d), 0);
+    int n = route_path(&rt, &d, 0, 3, path, 8);
+    assert_int_equal(n, 2); /* a tie: either way is 2 hops */
+    assert_true((path[0] == 0 && path[1] == 4) || (path[0] == 2 && path[1] == 6));
+    n = route_path(&rt, &d, 3, 0, path, 8); /* the reverse uses the reverse directions */
+    assert_int_equal(n, 2);
+    assert_true(path[0] % 2 == 1 && path[1] % 2 == 1);
+    assert_int_equal(route_next(&rt, 1, 1), -1);
+    route_free(&rt);
+    d.links[0].cost = 5; /* a-b expensive: a->d goes via c */
+    assert_int_equal(route_compute(&rt, &d), 0);
+    n = route_path(&rt, &d, 0, 3, path, 8);
+    assert_int_equal(n, 2);
+    assert_int_equal(path[0], 2); /* a->c */
+    assert_int_equal(path[1], 6); /* c->d */
+    n = route_path(&rt, &d, 1, 0, path, 8); /* b->a: direct costs 5, b-d-c-a costs 3 */
+    assert_int_equal(n, 3);
+    route_free(&rt);
+    d.nlinks = 1; /* c and d cut off */
+    assert_int_equal(route_compute(&rt, &d), 0);
+    assert_int_equal(route_next(&rt, 0, 3), -1);
+    assert_int_equal(route_path(&rt, &d, 0, 3, path, 8), -1);
+    route_free(&rt);
+}
+
+/* The scenario seed is ns-2's defaultRNG seed: it only moves boot_time_, which changes the
+ * RTT samples and so the run; the same seed, the same run. */
+static void test_seed(void **state)
+{
+    (void)state;
+    load("scenarios/paper-3tcp.cfg");
+    sc.duration = 100 * TC_S;
+    static struct drops a, b, c;
+    uint64_t ea, eb, ec;
+    sc.seed = 1;
+    run_recording(&a, 0, &ea);
+    sc.seed = 7;
+    run_recording(&b, 0, &eb);
+    run_recording(&c, 0, &ec);
+    same_drops(&b, &c, "seed 7 twice");
+    int same = a.n == b.n && memcmp(a.v, b.v, sizeof *a.v * (size_t)a.n) == 0;
+    assert_false(same);
+    drops_reset(&a);
+    drops_reset(&b);
+    drops_reset(&c);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -345,6 +408,8 @@ int main(void)
         cmocka_unit_test(test_summary_stats),
         cmocka_unit_test(test_two_runs_identical),
         cmocka_unit_test(test_clone_continues_identically),
+        cmocka_unit_test(test_routes),
+        cmocka_unit_test(test_seed),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
