@@ -629,6 +629,69 @@ static void test_ftp_stop(void **state)
     sim_free(&s);
 }
 
+/* The observable consequence, measured with ns on scenarios/test-noack.cfg with the flow
+ * stopped at 1 s (before the SYN's first timeout at 3 s): ns-2 sends 1 packet in 300 s
+ * (ndatapack_ 1: after `advance 0` curseq_ = maxseq_ = 0, so send_much() never resends seqno
+ * 0), where a curseq_ of maxseq_ + 1 resends the SYN at every timeout. */
+static void test_ftp_stop_noack(void **state)
+{
+    (void)state;
+    const char *ov[] = {"flows.tcp1.stop=1"};
+    load("scenarios/test-noack.cfg", ov, 1);
+    static struct sim s;
+    assert_int_equal(sim_init(&s, &sc), 0);
+    sim_run(&s, sc.duration);
+    uint64_t sent = s.tcp[0].ndatapack;
+    sim_free(&s);
+    assert_int_equal(sent, 1);
+}
+
+/* With syn_ false, seqno 0 is data, but ns-2.35's TcpAgent::output adds the header only in
+ * `else if (useHeaders_ == true)` of `if (seqno == 0) {...}`: the first packet goes out as
+ * packetSize_ bytes, every later one as packetSize_ + 40 (measured with ns on paper-3tcp:
+ * "+ 0 0 1 tcp 512 ... 0" then "tcp 552" for seqno 1). */
+static int first_sizes[2];
+static void on_queue_sizes(void *ctx, const struct sim *s, char what, int d, const struct packet *p)
+{
+    (void)ctx;
+    (void)s;
+    if (what == '+' && d == 0 && p->type == PKT_DATA && p->flow == 0 && p->seqno < 2 &&
+        !first_sizes[p->seqno])
+        first_sizes[p->seqno] = p->size;
+}
+
+static void test_nosyn_first_packet_size(void **state)
+{
+    (void)state;
+    const char *ov[] = {"tcp.syn_=false"};
+    load("scenarios/paper-3tcp.cfg", ov, 1);
+    static struct sim s;
+    assert_int_equal(sim_init(&s, &sc), 0);
+    first_sizes[0] = first_sizes[1] = 0;
+    s.hooks.queue = on_queue_sizes;
+    sim_run(&s, TC_S);
+    sim_free(&s);
+    print_message("syn_ false: seqno 0 is %d bytes, seqno 1 %d bytes\n", first_sizes[0],
+                  first_sizes[1]);
+    assert_int_equal(first_sizes[1], 552);
+    assert_int_equal(first_sizes[0], 512);
+}
+
+/* ... and with the default syn_ true the SYN is 40 bytes */
+static void test_syn_size(void **state)
+{
+    (void)state;
+    load("scenarios/paper-3tcp.cfg", NULL, 0);
+    static struct sim s;
+    assert_int_equal(sim_init(&s, &sc), 0);
+    first_sizes[0] = first_sizes[1] = 0;
+    s.hooks.queue = on_queue_sizes;
+    sim_run(&s, TC_S);
+    sim_free(&s);
+    assert_int_equal(first_sizes[0], 40);
+    assert_int_equal(first_sizes[1], 552);
+}
+
 /* ---- 5. RTT estimator and RTO, in isolation ---- */
 static void mk_tcp(struct tcp *t, double boot)
 {
@@ -778,6 +841,9 @@ int main(void)
         cmocka_unit_test(test_timerfix_true),
         cmocka_unit_test(test_timerfix_false),
         cmocka_unit_test(test_ftp_stop),
+        cmocka_unit_test(test_ftp_stop_noack),
+        cmocka_unit_test(test_nosyn_first_packet_size),
+        cmocka_unit_test(test_syn_size),
         cmocka_unit_test(test_rtt_init),
         cmocka_unit_test(test_rtt_samples),
         cmocka_unit_test(test_rto_backoff),
