@@ -1,0 +1,97 @@
+#!/usr/bin/env bash
+# tests/ns2/differential.sh: tcpchaos against the real ns-2.35 (`ns`), event for event.
+# For each case: `tcpchaos export-ns2` writes the scenario as an ns-2 script, `ns` runs it,
+# `tcpchaos import-ns2` reads its trace back; `tcpchaos run` runs the same scenario. The two
+# loss-event streams must be identical (every drop: time to the microsecond ns-2 prints, flow,
+# seqno) and so must each flow's packets sent, retransmissions and timeouts (ns-2's ndatapack_,
+# nrexmitpack_, nrexmit_). Needs `ns` on PATH.
+set -u
+BIN=${TCPCHAOS:?TCPCHAOS must point to the tcpchaos binary}
+SRC=${TCPCHAOS_SRC:-$(pwd)}
+cd "$SRC" || exit 1
+if ! command -v ns > /dev/null; then
+  echo "differential.sh: ns (ns-2.35) is not on PATH: cannot compare"
+  exit 1
+fi
+T=$(mktemp -d "${TMPDIR:-/tmp}/tcpchaos-ns2diff.XXXXXX")
+trap 'rm -rf "$T"' EXIT
+N=0 FAILS=0
+
+# case NAME SCENARIO [KEY=VALUE]...
+case_() {
+  local name=$1 sc=$2; shift 2
+  local sets=() kv
+  for kv in "$@"; do sets+=(--set "$kv"); done
+  N=$((N + 1))
+  local d="$T/c$N" why=""
+  mkdir -p "$d"
+  if ! "$BIN" export-ns2 "$sc" "${sets[@]}" -o "$d/x.tcl" > /dev/null 2> "$d/err"; then
+    why="export-ns2 failed: $(head -c 200 "$d/err")"
+  elif ! (cd "$d" && ns x.tcl > ns.out 2>&1); then
+    why="ns failed: $(tail -c 200 "$d/ns.out")"
+  elif ! "$BIN" import-ns2 "$d/x.tr" --scenario "$sc" "${sets[@]}" -o "$d/ns2" > /dev/null 2> "$d/err"; then
+    why="import-ns2 failed: $(head -c 200 "$d/err")"
+  elif ! "$BIN" run "$sc" "${sets[@]}" -q -o "$d/sim" 2> "$d/err"; then
+    why="run failed: $(head -c 200 "$d/err")"
+  else
+    why=$(python3 - "$d/sim" "$d/ns2" <<'PY'
+import csv, json, sys
+a, b = sys.argv[1], sys.argv[2]
+def losses(d):
+    rows = list(csv.reader(open(d + "/losses.csv")))[1:]
+    # ns-2 prints drop times rounded to the microsecond
+    return [(round(float(r[0]) * 1e6), int(r[1]), int(r[2])) for r in rows]
+la, lb = losses(a), losses(b)
+out = []
+if la != lb:
+    i = next((k for k in range(min(len(la), len(lb))) if la[k] != lb[k]), min(len(la), len(lb)))
+    fa = la[i] if i < len(la) else None
+    fb = lb[i] if i < len(lb) else None
+    out.append("losses: %d (tcpchaos) vs %d (ns-2), first difference #%d: %s vs %s" % (
+        len(la), len(lb), i + 1,
+        fa and "t=%.6f flow %d seq %d" % (fa[0] / 1e6, fa[1], fa[2]),
+        fb and "t=%.6f flow %d seq %d" % (fb[0] / 1e6, fb[1], fb[2])))
+sa, sb = json.load(open(a + "/summary.json")), json.load(open(b + "/summary.json"))
+for fa, fb in zip(sa["flows"], sb["flows"]):
+    for k in ("packets_sent", "retransmits", "timeouts"):
+        if fb.get(k) is not None and fa[k] != fb[k]:
+            out.append("flow %d %s: %s vs %s" % (fa["flow"], k, fa[k], fb[k]))
+print("; ".join(out))
+PY
+)
+  fi
+  local nl=$(( $(wc -l < "$d/sim/losses.csv" 2>/dev/null || echo 1) - 1 ))
+  if [ -z "$why" ]; then
+    printf 'ok    %-44s %6d losses identical\n' "$name" "$nl"
+  else
+    printf 'FAIL  %-44s %s\n' "$name" "$why"
+    FAILS=$((FAILS + 1))
+  fi
+}
+
+P=scenarios/paper-3tcp.cfg
+case_ "paper-3tcp 2000 s"                 $P duration=2000
+case_ "paper-2tcp 2000 s"                 scenarios/paper-2tcp.cfg duration=2000
+case_ "single-loss"                       scenarios/single-loss.cfg
+case_ "single-loss precisionReduce_"      scenarios/single-loss.cfg tcp.precisionReduce_=true
+case_ "single-noloss"                     scenarios/single-noloss.cfg
+case_ "test-ca"                           scenarios/test-ca.cfg
+case_ "test-slowstart"                    scenarios/test-slowstart.cfg
+case_ "paper-3tcp limit 10"               $P duration=500 links.r0-r1.limit=10
+case_ "paper-3tcp limit 2"                $P duration=500 links.r0-r1.limit=2
+case_ "paper-3tcp seed 5"                 $P duration=500 seed=5
+case_ "paper-3tcp same start times"       $P duration=500 flows.tcp2.start=0 flows.tcp3.start=0
+case_ "paper-3tcp zero-delay r1-d1"       $P duration=500 links.r1-d1.delay=0
+case_ "paper-3tcp bugFix_ false"          $P duration=500 tcp.bugFix_=false
+case_ "paper-3tcp maxburst_ 2"            $P duration=500 tcp.maxburst_=2
+case_ "paper-3tcp tcpTick_ 0.1"           $P duration=500 tcp.tcpTick_=0.1
+case_ "paper-3tcp windowInitOption_ 2"    $P duration=500 tcp.windowInitOption_=2
+case_ "paper-3tcp max_ssthresh_ 20"       $P duration=500 tcp.max_ssthresh_=20
+case_ "paper-3tcp flow stopped at 300 s"  $P duration=500 flows.tcp1.stop=300
+case_ "paper-3tcp syn_ false"             $P duration=500 tcp.syn_=false
+case_ "paper-3tcp ACK path congested"     $P duration=500 links.r0-r1.reverse_limit=3 links.r0-r1.reverse_rate=100kb
+case_ "test-noack (only ACK drops)"       scenarios/test-noack.cfg
+case_ "test-noack, FTP stopped at 1 s"    scenarios/test-noack.cfg flows.tcp1.stop=1
+
+echo "differential.sh: $N cases, $FAILS failure(s)"
+[ $FAILS -eq 0 ]
