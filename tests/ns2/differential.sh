@@ -34,15 +34,25 @@ case_() {
   elif ! "$BIN" run "$sc" "${sets[@]}" -q -o "$d/sim" 2> "$d/err"; then
     why="run failed: $(head -c 200 "$d/err")"
   else
-    why=$(python3 - "$d/sim" "$d/ns2" <<'PY'
+    why=$(python3 - "$d/sim" "$d/ns2" "$d/x.tr" <<'PY'
 import csv, json, sys
-a, b = sys.argv[1], sys.argv[2]
+a, b, tr = sys.argv[1], sys.argv[2], sys.argv[3]
 def losses(d):
     rows = list(csv.reader(open(d + "/losses.csv")))[1:]
     # ns-2 prints drop times rounded to the microsecond
     return [(round(float(r[0]) * 1e6), int(r[1]), int(r[2])) for r in rows]
 la, lb = losses(a), losses(b)
+# the data-packet drop lines of the raw ns-2 trace, independently of import-ns2
+raw = []
+for line in open(tr):
+    f = line.split()
+    if len(f) == 12 and f[0] == "d" and f[4] == "tcp":
+        raw.append((round(float(f[1]) * 1e6), int(f[7]), int(f[10])))
 out = []
+if la != raw:
+    out.append("simulation vs the raw ns-2 trace's data drops: %d vs %d, differ" % (len(la), len(raw)))
+elif la != lb:
+    out.append("simulation = the raw ns-2 trace's %d data drops, but import-ns2 gives %d" % (len(raw), len(lb)))
 if la != lb:
     i = next((k for k in range(min(len(la), len(lb))) if la[k] != lb[k]), min(len(la), len(lb)))
     fa = la[i] if i < len(la) else None
