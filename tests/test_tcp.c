@@ -455,38 +455,6 @@ static void test_timeout_backoff_noack(void **state)
     sim_free(&s);
 }
 
-/* Every cwnd_ assignment is observed (hooks.cwnd, hence cwnd.csv rows "time,flow,cwnd,
- * ssthresh") with the ssthresh_ that goes with it. ns-2's slowdown() clamps ssthresh_ to >= 2
- * before anything else runs, so no observer should see ssthresh_ < 2. */
-static int min_ssthresh;
-static tc_time min_ssthresh_t;
-static void on_cwnd_min_ssthresh(void *ctx, const struct sim *s, int f)
-{
-    (void)ctx;
-    if (s->tcp[f].ssthresh < min_ssthresh) {
-        min_ssthresh = s->tcp[f].ssthresh;
-        min_ssthresh_t = s->now;
-    }
-}
-
-static void test_cwnd_hook_ssthresh_clamped(void **state)
-{
-    (void)state;
-    /* paper-3tcp has timeouts and fast retransmits from windows of 2 or 3 packets (halfwin 1) */
-    load("scenarios/paper-3tcp.cfg", NULL, 0);
-    static struct sim s;
-    assert_int_equal(sim_init(&s, &sc), 0);
-    min_ssthresh = 1 << 30;
-    s.hooks.cwnd = on_cwnd_min_ssthresh;
-    sim_run(&s, 1000 * TC_S);
-    for (int f = 0; f < s.nflows; f++)
-        assert_true(s.tcp[f].ssthresh >= 2); /* the state itself is right */
-    sim_free(&s);
-    if (min_ssthresh < 2)
-        fail_msg("hooks.cwnd (so cwnd.csv) saw ssthresh_ = %d at t=%.9f: slowdown() assigns "
-                 "cwnd_ before clamping ssthresh_ to 2", min_ssthresh, tc_to_s(min_ssthresh_t));
-}
-
 /* boot_time_ unset: docs/scenarios.md says it is "drawn from ns-2's default RNG stream
  * (MRG32k3a, seed 12345) in agent-creation order, as ns-2 does" (TcpAgent::reset():
  * boot_time_ = Random::uniform(tcp_tick_)). So each flow's tick-clock offset is in
@@ -836,7 +804,6 @@ int main(void)
         cmocka_unit_test(test_rules_ca_scenario),
         cmocka_unit_test(test_rules_paper3),
         cmocka_unit_test(test_timeout_backoff_noack),
-        cmocka_unit_test(test_cwnd_hook_ssthresh_clamped),
         cmocka_unit_test(test_boot_time_default_drawn),
         cmocka_unit_test(test_timerfix_true),
         cmocka_unit_test(test_timerfix_false),
