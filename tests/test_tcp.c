@@ -660,6 +660,32 @@ static void test_syn_size(void **state)
     assert_int_equal(first_sizes[1], 552);
 }
 
+/* ns-2.35 binds srtt_init_ and rttvar_init_ as *integers* (measured: `$tcp set srtt_init_ 2.7`
+ * reads back 2, while rtxcur_init_, tcpTick_, minrto_ read back 2.7). So srtt_init_ 0.5 is 0 in
+ * ns-2 and the estimator starts empty (the first sample then sets srtt = rtt, rttvar = rtt/2);
+ * ns -> "srtt_ 0.500 / rttvar_ 0.250" at the first ACK of paper-3tcp with srtt_init_ 0.5.
+ * Either the value is refused as a non-integer, or it is truncated as ns-2 does. */
+static void test_estimator_init_integers(void **state)
+{
+    (void)state;
+    char path[2048], err[1024];
+    const char *src = getenv("TCPCHAOS_SRC");
+    snprintf(path, sizeof path, "%s/scenarios/paper-3tcp.cfg", src ? src : ".");
+    const char *ov[] = {"tcp.srtt_init_=0.5", "tcp.rttvar_init_=2.5"};
+    if (scenario_load(&sc, path, ov, 2, err, sizeof err) != 0) {
+        print_message("refused: %s\n", err);
+        assert_non_null(strstr(err, "_init_"));
+        return;
+    }
+    static struct sim s;
+    assert_int_equal(sim_init(&s, &sc), 0);
+    int srtt = s.tcp[0].t_srtt, rttvar = s.tcp[0].t_rttvar;
+    sim_free(&s);
+    print_message("srtt_init_ 0.5, rttvar_init_ 2.5: t_srtt_ %d, t_rttvar_ %d\n", srtt, rttvar);
+    assert_int_equal(rttvar, 200 << 2); /* int(2)/0.01 << 2 */
+    assert_int_equal(srtt, 0);          /* int(0)/0.01 << 3 */
+}
+
 /* ---- 5. RTT estimator and RTO, in isolation ---- */
 static void mk_tcp(struct tcp *t, double boot)
 {
@@ -811,6 +837,7 @@ int main(void)
         cmocka_unit_test(test_ftp_stop_noack),
         cmocka_unit_test(test_nosyn_first_packet_size),
         cmocka_unit_test(test_syn_size),
+        cmocka_unit_test(test_estimator_init_integers),
         cmocka_unit_test(test_rtt_init),
         cmocka_unit_test(test_rtt_samples),
         cmocka_unit_test(test_rto_backoff),
