@@ -107,5 +107,33 @@ case_ "test-twoway (data and ACKs share queues)" scenarios/test-twoway.cfg
 case_ "test-noack (only ACK drops)"       scenarios/test-noack.cfg
 case_ "test-noack, FTP stopped at 1 s"    scenarios/test-noack.cfg flows.tcp1.stop=1
 
+# The two engines' summary.json must mean the same thing by the same field: on the first case
+# (identical loss streams) every per-flow statistic both engines report must agree.
+N=$((N + 1))
+why=$(python3 - "$T/c1/sim/summary.json" "$T/c1/ns2/summary.json" <<'PY'
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:3])
+out = []
+for fa, fb in zip(a["flows"], b["flows"]):
+    for k, va in fa.items():
+        vb = fb.get(k)
+        if vb is None or k == "name":
+            continue
+        same = abs(va - vb) <= 1e-9 * max(1.0, abs(va)) if isinstance(va, float) else va == vb
+        if not same:
+            out.append("flow %d %s: %r (run) vs %r (import-ns2)" % (fa["flow"], k, va, vb))
+for k in ("losses", "winner", "timing"):
+    if (k in a) != (k in b):
+        out.append("key %r only in the %s summary" % (k, "run's" if k in a else "import's"))
+print("; ".join(out))
+PY
+)
+if [ -z "$why" ]; then
+  printf 'ok    %-44s\n' "summary.json fields agree across engines"
+else
+  printf 'FAIL  %-44s %s\n' "summary.json fields agree across engines" "$why"
+  FAILS=$((FAILS + 1))
+fi
+
 echo "differential.sh: $N cases, $FAILS failure(s)"
 [ $FAILS -eq 0 ]
