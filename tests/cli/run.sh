@@ -169,6 +169,14 @@ check "re-run into an existing directory exits 0" [ $rc -eq 0 ]
 check "re-run replaced the directory" [ ! -e "$T/a/marker" ]
 check "re-run: same losses" cmp -s "$T/a/losses.csv" "$T/b/losses.csv"
 check "re-run: no temporaries left" no_temps
+# -o naming something that is not a run directory must not destroy it (a typo such as
+# `-o ~/papers` must not delete a directory of the user's files, nor `-o notes.txt` a file)
+mkdir -p "$T/user"; echo "keep me" > "$T/user/precious.txt"
+"$BIN" run "$SC" -o "$T/user" --duration 5 -q 2>/dev/null; rc=$?
+check "-o an existing non-run directory: its files survive (exit $rc)" [ -f "$T/user/precious.txt" ]
+echo "keep me" > "$T/notes.txt"
+"$BIN" run "$SC" -o "$T/notes.txt" --duration 5 -q 2>/dev/null; rc=$?
+check "-o an existing regular file: the file survives (exit $rc)" [ -f "$T/notes.txt" ] && grep -q "keep me" "$T/notes.txt"
 # a run that fails at start-up (unwritable ns-2 trace) leaves nothing
 "$BIN" run "$SC" -o "$T/f" --duration 20 --ns2-trace "$T/nonexistent/dir/trace.tr" -q 2>"$T/f.err"; rc=$?
 check "unwritable --ns2-trace: exit 1 ($rc)" [ $rc -eq 1 ]
