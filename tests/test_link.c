@@ -149,6 +149,22 @@ static void test_txtime(void **state)
     assert_int_equal(tc_parse_rate("64kb", &r), 0);
     assert_int_equal(r, 64000);
     assert_int_not_equal(tc_parse_rate("1Mbx", &r), 0);
+    assert_int_equal(tc_parse_rate("1.5Gb", &r), 0);
+    assert_int_equal(r, 1500000000);
+    assert_int_equal(tc_parse_rate("1Mbps", &r), 0);
+    assert_int_equal(r, 1000000);
+    assert_int_equal(tc_parse_rate("2e6", &r), 0);
+    assert_int_equal(r, 2000000);
+    assert_int_not_equal(tc_parse_rate("0", &r), 0);
+    assert_int_not_equal(tc_parse_rate("-1Mb", &r), 0);
+    /* ns-2's bw_parse reads an upper-case B as bytes (measured with ns: simplex-link ... 1MB
+     * has bandwidth_ 8000000, 1KB 8000): either the same, or refused -- never 1 Mb/s */
+    r = 0;
+    if (tc_parse_rate("1MB", &r) == 0 && r != 8000000)
+        fail_msg("\"1MB\" parsed as %lld b/s; ns-2 reads it as 8000000 (bytes)", (long long)r);
+    r = 0;
+    if (tc_parse_rate("1KB", &r) == 0 && r != 8000)
+        fail_msg("\"1KB\" parsed as %lld b/s; ns-2 reads it as 8000 (bytes)", (long long)r);
     tc_time t;
     assert_int_equal(tc_parse_time("200ms", &t), 0);
     assert_int_equal(t, 200 * TC_MS);
@@ -157,6 +173,15 @@ static void test_txtime(void **state)
     assert_int_equal(tc_parse_time("50us", &t), 0);
     assert_int_equal(t, 50 * TC_US);
     assert_int_not_equal(tc_parse_time("5 parsecs", &t), 0);
+    assert_int_equal(tc_parse_time("1e-3", &t), 0);
+    assert_int_equal(t, TC_MS);
+    assert_int_equal(tc_parse_time("5ns", &t), 0);
+    assert_int_equal(t, 5);
+    assert_int_equal(tc_parse_time("1.5s", &t), 0);
+    assert_int_equal(t, 1500 * TC_MS);
+    assert_int_not_equal(tc_parse_time("-1", &t), 0);
+    assert_int_not_equal(tc_parse_time("nan", &t), 0);
+    assert_int_not_equal(tc_parse_time("inf", &t), 0);
 }
 
 /* limit 5, a burst of 12 at an idle link: 1 on the wire + 4 waiting accepted, 7 dropped. */

@@ -176,7 +176,7 @@ mkdir -p "$T/user"; echo "keep me" > "$T/user/precious.txt"
 check "-o an existing non-run directory: its files survive (exit $rc)" [ -f "$T/user/precious.txt" ]
 echo "keep me" > "$T/notes.txt"
 "$BIN" run "$SC" -o "$T/notes.txt" --duration 5 -q 2>/dev/null; rc=$?
-check "-o an existing regular file: the file survives (exit $rc)" [ -f "$T/notes.txt" ] && grep -q "keep me" "$T/notes.txt"
+check "-o an existing regular file: the file survives (exit $rc)" [ -f "$T/notes.txt" ] && grep -qs "keep me" "$T/notes.txt"
 # a run that fails at start-up (unwritable ns-2 trace) leaves nothing
 "$BIN" run "$SC" -o "$T/f" --duration 20 --ns2-trace "$T/nonexistent/dir/trace.tr" -q 2>"$T/f.err"; rc=$?
 check "unwritable --ns2-trace: exit 1 ($rc)" [ $rc -eq 1 ]
