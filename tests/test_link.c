@@ -157,14 +157,7 @@ static void test_txtime(void **state)
     assert_int_equal(r, 2000000);
     assert_int_not_equal(tc_parse_rate("0", &r), 0);
     assert_int_not_equal(tc_parse_rate("-1Mb", &r), 0);
-    /* ns-2's bw_parse reads an upper-case B as bytes (measured with ns: simplex-link ... 1MB
-     * has bandwidth_ 8000000, 1KB 8000): either the same, or refused -- never 1 Mb/s */
-    r = 0;
-    if (tc_parse_rate("1MB", &r) == 0 && r != 8000000)
-        fail_msg("\"1MB\" parsed as %lld b/s; ns-2 reads it as 8000000 (bytes)", (long long)r);
-    r = 0;
-    if (tc_parse_rate("1KB", &r) == 0 && r != 8000)
-        fail_msg("\"1KB\" parsed as %lld b/s; ns-2 reads it as 8000 (bytes)", (long long)r);
+
     tc_time t;
     assert_int_equal(tc_parse_time("200ms", &t), 0);
     assert_int_equal(t, 200 * TC_MS);
@@ -182,6 +175,19 @@ static void test_txtime(void **state)
     assert_int_not_equal(tc_parse_time("-1", &t), 0);
     assert_int_not_equal(tc_parse_time("nan", &t), 0);
     assert_int_not_equal(tc_parse_time("inf", &t), 0);
+}
+
+/* ns-2's bw_parse reads an upper-case B as bytes (measured with ns: simplex-link ... 1MB has
+ * bandwidth_ 8000000, 1KB 8000): either the same, or refused -- never 1 Mb/s */
+static void test_rate_bytes_suffix(void **state)
+{
+    (void)state;
+    int64_t r = 0;
+    if (tc_parse_rate("1MB", &r) == 0 && r != 8000000)
+        fail_msg("\"1MB\" parsed as %lld b/s; ns-2 reads it as 8000000 (bytes)", (long long)r);
+    r = 0;
+    if (tc_parse_rate("1KB", &r) == 0 && r != 8000)
+        fail_msg("\"1KB\" parsed as %lld b/s; ns-2 reads it as 8000 (bytes)", (long long)r);
 }
 
 /* limit 5, a burst of 12 at an idle link: 1 on the wire + 4 waiting accepted, 7 dropped. */
@@ -435,7 +441,7 @@ static void test_sink_acks(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_txtime),          cmocka_unit_test(test_droptail_burst),
+        cmocka_unit_test(test_txtime),          cmocka_unit_test(test_rate_bytes_suffix),          cmocka_unit_test(test_droptail_burst),
         cmocka_unit_test(test_droptail_draining), cmocka_unit_test(test_droptail_small_limits),
         cmocka_unit_test(test_delivery_times),  cmocka_unit_test(test_fifo_growth),
         cmocka_unit_test(test_directions),      cmocka_unit_test(test_zero_delay_trace_order),
