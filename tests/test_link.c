@@ -372,7 +372,8 @@ static void test_directions(void **state)
 /* A zero-delay line (delay = 0 is accepted by the scenario parser): packet k is delivered at
  * the very instant packet k+1 begins serialisation. ns-2's LinkDelay::recv schedules k's
  * delivery and then the queue's resume (which dequeues k+1, the "-" trace line) at that
- * instant, so "r k" always precedes "- k+1". Both events must not tie in the heap. */
+ * instant, so "r k" always precedes "- k+1". Both events must not tie in the heap. Measured
+ * with ns (trace-all, 1 Mb/s, delay 0): "r 0.025696 ... 1" then "- 0.025696 ... 2". */
 static void test_zero_delay_trace_order(void **state)
 {
     (void)state;
