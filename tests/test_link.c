@@ -123,6 +123,15 @@ static int events(char what, struct rec *out, int max)
     return n;
 }
 
+/* cmocka teardown: a test that failed half way must not leak its simulation */
+static int teardown_sim(void **state)
+{
+    (void)state;
+    if (S.sc)
+        sim_free(&S);
+    return 0;
+}
+
 static void finish(void)
 {
     sim_run(&S, S.now + 100 * TC_S);
@@ -442,11 +451,16 @@ static void test_sink_acks(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_txtime),          cmocka_unit_test(test_rate_bytes_suffix),          cmocka_unit_test(test_droptail_burst),
-        cmocka_unit_test(test_droptail_draining), cmocka_unit_test(test_droptail_small_limits),
-        cmocka_unit_test(test_delivery_times),  cmocka_unit_test(test_fifo_growth),
-        cmocka_unit_test(test_directions),      cmocka_unit_test(test_zero_delay_trace_order),
-        cmocka_unit_test(test_sink_acks),
+        cmocka_unit_test(test_txtime),
+        cmocka_unit_test(test_rate_bytes_suffix),
+        cmocka_unit_test_teardown(test_droptail_burst, teardown_sim),
+        cmocka_unit_test_teardown(test_droptail_draining, teardown_sim),
+        cmocka_unit_test_teardown(test_droptail_small_limits, teardown_sim),
+        cmocka_unit_test_teardown(test_delivery_times, teardown_sim),
+        cmocka_unit_test_teardown(test_fifo_growth, teardown_sim),
+        cmocka_unit_test_teardown(test_directions, teardown_sim),
+        cmocka_unit_test_teardown(test_zero_delay_trace_order, teardown_sim),
+        cmocka_unit_test_teardown(test_sink_acks, teardown_sim),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

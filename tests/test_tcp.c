@@ -588,13 +588,15 @@ static void test_ftp_stop(void **state)
     sim_run(&s, 2500 * TC_MS - 1);
     int32_t maxseq = s.tcp[0].maxseq;
     sim_run(&s, 2500 * TC_MS);
-    /* nothing else happens at exactly 2.5 s in this run: the stop is the last event */
-    assert_int_equal(s.tcp[0].maxseq, maxseq);
-    print_message("stopped at 2.5 s: maxseq_ %d, curseq_ %d\n", s.tcp[0].maxseq, s.tcp[0].curseq);
-    assert_int_equal(s.tcp[0].curseq, s.tcp[0].maxseq);
+    int32_t maxseq2 = s.tcp[0].maxseq, curseq = s.tcp[0].curseq;
     sim_run(&s, 30 * TC_S);
-    assert_true(s.tcp[0].maxseq < s.tcp[0].curseq + 1);
+    int32_t maxseq_end = s.tcp[0].maxseq, curseq_end = s.tcp[0].curseq;
     sim_free(&s);
+    /* nothing else happens at exactly 2.5 s in this run: the stop is the last event */
+    assert_int_equal(maxseq2, maxseq);
+    print_message("stopped at 2.5 s: maxseq_ %d, curseq_ %d\n", maxseq2, curseq);
+    assert_true(maxseq_end <= curseq_end);
+    assert_int_equal(curseq, maxseq2);
 }
 
 /* The observable consequence, measured with ns on scenarios/test-noack.cfg with the flow
