@@ -440,6 +440,29 @@ flows = (
 output = { cwnd = "sometimes"; };
 CFG
 
+case_ "duplicate node in nodes" 3 "nodes" <<'CFG'
+name = "m";
+duration = 10.0;
+nodes = ["a", "a"];
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; }
+);
+flows = (
+  { name = "f1"; from = "a"; to = "b"; start = 0.0; }
+);
+CFG
+
+case_ "node name with '-'" 4 "links[0].from" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "r-0"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; }
+);
+flows = (
+  { name = "f1"; from = "r-0"; to = "b"; start = 0.0; }
+);
+CFG
+
 case_ "seed 0" 3 "seed" <<'CFG'
 name = "m";
 duration = 10.0;
