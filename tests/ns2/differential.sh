@@ -155,7 +155,10 @@ for fa, fb in zip(a["flows"], b["flows"]):
         vb = fb.get(k)
         if vb is None or k == "name":
             continue
-        same = abs(va - vb) <= 1e-9 * max(1.0, abs(va)) if isinstance(va, float) else va == vb
+        # throughput: the run counts the sink's in-order packets, ns-2 only gives the sender's
+        # ack_ (up to a window behind): agree to 0.1 %
+        tol = 1e-3 if k.startswith("throughput") else 1e-9
+        same = abs(va - vb) <= tol * max(1e-9, abs(va)) if isinstance(va, float) else va == vb
         if not same:
             out.append("flow %d %s: %r (run) vs %r (import-ns2)" % (fa["flow"], k, va, vb))
 for k in ("losses", "winner", "timing"):
