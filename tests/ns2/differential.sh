@@ -104,6 +104,8 @@ case_ "paper-3tcp syn_ false"             $P duration=500 tcp.syn_=false
 case_ "paper-3tcp ACK path congested"     $P duration=500 links.r0-r1.reverse_limit=3 links.r0-r1.reverse_rate=100kb
 case_ "test-many (10 flows, 2 bottlenecks)"  scenarios/test-many.cfg
 case_ "test-twoway (data and ACKs share queues)" scenarios/test-twoway.cfg
+case_ "test-star (equal-time ties)"       scenarios/test-star.cfg
+case_ "test-star, zero-delay access links" scenarios/test-star.cfg links.r-d.delay=0 links.s1-r.delay=0 links.s2-r.delay=0
 case_ "test-noack (only ACK drops)"       scenarios/test-noack.cfg
 case_ "test-noack, FTP stopped at 1 s"    scenarios/test-noack.cfg flows.tcp1.stop=1
 
