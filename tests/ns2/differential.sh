@@ -109,41 +109,33 @@ case_ "test-star, zero-delay access links" scenarios/test-star.cfg links.r-d.del
 case_ "test-noack (only ACK drops)"       scenarios/test-noack.cfg
 case_ "test-noack, FTP stopped at 1 s"    scenarios/test-noack.cfg flows.tcp1.stop=1
 
-# Full queue traces: `tcpchaos run --ns2-trace` against ns-2's trace-all of the same script,
-# every + - r d event in order (type, size, fid, seqno, uid; times compared at the microsecond
-# ns-2 prints; the drop lines the exported script adds itself are merged). The flags field
-# (ns-2 marks e.g. the first packet after a window cut "---A---", cong_action) is checked in a
-# case of its own.
+# Full queue traces: `tcpchaos run --ns2-trace` against ns-2's own `$ns trace-all` of the same
+# script (`export-ns2 --trace-all`), byte for byte: every + - r d event, in order, with ns-2's
+# time format, node.port addresses, flags (e.g. "---A---" on a congestion action), uids.
 trace_case_() {
-  local fields=$1 name=$2 sc=$3; shift 3
+  local name=$1 sc=$2; shift 2
   local sets=() kv
   for kv in "$@"; do sets+=(--set "$kv"); done
   N=$((N + 1))
   local d="$T/t$N" why=""
   mkdir -p "$d"
-  "$BIN" export-ns2 "$sc" "${sets[@]}" -o "$d/x.tcl" > /dev/null 2>&1 &&
-    sed -i 's|^set tf \[open {\([^}]*\)} w\]|set tf [open {\1} w]\n$ns trace-all $tf|' "$d/x.tcl" &&
+  "$BIN" export-ns2 "$sc" "${sets[@]}" --trace-all "$d/all.tr" -o "$d/x.tcl" > /dev/null 2>&1 &&
     (cd "$d" && ns x.tcl > /dev/null 2>&1) &&
     "$BIN" run "$sc" "${sets[@]}" -q -o "$d/sim" --ns2-trace "$d/s.tr" 2>/dev/null || why="pipeline failed"
-  if [ -z "$why" ]; then
-    awk '$1 ~ /^[-+rd]$/' "$d/x.tr" | cut -d' ' -f"$fields" | uniq |
-      awk '{ $2 = sprintf("%.6f", $2); print }' > "$d/ns.txt"
-    cut -d' ' -f"$fields" "$d/s.tr" | awk '{ $2 = sprintf("%.6f", $2); print }' > "$d/tc.txt"
-    if ! cmp -s "$d/tc.txt" "$d/ns.txt"; then
-      why="$(wc -l < "$d/tc.txt") vs $(wc -l < "$d/ns.txt") events; first difference: $(diff "$d/tc.txt" "$d/ns.txt" | head -4 | tr '\n' ' ')"
-    fi
+  if [ -z "$why" ] && ! cmp -s "$d/s.tr" "$d/all.tr"; then
+    why="$(wc -l < "$d/s.tr") vs $(wc -l < "$d/all.tr") lines; first difference: $(diff "$d/s.tr" "$d/all.tr" | head -4 | tr '\n' ' ')"
   fi
   if [ -z "$why" ]; then
-    printf 'ok    %-44s %6d trace events identical\n' "$name" "$(wc -l < "$d/tc.txt")"
+    printf 'ok    %-44s %6d trace lines byte-identical\n' "$name" "$(wc -l < "$d/s.tr")"
   else
     printf 'FAIL  %-44s %s\n' "$name" "$why"
     FAILS=$((FAILS + 1))
   fi
 }
-trace_case_ 1-6,8,11,12 "full trace: paper-3tcp 30 s" $P duration=30
-trace_case_ 1-6,8,11,12 "full trace: paper-3tcp ACK path congested" $P duration=30 links.r0-r1.reverse_limit=3 links.r0-r1.reverse_rate=100kb
-trace_case_ 1-6,8,11,12 "full trace: test-twoway 30 s (zero-delay link)" scenarios/test-twoway.cfg duration=30
-trace_case_ 1-8,11,12 "full trace with flags: paper-3tcp 30 s" $P duration=30
+trace_case_ "full trace: paper-3tcp 30 s" $P duration=30
+trace_case_ "full trace: paper-3tcp ACK path congested" $P duration=30 links.r0-r1.reverse_limit=3 links.r0-r1.reverse_rate=100kb
+trace_case_ "full trace: test-star 30 s (ties)" scenarios/test-star.cfg duration=30
+trace_case_ "full trace: test-twoway 30 s (zero-delay link)" scenarios/test-twoway.cfg duration=30
 
 # The two engines' summary.json must mean the same thing by the same field: on the first case
 # (identical loss streams) every per-flow statistic both engines report must agree.
