@@ -106,6 +106,10 @@ case_ "test-many (10 flows, 2 bottlenecks)"  scenarios/test-many.cfg
 case_ "test-twoway (data and ACKs share queues)" scenarios/test-twoway.cfg
 case_ "test-star (equal-time ties)"       scenarios/test-star.cfg
 case_ "test-star, zero-delay access links" scenarios/test-star.cfg links.r-d.delay=0 links.s1-r.delay=0 links.s2-r.delay=0
+# random topologies (a fuzzing run against ns; these are the ones that differed)
+for i in 6 7 8 33 38; do
+  case_ "test-rnd$i (random topology)" scenarios/test-rnd$i.cfg
+done
 case_ "test-noack (only ACK drops)"       scenarios/test-noack.cfg
 case_ "test-noack, FTP stopped at 1 s"    scenarios/test-noack.cfg flows.tcp1.stop=1
 
@@ -136,6 +140,8 @@ trace_case_ "full trace: paper-3tcp 30 s" $P duration=30
 trace_case_ "full trace: paper-3tcp ACK path congested" $P duration=30 links.r0-r1.reverse_limit=3 links.r0-r1.reverse_rate=100kb
 trace_case_ "full trace: test-star 30 s (ties)" scenarios/test-star.cfg duration=30
 trace_case_ "full trace: test-twoway 30 s (zero-delay link)" scenarios/test-twoway.cfg duration=30
+trace_case_ "full trace: test-rnd6 (queued vs fresh delivery)" scenarios/test-rnd6.cfg duration=5
+trace_case_ "full trace: test-rnd33 (no zero delay)" scenarios/test-rnd33.cfg duration=5
 
 # The two engines' summary.json must mean the same thing by the same field: on the first case
 # (identical loss streams) every per-flow statistic both engines report must agree.
