@@ -35,19 +35,22 @@ case_() {
     why="run failed: $(head -c 200 "$d/err")"
   else
     why=$(python3 - "$d/sim" "$d/ns2" "$d/x.tr" <<'PY'
-import csv, json, sys
+import csv, json, math, sys
+from decimal import Decimal
 a, b, tr = sys.argv[1], sys.argv[2], sys.argv[3]
+def us(t):
+    # ns-2 prints drop times as floor(t * 1e6 + 0.5) / 1e6 (BaseTrace::round)
+    return math.floor(Decimal(t) * 1000000 + Decimal("0.5"))
 def losses(d):
     rows = list(csv.reader(open(d + "/losses.csv")))[1:]
-    # ns-2 prints drop times rounded to the microsecond
-    return [(round(float(r[0]) * 1e6), int(r[1]), int(r[2])) for r in rows]
+    return [(us(r[0]), int(r[1]), int(r[2])) for r in rows]
 la, lb = losses(a), losses(b)
 # the data-packet drop lines of the raw ns-2 trace, independently of import-ns2
 raw = []
 for line in open(tr):
     f = line.split()
     if len(f) == 12 and f[0] == "d" and f[4] == "tcp":
-        raw.append((round(float(f[1]) * 1e6), int(f[7]), int(f[10])))
+        raw.append((us(f[1]), int(f[7]), int(f[10])))
 out = []
 if la != raw:
     out.append("simulation vs the raw ns-2 trace's data drops: %d vs %d, differ" % (len(la), len(raw)))
@@ -106,7 +109,8 @@ case_ "test-many (10 flows, 2 bottlenecks)"  scenarios/test-many.cfg
 case_ "test-twoway (data and ACKs share queues)" scenarios/test-twoway.cfg
 case_ "test-star (equal-time ties)"       scenarios/test-star.cfg
 case_ "test-star, zero-delay access links" scenarios/test-star.cfg links.r-d.delay=0 links.s1-r.delay=0 links.s2-r.delay=0
-# random topologies (a fuzzing run against ns; these are the ones that differed)
+# random topologies (a fuzzing run against ns; these are the ones that differed, and rnd8
+# whose drops include exact half-microsecond times)
 for i in 6 7 8 33 38; do
   case_ "test-rnd$i (random topology)" scenarios/test-rnd$i.cfg
 done
