@@ -61,7 +61,10 @@ int tc_parse_rate(const char *s, int64_t *bps)
     case 'g': case 'G': scale = 1e9; u++; break;
     default: break;
     }
-    if (*u && strcasecmp(u, "b") && strcasecmp(u, "bps"))
+    /* ns-2's bw_parse: an upper-case B means bytes ("1MB" = 8 Mb/s); b, bps or nothing bits */
+    if (!strcmp(u, "B") || !strcmp(u, "Bps"))
+        scale *= 8;
+    else if (*u && strcmp(u, "b") && strcmp(u, "bps"))
         return -1;
     double r = v * scale;
     if (r < 1 || r > 9.2e18)

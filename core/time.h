@@ -18,7 +18,8 @@ static inline double tc_to_s(tc_time t) { return (double)t / 1e9; }
 tc_time tc_from_s(double s);
 /* "200ms", "1.5s", "10us", "0.2" (seconds). 0 on success, -1 on a malformed string. */
 int tc_parse_time(const char *s, tc_time *out);
-/* "1Mb", "10Mb", "1.5Gb", "64kb", "1000000" (bits/s; ns-2 suffixes k/M/G, optional 'b'/"bps"). */
+/* "1Mb", "10Mb", "1.5Gb", "64kb", "1000000" (bits/s; ns-2 suffixes k/M/G, then 'b'/"bps" for
+ * bits or, as ns-2, 'B'/"Bps" for bytes). */
 int tc_parse_rate(const char *s, int64_t *bps);
 /* Serialisation time of BYTES at BPS, exact to the ns (rounded to nearest). */
 tc_time tc_txtime(int bytes, int64_t bps);
