@@ -71,7 +71,7 @@ static inline int tie(const struct sched *s, const struct hnode *a, const struct
     if (sched_before(y, x))
         return 0;
     /* Equal keys: the lower id, i.e. the event created first. Only a link's delivery and its
-     * own dequeue-trace event can tie (ns-2 schedules the delivery first); ev < ev_deq. */
+     * own line-free event can tie (ns-2 schedules the delivery first); ev < ev_free. */
     return a->id < b->id;
 }
 

@@ -56,7 +56,7 @@ int sim_init(struct sim *s, const struct scenario *sc)
                           lk->delay[dir], lk->limit[dir]))
                 goto oom;
             ld->ev = sched_event(&s->sched, EV_DELIVER, 2 * l + dir);
-            ld->ev_deq = sched_event(&s->sched, EV_DEQ_TRACE, 2 * l + dir);
+            ld->ev_free = sched_event(&s->sched, EV_LINEFREE, 2 * l + dir);
         }
     }
     /* boot_time_ unset (< 0): what ns-2.35 draws from its default RNG for each agent */
@@ -151,7 +151,7 @@ static void dispatch(struct sim *s, const struct event *e)
 {
     switch (e->kind) {
     case EV_DELIVER: link_deliver(s, e->owner); break;
-    case EV_DEQ_TRACE: link_deq_trace(s, e->owner); break;
+    case EV_LINEFREE: link_free_line(s, e->owner); break;
     case EV_RTX: tcp_rtx_fired(s, &s->tcp[e->owner]); break;
     case EV_START: tcp_start(s, &s->tcp[e->owner]); break;
     case EV_STOP: tcp_stop(s, &s->tcp[e->owner]); break;

@@ -17,7 +17,7 @@
 #include "tcp/sink.h"
 #include "tcp/tcp.h"
 
-enum ev_kind { EV_DELIVER, EV_DEQ_TRACE, EV_RTX, EV_START, EV_STOP, EV_SAMPLE, EV_END };
+enum ev_kind { EV_DELIVER, EV_LINEFREE, EV_RTX, EV_START, EV_STOP, EV_SAMPLE, EV_END };
 
 struct sim;
 struct sim_hooks {

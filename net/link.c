@@ -2,7 +2,10 @@
  *
  * Matches ns-2.35's SimpleLink = Queue/DropTail -> LinkDelay: the queue drops an arrival when
  * (packets waiting + 1) >= limit_ (DropTail::enque; the packet on the wire is held by LinkDelay
- * and not counted), the line serialises for 8*size/bandwidth_ and delivers delay_ later. */
+ * and not counted), the line serialises for 8*size/bandwidth_ and delivers delay_ later.
+ * LinkDelay::recv schedules the delivery first and the line-free event (intr_) second, so on
+ * equal keys a delivery runs before the line-free event of the same packet: their event ids
+ * are in that order (core/sched.c breaks full ties by id). */
 #include "net/link.h"
 
 #include <stdlib.h>
@@ -17,8 +20,8 @@ int link_init(struct linkdir *l, int from, int to, int64_t rate, tc_time delay, 
     l->to = to;
     l->rate_bps = rate;
     l->delay = delay;
-    l->limit = limit;
     l->delay_clk = tc_to_s(delay);
+    l->limit = limit;
     l->mask = 63;
     l->ring = malloc(sizeof *l->ring * (l->mask + 1));
     return l->ring ? 0 : -1;
@@ -54,9 +57,14 @@ static int grow(struct linkdir *l)
     return 0;
 }
 
+static inline struct lentry *entry(const struct linkdir *l, uint32_t i)
+{
+    return &l->ring[i & l->mask];
+}
+
 /* Did a line-free event at the current time, with ns-2 clock clk and scheduling key
- * (stamp, seq), run before the event now being processed? ns-2 schedules a packet's line-free
- * event right after its delivery, so on an equal key it sorts after. */
+ * (stamp, seq), run before the event now being processed? On an equal key it runs after (it
+ * was scheduled right after the same packet's delivery). */
 static int freed_before(const struct sim *s, double clk, tc_time stamp, uint64_t seq)
 {
     if (clk != s->now_clk)
@@ -66,16 +74,26 @@ static int freed_before(const struct sim *s, double clk, tc_time stamp, uint64_t
     return seq < s->cur_seq;
 }
 
-/* Has entry e left the queue (begun serialisation) before the event now being processed?
- * Entries whose start is in the past have; for start == now it depends on which of "the
- * previous packet's line-free event" and the current event ns-2 would have run first. */
+/* Has entry e left the queue (begun serialisation) before the event now being processed? */
 static int dequeued(const struct sim *s, const struct lentry *e)
 {
     if (e->start != s->now)
         return e->start < s->now;
-    if (!e->queued)
-        return 1; /* it started on arrival, i.e. by an event processed already */
-    return freed_before(s, e->start_clk, e->dq_stamp, e->dq_seq);
+    return e->ready; /* queued ones are dequeued by their line-free event */
+}
+
+static void arm_delivery(struct sim *s, struct linkdir *l, const struct lentry *e)
+{
+    sched_set(&s->sched, l->ev, e->end + l->delay, e->deliver_clk, e->start, e->seq);
+}
+
+/* Arm the line-free event that dequeues entry i, at the end of entry i-1's serialisation,
+ * keyed as ns-2 schedules it: right after i-1's delivery (same stamp and seq). */
+static void arm_free(struct sim *s, struct linkdir *l, uint32_t i)
+{
+    const struct lentry *prev = entry(l, i - 1);
+    l->next_free = i;
+    sched_set(&s->sched, l->ev_free, prev->end, prev->end_clk, prev->start, prev->seq);
 }
 
 int link_accept(struct sim *s, int d, int32_t pkt)
@@ -85,7 +103,7 @@ int link_accept(struct sim *s, int d, int32_t pkt)
     l->arrivals++;
     if (s->hooks.queue)
         s->hooks.queue(s->hooks.ctx, s, '+', d, p);
-    while (l->wait != l->tail && dequeued(s, &l->ring[l->wait & l->mask]))
+    while (l->wait != l->tail && dequeued(s, entry(l, l->wait)))
         l->wait++;
     int waiting = (int)(l->tail - l->wait);
     if (waiting + 1 >= l->limit) {
@@ -102,29 +120,23 @@ int link_accept(struct sim *s, int d, int32_t pkt)
         return 0;
     }
     if (l->tail - l->head == l->mask + 1 && grow(l) != 0) {
-        pool_put(&s->pool, pkt); /* out of memory: behave as a drop, without pretending */
-        l->drops++;
+        s->stopped = -1; /* out of memory: end the run, reported by the caller */
+        pool_put(&s->pool, pkt);
         return 0;
     }
     struct lentry e;
     e.pkt = pkt;
     e.queued = 0;
-    e.dq_stamp = 0;
-    e.dq_seq = 0;
     e.start = s->now;
     e.start_clk = s->now_clk;
     if (l->tail != l->head) {
-        const struct lentry *last = &l->ring[(l->tail - 1) & l->mask];
-        /* busy, or freeing exactly now but the line-free event has not run yet */
-        int line_busy = last->end > s->now ||
-                        (last->end == s->now &&
-                         !freed_before(s, last->end_clk, last->start, last->seq));
-        if (line_busy) {
+        const struct lentry *last = entry(l, l->tail - 1);
+        /* busy, or freeing exactly now but its line-free event comes after this arrival */
+        if (last->end > s->now ||
+            (last->end == s->now && !freed_before(s, last->end_clk, last->start, last->seq))) {
             e.queued = 1;
             e.start = last->end;
             e.start_clk = last->end_clk;
-            e.dq_stamp = last->start;
-            e.dq_seq = last->seq;
         }
     }
     if (p->size != l->tx_size) {
@@ -142,55 +154,48 @@ int link_accept(struct sim *s, int d, int32_t pkt)
     /* ns-2 LinkDelay::recv: deliver at clock_ + (txt + delay_), line free at clock_ + txt */
     e.end_clk = e.start_clk + l->tx_clk;
     e.deliver_clk = e.start_clk + (l->tx_clk + l->delay_clk);
-    e.seq = s->sched.seq++;
-    int was_empty = l->tail == l->head;
-    l->ring[l->tail & l->mask] = e;
-    l->tail++;
+    e.ready = !e.queued;
+    e.seq = e.ready ? s->sched.seq++ : 0;
     if (e.queued && waiting + 1 > l->max_waiting)
         l->max_waiting = waiting + 1;
+    int was_empty = l->tail == l->head;
+    *entry(l, l->tail) = e;
+    l->tail++;
     if (was_empty)
-        sched_set(&s->sched, l->ev, e.end + l->delay, e.deliver_clk, e.start, e.seq);
-    if (s->hooks.queue) {
-        if (!e.queued) {
-            s->hooks.queue(s->hooks.ctx, s, '-', d, p);
-            if (!sched_pending(&s->sched, l->ev_deq))
-                l->deq_trace = l->tail;
-        } else if (!sched_pending(&s->sched, l->ev_deq)) {
-            l->deq_trace = l->tail - 1;
-            sched_set(&s->sched, l->ev_deq, e.start, e.start_clk, e.dq_stamp, e.dq_seq);
-        }
-    }
+        arm_delivery(s, l, &e);
+    if (e.queued && !sched_armed(&s->sched, l->ev_free))
+        arm_free(s, l, l->tail - 1);
+    if (!e.queued && s->hooks.queue)
+        s->hooks.queue(s->hooks.ctx, s, '-', d, p);
     return 1;
+}
+
+void link_free_line(struct sim *s, int d)
+{
+    struct linkdir *l = &s->dirs[d];
+    uint32_t i = l->next_free;
+    struct lentry *e = entry(l, i);
+    e->ready = 1;
+    e->seq = s->sched.seq++; /* its delivery is scheduled now, as ns-2 does */
+    if (i == l->head) /* a zero-delay line: the previous packet is already delivered */
+        arm_delivery(s, l, e);
+    if (i + 1 != l->tail && entry(l, i + 1)->queued)
+        arm_free(s, l, i + 1);
+    if (s->hooks.queue)
+        s->hooks.queue(s->hooks.ctx, s, '-', d, &s->pool.pk[e->pkt]);
 }
 
 void link_deliver(struct sim *s, int d)
 {
     struct linkdir *l = &s->dirs[d];
-    const struct lentry *e = &l->ring[l->head & l->mask];
-    int32_t pkt = e->pkt;
+    int32_t pkt = entry(l, l->head)->pkt;
     l->head++;
+    l->departures++;
     if (l->wait - l->head > l->tail - l->head) /* wait fell behind head */
         l->wait = l->head;
-    l->departures++;
-    if (l->head != l->tail) {
-        const struct lentry *n = &l->ring[l->head & l->mask];
-        sched_set(&s->sched, l->ev, n->end + l->delay, n->deliver_clk, n->start, n->seq);
-    }
+    if (l->head != l->tail && entry(l, l->head)->ready)
+        arm_delivery(s, l, entry(l, l->head));
     if (s->hooks.queue)
         s->hooks.queue(s->hooks.ctx, s, 'r', d, &s->pool.pk[pkt]);
     sim_node_recv(s, l->to, pkt);
-}
-
-void link_deq_trace(struct sim *s, int d)
-{
-    struct linkdir *l = &s->dirs[d];
-    const struct lentry *e = &l->ring[l->deq_trace & l->mask];
-    s->hooks.queue(s->hooks.ctx, s, '-', d, &s->pool.pk[e->pkt]);
-    l->deq_trace++;
-    while (l->deq_trace != l->tail && !l->ring[l->deq_trace & l->mask].queued)
-        l->deq_trace++;
-    if (l->deq_trace != l->tail) {
-        const struct lentry *n = &l->ring[l->deq_trace & l->mask];
-        sched_set(&s->sched, l->ev_deq, n->start, n->start_clk, n->dq_stamp, n->dq_seq);
-    }
 }

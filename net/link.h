@@ -12,10 +12,11 @@
  *   end   = start + 8*size/rate                         the line is free again
  *   deliver = end + delay                               arrival at the next node (ns-2 "r")
  *
- * Only the head's delivery is in the event heap (one event per direction, re-armed), and no
- * event is needed for "line free": the queue length an arrival sees is tail - wait. Each entry
- * keeps the scheduling key ns-2 would have given its events, so equal-time events still run
- * in ns-2's order (see docs/ns2-compatibility.md). */
+ * Only the head's delivery is in the event heap (one event per direction, re-armed). A
+ * "line free" event is needed only while packets wait: it is the moment ns-2 dequeues the next
+ * one and schedules its delivery, and that moment fixes the delivery's place among equal-time
+ * events (its seq). An idle line needs no event at all, and the queue length an arrival sees is
+ * tail - wait. So equal-time events run in ns-2's order (docs/ns2-compatibility.md). */
 #ifndef TC_LINK_H
 #define TC_LINK_H
 
@@ -25,12 +26,11 @@
 
 struct lentry {
     int32_t pkt;
-    int32_t queued;  /* 1: it waited; it was dequeued by the previous packet's end */
+    int8_t queued;   /* it waited, and the previous packet's line-free event dequeues it */
+    int8_t ready;    /* dequeued: its delivery is scheduled, with key (end+delay, .., start, seq) */
     tc_time start, end; /* delivery is at end + the link's delay */
     double start_clk, end_clk, deliver_clk; /* the same instants in ns-2's double clock */
-    uint64_t seq;    /* its delivery was (logically) scheduled at `start`, with this seq */
-    tc_time dq_stamp; /* key of the previous packet's "line free" event, which dequeued it */
-    uint64_t dq_seq;
+    uint64_t seq;    /* scheduling order of its delivery (assigned when it is dequeued) */
 };
 
 struct linkdir {
@@ -49,8 +49,8 @@ struct linkdir {
     struct lentry *ring;
     uint32_t mask;     /* capacity - 1 (power of two) */
     uint32_t head, wait, tail; /* free-running indices, see the diagram */
-    uint32_t deq_trace; /* next entry whose "-" trace line is due (ns-2 trace mode only) */
-    int ev, ev_deq;    /* delivery event; dequeue-trace event */
+    uint32_t next_free; /* the queued entry the line-free event dequeues */
+    int ev, ev_free;   /* delivery event; line-free event (created right after ev) */
     /* statistics */
     uint64_t arrivals, drops, data_drops, departures;
     int max_waiting;
@@ -65,8 +65,8 @@ int link_clone(struct linkdir *dst, const struct linkdir *src);
 int link_accept(struct sim *s, int d, int32_t pkt);
 /* The delivery event of direction d fired: hand its head packet to the next node. */
 void link_deliver(struct sim *s, int d);
-/* The dequeue-trace event fired (only when ns-2 tracing is on). */
-void link_deq_trace(struct sim *s, int d);
+/* The line-free event of direction d fired: dequeue the next waiting packet. */
+void link_free_line(struct sim *s, int d);
 static inline int link_waiting(const struct linkdir *l) { return (int)(l->tail - l->wait); }
 
 #endif
