@@ -401,6 +401,48 @@ static void test_seed(void **state)
     drops_reset(&c);
 }
 
+/* Integer time is "exact" (docs/formats.md: times printed with 9 decimals, exact: integer ns):
+ * every event's integer time must be the nearest ns to its true time. ns-2's double clock_ is
+ * the true time to ~1e-6 ns at these magnitudes (ulp(30 s) = 3.6e-6 ns), and s->now_clk holds
+ * it. A 1.5 Mb/s line makes packet times non-integral (40 B = 213333.33 ns, 552 B =
+ * 2944000 ns), so any rounding that is not carried drifts. */
+static double drift_max;
+static tc_time drift_at;
+static void on_queue_drift(void *ctx, const struct sim *s, char what, int d, const struct packet *p)
+{
+    (void)ctx;
+    (void)what;
+    (void)d;
+    (void)p;
+    double dd = fabs((double)s->now - s->now_clk * 1e9);
+    if (dd > drift_max) {
+        drift_max = dd;
+        drift_at = s->now;
+    }
+}
+
+static void test_integer_clock_no_drift(void **state)
+{
+    (void)state;
+    char path[2048], err[1024];
+    const char *src = getenv("TCPCHAOS_SRC");
+    snprintf(path, sizeof path, "%s/scenarios/single-loss.cfg", src ? src : ".");
+    const char *ov[] = {"links.r-d.rate=1.5Mb"};
+    if (scenario_load(&sc, path, ov, 1, err, sizeof err) != 0)
+        fail_msg("%s", err);
+    static struct sim s;
+    assert_int_equal(sim_init(&s, &sc), 0);
+    drift_max = 0;
+    s.hooks.queue = on_queue_drift;
+    sim_run(&s, sc.duration);
+    sim_free(&s);
+    print_message("single-loss at 1.5 Mb/s: max |integer time - ns-2 clock| = %.1f ns (t=%.3f)\n",
+                  drift_max, tc_to_s(drift_at));
+    if (drift_max > 1.0)
+        fail_msg("the integer clock drifts from the true (ns-2) time by %.1f ns at t=%.3f s",
+                 drift_max, tc_to_s(drift_at));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -410,6 +452,7 @@ int main(void)
         cmocka_unit_test(test_clone_continues_identically),
         cmocka_unit_test(test_routes),
         cmocka_unit_test(test_seed),
+        cmocka_unit_test(test_integer_clock_no_drift),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
