@@ -102,7 +102,7 @@ case_ "paper-3tcp windowInitOption_ 2"    $P duration=500 tcp.windowInitOption_=
 case_ "paper-3tcp max_ssthresh_ 20"       $P duration=500 tcp.max_ssthresh_=20
 case_ "paper-3tcp flow stopped at 300 s"  $P duration=500 flows.tcp1.stop=300
 case_ "paper-3tcp timerfix_ false"        $P duration=1000 tcp.timerfix_=false
-case_ "paper-3tcp srtt_init_ 0.5"          $P duration=1000 tcp.srtt_init_=0.5
+case_ "paper-3tcp srtt_init_ 1, rttvar_init_ 3" $P duration=1000 tcp.srtt_init_=1 tcp.rttvar_init_=3
 case_ "paper-3tcp syn_ false"             $P duration=500 tcp.syn_=false
 case_ "paper-3tcp ACK path congested"     $P duration=500 links.r0-r1.reverse_limit=3 links.r0-r1.reverse_rate=100kb
 case_ "test-many (10 flows, 2 bottlenecks)"  scenarios/test-many.cfg
