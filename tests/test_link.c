@@ -448,6 +448,69 @@ static void test_sink_acks(void **state)
     finish();
 }
 
+/* Event order of a queued packet's delivery (ns-2: LinkDelay::recv schedules a packet's delivery
+ * when the queue hands it to the line, i.e. inside the resume event at its start time, so it
+ * ranks after everything scheduled earlier at that instant). Line a-b-c, 1 Mb/s, zero delays:
+ * P0 and A are offered to a->b at 0; P0 is delivered to b at T1 = tx and forwarded at once to
+ * the idle b->c (scheduled by P0's delivery event at T1), then a->b's resume at T1 starts A.
+ * Both deliveries fall at T2 = 2 tx: ns-2 runs P0's (b->c) first, then A's (a->b). Measured
+ * with ns (scenarios/test-line3.cfg, 512 B: "r 0.008192 1 2 tcp ... 0" before
+ * "r 0.008192 0 1 tcp ... 1"), and in scenarios/test-rnd6.cfg at t = 0.0016. */
+static struct rec rall[64];
+static int nrall;
+static void on_queue_all(void *ctx, const struct sim *s, char what, int d, const struct packet *p)
+{
+    (void)ctx;
+    if (what == 'r' && p->type == PKT_DATA && nrall < 64)
+        rall[nrall++] = (struct rec){what, d, p->seqno, p->type, s->now};
+}
+
+static void test_queued_delivery_order(void **state)
+{
+    (void)state;
+    mk_scenario(1000000, 0, 50);
+    sc.nnodes = 3;
+    snprintf(sc.nodes[2].name, SC_NAME_MAX, "c");
+    sc.nlinks = 2;
+    struct sc_link *l = &sc.links[1];
+    l->a = 1;
+    l->b = 2;
+    l->rate_bps[0] = l->rate_bps[1] = 1000000;
+    l->delay[0] = l->delay[1] = 0;
+    l->limit[0] = 50;
+    l->limit[1] = 1; /* the sink's ACKs are dropped at c */
+    l->cost = 1;
+    sc.flows[0].dst = 2;
+    assert_int_equal(sim_init(&S, &sc), 0);
+    S.hooks.queue = on_queue_all;
+    nrall = 0;
+    for (int i = 0; i < 2; i++) {
+        int32_t k = sim_new_packet(&S);
+        struct packet *p = &S.pool.pk[k];
+        p->type = PKT_DATA;
+        p->flow = 0;
+        p->src = 0;
+        p->dst = 2;
+        p->size = 552;
+        p->seqno = i;
+        p->ts = 0;
+        assert_int_equal(link_accept(&S, 0, k), 1);
+    }
+    sim_run(&S, TC_S);
+    const tc_time tx = 4416000;
+    char got[128] = "";
+    for (int i = 0; i < nrall; i++) {
+        char e[32];
+        snprintf(e, sizeof e, "%s%d@%lld ", rall[i].d == 0 ? "ab" : "bc", rall[i].seqno,
+                 (long long)(rall[i].t / tx));
+        strcat(got, e);
+    }
+    const char *want = "ab0@1 bc0@2 ab1@2 bc1@3 ";
+    if (strcmp(got, want) != 0)
+        fail_msg("deliveries (link, seqno @ multiple of tx)\n got: %s\nwant: %s", got, want);
+    sim_free(&S);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -461,6 +524,7 @@ int main(void)
         cmocka_unit_test_teardown(test_directions, teardown_sim),
         cmocka_unit_test_teardown(test_zero_delay_trace_order, teardown_sim),
         cmocka_unit_test_teardown(test_sink_acks, teardown_sim),
+        cmocka_unit_test_teardown(test_queued_delivery_order, teardown_sim),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -144,6 +144,7 @@ trace_case_ "full trace: paper-3tcp 30 s" $P duration=30
 trace_case_ "full trace: paper-3tcp ACK path congested" $P duration=30 links.r0-r1.reverse_limit=3 links.r0-r1.reverse_rate=100kb
 trace_case_ "full trace: test-star 30 s (ties)" scenarios/test-star.cfg duration=30
 trace_case_ "full trace: test-twoway 30 s (zero-delay link)" scenarios/test-twoway.cfg duration=30
+trace_case_ "full trace: test-line3 (queued vs fresh delivery)" scenarios/test-line3.cfg
 trace_case_ "full trace: test-rnd6 (queued vs fresh delivery)" scenarios/test-rnd6.cfg duration=5
 trace_case_ "full trace: test-rnd33 (no zero delay)" scenarios/test-rnd33.cfg duration=5
 
