@@ -114,6 +114,7 @@ case_ "test-star, zero-delay access links" scenarios/test-star.cfg links.r-d.del
 for i in 6 7 8 33 38; do
   case_ "test-rnd$i (random topology)" scenarios/test-rnd$i.cfg
 done
+case_ "test-w219 (non-integral ns packet times)" scenarios/test-w219.cfg
 case_ "test-noack (only ACK drops)"       scenarios/test-noack.cfg
 case_ "test-noack, FTP stopped at 1 s"    scenarios/test-noack.cfg flows.tcp1.stop=1
 
@@ -147,6 +148,7 @@ trace_case_ "full trace: test-twoway 30 s (zero-delay link)" scenarios/test-twow
 trace_case_ "full trace: test-line3 (queued vs fresh delivery)" scenarios/test-line3.cfg
 trace_case_ "full trace: test-rnd6 (queued vs fresh delivery)" scenarios/test-rnd6.cfg duration=5
 trace_case_ "full trace: test-rnd33 (no zero delay)" scenarios/test-rnd33.cfg duration=5
+trace_case_ "full trace: test-w219 (1-ns rounding order)" scenarios/test-w219.cfg duration=0.6
 
 # The two engines' summary.json must mean the same thing by the same field: on the first case
 # (identical loss streams) every per-flow statistic both engines report must agree.
