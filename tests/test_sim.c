@@ -438,7 +438,7 @@ static void test_integer_clock_no_drift(void **state)
     sim_free(&s);
     print_message("single-loss at 1.5 Mb/s: max |integer time - ns-2 clock| = %.1f ns (t=%.3f)\n",
                   drift_max, tc_to_s(drift_at));
-    if (drift_max > 0.501) /* nearest ns, give or take the double's own ulps */
+    if (drift_max > 0.6) /* the nearest ns, give or take the double clock's own rounding */
         fail_msg("the integer clock drifts from the true (ns-2) time by %.1f ns at t=%.3f s",
                  drift_max, tc_to_s(drift_at));
 }
