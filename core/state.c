@@ -162,26 +162,27 @@ static void walk_link(struct walk *w, const struct sim *s, const struct linkdir 
     put_i(w, (int64_t)(l->tail - l->head));
     for (uint32_t i = l->head; i != l->tail; i++) {
         const struct lentry *e = &l->ring[i & l->mask];
-        int waiting = e->start > w->now; /* not yet in service: its dequeue is still ahead */
-        put_i(w, waiting);
-        if (waiting) {
-            put_i(w, e->queued);
+        /* not ready: still queued, dequeued later by the line-free event at its start */
+        put_i(w, e->ready);
+        put_i(w, e->queued);
+        if (!e->ready)
             key_tc(w, e->start, e->start_clk);
-            if (e->queued) {
-                put_rel(w, e->dq_stamp);
-                key_seq(w, e->dq_seq);
-            }
-        }
-        if (i + 1 == l->tail && e->end > w->now) { /* only the last entry's end is ever read */
+        /* an end still ahead is read: the last entry's by the next arrival, any entry's when
+         * the line-free event for its successor is armed */
+        if (e->end > w->now)
             key_tc(w, e->end, e->end_clk);
+        if (i + 1 == l->tail && e->end > w->now) {
             put_rel(w, l->end_ns); /* the exact end of the busy period, for the next packet */
             put_i(w, l->end_rem);
         }
         key_tc(w, e->end + l->delay, e->deliver_clk);
-        put_rel(w, e->start); /* the delivery's scheduling stamp */
-        key_seq(w, e->seq);
+        put_rel(w, e->start); /* the delivery's (and the successor's line-free) stamp */
+        if (e->ready)
+            key_seq(w, e->seq);
         walk_packet(w, s, &s->pool.pk[e->pkt]);
     }
+    if (sched_pending(&s->sched, l->ev_free))
+        put_i(w, (int64_t)(l->next_free - l->head));
 }
 
 /* The retransmission timer's heap entry is left out: its true key is the sender's rtx_* fields
