@@ -8,6 +8,7 @@ int sched_init(struct sched *s)
 {
     memset(s, 0, sizeof *s);
     s->cap = 16;
+    s->div = 1;
     s->firing = -1;
     s->ev = malloc(sizeof *s->ev * s->cap);
     s->heap = malloc(sizeof *s->heap * s->cap);
@@ -61,7 +62,7 @@ int sched_event(struct sched *s, int kind, int owner)
 struct sched;
 static inline int tie(const struct sched *s, const struct hnode *a, const struct hnode *b);
 
-#define less(a, b) ((a)->time != (b)->time ? (a)->time < (b)->time : tie(s, (a), (b)))
+#define less(a, b) ((a)->ticks != (b)->ticks ? (a)->ticks < (b)->ticks : tie(s, (a), (b)))
 
 static inline int tie(const struct sched *s, const struct hnode *a, const struct hnode *b)
 {
@@ -111,16 +112,18 @@ static void sift_down(struct sched *s, int slot)
     place(s, slot, &h);
 }
 
-void sched_set(struct sched *s, int id, tc_time time, double clk, tc_time stamp, uint64_t seq)
+void sched_set_sub(struct sched *s, int id, tc_time time, int32_t sub, double clk, tc_time stamp,
+                   uint64_t seq)
 {
     struct event *e = &s->ev[id];
     if (id == s->firing)
         s->firing = -1; /* re-armed while being dispatched: keep it */
     e->time = time;
+    e->sub = sub;
     e->clk = clk;
     e->stamp = stamp;
     e->seq = seq;
-    struct hnode h = {time, id};
+    struct hnode h = {time * s->div + sub, id};
     if (e->pos < 0) {
         place(s, s->n++, &h);
         sift_up(s, e->pos);

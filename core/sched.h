@@ -11,7 +11,7 @@
  * scheduled and `seq` a global counter, so equal-time events run in the order they were
  * scheduled, as in ns-2. Ids are indices, so a scheduler can be copied with memcpy.
  *
- * Key = (time, clk, stamp, seq). `clk` is the event time computed in double precision exactly
+ * Key = (time, sub, clk, stamp, seq): (time, sub) is the exact time (struct sched's div). `clk` is the event time computed in double precision exactly
  * as ns-2.35 computes it (clock_ + delay, one addition per hop). It only matters when two
  * integer times are equal: ns-2 then orders the events by the ulp-level rounding of its
  * doubles, and so do we, deliberately (docs/ns2-compatibility.md). */
@@ -23,7 +23,8 @@
 #include "core/time.h"
 
 struct event {
-    tc_time time;  /* when it fires */
+    tc_time time;  /* when it fires, ns */
+    int32_t sub;   /* and the fraction of a ns, in 1/div ns (see struct sched) */
     double clk;    /* the same instant as ns-2's double clock would hold it (see below) */
     tc_time stamp; /* when it was scheduled */
     uint64_t seq;  /* scheduling order among equal stamps */
@@ -32,16 +33,17 @@ struct event {
     int32_t owner; /* index of the object it belongs to */
 };
 
-/* A heap slot carries its event's time, so sifting rarely leaves the heap array: the rest of
- * the key is looked up only to break a tie of equal times. */
+/* A heap slot carries its event's exact time in ticks (time * div + sub), so sifting rarely
+ * leaves the heap array: the rest of the key is looked up only to break a tie. */
 struct hnode {
-    tc_time time;
+    int64_t ticks;
     int64_t id;
 };
 
 struct sched {
     struct event *ev;
     struct hnode *heap;
+    int64_t div;  /* sub-ns ticks per ns (1 unless packet times are not whole ns) */
     int nev, cap, n;
     uint64_t seq; /* next scheduling sequence number */
     int firing;   /* event being dispatched by sched_next/sched_done, else -1 */
@@ -52,7 +54,13 @@ void sched_free(struct sched *s);
 int sched_clone(struct sched *dst, const struct sched *src);
 int sched_event(struct sched *s, int kind, int owner); /* new idle event id, -1 on OOM */
 /* Arm (or move) event id to fire at time with the given scheduling stamp and seq. */
-void sched_set(struct sched *s, int id, tc_time time, double clk, tc_time stamp, uint64_t seq);
+void sched_set_sub(struct sched *s, int id, tc_time time, int32_t sub, double clk, tc_time stamp,
+                   uint64_t seq);
+static inline void sched_set(struct sched *s, int id, tc_time time, double clk, tc_time stamp,
+                             uint64_t seq)
+{
+    sched_set_sub(s, id, time, 0, clk, stamp, seq);
+}
 /* Arm id at `time` (ns-2 clock clk), scheduled now: stamp = now, seq = next counter. */
 static inline void sched_at(struct sched *s, int id, tc_time time, double clk, tc_time now)
 {
@@ -81,6 +89,8 @@ static inline int sched_before(const struct event *a, const struct event *b)
 {
     if (a->time != b->time)
         return a->time < b->time;
+    if (a->sub != b->sub)
+        return a->sub < b->sub;
     if (a->clk != b->clk)
         return a->clk < b->clk;
     if (a->stamp != b->stamp)

@@ -35,6 +35,37 @@ void sim_node_recv(struct sim *s, int n, int32_t pkt)
     link_accept(s, d, pkt);
 }
 
+static int64_t gcd64(int64_t a, int64_t b)
+{
+    while (b) {
+        int64_t t = a % b;
+        a = b;
+        b = t;
+    }
+    return a;
+}
+
+/* Ticks per ns that make every packet's serialisation time a whole number of ticks: a packet of
+ * b bytes takes 8e9*b/rate ns, so rate/gcd(rate, 8e9) ticks per ns suffice for every b. 1 for
+ * the usual rates (1, 10, 100 Mb/s...). Time then stays exact: no rounding ever accumulates.
+ * If the scenario's rates need more than 2^20 ticks per ns, or the run would not fit in int64
+ * ticks, fall back to 1 (serialisation times rounded to the nearest ns; docs/ns2-compatibility.md). */
+static int64_t ticks_per_ns(const struct scenario *sc)
+{
+    int64_t div = 1;
+    for (int l = 0; l < sc->nlinks; l++)
+        for (int d = 0; d < 2; d++) {
+            int64_t r = sc->links[l].rate_bps[d];
+            int64_t need = r / gcd64(r, 8000000000LL);
+            div = div / gcd64(div, need) * need;
+            if (div > (1 << 20))
+                return 1;
+        }
+    if ((double)div * (double)sc->duration > 4e18)
+        return 1;
+    return div;
+}
+
 int sim_init(struct sim *s, const struct scenario *sc)
 {
     memset(s, 0, sizeof *s);
@@ -43,6 +74,7 @@ int sim_init(struct sim *s, const struct scenario *sc)
     s->nflows = sc->nflows;
     if (sched_init(&s->sched) || pool_init(&s->pool, 1024) || route_compute(&s->route, sc))
         goto oom;
+    s->sched.div = ticks_per_ns(sc);
     s->dirs = calloc((size_t)s->ndirs, sizeof *s->dirs);
     s->tcp = calloc((size_t)s->nflows, sizeof *s->tcp);
     s->sink = calloc((size_t)s->nflows, sizeof *s->sink);
@@ -173,6 +205,7 @@ int sim_run(struct sim *s, tc_time until)
         int id = sched_next(&s->sched);
         struct event e = s->sched.ev[id]; /* a copy: the handler may re-arm it */
         s->now = e.time;
+        s->now_sub = e.sub;
         s->now_clk = e.clk;
         s->cur_stamp = e.stamp;
         s->cur_seq = e.seq;

@@ -34,7 +34,8 @@ struct sim_hooks {
 
 struct sim {
     const struct scenario *sc; /* not owned; immutable while running */
-    tc_time now;
+    tc_time now;               /* ns; the exact time is now + now_sub / sched.div ns */
+    int32_t now_sub;
     double now_clk;            /* now as ns-2's double clock holds it */
     tc_time cur_stamp;         /* key of the event being processed, for equal-time order */
     uint64_t cur_seq;

@@ -62,6 +62,17 @@ static inline struct lentry *entry(const struct linkdir *l, uint32_t i)
     return &l->ring[i & l->mask];
 }
 
+static inline int64_t now_ticks(const struct sim *s)
+{
+    return s->now * s->sched.div + s->now_sub;
+}
+
+static void set_at(struct sim *s, int ev, int64_t ticks, double clk, tc_time stamp, uint64_t seq)
+{
+    int64_t div = s->sched.div;
+    sched_set_sub(&s->sched, ev, ticks / div, (int32_t)(ticks % div), clk, stamp, seq);
+}
+
 /* Did a line-free event at the current time, with ns-2 clock clk and scheduling key
  * (stamp, seq), run before the event now being processed? On an equal key it runs after (it
  * was scheduled right after the same packet's delivery). */
@@ -75,16 +86,18 @@ static int freed_before(const struct sim *s, double clk, tc_time stamp, uint64_t
 }
 
 /* Has entry e left the queue (begun serialisation) before the event now being processed? */
-static int dequeued(const struct sim *s, const struct lentry *e)
+static int dequeued(const struct lentry *e, int64_t now)
 {
-    if (e->start != s->now)
-        return e->start < s->now;
+    if (e->start != now)
+        return e->start < now;
     return e->ready; /* queued ones are dequeued by their line-free event */
 }
 
+/* Stamps are whole ns: they only order events of one exact time and one ns-2 clock value. */
 static void arm_delivery(struct sim *s, struct linkdir *l, const struct lentry *e)
 {
-    sched_set(&s->sched, l->ev, e->end + l->delay, e->deliver_clk, e->start, e->seq);
+    set_at(s, l->ev, e->end + l->delay * s->sched.div, e->deliver_clk, e->start / s->sched.div,
+           e->seq);
 }
 
 /* Arm the line-free event that dequeues entry i, at the end of entry i-1's serialisation,
@@ -93,7 +106,7 @@ static void arm_free(struct sim *s, struct linkdir *l, uint32_t i)
 {
     const struct lentry *prev = entry(l, i - 1);
     l->next_free = i;
-    sched_set(&s->sched, l->ev_free, prev->end, prev->end_clk, prev->start, prev->seq);
+    set_at(s, l->ev_free, prev->end, prev->end_clk, prev->start / s->sched.div, prev->seq);
 }
 
 int link_accept(struct sim *s, int d, int32_t pkt)
@@ -103,7 +116,8 @@ int link_accept(struct sim *s, int d, int32_t pkt)
     l->arrivals++;
     if (s->hooks.queue)
         s->hooks.queue(s->hooks.ctx, s, '+', d, p);
-    while (l->wait != l->tail && dequeued(s, entry(l, l->wait)))
+    const int64_t now = now_ticks(s);
+    while (l->wait != l->tail && dequeued(entry(l, l->wait), now))
         l->wait++;
     int waiting = (int)(l->tail - l->wait);
     if (waiting + 1 >= l->limit) {
@@ -127,13 +141,14 @@ int link_accept(struct sim *s, int d, int32_t pkt)
     struct lentry e;
     e.pkt = pkt;
     e.queued = 0;
-    e.start = s->now;
+    e.start = now;
     e.start_clk = s->now_clk;
     if (l->tail != l->head) {
         const struct lentry *last = entry(l, l->tail - 1);
         /* busy, or freeing exactly now but its line-free event comes after this arrival */
-        if (last->end > s->now ||
-            (last->end == s->now && !freed_before(s, last->end_clk, last->start, last->seq))) {
+        if (last->end > now || (last->end == now && !freed_before(s, last->end_clk,
+                                                                   last->start / s->sched.div,
+                                                                   last->seq))) {
             e.queued = 1;
             e.start = last->end;
             e.start_clk = last->end_clk;
@@ -142,15 +157,11 @@ int link_accept(struct sim *s, int d, int32_t pkt)
     if (p->size != l->tx_size) {
         l->tx_size = p->size;
         l->tx_clk = 8. * p->size / (double)l->rate_bps;
+        /* exact when div makes it whole (core/sim.c), else the nearest tick */
+        __int128 num = (__int128)p->size * 8 * 1000000000 * s->sched.div;
+        l->tx_ticks = (int64_t)((num + l->rate_bps / 2) / l->rate_bps);
     }
-    if (!e.queued) { /* a new busy period starts exactly now */
-        l->end_ns = e.start;
-        l->end_rem = 0;
-    }
-    int64_t num = l->end_rem + (int64_t)p->size * 8 * 1000000000; /* ns * rate */
-    l->end_ns += num / l->rate_bps;
-    l->end_rem = num % l->rate_bps;
-    e.end = l->end_ns + (2 * l->end_rem >= l->rate_bps);
+    e.end = e.start + l->tx_ticks;
     /* ns-2 LinkDelay::recv: deliver at clock_ + (txt + delay_), line free at clock_ + txt */
     e.end_clk = e.start_clk + l->tx_clk;
     e.deliver_clk = e.start_clk + (l->tx_clk + l->delay_clk);

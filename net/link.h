@@ -8,6 +8,7 @@
  *   [ propagating ... |in service| waiting in the queue ........ ]  free ...
  *     end <= now        start <= now < end    start > now
  *
+ * (all three exact: in ticks of 1/div ns, with div chosen so that 8*size/rate is whole)
  *   start = max(arrival, end of the previous packet)   serialisation begins (ns-2 "-")
  *   end   = start + 8*size/rate                         the line is free again
  *   deliver = end + delay                               arrival at the next node (ns-2 "r")
@@ -28,7 +29,7 @@ struct lentry {
     int32_t pkt;
     int8_t queued;   /* it waited, and the previous packet's line-free event dequeues it */
     int8_t ready;    /* dequeued: its delivery is scheduled, with key (end+delay, .., start, seq) */
-    tc_time start, end; /* delivery is at end + the link's delay */
+    int64_t start, end; /* exact times in ticks (ns * sched.div); delivery is end + delay */
     double start_clk, end_clk, deliver_clk; /* the same instants in ns-2's double clock */
     uint64_t seq;    /* scheduling order of its delivery (assigned when it is dequeued) */
 };
@@ -39,12 +40,8 @@ struct linkdir {
     tc_time delay;
     int limit;         /* ns-2 Queue limit_ */
     double tx_clk;     /* ns-2: txt = 8. * size / bandwidth_, cached for tx_size */
+    int64_t tx_ticks;  /* the exact serialisation time of tx_size, in ticks */
     int tx_size;
-    /* The exact end of the last serialisation is end_ns + end_rem/rate_bps: back-to-back
-     * packets accumulate exact times, so a rate whose packet time is not a whole number of ns
-     * does not drift (each end is the exact time rounded to the nearest ns). */
-    tc_time end_ns;
-    int64_t end_rem;
     double delay_clk;  /* ns-2's delay_ */
     struct lentry *ring;
     uint32_t mask;     /* capacity - 1 (power of two) */

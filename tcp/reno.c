@@ -63,13 +63,16 @@ static void set_rtx_timer(struct sim *s, struct tcp *t)
     }
     t->rtx_armed = 1;
     t->rtx_time = s->now + t->rto_ns;
+    t->rtx_sub = s->now_sub; /* the RTO is whole ns: the fraction is now's */
     t->rtx_clk = s->now_clk + rto;
     t->rtx_stamp = s->now;
     t->rtx_seq = s->sched.seq++;
     const struct event *e = &s->sched.ev[t->ev_rtx];
     /* (an entry being dispatched right now is about to be removed: it cannot carry us) */
-    if (!sched_armed(&s->sched, t->ev_rtx) || e->time > t->rtx_time)
-        sched_set(&s->sched, t->ev_rtx, t->rtx_time, t->rtx_clk, t->rtx_stamp, t->rtx_seq);
+    if (!sched_armed(&s->sched, t->ev_rtx) || e->time > t->rtx_time ||
+        (e->time == t->rtx_time && e->sub > t->rtx_sub))
+        sched_set_sub(&s->sched, t->ev_rtx, t->rtx_time, t->rtx_sub, t->rtx_clk, t->rtx_stamp,
+                      t->rtx_seq);
 }
 
 static void cancel_rtx_timer(struct sim *s, struct tcp *t)
@@ -83,9 +86,10 @@ void tcp_rtx_fired(struct sim *s, struct tcp *t)
     if (!t->rtx_armed)
         return;
     const struct event *e = &s->sched.ev[t->ev_rtx];
-    if (e->time != t->rtx_time || e->clk != t->rtx_clk || e->stamp != t->rtx_stamp ||
-        e->seq != t->rtx_seq) {
-        sched_set(&s->sched, t->ev_rtx, t->rtx_time, t->rtx_clk, t->rtx_stamp, t->rtx_seq);
+    if (e->time != t->rtx_time || e->sub != t->rtx_sub || e->clk != t->rtx_clk ||
+        e->stamp != t->rtx_stamp || e->seq != t->rtx_seq) {
+        sched_set_sub(&s->sched, t->ev_rtx, t->rtx_time, t->rtx_sub, t->rtx_clk, t->rtx_stamp,
+                      t->rtx_seq);
         return;
     }
     t->rtx_armed = 0;

@@ -60,6 +60,7 @@ struct tcp {
      * per ACK. */
     int rtx_armed;
     tc_time rtx_time, rtx_stamp;
+    int32_t rtx_sub;
     double rtx_clk;
     double rto_cached;
     tc_time rto_ns;

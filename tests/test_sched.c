@@ -35,7 +35,7 @@ static void check_heap(const struct sched *s)
             armed++;
             assert_true(s->ev[id].pos < s->n);
             assert_int_equal(s->heap[s->ev[id].pos].id, id);
-            assert_int_equal(s->heap[s->ev[id].pos].time, s->ev[id].time);
+            assert_int_equal(s->heap[s->ev[id].pos].ticks, s->ev[id].time * s->div + s->ev[id].sub);
         }
     assert_int_equal(armed, s->n);
     for (int i = 1; i < s->n; i++)

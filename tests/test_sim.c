@@ -401,8 +401,8 @@ static void test_seed(void **state)
     drops_reset(&c);
 }
 
-/* Integer time is "exact" (docs/formats.md: times printed with 9 decimals, exact: integer ns):
- * every event's integer time must be the nearest ns to its true time. ns-2's double clock_ is
+/* Time is exact: an event's time is now + now_sub / div ns (core/sim.h), whole ticks of 1/div ns
+ * chosen so that every packet time is whole, so it must equal the true time. ns-2's double clock_ is
  * the true time to ~1e-6 ns at these magnitudes (ulp(30 s) = 3.6e-6 ns), and s->now_clk holds
  * it. A 1.5 Mb/s line makes packet times non-integral (40 B = 213333.33 ns, 552 B =
  * 2944000 ns), so any rounding that is not carried drifts. */
@@ -414,7 +414,8 @@ static void on_queue_drift(void *ctx, const struct sim *s, char what, int d, con
     (void)what;
     (void)d;
     (void)p;
-    double dd = fabs((double)s->now - s->now_clk * 1e9);
+    double exact = (double)s->now + (double)s->now_sub / (double)s->sched.div;
+    double dd = fabs(exact - s->now_clk * 1e9);
     if (dd > drift_max) {
         drift_max = dd;
         drift_at = s->now;
@@ -438,7 +439,7 @@ static void test_integer_clock_no_drift(void **state)
     sim_free(&s);
     print_message("single-loss at 1.5 Mb/s: max |integer time - ns-2 clock| = %.1f ns (t=%.3f)\n",
                   drift_max, tc_to_s(drift_at));
-    if (drift_max > 0.6) /* the nearest ns, give or take the double clock's own rounding */
+    if (drift_max > 0.01) /* exact, give or take the double clock's own rounding */
         fail_msg("the integer clock drifts from the true (ns-2) time by %.1f ns at t=%.3f s",
                  drift_max, tc_to_s(drift_at));
 }
