@@ -213,7 +213,10 @@ int sim_run(struct sim *s, tc_time until)
         dispatch(s, &e);
         sched_done(&s->sched);
     }
-    if (!s->stopped && until > s->now)
+    if (!s->stopped && until > s->now) {
         s->now = until < s->sc->duration ? until : s->sc->duration;
+        s->now_sub = 0;
+        s->now_clk = tc_to_s(s->now);
+    }
     return s->stopped != 0;
 }

@@ -1,5 +1,6 @@
 /* time.h: simulated time is an int64 count of nanoseconds (about 292 years of range). Integer
- * time makes equal-time events exact and runs bit-for-bit reproducible. */
+ * time makes equal-time events exact and runs bit-for-bit reproducible. (Where a link's packet
+ * time is not a whole ns, the scheduler also carries the exact fraction: core/sched.h.) */
 #ifndef TC_TIME_H
 #define TC_TIME_H
 
