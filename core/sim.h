@@ -34,7 +34,8 @@ struct sim_hooks {
 
 struct sim {
     const struct scenario *sc; /* not owned; immutable while running */
-    tc_time now;
+    tc_time now;               /* ns; the exact time is now + now_sub / sched.div ns */
+    int32_t now_sub;
     double now_clk;            /* now as ns-2's double clock holds it */
     tc_time cur_stamp;         /* key of the event being processed, for equal-time order */
     uint64_t cur_seq;
@@ -56,6 +57,12 @@ struct sim {
     int int_clock;
     struct sim_hooks hooks;
 };
+
+/* An exact instant in ticks (ns * sched.div) as a double clock value (int_clock mode). */
+static inline double sim_ticks_clk(const struct sim *s, int64_t ticks)
+{
+    return (double)ticks / (double)s->sched.div / 1e9;
+}
 
 int sim_init(struct sim *s, const struct scenario *sc);
 void sim_free(struct sim *s);

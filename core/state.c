@@ -14,7 +14,9 @@ enum { COLLECT, EMIT };
 struct walk {
     struct state_buf *b;
     int mode;
-    tc_time now;
+    tc_time now;     /* ns: every event with time <= now has run */
+    int64_t div;     /* ticks per ns (struct sched) */
+    int64_t horizon; /* (now + 1) * div: the first tick still ahead */
 };
 
 static int grow(void **p, size_t *cap, size_t need, size_t size)
@@ -85,8 +87,9 @@ static void key_seq(struct walk *w, uint64_t seq)
     put(w, hit ? (uint64_t)(hit - b->seqs) : UINT64_MAX);
 }
 
-/* An instant: t - now, and the rank of (t, clk), which keeps the order of equal-t clocks. */
-static void key_tc(struct walk *w, tc_time t, double clk)
+/* An instant in ticks: t - now (in ticks), and the rank of (t, clk), which keeps the order
+ * of equal-t clocks. */
+static void key_tc(struct walk *w, int64_t t, double clk)
 {
     struct state_buf *b = w->b;
     struct state_tc k = {t, clk};
@@ -99,7 +102,7 @@ static void key_tc(struct walk *w, tc_time t, double clk)
         return;
     }
     struct state_tc *hit = bsearch(&k, b->tcs, b->ntc, sizeof *b->tcs, cmp_tc);
-    put_rel(w, t);
+    put_i(w, t - w->now * w->div);
     put(w, hit ? (uint64_t)(hit - b->tcs) : UINT64_MAX);
 }
 
@@ -133,7 +136,7 @@ static void walk_tcp(struct walk *w, const struct sim *s, const struct tcp *t)
     put_i(w, tick > 0 ? w->now % tick : 0); /* phase of the RTT sampling clock */
     put_i(w, t->rtx_armed);
     if (t->rtx_armed) {
-        key_tc(w, t->rtx_time, t->rtx_clk);
+        key_tc(w, t->rtx_time * w->div + t->rtx_sub, t->rtx_clk);
         put_rel(w, t->rtx_stamp);
         key_seq(w, t->rtx_seq);
     }
@@ -169,14 +172,10 @@ static void walk_link(struct walk *w, const struct sim *s, const struct linkdir 
             key_tc(w, e->start, e->start_clk);
         /* an end still ahead is read: the last entry's by the next arrival, any entry's when
          * the line-free event for its successor is armed */
-        if (e->end > w->now)
+        if (e->end >= w->horizon)
             key_tc(w, e->end, e->end_clk);
-        if (i + 1 == l->tail && e->end > w->now) {
-            put_rel(w, l->end_ns); /* the exact end of the busy period, for the next packet */
-            put_i(w, l->end_rem);
-        }
-        key_tc(w, e->end + l->delay, e->deliver_clk);
-        put_rel(w, e->start); /* the delivery's (and the successor's line-free) stamp */
+        key_tc(w, e->end + l->delay * w->div, e->deliver_clk);
+        put_i(w, e->start - w->now * w->div); /* the delivery's (and line-free) stamp */
         if (e->ready)
             key_seq(w, e->seq);
         walk_packet(w, s, &s->pool.pk[e->pkt]);
@@ -199,7 +198,7 @@ static void walk_events(struct walk *w, const struct sim *s)
         int pending = e->pos >= 0;
         put_i(w, pending);
         if (pending) {
-            key_tc(w, e->time, e->clk);
+            key_tc(w, e->time * w->div + e->sub, e->clk);
             put_rel(w, e->stamp);
             key_seq(w, e->seq);
         }
@@ -252,7 +251,8 @@ int state_serialize(const struct sim *s, struct state_buf *b)
 {
     b->n = b->nseq = b->ntc = 0;
     b->oom = 0;
-    struct walk w = {b, COLLECT, s->now};
+    int64_t div = s->sched.div > 0 ? s->sched.div : 1;
+    struct walk w = {b, COLLECT, s->now, div, (s->now + 1) * div};
     walk(&w, s);
     qsort(b->seqs, b->nseq, sizeof *b->seqs, cmp_u64);
     b->nseq = uniq_u64(b->seqs, b->nseq);
