@@ -168,20 +168,16 @@ static void walk_link(struct walk *w, const struct sim *s, const struct linkdir 
         /* not ready: still queued, dequeued later by the line-free event at its start */
         put_i(w, e->ready);
         put_i(w, e->queued);
-        if (!e->ready)
-            key_tc(w, e->start, e->start_clk);
+        if (!e->ready) key_tc(w, e->start, e->start_clk);
         /* an end still ahead is read: the last entry's by the next arrival, any entry's when
          * the line-free event for its successor is armed */
-        if (e->end >= w->horizon)
-            key_tc(w, e->end, e->end_clk);
+        if (e->end >= w->horizon) key_tc(w, e->end, e->end_clk);
         key_tc(w, e->end + l->delay * w->div, e->deliver_clk);
         put_i(w, e->start - w->now * w->div); /* the delivery's (and line-free) stamp */
-        if (e->ready)
-            key_seq(w, e->seq);
+        if (e->ready) key_seq(w, e->seq);
         walk_packet(w, s, &s->pool.pk[e->pkt]);
     }
-    if (sched_pending(&s->sched, l->ev_free))
-        put_i(w, (int64_t)(l->next_free - l->head));
+    if (sched_pending(&s->sched, l->ev_free)) put_i(w, (int64_t)(l->next_free - l->head));
 }
 
 /* The retransmission timer's heap entry is left out: its true key is the sender's rtx_* fields
