@@ -67,10 +67,15 @@ static inline int64_t now_ticks(const struct sim *s)
     return s->now * s->sched.div + s->now_sub;
 }
 
+static inline tc_time ns_of(const struct sim *s, int64_t ticks)
+{
+    return s->sched.div == 1 ? ticks : ticks / s->sched.div; /* the usual case divides nothing */
+}
+
 static void set_at(struct sim *s, int ev, int64_t ticks, double clk, tc_time stamp, uint64_t seq)
 {
-    int64_t div = s->sched.div;
-    sched_set_sub(&s->sched, ev, ticks / div, (int32_t)(ticks % div), clk, stamp, seq);
+    tc_time ns = ns_of(s, ticks);
+    sched_set_sub(&s->sched, ev, ns, (int32_t)(ticks - ns * s->sched.div), clk, stamp, seq);
 }
 
 /* Did a line-free event at the current time, with ns-2 clock clk and scheduling key
@@ -96,7 +101,7 @@ static int dequeued(const struct lentry *e, int64_t now)
 /* Stamps are whole ns: they only order events of one exact time and one ns-2 clock value. */
 static void arm_delivery(struct sim *s, struct linkdir *l, const struct lentry *e)
 {
-    set_at(s, l->ev, e->end + l->delay * s->sched.div, e->deliver_clk, e->start / s->sched.div,
+    set_at(s, l->ev, e->end + l->delay * s->sched.div, e->deliver_clk, ns_of(s, e->start),
            e->seq);
 }
 
@@ -106,7 +111,7 @@ static void arm_free(struct sim *s, struct linkdir *l, uint32_t i)
 {
     const struct lentry *prev = entry(l, i - 1);
     l->next_free = i;
-    set_at(s, l->ev_free, prev->end, prev->end_clk, prev->start / s->sched.div, prev->seq);
+    set_at(s, l->ev_free, prev->end, prev->end_clk, ns_of(s, prev->start), prev->seq);
 }
 
 int link_accept(struct sim *s, int d, int32_t pkt)
@@ -147,7 +152,7 @@ int link_accept(struct sim *s, int d, int32_t pkt)
         const struct lentry *last = entry(l, l->tail - 1);
         /* busy, or freeing exactly now but its line-free event comes after this arrival */
         if (last->end > now || (last->end == now && !freed_before(s, last->end_clk,
-                                                                   last->start / s->sched.div,
+                                                                   ns_of(s, last->start),
                                                                    last->seq))) {
             e.queued = 1;
             e.start = last->end;
