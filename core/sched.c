@@ -30,6 +30,8 @@ int sched_clone(struct sched *d, const struct sched *src)
     if (!d->ev || !d->heap) {
         free(d->ev);
         free(d->heap);
+        d->ev = NULL; /* the caller's cleanup (sim_free) frees them again otherwise */
+        d->heap = NULL;
         return -1;
     }
     memcpy(d->ev, src->ev, sizeof *d->ev * src->nev);
