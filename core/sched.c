@@ -73,8 +73,8 @@ static inline int tie(const struct sched *s, const struct hnode *a, const struct
         return 1;
     if (sched_before(y, x))
         return 0;
-    /* Equal keys: the lower id, i.e. the event created first. Only a link's delivery and its
-     * own line-free event can tie (ns-2 schedules the delivery first); ev < ev_free. */
+    /* Equal keys: the lower id, i.e. the event created first (no two events share a seq, so
+     * this only makes the order total). */
     return a->id < b->id;
 }
 

@@ -76,9 +76,10 @@ int sim_init(struct sim *s, const struct scenario *sc)
         goto oom;
     s->sched.div = ticks_per_ns(sc);
     s->dirs = calloc((size_t)s->ndirs, sizeof *s->dirs);
+    s->pend = calloc((size_t)s->ndirs + 1, sizeof *s->pend);
     s->tcp = calloc((size_t)s->nflows, sizeof *s->tcp);
     s->sink = calloc((size_t)s->nflows, sizeof *s->sink);
-    if (!s->dirs || !s->tcp || !s->sink)
+    if (!s->dirs || !s->tcp || !s->sink || !s->pend)
         goto oom;
     for (int l = 0; l < sc->nlinks; l++) {
         const struct sc_link *lk = &sc->links[l];
@@ -88,7 +89,6 @@ int sim_init(struct sim *s, const struct scenario *sc)
                           lk->delay[dir], lk->limit[dir]))
                 goto oom;
             ld->ev = sched_event(&s->sched, EV_DELIVER, 2 * l + dir);
-            ld->ev_free = sched_event(&s->sched, EV_LINEFREE, 2 * l + dir);
         }
     }
     /* boot_time_ unset (< 0): what ns-2.35 draws from its default RNG for each agent */
@@ -137,6 +137,7 @@ void sim_free(struct sim *s)
         for (int f = 0; f < s->nflows; f++)
             sink_free(&s->sink[f]);
     free(s->dirs);
+    free(s->pend);
     free(s->tcp);
     free(s->sink);
     route_free(&s->route);
@@ -149,14 +150,16 @@ int sim_clone(struct sim *d, const struct sim *src)
 {
     *d = *src;
     d->dirs = calloc((size_t)src->ndirs, sizeof *d->dirs);
+    d->pend = malloc(sizeof *d->pend * (size_t)(src->ndirs + 1));
     d->tcp = malloc(sizeof *d->tcp * (size_t)src->nflows);
     d->sink = calloc((size_t)src->nflows, sizeof *d->sink);
     d->route.next = malloc(sizeof *d->route.next * (size_t)(src->route.n * src->route.n + 1));
     d->sched.ev = NULL;
     d->sched.heap = NULL;
     d->pool.pk = NULL;
-    int bad = !d->dirs || !d->tcp || !d->sink || !d->route.next;
+    int bad = !d->dirs || !d->tcp || !d->sink || !d->route.next || !d->pend;
     if (!bad) {
+        memcpy(d->pend, src->pend, sizeof *d->pend * (size_t)src->npend);
         memcpy(d->route.next, src->route.next,
                sizeof *d->route.next * (size_t)(src->route.n * src->route.n));
         memcpy(d->tcp, src->tcp, sizeof *d->tcp * (size_t)src->nflows);
@@ -183,7 +186,6 @@ static void dispatch(struct sim *s, const struct event *e)
 {
     switch (e->kind) {
     case EV_DELIVER: link_deliver(s, e->owner); break;
-    case EV_LINEFREE: link_free_line(s, e->owner); break;
     case EV_RTX: tcp_rtx_fired(s, &s->tcp[e->owner]); break;
     case EV_START: tcp_start(s, &s->tcp[e->owner]); break;
     case EV_STOP: tcp_stop(s, &s->tcp[e->owner]); break;
@@ -196,11 +198,70 @@ static void dispatch(struct sim *s, const struct event *e)
     }
 }
 
+/* a < b for a line-free key and an event; on a full tie the line-free comes second (ns-2
+ * schedules it right after the same packet's delivery) */
+static int free_before_event(const struct sim *s, const struct akey *a, const struct event *b)
+{
+    int64_t bt = b->time * s->sched.div + b->sub;
+    if (a->ticks != bt)
+        return a->ticks < bt;
+    if (a->clk != b->clk)
+        return a->clk < b->clk;
+    if (a->stamp != b->stamp)
+        return a->stamp < b->stamp;
+    return a->seq < b->seq;
+}
+
+static int free_less(const struct akey *a, const struct akey *b)
+{
+    if (a->ticks != b->ticks)
+        return a->ticks < b->ticks;
+    if (a->clk != b->clk)
+        return a->clk < b->clk;
+    if (a->stamp != b->stamp)
+        return a->stamp < b->stamp;
+    return a->seq < b->seq;
+}
+
+/* The earliest pending line-free instant that comes before event `next` (or, with no next,
+ * at or before `until`): its direction, or -1. There are rarely more than one or two. */
+static int next_free(const struct sim *s, const struct event *next, tc_time until, struct akey *k)
+{
+    int best = -1;
+    for (int i = 0; i < s->npend; i++) {
+        struct akey c;
+        link_free_key(s, s->pend[i], &c);
+        if (best < 0 || free_less(&c, k)) {
+            best = s->pend[i];
+            *k = c;
+        }
+    }
+    if (best < 0)
+        return -1;
+    if (next ? !free_before_event(s, k, next) : k->ticks > (until + 1) * s->sched.div - 1)
+        return -1;
+    return best;
+}
+
 int sim_run(struct sim *s, tc_time until)
 {
     while (!s->stopped) {
         const struct event *top = sched_top(&s->sched);
-        if (!top || top->time > until)
+        if (top && top->time > until)
+            top = NULL;
+        struct akey k;
+        int d = next_free(s, top, until, &k);
+        if (d >= 0) { /* ns-2's intr_ of direction d, in its place among the events */
+            s->now = k.ticks / s->sched.div;
+            s->now_sub = (int32_t)(k.ticks - s->now * s->sched.div);
+            s->now_clk = k.clk;
+            s->cur_stamp = k.stamp;
+            s->cur_seq = k.seq;
+            s->events++;
+            link_free_line(s, d);
+            continue;
+        }
+        if (!top)
             break;
         int id = sched_next(&s->sched);
         struct event e = s->sched.ev[id]; /* a copy: the handler may re-arm it */
@@ -213,6 +274,7 @@ int sim_run(struct sim *s, tc_time until)
         dispatch(s, &e);
         sched_done(&s->sched);
     }
+    /* (a line-free instant at the end time itself was run above: until is inclusive) */
     if (!s->stopped && until > s->now) {
         s->now = until < s->sc->duration ? until : s->sc->duration;
         s->now_sub = 0;

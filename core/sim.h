@@ -17,7 +17,7 @@
 #include "tcp/sink.h"
 #include "tcp/tcp.h"
 
-enum ev_kind { EV_DELIVER, EV_LINEFREE, EV_RTX, EV_START, EV_STOP, EV_SAMPLE, EV_END };
+enum ev_kind { EV_DELIVER, EV_RTX, EV_START, EV_STOP, EV_SAMPLE, EV_END };
 
 struct sim;
 struct sim_hooks {
@@ -47,6 +47,7 @@ struct sim {
     struct tcp *tcp;           /* one sender per flow */
     struct sink *sink;         /* one sink per flow */
     int ev_end, ev_sample;
+    int *pend, npend;          /* directions with a pending line-free instant (net/link.h) */
     tc_time sample_dt;
     int64_t uid;               /* ns-2 packet uid counter */
     uint64_t events;

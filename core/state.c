@@ -177,7 +177,7 @@ static void walk_link(struct walk *w, const struct sim *s, const struct linkdir 
         if (e->ready) key_seq(w, e->seq);
         walk_packet(w, s, &s->pool.pk[e->pkt]);
     }
-    if (sched_pending(&s->sched, l->ev_free)) put_i(w, (int64_t)(l->next_free - l->head));
+    if (l->free_pending) put_i(w, (int64_t)(l->next_free - l->head));
 }
 
 /* The retransmission timer's heap entry is left out: its true key is the sender's rtx_* fields

@@ -105,13 +105,25 @@ static void arm_delivery(struct sim *s, struct linkdir *l, const struct lentry *
            e->seq);
 }
 
-/* Arm the line-free event that dequeues entry i, at the end of entry i-1's serialisation,
- * keyed as ns-2 schedules it: right after i-1's delivery (same stamp and seq). */
-static void arm_free(struct sim *s, struct linkdir *l, uint32_t i)
+/* Entry i waits for the line to free at the end of entry i-1's serialisation. */
+static void pend_free(struct sim *s, int d, uint32_t i)
 {
-    const struct lentry *prev = entry(l, i - 1);
+    struct linkdir *l = &s->dirs[d];
     l->next_free = i;
-    set_at(s, l->ev_free, prev->end, prev->end_clk, ns_of(s, prev->start), prev->seq);
+    if (!l->free_pending) {
+        l->free_pending = 1;
+        s->pend[s->npend++] = d;
+    }
+}
+
+void link_free_key(const struct sim *s, int d, struct akey *k)
+{
+    const struct linkdir *l = &s->dirs[d];
+    const struct lentry *prev = entry(l, l->next_free - 1);
+    k->ticks = prev->end;
+    k->clk = prev->end_clk;
+    k->stamp = ns_of(s, prev->start);
+    k->seq = prev->seq;
 }
 
 int link_accept(struct sim *s, int d, int32_t pkt)
@@ -180,8 +192,8 @@ int link_accept(struct sim *s, int d, int32_t pkt)
     l->tail++;
     if (was_empty)
         arm_delivery(s, l, &e);
-    if (e.queued && !sched_armed(&s->sched, l->ev_free))
-        arm_free(s, l, l->tail - 1);
+    if (e.queued && !l->free_pending)
+        pend_free(s, d, l->tail - 1);
     if (!e.queued && s->hooks.queue)
         s->hooks.queue(s->hooks.ctx, s, '-', d, p);
     return 1;
@@ -196,8 +208,16 @@ void link_free_line(struct sim *s, int d)
     e->seq = s->sched.seq++; /* its delivery is scheduled now, as ns-2 does */
     if (i == l->head) /* a zero-delay line: the previous packet is already delivered */
         arm_delivery(s, l, e);
-    if (i + 1 != l->tail && entry(l, i + 1)->queued)
-        arm_free(s, l, i + 1);
+    if (i + 1 != l->tail && entry(l, i + 1)->queued) {
+        l->next_free = i + 1;
+    } else {
+        l->free_pending = 0;
+        for (int k = 0; k < s->npend; k++)
+            if (s->pend[k] == d) {
+                s->pend[k] = s->pend[--s->npend];
+                break;
+            }
+    }
     if (s->hooks.queue)
         s->hooks.queue(s->hooks.ctx, s, '-', d, &s->pool.pk[e->pkt]);
 }

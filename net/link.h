@@ -14,10 +14,12 @@
  *   deliver = end + delay                               arrival at the next node (ns-2 "r")
  *
  * Only the head's delivery is in the event heap (one event per direction, re-armed). A
- * "line free" event is needed only while packets wait: it is the moment ns-2 dequeues the next
+ * "line free" instant matters only while packets wait: it is the moment ns-2 dequeues the next
  * one and schedules its delivery, and that moment fixes the delivery's place among equal-time
- * events (its seq). An idle line needs no event at all, and the queue length an arrival sees is
- * tail - wait. So equal-time events run in ns-2's order (docs/ns2-compatibility.md). */
+ * events (its seq). A direction has at most one pending; the event loop runs it in its key
+ * order among the heap's events (core/sim.c), without a heap entry. An idle line needs nothing,
+ * and the queue length an arrival sees is tail - wait. So equal-time events run in ns-2's
+ * order (docs/ns2-compatibility.md). */
 #ifndef TC_LINK_H
 #define TC_LINK_H
 
@@ -46,11 +48,20 @@ struct linkdir {
     struct lentry *ring;
     uint32_t mask;     /* capacity - 1 (power of two) */
     uint32_t head, wait, tail; /* free-running indices, see the diagram */
-    uint32_t next_free; /* the queued entry the line-free event dequeues */
-    int ev, ev_free;   /* delivery event; line-free event (created right after ev) */
+    uint32_t next_free; /* while free_pending: the queued entry the next line-free dequeues */
+    int free_pending;
+    int ev;            /* delivery event */
     /* statistics */
     uint64_t arrivals, drops, data_drops, departures;
     int max_waiting;
+};
+
+/* An event key (core/sched.h): exact time in ticks, ns-2 clock, stamp, seq. */
+struct akey {
+    int64_t ticks;
+    double clk;
+    tc_time stamp;
+    uint64_t seq;
 };
 
 struct sim;
@@ -62,7 +73,10 @@ int link_clone(struct linkdir *dst, const struct linkdir *src);
 int link_accept(struct sim *s, int d, int32_t pkt);
 /* The delivery event of direction d fired: hand its head packet to the next node. */
 void link_deliver(struct sim *s, int d);
-/* The line-free event of direction d fired: dequeue the next waiting packet. */
+/* The key of direction d's pending line-free instant (l->free_pending must be set): it is
+ * scheduled with the previous packet's delivery, just after it. */
+void link_free_key(const struct sim *s, int d, struct akey *k);
+/* Run direction d's pending line-free instant (the simulation's now is its time). */
 void link_free_line(struct sim *s, int d);
 static inline int link_waiting(const struct linkdir *l) { return (int)(l->tail - l->wait); }
 
