@@ -10,6 +10,7 @@ enum { EXIT_OK = 0, EXIT_FAIL = 1, EXIT_BADINPUT = 2 };
 
 int cmd_run(int argc, char **argv);
 int cmd_analyze(int argc, char **argv);
+int cmd_model(int argc, char **argv);
 
 /* An output directory that appears under its final name only when complete: files are written
  * into DIR.tmp.PID and the directory is renamed to DIR by outdir_commit(). */

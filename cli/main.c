@@ -13,6 +13,7 @@ struct command {
 
 static const struct command commands[] = {
     {"run", cmd_run, "run a scenario in the packet-level simulator"},
+    {"model", cmd_model, "run a scenario in the fluid+phase model (docs/model.md)"},
 };
 
 static void usage(FILE *fp)

@@ -491,6 +491,39 @@ static int parse_output(struct ctx *c, struct scenario *sc, const config_setting
     return 0;
 }
 
+/* The `model` group is kept as key/value text: the fluid model owns its meaning. */
+static int keep_model_group(struct ctx *c, struct scenario *sc, const config_setting_t *g)
+{
+    if (!config_setting_is_group(g))
+        return fail(c, g, "model", "must be a group { key = value; ... }");
+    for (int i = 0; i < config_setting_length(g); i++) {
+        const config_setting_t *s = config_setting_get_elem(g, (unsigned)i);
+        if (sc->nmodel == SC_MODEL_MAX)
+            return fail(c, s, "model", "more than %d settings", SC_MODEL_MAX);
+        struct sc_setting *k = &sc->model[sc->nmodel++];
+        snprintf(k->key, sizeof k->key, "%s", config_setting_name(s));
+        k->line = config_setting_source_line(s);
+        switch (config_setting_type(s)) {
+        case CONFIG_TYPE_INT:
+        case CONFIG_TYPE_INT64:
+            snprintf(k->value, sizeof k->value, "%lld", (long long)config_setting_get_int64(s));
+            break;
+        case CONFIG_TYPE_FLOAT:
+            snprintf(k->value, sizeof k->value, "%.17g", config_setting_get_float(s));
+            break;
+        case CONFIG_TYPE_BOOL:
+            snprintf(k->value, sizeof k->value, "%s", config_setting_get_bool(s) ? "true" : "false");
+            break;
+        case CONFIG_TYPE_STRING:
+            snprintf(k->value, sizeof k->value, "%s", config_setting_get_string(s));
+            break;
+        default:
+            return fail(c, s, "model", "%s: expected a number, boolean or string", k->key);
+        }
+    }
+    return 0;
+}
+
 /* ---- --set overrides, applied to the libconfig tree before interpretation ---- */
 
 static config_setting_t *list_elem_by_name(config_setting_t *list, const char *seg)
@@ -635,7 +668,7 @@ static int hash_file(const char *file, uint64_t *h)
 static int interpret(struct ctx *c, struct scenario *sc, config_t *cfg)
 {
     static const char *const keys[] = {"name", "duration", "seed", "links", "tcp",
-                                       "flows", "output", "nodes", NULL};
+                                       "flows", "output", "nodes", "model", NULL};
     const config_setting_t *root = config_root_setting(cfg);
     if (allowed_keys(c, root, "", keys))
         return -1;
@@ -693,6 +726,9 @@ static int interpret(struct ctx *c, struct scenario *sc, config_t *cfg)
 
     const config_setting_t *out = config_setting_get_member(root, "output");
     if (out && parse_output(c, sc, out))
+        return -1;
+    const config_setting_t *mg = config_setting_get_member(root, "model");
+    if (mg && keep_model_group(c, sc, mg))
         return -1;
 
     struct route rt;

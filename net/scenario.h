@@ -71,6 +71,15 @@ struct sc_flow {
 
 enum cwnd_mode { CWND_OFF = 0, CWND_EVERY, CWND_GRID };
 
+/* The optional top-level `model` group, kept as text for the fluid model (model/model_params.c
+ * interprets it; the packet engine ignores it). */
+#define SC_MODEL_MAX 32
+struct sc_setting {
+    char key[32];
+    char value[256];
+    int line;
+};
+
 struct scenario {
     char file[1024];
     char name[64];
@@ -85,6 +94,8 @@ struct scenario {
     enum cwnd_mode cwnd;
     tc_time cwnd_dt;
     char ns2_trace[1024];
+    int nmodel;
+    struct sc_setting model[SC_MODEL_MAX];
 };
 
 /* The paper's Fig. 1 class: one shared drop-tail bottleneck. Filled by scenario_bottleneck(). */

@@ -1,0 +1,110 @@
+/* fluid.c: queue estimate and window ODE (docs/model.md, "Fluid part"). */
+#include "model/fluid.h"
+
+#include <math.h>
+
+double fluid_inflight(const struct model *m, int i, double w)
+{
+    enum model_mode md = m->f[i].mode;
+    return (md == MF_OFF || md == MF_STALL) ? 0.0 : w;
+}
+
+double fluid_backlog(const struct model *m, const double *w)
+{
+    const struct model_setup *su = &m->su;
+    if (m->p.rtt == MR_PAPER) {
+        double s = 0;
+        for (int i = 0; i < su->n; i++)
+            s += fluid_inflight(m, i, w[i]);
+        return s > su->K ? s - su->K : 0.0;
+    }
+    /* g(b) = sum_i x_i/(d_i + b) - 1 (d_i = D_i/tau) is convex and decreasing, and its root lies
+     * in [X - max d, X - min d] (X = sum x_i). Newton from the lower end climbs monotonically to
+     * the root, so the iteration count (and the result) is a function of w alone. */
+    double X = 0, dmax = 0;
+    for (int i = 0; i < su->n; i++) {
+        double x = fluid_inflight(m, i, w[i]);
+        X += x;
+        if (x > 0 && su->D[i] / su->tau > dmax)
+            dmax = su->D[i] / su->tau;
+    }
+    double b = X - dmax > 0 ? X - dmax : 0;
+    for (int it = 0; it < 100; it++) {
+        double g = -1, dg = 0;
+        for (int i = 0; i < su->n; i++) {
+            double x = fluid_inflight(m, i, w[i]);
+            double r = su->D[i] / su->tau + b;
+            g += x / r;
+            dg -= x / (r * r);
+        }
+        if (g <= 0 || dg >= 0)
+            break;
+        double step = -g / dg;
+        b += step;
+        if (step < 1e-12 * (1 + b))
+            break;
+    }
+    return b;
+}
+
+int fluid_at_least(const struct model *m, const double *w, double level)
+{
+    const struct model_setup *su = &m->su;
+    if (level <= 0)
+        return 1;
+    if (m->p.rtt == MR_PAPER) {
+        double s = 0;
+        for (int i = 0; i < su->n; i++)
+            s += fluid_inflight(m, i, w[i]);
+        return s - su->K >= level;
+    }
+    double g = 0; /* the rate the windows would send with a backlog of `level`, per slot */
+    for (int i = 0; i < su->n; i++)
+        g += fluid_inflight(m, i, w[i]) / (su->D[i] / su->tau + level);
+    return g >= 1;
+}
+
+double fluid_rtt(const struct model *m, int i, double b)
+{
+    if (b > m->su.B)
+        b = m->su.B;
+    return m->su.D[i] + (b > 0 ? b : 0) * m->su.tau;
+}
+
+void fluid_rhs(const struct model *m, const double *w, double *dw)
+{
+    double b = fluid_backlog(m, w);
+    for (int i = 0; i < m->su.n; i++) {
+        double g;
+        switch (m->f[i].mode) {
+        case MF_CA: g = 1; break;
+        case MF_SS: g = w[i]; break;
+        default: g = 0; break;
+        }
+        dw[i] = g / fluid_rtt(m, i, b);
+    }
+}
+
+void fluid_advance(const struct model *m, const double *w0, double h, double *w)
+{
+    int n = m->su.n;
+    double k1[SC_MAX_FLOWS], k2[SC_MAX_FLOWS], k3[SC_MAX_FLOWS], k4[SC_MAX_FLOWS],
+        y[SC_MAX_FLOWS] = {0};
+    if (h == 0) {
+        for (int i = 0; i < n; i++)
+            w[i] = w0[i];
+        return;
+    }
+    fluid_rhs(m, w0, k1);
+    for (int i = 0; i < n; i++)
+        y[i] = w0[i] + 0.5 * h * k1[i];
+    fluid_rhs(m, y, k2);
+    for (int i = 0; i < n; i++)
+        y[i] = w0[i] + 0.5 * h * k2[i];
+    fluid_rhs(m, y, k3);
+    for (int i = 0; i < n; i++)
+        y[i] = w0[i] + h * k3[i];
+    fluid_rhs(m, y, k4);
+    for (int i = 0; i < n; i++)
+        w[i] = w0[i] + h / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+}

@@ -1,0 +1,22 @@
+/* fluid.h: the fluid part of the model: the queue estimate b(w), each flow's RTT, the window
+ * ODE dw_i/dt = g_i(w_i)/RTT_i(b) (g = 1 in congestion avoidance, w in slow start, 0 while
+ * frozen) and its integration. Pure functions of (model, windows). */
+#ifndef TC_FLUID_H
+#define TC_FLUID_H
+
+#include "model/model.h"
+
+/* Packets the windows push into the buffer, not clamped at B (>= 0). rtt=paper: the paper's
+ * sum(w) - K; rtt=exact: the b with sum_i w_i/(D_i + b tau) = 1/tau (the line is full). */
+double fluid_backlog(const struct model *m, const double *w);
+/* fluid_backlog(m, w) >= level, without solving for b. */
+int fluid_at_least(const struct model *m, const double *w, double level);
+/* RTT of flow i with backlog b (clamped to [0, B]). */
+double fluid_rtt(const struct model *m, int i, double b);
+void fluid_rhs(const struct model *m, const double *w, double *dw);
+/* w = the ODE's solution h seconds after w0 (one classical Runge-Kutta step). */
+void fluid_advance(const struct model *m, const double *w0, double h, double *w);
+/* Packets in flight for the queue estimate: 0 for stalled and inactive flows. */
+double fluid_inflight(const struct model *m, int i, double w);
+
+#endif

@@ -1,0 +1,130 @@
+/* model.c: model state, the windows as a pure function of the current integration node, and
+ * the accounting that closes a segment between nodes. Nodes sit every `macro` slots after each
+ * discrete event; a slot's windows are one Runge-Kutta step from its node. Whether or not the
+ * slots in between are visited, every value is the same function of the same node: that is
+ * what makes the fast path exact rather than approximately equal. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "model/fluid.h"
+#include "model/model_impl.h"
+
+void model_init(struct model *m, const struct model_setup *su, const struct model_params *p)
+{
+    memset(m, 0, sizeof *m);
+    m->su = *su;
+    m->p = *p;
+    for (int i = 0; i < su->n; i++) {
+        struct model_flow *f = &m->f[i];
+        f->mode = m->seg[i] = MF_OFF;
+        f->notify = f->leave = f->timeout = -1;
+        m->wn[i] = 0;
+    }
+    model_node(m);
+    model_schedule(m);
+}
+
+void model_node(struct model *m)
+{
+    int n = m->su.n;
+    double h = (double)m->p.macro, w1[SC_MAX_FLOWS], d0[SC_MAX_FLOWS], d1[SC_MAX_FLOWS];
+    fluid_advance(m, m->wn, h * m->su.tau, w1);
+    fluid_rhs(m, m->wn, d0);
+    fluid_rhs(m, w1, d1);
+    for (int i = 0; i < n; i++) {
+        double a = d0[i] * m->su.tau, b = d1[i] * m->su.tau, dp = w1[i] - m->wn[i];
+        m->c[0][i] = m->wn[i];
+        m->c[1][i] = a;
+        m->c[2][i] = (3 * dp / h - 2 * a - b) / h;
+        m->c[3][i] = (b + a - 2 * dp / h) / (h * h);
+    }
+}
+
+void model_windows(const struct model *m, int64_t s, double *w)
+{
+    double u = (double)(s - m->node);
+    for (int i = 0; i < m->su.n; i++)
+        w[i] = m->c[0][i] + u * (m->c[1][i] + u * (m->c[2][i] + u * m->c[3][i]));
+}
+
+void model_reanchor(struct model *m, int64_t s, const double *w, const double *wnew)
+{
+    double dt = (double)(s - m->node) * m->su.tau;
+    for (int i = 0; i < m->su.n; i++) {
+        struct model_flow *f = &m->f[i];
+        enum model_mode md = m->seg[i];
+        if (md != MF_OFF) {
+            f->area += 0.5 * (m->wn[i] + w[i]) * dt;
+            f->active_s += dt;
+        }
+        if (md == MF_SS || md == MF_CA)
+            f->sent += (uint64_t)(model_attr_count(md, w[i]) - model_attr_count(md, m->wn[i]));
+        m->stale |= wnew[i] != w[i] || md != f->mode;
+        m->wn[i] = wnew[i];
+        m->seg[i] = f->mode;
+    }
+    m->node = s;
+    m->nodes++;
+    model_node(m);
+}
+
+int64_t model_rtt_slots(const struct model *m, int i, const double *w)
+{
+    double r = fluid_rtt(m, i, fluid_backlog(m, w));
+    int64_t k = (int64_t)llround(r / m->su.tau);
+    return k > 0 ? k : 1;
+}
+
+void model_halve(struct model *m, int i, double *w)
+{
+    struct model_flow *f = &m->f[i];
+    double h = m->su.precision_reduce ? w[i] / 2 : floor(w[i] / 2);
+    if (h < 1)
+        h = 1;
+    f->ssthresh = h < 2 ? 2 : (int)h;
+    w[i] = h;
+    f->st.fast_retransmits++;
+}
+
+void model_finish(struct model *m)
+{
+    if (m->node >= m->su.end)
+        return;
+    double w[SC_MAX_FLOWS];
+    model_windows(m, m->su.end, w);
+    model_reanchor(m, m->su.end, w, w);
+}
+
+void model_stats(struct model *m, struct run_stats *st)
+{
+    memset(st, 0, sizeof *st);
+    st->engine = "model";
+    st->nflows = m->su.n;
+    double dur = tc_to_s(m->su.end_ns);
+    for (int i = 0; i < m->su.n; i++) {
+        const struct model_flow *f = &m->f[i];
+        struct flow_stats *s = &st->flows[i];
+        *s = f->st;
+        s->sent = f->sent;
+        s->retransmits = f->st.drops;
+        s->acked = f->sent > f->st.drops ? f->sent - f->st.drops : 0;
+        s->mean_cwnd = f->active_s > 0 ? f->area / f->active_s : 0;
+        s->throughput_bps = dur > 0 ? (double)s->acked * m->su.payload * 8 / dur : 0;
+    }
+    st->events = m->nodes + m->losses; /* the same with and without the fast path */
+    struct queue_stats *q = &m->q;
+    memset(q, 0, sizeof *q);
+    snprintf(q->link, sizeof q->link, "%s", m->su.link);
+    q->limit = m->su.bn.B;
+    for (int i = 0; i < m->su.n; i++)
+        q->arrivals += st->flows[i].sent;
+    q->drops = q->data_drops = m->losses;
+    q->max_occupancy = m->p.queue ? (int)m->max_q : m->losses ? (int)m->su.B : 0;
+    st->queues = q;
+    st->nqueues = 1;
+    st->losses = m->losses;
+    st->sim_seconds = tc_to_s(m->n * m->su.tau_ns < m->su.end_ns ? m->n * m->su.tau_ns
+                                                                   : m->su.end_ns);
+    st->complete = m->n >= m->su.end;
+}
