@@ -23,6 +23,10 @@ void model_schedule(struct model *m);
 /* The loss surface in slot n (w0: windows at n, w1: at n + 1). Updates w0 in place for
  * immediate halvings; returns 1 if a window changed. */
 int model_slot_losses(struct model *m, int64_t n, double *w0, const double *w1);
+/* Slots m->n.. up to `to` that only move the zone's queue (see model_zone.c): runs them and
+ * leaves m->n at the first slot that needs one_slot(). Preconditions: zone on, not stale,
+ * queue switch on, no slow-starting flow, no event or sample before `to`. */
+int64_t model_zone_run(struct model *m, int64_t to);
 /* A flow reacts to its drops in slot n. w: windows, changed in place. Returns 1 if changed. */
 int model_on_drops(struct model *m, int64_t n, int i, int drops, double *w);
 /* Reno halving to the integer part (precisionReduce_ false) or exactly (true). */
