@@ -50,7 +50,7 @@ double fluid_backlog(const struct model *m, const double *w)
 int fluid_at_least(const struct model *m, const double *w, double level)
 {
     const struct model_setup *su = &m->su;
-    if (level <= 0)
+    if (level < 0)
         return 1;
     if (m->p.rtt == MR_PAPER) {
         double s = 0;

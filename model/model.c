@@ -25,20 +25,51 @@ void model_init(struct model *m, const struct model_setup *su, const struct mode
     model_schedule(m);
 }
 
-void model_node(struct model *m)
+static void build(struct model *m, double h)
 {
-    int n = m->su.n;
-    double h = (double)m->p.macro, w1[SC_MAX_FLOWS], d0[SC_MAX_FLOWS], d1[SC_MAX_FLOWS];
+    double w1[SC_MAX_FLOWS], d0[SC_MAX_FLOWS], d1[SC_MAX_FLOWS];
     fluid_advance(m, m->wn, h * m->su.tau, w1);
     fluid_rhs(m, m->wn, d0);
     fluid_rhs(m, w1, d1);
-    for (int i = 0; i < n; i++) {
+    for (int i = 0; i < m->su.n; i++) {
         double a = d0[i] * m->su.tau, b = d1[i] * m->su.tau, dp = w1[i] - m->wn[i];
         m->c[0][i] = m->wn[i];
         m->c[1][i] = a;
         m->c[2][i] = (3 * dp / h - 2 * a - b) / h;
         m->c[3][i] = (b + a - 2 * dp / h) / (h * h);
     }
+}
+
+/* The ODE's right-hand side has kinks where the queue starts to fill (b = 0) and where it is
+ * full (b = B). A Runge-Kutta step or a cubic across a kink is only first-order accurate there,
+ * so a node interval that crosses one ends at the first slot beyond it (bisection on the cubic:
+ * the windows grow, so the test is monotone in the slot). */
+void model_node(struct model *m)
+{
+    int64_t h = m->p.macro;
+    build(m, (double)h);
+    const double levels[2] = {0.0, m->su.B};
+    for (int k = 0; k < 2; k++) {
+        double w[SC_MAX_FLOWS];
+        if (fluid_at_least(m, m->wn, levels[k]))
+            continue;
+        model_windows(m, m->node + h, w);
+        if (!fluid_at_least(m, w, levels[k]))
+            continue;
+        int64_t lo = 0, hi = h;
+        while (hi - lo > 1) {
+            int64_t mid = lo + (hi - lo) / 2;
+            model_windows(m, m->node + mid, w);
+            if (fluid_at_least(m, w, levels[k]))
+                hi = mid;
+            else
+                lo = mid;
+        }
+        h = hi;
+        build(m, (double)h);
+        break;
+    }
+    m->span = h;
 }
 
 void model_windows(const struct model *m, int64_t s, double *w)

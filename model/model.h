@@ -78,6 +78,7 @@ struct model {
     /* w_i(node + u) = c[0] + u(c[1] + u(c[2] + u c[3])), 0 <= u <= macro: the cubic Hermite
      * through the node and one Runge-Kutta step of `macro` slots ahead (built at each node). */
     double c[4][SC_MAX_FLOWS];
+    int64_t span;       /* slots to the next node (macro, or less at a kink) */
     int stale;          /* windows jumped since the zone test: test again */
     struct model_flow f[SC_MAX_FLOWS];
     uint64_t losses, slots_stepped, nodes;
@@ -94,7 +95,7 @@ int model_setup(struct model_setup *su, const struct scenario *sc, const struct 
 void model_init(struct model *m, const struct model_setup *su, const struct model_params *p);
 /* Advance to slot min(until, end). */
 void model_run(struct model *m, int64_t until);
-/* Windows at slot s (node <= s <= node + macro): a pure function of the node. */
+/* Windows at slot s (node <= s <= node + span): a pure function of the node. */
 void model_node(struct model *m); /* build the node's cubic from wn[] */
 void model_windows(const struct model *m, int64_t s, double *w);
 /* Close the last segment at the end of the run (call once, after model_run to the end). */

@@ -86,7 +86,7 @@ void model_run(struct model *m, int64_t until)
     if (until > m->su.end)
         until = m->su.end;
     while (m->n < until) {
-        int64_t nxt = m->node + m->p.macro;
+        int64_t nxt = m->node + m->span;
         int64_t lim = nxt < until ? nxt : until;
         int moved = 0;
         if (m->p.fast && !busy_before(m, nxt)) {
