@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# model.sh: `tcpchaos model` end to end: the run directory (same files as `tcpchaos run`),
+# byte-identical outputs for the same scenario, the model switches through --set and the
+# scenario's `model` group, and refusals (a scenario outside the model's class, bad keys).
+set -u
+TCPCHAOS=${TCPCHAOS:?path of the tcpchaos binary}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fails=0
+pass=0
+check() { # check NAME CONDITION...
+    local name=$1
+    shift
+    if "$@"; then pass=$((pass + 1)); else echo "FAIL: $name"; fails=$((fails + 1)); fi
+}
+untimed() { grep -v -e wall_seconds -e events_per_second "$1"; }
+
+for mode in every 1; do
+    "$TCPCHAOS" model scenarios/paper-3tcp.cfg --duration 3000 --cwnd $mode -o "$work/a" -q
+    "$TCPCHAOS" model scenarios/paper-3tcp.cfg --duration 3000 --cwnd $mode -o "$work/b" -q
+    for f in losses.csv cwnd.csv model.json; do
+        check "$f identical (--cwnd $mode)" cmp -s "$work/a/$f" "$work/b/$f"
+    done
+    check "summary.json identical but for timing (--cwnd $mode)" \
+        cmp -s <(untimed "$work/a/summary.json") <(untimed "$work/b/summary.json")
+done
+check "engine is model" grep -q '"engine": "model"' "$work/a/summary.json"
+check "losses.csv header" grep -qx 'time,flow,seqno,node,link,w1,w2,w3' <(head -1 "$work/a/losses.csv")
+check "losses on the bottleneck" grep -q ',r0,r0-r1,' "$work/a/losses.csv"
+check "cwnd grid header" grep -qx 'time,w1,w2,w3' <(head -1 "$work/a/cwnd.csv")
+check "many losses" test "$(wc -l <"$work/a/losses.csv")" -gt 500
+
+"$TCPCHAOS" model scenarios/paper-2tcp.cfg --duration 500 -o "$work/c" -q \
+    --set model.winner=tcp2,tcp1 --set model.preset=paper
+check "explicit order in model.json" grep -q '"winner": "tcp2,tcp1"' "$work/c/model.json"
+check "preset paper" grep -q '"rtt": "paper"' "$work/c/model.json"
+
+sed 's/^duration = 20000.0;/duration = 500.0;\nmodel = { winner = "largest-delay"; overflow = 2; };/' \
+    scenarios/paper-3tcp.cfg >"$work/g.cfg"
+"$TCPCHAOS" model "$work/g.cfg" -o "$work/g" -q
+check "model group in the scenario" grep -q '"winner": "largest-delay"' "$work/g/model.json"
+check "model group overflow" grep -q '"overflow": 2' "$work/g/model.json"
+check "packet level ignores the model group" "$TCPCHAOS" run "$work/g.cfg" -o "$work/gp" -q
+
+"$TCPCHAOS" model scenarios/paper-3tcp.cfg --set model.bogus=1 -o "$work/x" 2>"$work/err"
+check "unknown model key: exit 2" test $? -eq 2
+check "unknown model key: message" grep -q 'model.bogus: unknown key' "$work/err"
+"$TCPCHAOS" model scenarios/paper-3tcp.cfg --set model.winner=tcp1,tcp1,tcp2 -o "$work/x" 2>"$work/err"
+check "bad order: exit 2" test $? -eq 2
+check "no output dir on error" test ! -e "$work/x"
+
+cat >"$work/apart.cfg" <<'CFG'
+name = "apart"; duration = 10.0;
+links = ( { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+          { from = "c"; to = "d"; rate = "1Mb"; delay = "10ms"; limit = 20; } );
+flows = ( { name = "f1"; from = "a"; to = "b"; start = 0.0; },
+          { name = "f2"; from = "c"; to = "d"; start = 0.0; } );
+CFG
+"$TCPCHAOS" model "$work/apart.cfg" -o "$work/y" 2>"$work/err"
+check "outside the class: exit 2" test $? -eq 2
+check "outside the class: says why" grep -q "outside the model's class.*share no link" "$work/err"
+
+echo "model.sh: $pass passed, $fails failed"
+test "$fails" -eq 0
