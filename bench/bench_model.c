@@ -22,8 +22,7 @@ static void count_drop(void *ctx, const struct sim *s, int d, const struct packe
 {
     (void)s;
     (void)d;
-    if (p->type == PKT_DATA)
-        ++*(unsigned long *)ctx;
+    if (p->type == PKT_DATA) ++*(unsigned long *)ctx;
 }
 
 static void count_loss(void *ctx, tc_time t, int flow, long seqno, const double *w)
@@ -50,7 +49,8 @@ int main(int argc, char **argv)
     }
     struct model_params p;
     struct model_setup su;
-    if (model_params_parse(&p, &sc, err, sizeof err) || model_setup(&su, &sc, &p, err, sizeof err)) {
+    if (model_params_parse(&p, &sc, err, sizeof err) ||
+        model_setup(&su, &sc, &p, err, sizeof err)) {
         fprintf(stderr, "bench_model: %s\n", err);
         return 2;
     }
@@ -59,8 +59,7 @@ int main(int argc, char **argv)
     for (int r = 0; r < reps; r++) {
         lp = 0;
         double t0 = now();
-        if (sim_init(&s, &sc) != 0)
-            return 1;
+        if (sim_init(&s, &sc) != 0) return 1;
         s.hooks.ctx = &lp;
         s.hooks.drop = count_drop;
         sim_run(&s, sc.duration);
@@ -73,10 +72,8 @@ int main(int argc, char **argv)
         model_run(&m, su.end);
         model_finish(&m);
         double t2 = now();
-        if (t1 - t0 < best_p)
-            best_p = t1 - t0;
-        if (t2 - t1 < best_m)
-            best_m = t2 - t1;
+        if (t1 - t0 < best_p) best_p = t1 - t0;
+        if (t2 - t1 < best_m) best_m = t2 - t1;
     }
     double up = 1e6 * best_p / (double)lp, um = 1e6 * best_m / (double)lm;
     printf("%s, %.0f s simulated, best of %d\n", sc.name, tc_to_s(sc.duration), reps);

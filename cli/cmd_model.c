@@ -30,10 +30,12 @@ static void model_usage(FILE *fp)
           "                       model.overflow=K, model.notify=, model.rtt=paper|exact,\n"
           "                       model.recovery=, model.timeouts=, model.slow_start=,\n"
           "                       model.rto=RTTS, model.fast=, model.macro=SLOTS (repeatable)\n"
-          "      --cwnd MODE      cwnd.csv: 'every' discrete change, a sample interval DT (s), 'off'\n"
+          "      --cwnd MODE      cwnd.csv: 'every' discrete change, a sample interval DT (s), "
+          "'off'\n"
           "  -q, --quiet          no per-flow table on stdout\n"
           "  -h, --help           this help\n\n"
-          "Outputs: DIR/losses.csv, DIR/summary.json (engine \"model\"), DIR/cwnd.csv, DIR/model.json.\n"
+          "Outputs: DIR/losses.csv, DIR/summary.json (engine \"model\"), DIR/cwnd.csv, "
+          "DIR/model.json.\n"
           "Exit status: 0 done, 1 runtime failure, 2 bad scenario, options, or a scenario outside\n"
           "the model's class (one drop-tail buffer shared by every flow).\n",
           fp);
@@ -102,8 +104,7 @@ static int model_to_dir(const struct scenario *sc, struct model *m, const char *
     }
     trace_headers(&tr);
     m->hooks = (struct model_hooks){.ctx = &mo, .loss = on_loss};
-    if (sc->cwnd == CWND_EVERY)
-        m->hooks.change = on_change;
+    if (sc->cwnd == CWND_EVERY) m->hooks.change = on_change;
     if (sc->cwnd == CWND_GRID) {
         m->hooks.sample = on_sample;
         m->sample_dt = sc->cwnd_dt;
@@ -120,8 +121,7 @@ static int model_to_dir(const struct scenario *sc, struct model *m, const char *
     }
     model_finish(m);
     double wall = wall_now() - t0;
-    if (tty && wall > 0.25)
-        progress(m, sc->name, t0, 1);
+    if (tty && wall > 0.25) progress(m, sc->name, t0, 1);
     struct run_stats st;
     model_stats(m, &st);
     st.wall_seconds = wall;
@@ -147,22 +147,21 @@ static int model_to_dir(const struct scenario *sc, struct model *m, const char *
     }
     rc = EXIT_OK;
 done:
-    if (tr.losses)
-        fclose(tr.losses);
-    if (tr.cwnd)
-        fclose(tr.cwnd);
-    if (rc != EXIT_OK)
-        outdir_abort(&od);
+    if (tr.losses) fclose(tr.losses);
+    if (tr.cwnd) fclose(tr.cwnd);
+    if (rc != EXIT_OK) outdir_abort(&od);
     return rc;
 }
 
 int cmd_model(int argc, char **argv)
 {
-    static const struct option opts[] = {
-        {"output", required_argument, 0, 'o'}, {"duration", required_argument, 0, 'd'},
-        {"set", required_argument, 0, 's'},    {"cwnd", required_argument, 0, 'c'},
-        {"quiet", no_argument, 0, 'q'},        {"help", no_argument, 0, 'h'},
-        {0, 0, 0, 0}};
+    static const struct option opts[] = {{"output", required_argument, 0, 'o'},
+                                         {"duration", required_argument, 0, 'd'},
+                                         {"set", required_argument, 0, 's'},
+                                         {"cwnd", required_argument, 0, 'c'},
+                                         {"quiet", no_argument, 0, 'q'},
+                                         {"help", no_argument, 0, 'h'},
+                                         {0, 0, 0, 0}};
     const char *out = NULL, *cwnd = NULL;
     const char *sets[MAX_SETS + 1];
     char durset[64];
@@ -170,11 +169,12 @@ int cmd_model(int argc, char **argv)
     optind = 1;
     while ((c = getopt_long(argc, argv, "o:qh", opts, NULL)) != -1) {
         switch (c) {
-        case 'o': out = optarg; break;
+        case 'o':
+            out = optarg;
+            break;
         case 'd':
             snprintf(durset, sizeof durset, "duration=%s", optarg);
-            if (nsets < MAX_SETS)
-                sets[nsets++] = durset;
+            if (nsets < MAX_SETS) sets[nsets++] = durset;
             break;
         case 's':
             if (nsets == MAX_SETS) {
@@ -183,10 +183,18 @@ int cmd_model(int argc, char **argv)
             }
             sets[nsets++] = optarg;
             break;
-        case 'c': cwnd = optarg; break;
-        case 'q': quiet = 1; break;
-        case 'h': model_usage(stdout); return EXIT_OK;
-        default: model_usage(stderr); return EXIT_BADINPUT;
+        case 'c':
+            cwnd = optarg;
+            break;
+        case 'q':
+            quiet = 1;
+            break;
+        case 'h':
+            model_usage(stdout);
+            return EXIT_OK;
+        default:
+            model_usage(stderr);
+            return EXIT_BADINPUT;
         }
     }
     if (optind != argc - 1) {

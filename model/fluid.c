@@ -25,8 +25,7 @@ double fluid_backlog(const struct model *m, const double *w)
     for (int i = 0; i < su->n; i++) {
         double x = fluid_inflight(m, i, w[i]);
         X += x;
-        if (x > 0 && su->D[i] / su->tau > dmax)
-            dmax = su->D[i] / su->tau;
+        if (x > 0 && su->D[i] / su->tau > dmax) dmax = su->D[i] / su->tau;
     }
     double b = X - dmax > 0 ? X - dmax : 0;
     for (int it = 0; it < 100; it++) {
@@ -37,12 +36,10 @@ double fluid_backlog(const struct model *m, const double *w)
             g += x / r;
             dg -= x / (r * r);
         }
-        if (g <= 0 || dg >= 0)
-            break;
+        if (g <= 0 || dg >= 0) break;
         double step = -g / dg;
         b += step;
-        if (step < 1e-12 * (1 + b))
-            break;
+        if (step < 1e-12 * (1 + b)) break;
     }
     return b;
 }
@@ -50,8 +47,7 @@ double fluid_backlog(const struct model *m, const double *w)
 int fluid_at_least(const struct model *m, const double *w, double level)
 {
     const struct model_setup *su = &m->su;
-    if (level < 0)
-        return 1;
+    if (level < 0) return 1;
     if (m->p.rtt == MR_PAPER) {
         double s = 0;
         for (int i = 0; i < su->n; i++)
@@ -66,8 +62,7 @@ int fluid_at_least(const struct model *m, const double *w, double level)
 
 double fluid_rtt(const struct model *m, int i, double b)
 {
-    if (b > m->su.B)
-        b = m->su.B;
+    if (b > m->su.B) b = m->su.B;
     return m->su.D[i] + (b > 0 ? b : 0) * m->su.tau;
 }
 
@@ -77,9 +72,15 @@ void fluid_rhs(const struct model *m, const double *w, double *dw)
     for (int i = 0; i < m->su.n; i++) {
         double g;
         switch (m->f[i].mode) {
-        case MF_CA: g = 1; break;
-        case MF_SS: g = w[i]; break;
-        default: g = 0; break;
+        case MF_CA:
+            g = 1;
+            break;
+        case MF_SS:
+            g = w[i];
+            break;
+        default:
+            g = 0;
+            break;
         }
         dw[i] = g / fluid_rtt(m, i, b);
     }

@@ -51,11 +51,9 @@ void model_node(struct model *m)
     const double levels[2] = {0.0, m->su.B};
     for (int k = 0; k < 2; k++) {
         double w[SC_MAX_FLOWS];
-        if (fluid_at_least(m, m->wn, levels[k]))
-            continue;
+        if (fluid_at_least(m, m->wn, levels[k])) continue;
         model_windows(m, m->node + h, w);
-        if (!fluid_at_least(m, w, levels[k]))
-            continue;
+        if (!fluid_at_least(m, w, levels[k])) continue;
         int64_t lo = 0, hi = h;
         while (hi - lo > 1) {
             int64_t mid = lo + (hi - lo) / 2;
@@ -111,8 +109,7 @@ void model_halve(struct model *m, int i, double *w)
 {
     struct model_flow *f = &m->f[i];
     double h = m->su.precision_reduce ? w[i] / 2 : floor(w[i] / 2);
-    if (h < 1)
-        h = 1;
+    if (h < 1) h = 1;
     f->ssthresh = h < 2 ? 2 : (int)h;
     w[i] = h;
     f->st.fast_retransmits++;
@@ -120,8 +117,7 @@ void model_halve(struct model *m, int i, double *w)
 
 void model_finish(struct model *m)
 {
-    if (m->node >= m->su.end)
-        return;
+    if (m->node >= m->su.end) return;
     double w[SC_MAX_FLOWS];
     model_windows(m, m->su.end, w);
     model_reanchor(m, m->su.end, w, w);
@@ -155,7 +151,7 @@ void model_stats(struct model *m, struct run_stats *st)
     st->queues = q;
     st->nqueues = 1;
     st->losses = m->losses;
-    st->sim_seconds = tc_to_s(m->n * m->su.tau_ns < m->su.end_ns ? m->n * m->su.tau_ns
-                                                                   : m->su.end_ns);
+    st->sim_seconds =
+        tc_to_s(m->n * m->su.tau_ns < m->su.end_ns ? m->n * m->su.tau_ns : m->su.end_ns);
     st->complete = m->n >= m->su.end;
 }

@@ -21,38 +21,38 @@ enum model_mode {
 
 /* Everything derived from the scenario once (model_setup.c). */
 struct model_setup {
-    int n;                        /* flows */
-    tc_time tau_ns;               /* slot length P/C0 */
-    double tau;                   /* the same in seconds */
-    double B;                     /* buffer, packets */
-    double K;                     /* paper: C0*T0/P + C0*sum(Ti)/(N*P), packets on the lines */
-    double D[SC_MAX_FLOWS];       /* propagation part of each flow's RTT (rtt mode dependent) */
+    int n;                         /* flows */
+    tc_time tau_ns;                /* slot length P/C0 */
+    double tau;                    /* the same in seconds */
+    double B;                      /* buffer, packets */
+    double K;                      /* paper: C0*T0/P + C0*sum(Ti)/(N*P), packets on the lines */
+    double D[SC_MAX_FLOWS];        /* propagation part of each flow's RTT (rtt mode dependent) */
     tc_time loop_ns[SC_MAX_FLOWS]; /* ACK-clock loop delay (docs/model.md, "phase") */
-    double phase[SC_MAX_FLOWS];   /* arrival phase within a slot, [0,1) */
-    int rank[SC_MAX_FLOWS];       /* winner order: rank 0 takes the last buffer space */
+    double phase[SC_MAX_FLOWS];    /* arrival phase within a slot, [0,1) */
+    int rank[SC_MAX_FLOWS];        /* winner order: rank 0 takes the last buffer space */
     int64_t start[SC_MAX_FLOWS], stop[SC_MAX_FLOWS]; /* slots; stop -1: never */
-    tc_time end_ns;               /* duration */
-    int64_t end;                  /* last slot + 1 */
+    tc_time end_ns;                                  /* duration */
+    int64_t end;                                     /* last slot + 1 */
     struct sc_bottleneck bn;
-    int payload;                  /* packetSize_, bytes (throughput) */
-    int numdupacks;               /* dupacks that trigger fast retransmit */
-    int precision_reduce;         /* halve to w/2 rather than [w/2] */
-    double window_init, rwnd;     /* windowInit_, window_ */
+    int payload;              /* packetSize_, bytes (throughput) */
+    int numdupacks;           /* dupacks that trigger fast retransmit */
+    int precision_reduce;     /* halve to w/2 rather than [w/2] */
+    double window_init, rwnd; /* windowInit_, window_ */
     char node[SC_NAME_MAX], link[2 * SC_NAME_MAX + 2];
 };
 
 struct model_flow {
     enum model_mode mode;
     int ssthresh;
-    int64_t notify;       /* slot the pending drop(s) are noticed, -1: none */
-    int64_t first_drop;   /* slot of the pending episode's first drop */
-    int64_t leave;        /* slot recovery ends, -1: none */
-    int64_t timeout;      /* slot the retransmission timer fires, -1: none */
-    int ep_drops;         /* drops in the pending episode */
-    int ep_timeout;       /* this episode ends in a timeout */
+    int64_t notify;     /* slot the pending drop(s) are noticed, -1: none */
+    int64_t first_drop; /* slot of the pending episode's first drop */
+    int64_t leave;      /* slot recovery ends, -1: none */
+    int64_t timeout;    /* slot the retransmission timer fires, -1: none */
+    int ep_drops;       /* drops in the pending episode */
+    int ep_timeout;     /* this episode ends in a timeout */
     int started;
-    uint64_t sent;        /* packets counted up to the anchor */
-    double area;          /* integral of w dt up to the current node, packet*s */
+    uint64_t sent; /* packets counted up to the anchor */
+    double area;   /* integral of w dt up to the current node, packet*s */
     double active_s;
     struct flow_stats st;
 };
@@ -69,23 +69,23 @@ struct model {
     struct model_setup su;
     struct model_params p;
     struct model_hooks hooks;
-    tc_time sample_dt;    /* 0: no samples */
-    int64_t next_sample;  /* index of the next sample */
-    int64_t n;            /* current slot */
-    int64_t node;         /* slot of the current integration node */
-    double wn[SC_MAX_FLOWS]; /* windows at the node */
+    tc_time sample_dt;                 /* 0: no samples */
+    int64_t next_sample;               /* index of the next sample */
+    int64_t n;                         /* current slot */
+    int64_t node;                      /* slot of the current integration node */
+    double wn[SC_MAX_FLOWS];           /* windows at the node */
     enum model_mode seg[SC_MAX_FLOWS]; /* modes since the node (for the segment's accounting) */
     /* w_i(node + u) = c[0] + u(c[1] + u(c[2] + u c[3])), 0 <= u <= macro: the cubic Hermite
      * through the node and one Runge-Kutta step of `macro` slots ahead (built at each node). */
     double c[4][SC_MAX_FLOWS];
-    int64_t span;       /* slots to the next node (macro, or less at a kink) */
-    int stale;          /* windows jumped since the zone test: test again */
+    int64_t span; /* slots to the next node (macro, or less at a kink) */
+    int stale;    /* windows jumped since the zone test: test again */
     struct model_flow f[SC_MAX_FLOWS];
     uint64_t losses, slots_stepped, nodes;
-    int qon;            /* the discrete queue of the near-full zone is running (switch queue) */
-    int64_t qlen;       /* its packets waiting */
-    int64_t max_q;      /* longest discrete queue */
-    int64_t next_ev;    /* cache of model_next_event() */
+    int qon;              /* the discrete queue of the near-full zone is running (switch queue) */
+    int64_t qlen;         /* its packets waiting */
+    int64_t max_q;        /* longest discrete queue */
+    int64_t next_ev;      /* cache of model_next_event() */
     struct queue_stats q; /* at nodes (the same with and without the fast path) */
 };
 

@@ -9,11 +9,13 @@
 
 static void changed(struct model *m, int64_t n, int i, const double *w)
 {
-    if (m->hooks.change)
-        m->hooks.change(m->hooks.ctx, n * m->su.tau_ns, i, w[i], m->f[i].ssthresh);
+    if (m->hooks.change) m->hooks.change(m->hooks.ctx, n * m->su.tau_ns, i, w[i], m->f[i].ssthresh);
 }
 
-int64_t model_next_event(const struct model *m) { return m->next_ev; }
+int64_t model_next_event(const struct model *m)
+{
+    return m->next_ev;
+}
 
 void model_schedule(struct model *m)
 {
@@ -24,8 +26,7 @@ void model_schedule(struct model *m)
                        f->mode == MF_OFF && !f->started ? m->su.start[i] : -1,
                        f->mode != MF_OFF ? m->su.stop[i] : -1};
         for (int k = 0; k < 5; k++)
-            if (c[k] >= 0 && c[k] < e)
-                e = c[k];
+            if (c[k] >= 0 && c[k] < e) e = c[k];
     }
     m->next_ev = e;
 }
@@ -98,12 +99,10 @@ int model_events(struct model *m, int64_t n, double *w)
             f->mode = MF_CA;
             c = 1;
         }
-        if (c)
-            changed(m, n, i, w);
+        if (c) changed(m, n, i, w);
         any |= c;
     }
-    if (any)
-        model_schedule(m);
+    if (any) model_schedule(m);
     return any;
 }
 

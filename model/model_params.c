@@ -51,8 +51,7 @@ static int parse_int(const char *v, int lo, int hi, int *out)
 {
     char *end;
     long x = strtol(v, &end, 10);
-    if (!*v || *end || x < lo || x > hi)
-        return -1;
+    if (!*v || *end || x < lo || x > hi) return -1;
     *out = (int)x;
     return 0;
 }
@@ -66,12 +65,9 @@ static int parse_order(struct model_params *p, const struct scenario *sc, const 
     for (char *save = NULL, *t = strtok_r(buf, ",", &save); t; t = strtok_r(NULL, ",", &save)) {
         int f = -1;
         for (int i = 0; i < sc->nflows; i++)
-            if (!strcmp(sc->flows[i].name, t))
-                f = i;
-        if (f < 0 && parse_int(t, 1, sc->nflows, &f) == 0)
-            f--;
-        if (f < 0 || seen[f] || n == sc->nflows)
-            return -1;
+            if (!strcmp(sc->flows[i].name, t)) f = i;
+        if (f < 0 && parse_int(t, 1, sc->nflows, &f) == 0) f--;
+        if (f < 0 || seen[f] || n == sc->nflows) return -1;
         seen[f] = 1;
         p->order[n++] = f;
     }
@@ -83,8 +79,7 @@ int model_params_parse(struct model_params *p, const struct scenario *sc, char *
     int paper = 0;
     for (int i = 0; i < sc->nmodel; i++) {
         const struct sc_setting *k = &sc->model[i];
-        if (strcmp(k->key, "preset"))
-            continue;
+        if (strcmp(k->key, "preset")) continue;
         if (strcmp(k->value, "paper") && strcmp(k->value, "best"))
             return bad(sc, k, err, len, "expected \"paper\" or \"best\"");
         paper = !strcmp(k->value, "paper");
@@ -94,8 +89,7 @@ int model_params_parse(struct model_params *p, const struct scenario *sc, char *
         const struct sc_setting *k = &sc->model[i];
         const char *v = k->value;
         int r = 0;
-        if (!strcmp(k->key, "preset"))
-            continue;
+        if (!strcmp(k->key, "preset")) continue;
         if (!strcmp(k->key, "winner")) {
             if (!strcmp(v, "largest-delay"))
                 p->winner = MW_LARGEST_DELAY;
@@ -124,12 +118,11 @@ int model_params_parse(struct model_params *p, const struct scenario *sc, char *
         } else {
             static const char *const names[] = {"notify",     "recovery", "timeouts",
                                                 "slow_start", "fast",     "queue"};
-            int *dst[] = {&p->notify, &p->recovery, &p->timeouts,
-                          &p->slow_start, &p->fast, &p->queue};
+            int *dst[] = {&p->notify,     &p->recovery, &p->timeouts,
+                          &p->slow_start, &p->fast,     &p->queue};
             int found = -1;
             for (int j = 0; j < 6; j++)
-                if (!strcmp(k->key, names[j]))
-                    found = j;
+                if (!strcmp(k->key, names[j])) found = j;
             if (found < 0)
                 return bad(sc, k, err, len,
                            "unknown key (preset, winner, overflow, queue, notify, rtt, recovery, "
@@ -137,8 +130,7 @@ int model_params_parse(struct model_params *p, const struct scenario *sc, char *
             if (parse_bool(v, dst[found]) != 0)
                 return bad(sc, k, err, len, "expected true or false");
         }
-        if (r != 0)
-            return bad(sc, k, err, len, "out of range or not a number");
+        if (r != 0) return bad(sc, k, err, len, "out of range or not a number");
     }
     return 0;
 }

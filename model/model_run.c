@@ -15,8 +15,7 @@ static void samples(struct model *m, int64_t from, int64_t to)
     for (;;) {
         tc_time t = m->next_sample * m->sample_dt;
         int64_t s = t / m->su.tau_ns;
-        if (t >= m->su.end_ns || s >= to)
-            return;
+        if (t >= m->su.end_ns || s >= to) return;
         if (s >= from) {
             double w[SC_MAX_FLOWS];
             model_windows(m, s, w);
@@ -32,8 +31,7 @@ static int busy_before(const struct model *m, int64_t nxt)
     double w[SC_MAX_FLOWS];
     model_windows(m, nxt, w);
     for (int i = 0; i < m->su.n; i++)
-        if (m->f[i].mode == MF_SS && w[i] >= m->f[i].ssthresh)
-            return 1;
+        if (m->f[i].mode == MF_SS && w[i] >= m->f[i].ssthresh) return 1;
     return fluid_at_least(m, w, m->su.B - m->p.overflow);
 }
 
@@ -47,8 +45,7 @@ static int zone_at(const struct model *m, int64_t s)
 static int has_ss(const struct model *m)
 {
     for (int i = 0; i < m->su.n; i++)
-        if (m->f[i].mode == MF_SS)
-            return 1;
+        if (m->f[i].mode == MF_SS) return 1;
     return 0;
 }
 
@@ -57,8 +54,7 @@ static int one_slot(struct model *m, int64_t n)
 {
     double w[SC_MAX_FLOWS], w1[SC_MAX_FLOWS];
     int moved = 0;
-    if (m->sample_dt > 0 && m->hooks.sample)
-        samples(m, n, n + 1);
+    if (m->sample_dt > 0 && m->hooks.sample) samples(m, n, n + 1);
     model_windows(m, n, w);
     if (model_next_event(m) == n || has_ss(m)) {
         double pre[SC_MAX_FLOWS];
@@ -83,8 +79,7 @@ static int one_slot(struct model *m, int64_t n)
 
 void model_run(struct model *m, int64_t until)
 {
-    if (until > m->su.end)
-        until = m->su.end;
+    if (until > m->su.end) until = m->su.end;
     while (m->n < until) {
         int64_t nxt = m->node + m->span;
         int64_t lim = nxt < until ? nxt : until;
@@ -93,8 +88,7 @@ void model_run(struct model *m, int64_t until)
             /* below the zone up to nxt: only a scheduled event can happen */
             int64_t e = model_next_event(m), to = e < lim ? e : lim;
             m->qon = 0;
-            if (m->sample_dt > 0 && m->hooks.sample)
-                samples(m, m->n, to);
+            if (m->sample_dt > 0 && m->hooks.sample) samples(m, m->n, to);
             m->n = to;
             if (to == e && e < lim) {
                 moved = one_slot(m, e);
@@ -114,8 +108,7 @@ void model_run(struct model *m, int64_t until)
                     else
                         lo = mid;
                 }
-                if (m->sample_dt > 0 && m->hooks.sample)
-                    samples(m, m->n, hi);
+                if (m->sample_dt > 0 && m->hooks.sample) samples(m, m->n, hi);
                 m->n = hi;
             }
             while (m->n < lim && !moved) {
@@ -125,8 +118,7 @@ void model_run(struct model *m, int64_t until)
                         int64_t ss = m->next_sample * m->sample_dt / m->su.tau_ns;
                         to = ss < to ? ss : to;
                     }
-                    if (model_zone_run(m, to) >= lim)
-                        break;
+                    if (model_zone_run(m, to) >= lim) break;
                 }
                 moved = one_slot(m, m->n);
                 m->n++;

@@ -12,8 +12,7 @@
 /* One trip round the ACK clock: a buffer space frees when a packet starts serialisation at the
  * bottleneck; that packet reaches the sink, its ACK returns and releases the next packet, which
  * reaches the buffer loop_ns later. Serialisation of data (P) and ACKs on every hop counts. */
-static int loop_delay(const struct scenario *sc, const struct route *rt, int f, int P,
-                      tc_time *out)
+static int loop_delay(const struct scenario *sc, const struct route *rt, int f, int P, tc_time *out)
 {
     int dirs[MAXHOPS];
     const struct sc_flow *fl = &sc->flows[f];
@@ -22,8 +21,7 @@ static int loop_delay(const struct scenario *sc, const struct route *rt, int f, 
         int from = pass ? fl->dst : fl->src, to = pass ? fl->src : fl->dst;
         int size = pass ? fl->sink_packetSize_ : P;
         int k = route_path(rt, sc, from, to, dirs, MAXHOPS);
-        if (k < 0)
-            return -1;
+        if (k < 0) return -1;
         for (int i = 0; i < k; i++) {
             const struct sc_link *l = &sc->links[dirs[i] / 2];
             t += l->delay[dirs[i] % 2] + tc_txtime(size, l->rate_bps[dirs[i] % 2]);
@@ -41,8 +39,7 @@ static void order_by(struct model_setup *su, const double *key, int ascending)
     for (int i = 1; i < su->n; i++) /* insertion sort: stable, ties keep scenario order */
         for (int j = i; j > 0; j--) {
             double a = key[idx[j - 1]], b = key[idx[j]];
-            if (!(ascending ? b < a : b > a))
-                break;
+            if (!(ascending ? b < a : b > a)) break;
             int t = idx[j];
             idx[j] = idx[j - 1];
             idx[j - 1] = t;
@@ -51,7 +48,10 @@ static void order_by(struct model_setup *su, const double *key, int ascending)
         su->rank[idx[r]] = r;
 }
 
-static int64_t slot_at(tc_time t, tc_time tau) { return (t + tau - 1) / tau; }
+static int64_t slot_at(tc_time t, tc_time tau)
+{
+    return (t + tau - 1) / tau;
+}
 
 int model_setup(struct model_setup *su, const struct scenario *sc, const struct model_params *p,
                 char *why, int len)

@@ -12,8 +12,7 @@ static tc_time drop_time(const struct model *m, int64_t n, int i)
 {
     tc_time t = n * m->su.tau_ns;
     /* with the phase rule, losses happen at the flow's arrival phase (and so in time order) */
-    if (m->p.winner == MW_PHASE)
-        t += m->su.loop_ns[i] % m->su.tau_ns;
+    if (m->p.winner == MW_PHASE) t += m->su.loop_ns[i] % m->su.tau_ns;
     return t;
 }
 
@@ -32,19 +31,16 @@ int model_slot_losses(struct model *m, int64_t n, double *w0, const double *w1)
             double b = fluid_backlog(m, w0);
             m->qlen = (int64_t)floor(b < su->B ? b : su->B);
         }
-        if (m->qlen > 0)
-            m->qlen--;
+        if (m->qlen > 0) m->qlen--;
         room = (int64_t)su->B - m->qlen;
         m->qlen += total < room ? total : room;
-        if (m->qlen > m->max_q)
-            m->max_q = m->qlen;
+        if (m->qlen > m->max_q) m->max_q = m->qlen;
     } else {
         double b = m->p.overflow > 0 ? fluid_backlog(m, w0) : su->B;
         room = 1 + (b < su->B ? (int64_t)floor(su->B - b) : 0);
     }
     m->qon = 1; /* in the zone (one_slot tests it); the next slot need not test again */
-    if (total <= room)
-        return 0;
+    if (total <= room) return 0;
     int by_rank[SC_MAX_FLOWS];
     for (int i = 0; i < su->n; i++)
         by_rank[su->rank[i]] = i;

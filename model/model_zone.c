@@ -30,11 +30,9 @@ int64_t model_zone_run(struct model *m, int64_t to)
             total += d > 0 ? d : 0;
         }
         int64_t qd = q > 0 ? q - 1 : 0;
-        if (total > B - qd)
-            break; /* a drop: one_slot() does this slot */
+        if (total > B - qd) break; /* a drop: one_slot() does this slot */
         q = qd + total;
-        if (q > m->max_q)
-            m->max_q = q;
+        if (q > m->max_q) m->max_q = q;
         for (int i = 0; i < n; i++)
             prev[i] = cur[i];
         m->slots_stepped++;

@@ -45,7 +45,7 @@ static void test_ca_cumulative(void **st)
     assert_int_equal(model_attr_count(MF_CA, 3.0), 5);
     assert_int_equal(model_attr_count(MF_CA, 4.0), 9);
     assert_int_equal(model_attr_count(MF_CA, 5.0), 14);
-    assert_int_equal(model_attr_count(MF_CA, 4.5), 11);  /* 9 + 4 1/4 + 4 1/2 */
+    assert_int_equal(model_attr_count(MF_CA, 4.5), 11);     /* 9 + 4 1/4 + 4 1/2 */
     assert_int_equal(model_attr_sends(MF_CA, 3.0, 5.0), 9); /* 4 + 5 */
     /* stepping in small slots adds up to the same count as one jump (the fast path relies on
      * it): 100 -> 101 in 1000 steps */

@@ -59,8 +59,7 @@ static void run(const char *file, const char *preset, int fast, struct digest *d
     snprintf(ps, sizeof ps, "model.preset=%s", preset);
     snprintf(fs, sizeof fs, "model.fast=%s", fast ? "true" : "false");
     const char *sets[] = {ps, fs, "duration=10000"};
-    if (scenario_load(&sc, file, sets, 3, err, sizeof err))
-        fail_msg("%s", err);
+    if (scenario_load(&sc, file, sets, 3, err, sizeof err)) fail_msg("%s", err);
     struct model_params p;
     struct model_setup su;
     assert_int_equal(model_params_parse(&p, &sc, err, sizeof err), 0);
@@ -90,8 +89,8 @@ static void same(const char *file, const char *preset)
     assert_true(sa.losses > 1000);
     if (a.h != b.h || a.n != b.n || sa.losses != sb.losses)
         fail_msg("%s %s: fast %llu records (%llu losses), plain %llu (%llu)", file, preset,
-                 (unsigned long long)a.n, (unsigned long long)sa.losses,
-                 (unsigned long long)b.n, (unsigned long long)sb.losses);
+                 (unsigned long long)a.n, (unsigned long long)sa.losses, (unsigned long long)b.n,
+                 (unsigned long long)sb.losses);
     for (int i = 0; i < sa.nflows; i++) {
         const struct flow_stats *x = &sa.flows[i], *y = &sb.flows[i];
         assert_true(x->sent == y->sent && x->drops == y->drops && x->timeouts == y->timeouts);

@@ -2,9 +2,9 @@
  * solution of its ODE. One flow, a buffer too large to overflow in the test horizon:
  *   queue empty (w < K):   dw/dt = 1/D          ->  w = w0 + t/D
  *   queue filling (y = w - K in (0, B)):  (D + tau y) dy = dt
- *                          ->  D y + tau y^2/2 = t - t_K  ->  y = (sqrt(D^2 + 2 tau (t - t_K)) - D)/tau
- * with D = T0 + T1 and K = C0 (T0 + T1)/P for the paper's relation; the exact relation gives the
- * same form with D the ACK-clock loop delay and K = D/tau (w/(D/tau + b) = 1). */
+ *                          ->  D y + tau y^2/2 = t - t_K  ->  y = (sqrt(D^2 + 2 tau (t - t_K)) -
+ * D)/tau with D = T0 + T1 and K = C0 (T0 + T1)/P for the paper's relation; the exact relation gives
+ * the same form with D the ACK-clock loop delay and K = D/tau (w/(D/tau + b) = 1). */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -18,12 +18,13 @@
 #include "model/fluid.h"
 #include "model/model.h"
 
-static const char *cfg = "name = \"one\"; duration = 400.0;\n"
-                         "links = ( { from = \"s\"; to = \"r\"; rate = \"1Mb\"; delay = \"200ms\";"
-                         " limit = 100000; },\n"
-                         "          { from = \"r\"; to = \"d\"; rate = \"10Mb\"; delay = \"50ms\"; } );\n"
-                         "tcp = { packetSize_ = 512; window_ = 100000; windowInit_ = 2; };\n"
-                         "flows = ( { name = \"f\"; from = \"s\"; to = \"d\"; start = 0.0; } );\n";
+static const char *cfg =
+    "name = \"one\"; duration = 400.0;\n"
+    "links = ( { from = \"s\"; to = \"r\"; rate = \"1Mb\"; delay = \"200ms\";"
+    " limit = 100000; },\n"
+    "          { from = \"r\"; to = \"d\"; rate = \"10Mb\"; delay = \"50ms\"; } );\n"
+    "tcp = { packetSize_ = 512; window_ = 100000; windowInit_ = 2; };\n"
+    "flows = ( { name = \"f\"; from = \"s\"; to = \"d\"; start = 0.0; } );\n";
 
 static void load(struct scenario *sc, const char *const *sets, int n)
 {
@@ -36,15 +37,13 @@ static void load(struct scenario *sc, const char *const *sets, int n)
     char err[512];
     int rc = scenario_load(sc, path, sets, n, err, sizeof err);
     unlink(path);
-    if (rc)
-        fail_msg("%s", err);
+    if (rc) fail_msg("%s", err);
 }
 
 static double closed_form(double t, double w0, double D, double K, double tau)
 {
     double tK = (K - w0) * D; /* time the queue starts to fill */
-    if (t <= tK)
-        return w0 + t / D;
+    if (t <= tK) return w0 + t / D;
     return K + (sqrt(D * D + 2 * tau * (t - tK)) - D) / tau;
 }
 
@@ -83,8 +82,7 @@ static void check_growth(const char *rtt)
     assert_true(checked > 10);
     /* The node after the queue starts to fill sits at the first slot past the kink, so the step
      * before it crosses the kink by up to one slot: ~ (tau/D^2)(tau/D)^2 = 1e-6 packets. */
-    if (maxerr > 1e-5)
-        fail_msg("rtt=%s: max |w - closed form| = %g", rtt, maxerr);
+    if (maxerr > 1e-5) fail_msg("rtt=%s: max |w - closed form| = %g", rtt, maxerr);
 }
 
 static void test_growth_paper_rtt(void **st)

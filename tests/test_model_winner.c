@@ -63,8 +63,7 @@ static void slot(const int *rank, double K, int overflow, const double *w0, cons
     memset(drops, 0, sizeof drops);
     memcpy(w, w0, 3 * sizeof *w);
     /* as one_slot(): the slot is only looked at inside the zone b >= B - overflow */
-    if (fluid_at_least(&m, w, su.B - p.overflow))
-        model_slot_losses(&m, 100, w, w1);
+    if (fluid_at_least(&m, w, su.B - p.overflow)) model_slot_losses(&m, 100, w, w1);
 }
 
 static void expect(const int *want_drops, const double *want_w, const double *w)
@@ -144,8 +143,7 @@ static void phase_order(const char *file, const char *const *names, int n)
     static struct scenario sc;
     char err[512];
     const char *set = "model.winner=phase";
-    if (scenario_load(&sc, file, &set, 1, err, sizeof err))
-        fail_msg("%s", err);
+    if (scenario_load(&sc, file, &set, 1, err, sizeof err)) fail_msg("%s", err);
     struct model_params p;
     struct model_setup su;
     assert_int_equal(model_params_parse(&p, &sc, err, sizeof err), 0);
