@@ -16,7 +16,8 @@ double fluid_backlog(const struct model *m, const double *w)
         double s = 0;
         for (int i = 0; i < su->n; i++)
             s += fluid_inflight(m, i, w[i]);
-        return s > su->K ? s - su->K : 0.0;
+        s -= su->K;
+        return s < 0 ? 0.0 : s > su->B ? su->B : s;
     }
     /* g(b) = sum_i x_i/(d_i + b) - 1 (d_i = D_i/tau) is convex and decreasing, and its root lies
      * in [X - max d, X - min d] (X = sum x_i). Newton from the lower end climbs monotonically to
@@ -27,6 +28,11 @@ double fluid_backlog(const struct model *m, const double *w)
         X += x;
         if (x > 0 && su->D[i] / su->tau > dmax) dmax = su->D[i] / su->tau;
     }
+    /* the callers clamp to [0, B]: the two ends need no root */
+    if (!fluid_at_least(m, w, 0))
+        return 0;
+    if (fluid_at_least(m, w, su->B))
+        return su->B;
     double b = X - dmax > 0 ? X - dmax : 0;
     for (int it = 0; it < 100; it++) {
         double g = -1, dg = 0;

@@ -6,7 +6,7 @@
 
 #include "model/model.h"
 
-/* Packets the windows push into the buffer, not clamped at B (>= 0). rtt=paper: the paper's
+/* Packets the windows keep in the buffer, clamped to [0, B]. rtt=paper: the paper's
  * sum(w) - K; rtt=exact: the b with sum_i w_i/(D_i + b tau) = 1/tau (the line is full). */
 double fluid_backlog(const struct model *m, const double *w);
 /* fluid_backlog(m, w) >= level, without solving for b. */

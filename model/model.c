@@ -47,6 +47,16 @@ static void build(struct model *m, double h)
 void model_node(struct model *m)
 {
     int64_t h = m->p.macro;
+    /* slow start grows e-fold per RTT: keep a step to a quarter of that (RK4's relative error
+     * per step is then (1/4)^5/120 ~ 1e-5) */
+    for (int i = 0; i < m->su.n; i++)
+        if (m->f[i].mode == MF_SS) {
+            int64_t hs = (int64_t)(0.25 * m->su.D[i] / m->su.tau);
+            if (hs < 1)
+                hs = 1;
+            if (hs < h)
+                h = hs;
+        }
     build(m, (double)h);
     const double levels[2] = {0.0, m->su.B};
     for (int k = 0; k < 2; k++) {

@@ -25,7 +25,8 @@ void model_schedule(struct model *m);
 int model_slot_losses(struct model *m, int64_t n, double *w0, const double *w1);
 /* Slots m->n.. up to `to` that only move the zone's queue (see model_zone.c): runs them and
  * leaves m->n at the first slot that needs one_slot(). Preconditions: zone on, not stale,
- * queue switch on, no slow-starting flow, no event or sample before `to`. */
+ * queue switch on, no event or sample before `to`. It stops after a slot whose end reaches a
+ * slow-starting flow's ssthresh (the exit is one_slot()'s, in the next slot). */
 int64_t model_zone_run(struct model *m, int64_t to);
 /* A flow reacts to its drops in slot n. w: windows, changed in place. Returns 1 if changed. */
 int model_on_drops(struct model *m, int64_t n, int i, int drops, double *w);

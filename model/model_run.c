@@ -112,7 +112,7 @@ void model_run(struct model *m, int64_t until)
                 m->n = hi;
             }
             while (m->n < lim && !moved) {
-                if (m->qon && !m->stale && m->p.queue && !has_ss(m)) {
+                if (m->qon && !m->stale && m->p.queue) {
                     int64_t e = model_next_event(m), to = e < lim ? e : lim;
                     if (m->sample_dt > 0 && m->hooks.sample) {
                         int64_t ss = m->next_sample * m->sample_dt / m->su.tau_ns;

@@ -1,5 +1,5 @@
 /* model_zone.c: the common slot of the loss zone, done fast. Inside the zone with the discrete
- * queue running, a slot without drops, events, samples or slow start only moves the queue by
+ * queue running, a slot without drops, events, samples or slow-start exit only moves the queue by
  * (arrivals - 1). This loop does exactly what one_slot() would for such slots and hands back
  * the first slot that needs more (a drop or the end of the stretch), untouched. */
 #include "model/model_impl.h"
@@ -8,24 +8,29 @@ int64_t model_zone_run(struct model *m, int64_t to)
 {
     int n = m->su.n;
     int64_t s = m->n, q = m->qlen, B = (int64_t)m->su.B;
-    int64_t prev[SC_MAX_FLOWS];
+    int64_t bufa[SC_MAX_FLOWS], bufb[SC_MAX_FLOWS], *prev = bufa, *cur = bufb;
     enum model_mode md[SC_MAX_FLOWS];
     for (int i = 0; i < n; i++) {
         md[i] = m->f[i].mode;
         double u = (double)(s - m->node);
         double w = m->c[0][i] + u * (m->c[1][i] + u * (m->c[2][i] + u * m->c[3][i]));
-        prev[i] = (md[i] == MF_CA) ? model_attr_count(md[i], w) : 0;
+        prev[i] = (md[i] == MF_CA || md[i] == MF_SS) ? model_attr_count(md[i], w) : 0;
+        if (md[i] == MF_SS && w >= m->f[i].ssthresh)
+            return s; /* the exit is due in this very slot */
     }
     for (; s < to; s++) {
         double u = (double)(s + 1 - m->node);
-        int64_t total = 0, cur[SC_MAX_FLOWS];
+        int64_t total = 0;
+        int ss_exit = 0;
         for (int i = 0; i < n; i++) {
-            if (md[i] != MF_CA) {
+            if (md[i] != MF_CA && md[i] != MF_SS) {
                 cur[i] = 0;
                 continue;
             }
             double w = m->c[0][i] + u * (m->c[1][i] + u * (m->c[2][i] + u * m->c[3][i]));
-            cur[i] = model_attr_count(MF_CA, w);
+            /* a slow-start exit at slot s + 1 is one_slot()'s: stop after this slot */
+            ss_exit |= md[i] == MF_SS && w >= m->f[i].ssthresh;
+            cur[i] = model_attr_count(md[i], w);
             int64_t d = cur[i] - prev[i];
             total += d > 0 ? d : 0;
         }
@@ -33,9 +38,14 @@ int64_t model_zone_run(struct model *m, int64_t to)
         if (total > B - qd) break; /* a drop: one_slot() does this slot */
         q = qd + total;
         if (q > m->max_q) m->max_q = q;
-        for (int i = 0; i < n; i++)
-            prev[i] = cur[i];
+        int64_t *t = prev;
+        prev = cur;
+        cur = t;
         m->slots_stepped++;
+        if (ss_exit) {
+            s++;
+            break;
+        }
     }
     m->qlen = q;
     m->n = s;
