@@ -19,28 +19,28 @@ double fluid_backlog(const struct model *m, const double *w)
         s -= su->K;
         return s < 0 ? 0.0 : s > su->B ? su->B : s;
     }
-    /* g(b) = sum_i x_i/(d_i + b) - 1 (d_i = D_i/tau) is convex and decreasing, and its root lies
-     * in [X - max d, X - min d] (X = sum x_i). Newton from the lower end climbs monotonically to
-     * the root, so the iteration count (and the result) is a function of w alone. */
-    double X = 0, dmax = 0;
-    for (int i = 0; i < su->n; i++) {
-        double x = fluid_inflight(m, i, w[i]);
-        X += x;
-        if (x > 0 && su->D[i] / su->tau > dmax) dmax = su->D[i] / su->tau;
-    }
-    /* the callers clamp to [0, B]: the two ends need no root */
+    /* g(b) = sum_i x_i/(d_i + b) - 1 (d_i = D_i/tau) is convex and decreasing. By Jensen
+     * (1/(d + b) is convex in d) the root is at least X - dbar, X = sum x_i, dbar the x-weighted
+     * mean of d. Newton from that lower bound climbs monotonically to the root in two or three
+     * steps, so the iteration count (and the result) is a function of w alone. */
     if (!fluid_at_least(m, w, 0))
         return 0;
     if (fluid_at_least(m, w, su->B))
-        return su->B;
-    double b = X - dmax > 0 ? X - dmax : 0;
+        return su->B; /* the callers clamp to [0, B]: the two ends need no root */
+    double X = 0, xd = 0;
+    for (int i = 0; i < su->n; i++) {
+        double x = fluid_inflight(m, i, w[i]);
+        X += x;
+        xd += x * su->D[i] / su->tau;
+    }
+    double b = X - xd / X > 0 ? X - xd / X : 0;
     for (int it = 0; it < 100; it++) {
         double g = -1, dg = 0;
         for (int i = 0; i < su->n; i++) {
             double x = fluid_inflight(m, i, w[i]);
-            double r = su->D[i] / su->tau + b;
-            g += x / r;
-            dg -= x / (r * r);
+            double r = 1 / (su->D[i] / su->tau + b), q = x * r;
+            g += q;
+            dg -= q * r;
         }
         if (g <= 0 || dg >= 0) break;
         double step = -g / dg;
@@ -92,17 +92,14 @@ void fluid_rhs(const struct model *m, const double *w, double *dw)
     }
 }
 
-void fluid_advance(const struct model *m, const double *w0, double h, double *w)
+void fluid_advance(const struct model *m, const double *w0, double h, double *w, double *dw0)
 {
     int n = m->su.n;
     double k1[SC_MAX_FLOWS], k2[SC_MAX_FLOWS], k3[SC_MAX_FLOWS], k4[SC_MAX_FLOWS],
         y[SC_MAX_FLOWS] = {0};
-    if (h == 0) {
-        for (int i = 0; i < n; i++)
-            w[i] = w0[i];
-        return;
-    }
     fluid_rhs(m, w0, k1);
+    for (int i = 0; i < n && dw0; i++)
+        dw0[i] = k1[i];
     for (int i = 0; i < n; i++)
         y[i] = w0[i] + 0.5 * h * k1[i];
     fluid_rhs(m, y, k2);

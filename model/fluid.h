@@ -14,8 +14,9 @@ int fluid_at_least(const struct model *m, const double *w, double level);
 /* RTT of flow i with backlog b (clamped to [0, B]). */
 double fluid_rtt(const struct model *m, int i, double b);
 void fluid_rhs(const struct model *m, const double *w, double *dw);
-/* w = the ODE's solution h seconds after w0 (one classical Runge-Kutta step). */
-void fluid_advance(const struct model *m, const double *w0, double h, double *w);
+/* w = the ODE's solution h seconds after w0 (one classical Runge-Kutta step); dw0 (if not
+ * NULL) gets the slope at w0, its first stage. */
+void fluid_advance(const struct model *m, const double *w0, double h, double *w, double *dw0);
 /* Packets in flight for the queue estimate: 0 for stalled and inactive flows. */
 double fluid_inflight(const struct model *m, int i, double w);
 

@@ -28,8 +28,7 @@ void model_init(struct model *m, const struct model_setup *su, const struct mode
 static void build(struct model *m, double h)
 {
     double w1[SC_MAX_FLOWS], d0[SC_MAX_FLOWS], d1[SC_MAX_FLOWS];
-    fluid_advance(m, m->wn, h * m->su.tau, w1);
-    fluid_rhs(m, m->wn, d0);
+    fluid_advance(m, m->wn, h * m->su.tau, w1, d0); /* d0: its first stage, f(wn) */
     fluid_rhs(m, w1, d1);
     for (int i = 0; i < m->su.n; i++) {
         double a = d0[i] * m->su.tau, b = d1[i] * m->su.tau, dp = w1[i] - m->wn[i];

@@ -35,10 +35,15 @@ static int busy_before(const struct model *m, int64_t nxt)
     return fluid_at_least(m, w, m->su.B - m->p.overflow);
 }
 
-static int zone_at(const struct model *m, int64_t s)
+/* Slot s needs one_slot(): it is in the zone or a slow-starting flow exits there. Both tests
+ * are monotone in s between events (windows grow), and so is their disjunction. */
+static int attention_at(const struct model *m, int64_t s)
 {
     double w[SC_MAX_FLOWS];
     model_windows(m, s, w);
+    for (int i = 0; i < m->su.n; i++)
+        if (m->f[i].mode == MF_SS && w[i] >= m->f[i].ssthresh)
+            return 1;
     return fluid_at_least(m, w, m->su.B - m->p.overflow);
 }
 
@@ -95,15 +100,15 @@ void model_run(struct model *m, int64_t until)
                 m->n++;
             }
         } else {
-            /* Entering the zone: the test is monotone in the slot (windows grow), so bisection
-             * finds the same first zone slot plain stepping would; the slots before it only
-             * test the zone. Not with a slow-starting flow, whose exit is tested per slot. */
+            /* Entering the zone (or a slow-start exit): the test is monotone in the slot, so
+             * bisection finds the same first slot plain stepping would; the slots before it
+             * only test the zone. */
             int64_t e = model_next_event(m), hi = e < lim ? e : lim;
-            if (m->p.fast && !m->qon && !has_ss(m) && hi > m->n && !zone_at(m, m->n)) {
+            if (m->p.fast && !m->qon && hi > m->n && !attention_at(m, m->n)) {
                 int64_t lo = m->n; /* zone_at(lo) false; first true slot in (lo, hi] */
                 while (hi - lo > 1) {
                     int64_t mid = lo + (hi - lo) / 2;
-                    if (zone_at(m, mid))
+                    if (attention_at(m, mid))
                         hi = mid;
                     else
                         lo = mid;
