@@ -10,7 +10,7 @@ void model_params_preset(struct model_params *p, int paper)
 {
     memset(p, 0, sizeof *p);
     p->winner = MW_PHASE;
-    p->overflow = 4;
+    p->overflow = 0;
     p->queue = 1;
     p->notify = 1;
     p->rtt = MR_EXACT;

@@ -4,7 +4,8 @@
 # from `tcpchaos analyze`, and the model's speed per loss event.
 #   scripts/model-agreement.sh [--set model.KEY=VALUE ...]   (default: the model's defaults)
 # Environment: TCPCHAOS (binary, default build/tcpchaos), SCENARIOS (default paper-3tcp
-# paper-2tcp), WORK (directory for the run directories; packet runs are reused).
+# paper-2tcp), WORK (directory for the run directories; packet runs are reused), FORMAT=md
+# (one markdown table row per scenario, LABEL names the configuration).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${TCPCHAOS:-build/tcpchaos}
@@ -20,9 +21,9 @@ for s in ${SCENARIOS:-paper-3tcp paper-2tcp}; do
     mod=$work/$s-model$tag
     "$bin" model "scenarios/$s.cfg" -o "$mod" -q "$@"
     "$bin" analyze "$mod" --no-render >/dev/null
-    python3 - "$ref" "$mod" "$s" <<'PY'
+    python3 - "$ref" "$mod" "$s" "${FORMAT:-}" "${LABEL:-$*}" <<'PY'
 import json, sys
-ref, mod, name = sys.argv[1:4]
+ref, mod, name, fmt, label = sys.argv[1:6]
 def load(d):
     s = json.load(open(d + "/summary.json")); a = json.load(open(d + "/analysis/analysis.json"))
     drops = [f["drops"] for f in s["flows"]]
@@ -42,6 +43,10 @@ for k in ("K0", "K1", "D0"):
     line += f"; {k} {m[k]:.3f}/{r[k]:.3f} ({rel:+.1f}%)"
 speed = (r["wall"] / r["losses"]) / (m["wall"] / max(m["losses"], 1))
 line += f"; speed/loss x{speed:.0f}; {'GOAL MET' if ok else 'goal not met'}"
+if fmt == "md":
+    sh = " / ".join(f"{b:.1f} ({b - a:+.1f})" for a, b in zip(r["shares"], m["shares"]))
+    ks = " | ".join(f"{m[k]:.3f} ({100 * (m[k] - r[k]) / r[k]:+.1f}%)" for k in ("K0", "K1", "D0"))
+    line = f"| {name} | {label or 'default'} | {m['winner']}{'' if m['winner'] == r['winner'] else ' ✗'} | {sh} | {ks} |"
 print(line)
 PY
 done
