@@ -46,11 +46,11 @@ static void build(struct model *m, double h)
 void model_node(struct model *m)
 {
     int64_t h = m->p.macro;
-    /* slow start grows e-fold per RTT: keep a step to a quarter of that (RK4's relative error
-     * per step is then (1/4)^5/120 ~ 1e-5) */
+    /* slow start grows e-fold per RTT: keep a step to half of that (RK4's relative error per
+     * step is then (1/2)^5/120 ~ 3e-4, a few thousandths of a packet over a slow start) */
     for (int i = 0; i < m->su.n; i++)
         if (m->f[i].mode == MF_SS) {
-            int64_t hs = (int64_t)(0.25 * m->su.D[i] / m->su.tau);
+            int64_t hs = (int64_t)(0.5 * m->su.D[i] / m->su.tau);
             if (hs < 1)
                 hs = 1;
             if (hs < h)
