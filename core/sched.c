@@ -58,15 +58,21 @@ int sched_event(struct sched *s, int kind, int owner)
     return s->nev++;
 }
 
-static inline int less(const struct hnode *a, const struct hnode *b)
+struct sched;
+static inline int tie(const struct sched *s, const struct hnode *a, const struct hnode *b);
+
+#define less(a, b) ((a)->time != (b)->time ? (a)->time < (b)->time : tie(s, (a), (b)))
+
+static inline int tie(const struct sched *s, const struct hnode *a, const struct hnode *b)
 {
-    if (a->time != b->time)
-        return a->time < b->time;
-    if (a->clk != b->clk)
-        return a->clk < b->clk;
-    if (a->stamp != b->stamp)
-        return a->stamp < b->stamp;
-    return a->seq < b->seq;
+    const struct event *x = &s->ev[a->id], *y = &s->ev[b->id];
+    if (sched_before(x, y))
+        return 1;
+    if (sched_before(y, x))
+        return 0;
+    /* Equal keys: the lower id, i.e. the event created first. Only a link's delivery and its
+     * own dequeue-trace event can tie (ns-2 schedules the delivery first); ev < ev_deq. */
+    return a->id < b->id;
 }
 
 static inline void place(struct sched *s, int slot, const struct hnode *h)
@@ -114,7 +120,7 @@ void sched_set(struct sched *s, int id, tc_time time, double clk, tc_time stamp,
     e->clk = clk;
     e->stamp = stamp;
     e->seq = seq;
-    struct hnode h = {time, clk, stamp, seq, id};
+    struct hnode h = {time, id};
     if (e->pos < 0) {
         place(s, s->n++, &h);
         sift_up(s, e->pos);

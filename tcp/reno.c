@@ -31,7 +31,7 @@ void tcp_init(struct tcp *t, int flow, int node, int peer, const struct tcp_para
 void tcp_set_cwnd(struct sim *s, struct tcp *t, double v)
 {
     if (t->started)
-        t->cwnd_area += t->cwnd * tc_to_s(s->now - t->cwnd_since);
+        t->cwnd_area += t->cwnd * (double)(s->now - t->cwnd_since); /* packet-ns */
     t->cwnd_since = s->now;
     double old = t->cwnd;
     t->cwnd = v;
@@ -57,8 +57,12 @@ double tcp_windowd(const struct tcp *t)
 static void set_rtx_timer(struct sim *s, struct tcp *t)
 {
     double rto = rtt_timeout(t);
+    if (rto != t->rto_cached) { /* the RTO changes rarely; its ns value is worth keeping */
+        t->rto_cached = rto;
+        t->rto_ns = tc_from_s(rto);
+    }
     t->rtx_armed = 1;
-    t->rtx_time = s->now + tc_from_s(rto);
+    t->rtx_time = s->now + t->rto_ns;
     t->rtx_clk = s->now_clk + rto;
     t->rtx_stamp = s->now;
     t->rtx_seq = s->sched.seq++;
@@ -100,8 +104,15 @@ static void output(struct sim *s, struct tcp *t, int32_t seqno)
     p->src = (int16_t)t->node;
     p->dst = (int16_t)t->peer;
     p->ts = s->now;
+    /* ns-2: with SetCWRonRetransmit_ (default true) even a retransmission carries it */
+    if (t->cong_action) {
+        p->flags |= PKT_F_CONG_ACTION;
+        t->cong_action = 0;
+    }
     if (seqno == 0 && t->p.syn_)
         p->size = t->p.tcpip_base_hdr_size_; /* the SYN carries no data */
+    else if (seqno == 0)
+        p->size = t->p.packetSize_; /* ns-2 output() adds headers only to seqno > 0: matched */
     else
         p->size = t->p.packetSize_ + (t->p.useHeaders_ ? t->p.tcpip_base_hdr_size_ : 0);
     int force_set_rtx_timer = t->highest_ack == t->maxseq; /* nothing outstanding */
@@ -169,6 +180,8 @@ static void newtimer(struct sim *s, struct tcp *t, int32_t ackno)
 
 static void newack(struct sim *s, struct tcp *t, const struct packet *ack)
 {
+    if (!t->p.timerfix_)
+        newtimer(s, t, ack->seqno); /* ns-2's old order: the timer before the RTT sample */
     t->dupacks = 0;
     t->last_ack = ack->seqno;
     t->highest_ack = t->last_ack;
@@ -179,7 +192,8 @@ static void newack(struct sim *s, struct tcp *t, const struct packet *ack)
         t->rtt_active = 0;
         rtt_update(t, s->now_clk, s->now_clk - t->rtt_ts);
     }
-    newtimer(s, t, ack->seqno); /* timerfix_: after the RTT update */
+    if (t->p.timerfix_)
+        newtimer(s, t, ack->seqno); /* after the RTT update */
 }
 
 static void dupack_action(struct sim *s, struct tcp *t)
@@ -273,6 +287,8 @@ void tcp_start(struct sim *s, struct tcp *t)
 
 void tcp_stop(struct sim *s, struct tcp *t)
 {
-    (void)s;
-    t->curseq = t->maxseq + 1; /* the application has nothing more to send */
+    /* ns-2's Application/FTP stop is `advance 0`: curseq_ = maxseq_, then send_much(). So the
+     * highest packet sent is never sent again, even if lost: matched deliberately. */
+    t->curseq = t->maxseq;
+    send_much(s, t, t->p.maxburst_);
 }
