@@ -14,7 +14,7 @@ void model_params_preset(struct model_params *p, int paper)
     p->queue = 1;
     p->notify = 1;
     p->rtt = MR_EXACT;
-    p->recovery = 1;
+    p->recovery = 0; /* freezing through fast recovery made the agreement worse (docs/model.md) */
     p->timeouts = 1;
     p->slow_start = 1;
     p->rto = 1.15;
