@@ -23,8 +23,7 @@ double fluid_backlog(const struct model *m, const double *w)
      * (1/(d + b) is convex in d) the root is at least X - dbar, X = sum x_i, dbar the x-weighted
      * mean of d. Newton from that lower bound climbs monotonically to the root in two or three
      * steps, so the iteration count (and the result) is a function of w alone. */
-    if (!fluid_at_least(m, w, 0))
-        return 0;
+    if (!fluid_at_least(m, w, 0)) return 0;
     if (fluid_at_least(m, w, su->B))
         return su->B; /* the callers clamp to [0, B]: the two ends need no root */
     double X = 0, xd = 0;

@@ -18,7 +18,8 @@ void model_init(struct model *m, const struct model_setup *su, const struct mode
     for (int i = 0; i < su->n; i++) {
         struct model_flow *f = &m->f[i];
         f->mode = m->seg[i] = MF_OFF;
-        f->notify = f->leave = f->timeout = -1;
+        f->notify = f->leave = f->timeout = f->last_timeout = -1;
+        f->backoff = 1;
         m->wn[i] = 0;
     }
     model_node(m);
@@ -51,10 +52,8 @@ void model_node(struct model *m)
     for (int i = 0; i < m->su.n; i++)
         if (m->f[i].mode == MF_SS) {
             int64_t hs = (int64_t)(0.5 * m->su.D[i] / m->su.tau);
-            if (hs < 1)
-                hs = 1;
-            if (hs < h)
-                h = hs;
+            if (hs < 1) hs = 1;
+            if (hs < h) h = hs;
         }
     build(m, (double)h);
     const double levels[2] = {0.0, m->su.B};

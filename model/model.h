@@ -51,8 +51,10 @@ struct model_flow {
     int ep_drops;       /* drops in the pending episode */
     int ep_timeout;     /* this episode ends in a timeout */
     int started;
-    uint64_t sent; /* packets counted up to the anchor */
-    double area;   /* integral of w dt up to the current node, packet*s */
+    int64_t last_timeout; /* slot of the last timeout, -1: none */
+    int backoff;          /* timer multiplier (1, 2, 4, ...) */
+    uint64_t sent;        /* packets counted up to the anchor */
+    double area;          /* integral of w dt up to the current node, packet*s */
     double active_s;
     struct flow_stats st;
 };

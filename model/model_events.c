@@ -31,6 +31,18 @@ void model_schedule(struct model *m)
     m->next_ev = e;
 }
 
+/* Reno's timer backs off (doubles) when the packet retransmitted at a timeout is lost again:
+ * here, when the episode's first drop falls within one RTT of the flow's last timeout. */
+static int64_t timer(struct model *m, int i, int64_t rtt)
+{
+    struct model_flow *f = &m->f[i];
+    if (m->p.backoff && f->last_timeout >= 0 && f->first_drop - f->last_timeout <= rtt)
+        f->backoff = f->backoff < 64 ? 2 * f->backoff : 64;
+    else
+        f->backoff = 1;
+    return (int64_t)llround(m->p.rto * (double)rtt) * f->backoff;
+}
+
 static void notice(struct model *m, int64_t n, int i, double *w)
 {
     struct model_flow *f = &m->f[i];
@@ -41,7 +53,7 @@ static void notice(struct model *m, int64_t n, int i, double *w)
     f->ep_drops = 0;
     if (f->ep_timeout && !dup_ok) {
         f->mode = MF_STALL; /* no fast retransmit: just wait for the timer */
-        f->timeout = n + (int64_t)llround(m->p.rto * (double)rtt);
+        f->timeout = n + timer(m, i, rtt);
         return;
     }
     model_halve(m, i, w);
@@ -80,7 +92,7 @@ int model_events(struct model *m, int64_t n, double *w)
             f->leave = -1;
             if (f->ep_timeout) {
                 f->mode = MF_STALL;
-                f->timeout = n + (int64_t)llround(m->p.rto * (double)model_rtt_slots(m, i, w));
+                f->timeout = n + timer(m, i, model_rtt_slots(m, i, w));
             } else {
                 f->mode = MF_CA;
             }
@@ -88,6 +100,7 @@ int model_events(struct model *m, int64_t n, double *w)
         }
         if (n == f->timeout) {
             f->timeout = -1;
+            f->last_timeout = n;
             f->st.timeouts++;
             double h = floor(w[i] / 2);
             f->ssthresh = h < 2 ? 2 : (int)h;

@@ -17,13 +17,14 @@ void model_params_preset(struct model_params *p, int paper)
     p->recovery = 0; /* freezing through fast recovery made the agreement worse (docs/model.md) */
     p->timeouts = 1;
     p->slow_start = 1;
+    p->backoff = 1;
     p->rto = 1.15;
     p->fast = 1;
     p->macro = 256;
     if (paper) {
         p->winner = MW_LARGEST_DELAY;
         p->overflow = 0;
-        p->notify = p->queue = p->recovery = p->timeouts = p->slow_start = 0;
+        p->notify = p->queue = p->recovery = p->timeouts = p->slow_start = p->backoff = 0;
         p->rtt = MR_PAPER;
     }
 }
@@ -116,17 +117,17 @@ int model_params_parse(struct model_params *p, const struct scenario *sc, char *
             p->rto = strtod(v, &end);
             r = (!*v || *end || !(p->rto >= 0 && p->rto < 1000)) ? -1 : 0;
         } else {
-            static const char *const names[] = {"notify",     "recovery", "timeouts",
-                                                "slow_start", "fast",     "queue"};
-            int *dst[] = {&p->notify,     &p->recovery, &p->timeouts,
-                          &p->slow_start, &p->fast,     &p->queue};
+            static const char *const names[] = {"notify", "recovery", "timeouts", "slow_start",
+                                                "fast",   "queue",    "backoff"};
+            int *dst[] = {&p->notify, &p->recovery, &p->timeouts, &p->slow_start,
+                          &p->fast,   &p->queue,    &p->backoff};
             int found = -1;
-            for (int j = 0; j < 6; j++)
+            for (int j = 0; j < 7; j++)
                 if (!strcmp(k->key, names[j])) found = j;
             if (found < 0)
                 return bad(sc, k, err, len,
                            "unknown key (preset, winner, overflow, queue, notify, rtt, recovery, "
-                           "timeouts, slow_start, rto, fast, macro)");
+                           "timeouts, slow_start, backoff, rto, fast, macro)");
             if (parse_bool(v, dst[found]) != 0)
                 return bad(sc, k, err, len, "expected true or false");
         }

@@ -10,6 +10,7 @@
  *   recovery  no window growth during fast recovery (one RTT after the halving)
  *   timeouts  Reno timeouts: >= 2 drops in a window (or too few dupacks) -> cwnd 1, slow start
  *   slow_start flows start in slow start at windowInit_ (else in congestion avoidance)
+ *   backoff   the timer doubles when a flow loses again within an RTT of its last timeout
  *   rto       timeout delay after the partial ACK, in RTTs (RTO / RTT)
  *   fast      event-driven fast path (results are identical either way)
  *   macro     slots per integration node */
@@ -31,6 +32,7 @@ struct model_params {
     int recovery;
     int timeouts;
     int slow_start;
+    int backoff;
     double rto;
     int fast;
     int macro;

@@ -42,8 +42,7 @@ static int attention_at(const struct model *m, int64_t s)
     double w[SC_MAX_FLOWS];
     model_windows(m, s, w);
     for (int i = 0; i < m->su.n; i++)
-        if (m->f[i].mode == MF_SS && w[i] >= m->f[i].ssthresh)
-            return 1;
+        if (m->f[i].mode == MF_SS && w[i] >= m->f[i].ssthresh) return 1;
     return fluid_at_least(m, w, m->su.B - m->p.overflow);
 }
 
