@@ -17,7 +17,7 @@ void model_params_preset(struct model_params *p, int paper)
     p->recovery = 0; /* freezing through fast recovery made the agreement worse (docs/model.md) */
     p->timeouts = 1;
     p->slow_start = 1;
-    p->backoff = 1;
+    p->backoff = 0; /* helps K1 on paper-2tcp but costs D0 (docs/model.md) */
     p->rto = 1.15;
     p->fast = 1;
     p->macro = 256;
