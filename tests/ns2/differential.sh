@@ -102,7 +102,7 @@ case_ "paper-3tcp windowInitOption_ 2"    $P duration=500 tcp.windowInitOption_=
 case_ "paper-3tcp max_ssthresh_ 20"       $P duration=500 tcp.max_ssthresh_=20
 case_ "paper-3tcp flow stopped at 300 s"  $P duration=500 flows.tcp1.stop=300
 case_ "paper-3tcp timerfix_ false"        $P duration=1000 tcp.timerfix_=false
-case_ "paper-3tcp srtt_init_ 0.5"          $P duration=1000 tcp.srtt_init_=0.5
+case_ "paper-3tcp srtt_init_ 1, rttvar_init_ 3" $P duration=1000 tcp.srtt_init_=1 tcp.rttvar_init_=3
 case_ "paper-3tcp syn_ false"             $P duration=500 tcp.syn_=false
 case_ "paper-3tcp ACK path congested"     $P duration=500 links.r0-r1.reverse_limit=3 links.r0-r1.reverse_rate=100kb
 case_ "test-many (10 flows, 2 bottlenecks)"  scenarios/test-many.cfg
@@ -114,6 +114,7 @@ case_ "test-star, zero-delay access links" scenarios/test-star.cfg links.r-d.del
 for i in 6 7 8 33 38; do
   case_ "test-rnd$i (random topology)" scenarios/test-rnd$i.cfg
 done
+case_ "test-w219 (non-integral ns packet times)" scenarios/test-w219.cfg
 case_ "test-noack (only ACK drops)"       scenarios/test-noack.cfg
 case_ "test-noack, FTP stopped at 1 s"    scenarios/test-noack.cfg flows.tcp1.stop=1
 
@@ -144,8 +145,10 @@ trace_case_ "full trace: paper-3tcp 30 s" $P duration=30
 trace_case_ "full trace: paper-3tcp ACK path congested" $P duration=30 links.r0-r1.reverse_limit=3 links.r0-r1.reverse_rate=100kb
 trace_case_ "full trace: test-star 30 s (ties)" scenarios/test-star.cfg duration=30
 trace_case_ "full trace: test-twoway 30 s (zero-delay link)" scenarios/test-twoway.cfg duration=30
+trace_case_ "full trace: test-line3 (queued vs fresh delivery)" scenarios/test-line3.cfg
 trace_case_ "full trace: test-rnd6 (queued vs fresh delivery)" scenarios/test-rnd6.cfg duration=5
 trace_case_ "full trace: test-rnd33 (no zero delay)" scenarios/test-rnd33.cfg duration=5
+trace_case_ "full trace: test-w219 (1-ns rounding order)" scenarios/test-w219.cfg duration=0.6
 
 # The two engines' summary.json must mean the same thing by the same field: on the first case
 # (identical loss streams) every per-flow statistic both engines report must agree.
