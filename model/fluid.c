@@ -9,7 +9,15 @@ double fluid_inflight(const struct model *m, int i, double w)
     return (md == MF_OFF || md == MF_STALL) ? 0.0 : w;
 }
 
+static double backlog_from(const struct model *m, const double *w, double lo);
+
 double fluid_backlog(const struct model *m, const double *w)
+{
+    return backlog_from(m, w, 0);
+}
+
+/* lo: a known lower bound of the root (0 if none), e.g. the backlog at smaller windows. */
+static double backlog_from(const struct model *m, const double *w, double lo)
 {
     const struct model_setup *su = &m->su;
     if (m->p.rtt == MR_PAPER) {
@@ -21,19 +29,18 @@ double fluid_backlog(const struct model *m, const double *w)
     }
     /* g(b) = sum_i x_i/(d_i + b) - 1 (d_i = D_i/tau) is convex and decreasing. By Jensen
      * (1/(d + b) is convex in d) the root is at least X - dbar, X = sum x_i, dbar the x-weighted
-     * mean of d. Newton from that lower bound climbs monotonically to the root in two or three
-     * steps, so the iteration count (and the result) is a function of w alone. */
-    if (!fluid_at_least(m, w, 0)) return 0;
-    if (fluid_at_least(m, w, su->B))
-        return su->B; /* the callers clamp to [0, B]: the two ends need no root */
+     * mean of d. Newton from that lower bound climbs monotonically to the root (two or three
+     * steps), so the iteration count and the result are a function of w alone; an iterate past
+     * B proves the root is too, and the callers only need b clamped to [0, B]. */
     double X = 0, xd = 0;
     for (int i = 0; i < su->n; i++) {
         double x = fluid_inflight(m, i, w[i]);
         X += x;
         xd += x * su->D[i] / su->tau;
     }
-    double b = X - xd / X > 0 ? X - xd / X : 0;
-    for (int it = 0; it < 100; it++) {
+    if (X <= 0) return 0;
+    double b = X - xd / X > lo ? X - xd / X : lo;
+    for (int it = 0; it < 100 && b < su->B; it++) {
         double g = -1, dg = 0;
         for (int i = 0; i < su->n; i++) {
             double x = fluid_inflight(m, i, w[i]);
@@ -41,12 +48,13 @@ double fluid_backlog(const struct model *m, const double *w)
             g += q;
             dg -= q * r;
         }
-        if (g <= 0 || dg >= 0) break;
+        if (g <= 0 || dg >= 0) break; /* at the root (or b = 0 and the line is not full) */
         double step = -g / dg;
         b += step;
-        if (step < 1e-12 * (1 + b)) break;
+        /* the error after a step is ~ step^2 / (d + b): far below 1e-12 */
+        if (step < 1e-8 * (1 + b)) break;
     }
-    return b;
+    return b < su->B ? b : su->B;
 }
 
 int fluid_at_least(const struct model *m, const double *w, double level)
@@ -71,9 +79,10 @@ double fluid_rtt(const struct model *m, int i, double b)
     return m->su.D[i] + (b > 0 ? b : 0) * m->su.tau;
 }
 
-void fluid_rhs(const struct model *m, const double *w, double *dw)
+/* dw = f(w) with the backlog found from the lower bound lo; returns the backlog */
+static double rhs_from(const struct model *m, const double *w, double *dw, double lo)
 {
-    double b = fluid_backlog(m, w);
+    double b = backlog_from(m, w, lo);
     for (int i = 0; i < m->su.n; i++) {
         double g;
         switch (m->f[i].mode) {
@@ -89,6 +98,12 @@ void fluid_rhs(const struct model *m, const double *w, double *dw)
         }
         dw[i] = g / fluid_rtt(m, i, b);
     }
+    return b;
+}
+
+void fluid_rhs(const struct model *m, const double *w, double *dw)
+{
+    rhs_from(m, w, dw, 0);
 }
 
 void fluid_advance(const struct model *m, const double *w0, double h, double *w, double *dw0)
@@ -96,18 +111,20 @@ void fluid_advance(const struct model *m, const double *w0, double h, double *w,
     int n = m->su.n;
     double k1[SC_MAX_FLOWS], k2[SC_MAX_FLOWS], k3[SC_MAX_FLOWS], k4[SC_MAX_FLOWS],
         y[SC_MAX_FLOWS] = {0};
-    fluid_rhs(m, w0, k1);
+    /* Windows only grow within a step, so the backlog at w0 bounds every stage's from below:
+     * Newton starts there (fewer iterations, same monotone climb, still a function of w0). */
+    double b0 = rhs_from(m, w0, k1, 0);
     for (int i = 0; i < n && dw0; i++)
         dw0[i] = k1[i];
     for (int i = 0; i < n; i++)
         y[i] = w0[i] + 0.5 * h * k1[i];
-    fluid_rhs(m, y, k2);
+    rhs_from(m, y, k2, b0);
     for (int i = 0; i < n; i++)
         y[i] = w0[i] + 0.5 * h * k2[i];
-    fluid_rhs(m, y, k3);
+    rhs_from(m, y, k3, b0);
     for (int i = 0; i < n; i++)
         y[i] = w0[i] + h * k3[i];
-    fluid_rhs(m, y, k4);
+    rhs_from(m, y, k4, b0);
     for (int i = 0; i < n; i++)
         w[i] = w0[i] + h / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
 }
