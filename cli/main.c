@@ -17,6 +17,10 @@ static const struct command commands[] = {
     {"export-ns2", cmd_export_ns2, "write an ns-2.35 script equivalent to a scenario"},
     {"import-ns2", cmd_import_ns2, "make a run directory from an ns-2 trace"},
     {"compare", cmd_compare, "compare two run directories side by side"},
+    {"butterfly", cmd_butterfly, "the butterfly effect: a perturbed twin of a running simulation"},
+    {"lyapunov", cmd_lyapunov, "Lyapunov exponent of the loss map, next to K1"},
+    {"basin", cmd_basin, "cellular chaos: which perturbations converge back (Fig. 8)"},
+    {"orbit", cmd_orbit, "exact periodic orbits: transient, period, GOY cell count"},
     {"model", cmd_model, "run a scenario in the fluid+phase model (docs/model.md)"},
 };
 

@@ -32,7 +32,9 @@ static int replaceable(const char *dir)
         return -1;
     }
     char path[4200];
-    static const char *const marks[] = {"summary.json", "analysis.json", NULL};
+    static const char *const marks[] = {"summary.json",  "analysis.json", "butterfly.json",
+                                        "basin.json",    "lyapunov.json", "orbit.json",
+                                        NULL};
     for (const char *const *m = marks; *m; m++) {
         snprintf(path, sizeof path, "%s/%s", dir, *m);
         if (access(path, F_OK) == 0)

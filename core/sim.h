@@ -34,7 +34,8 @@ struct sim_hooks {
 
 struct sim {
     const struct scenario *sc; /* not owned; immutable while running */
-    tc_time now;
+    tc_time now;               /* ns; the exact time is now + now_sub / sched.div ns */
+    int32_t now_sub;
     double now_clk;            /* now as ns-2's double clock holds it */
     tc_time cur_stamp;         /* key of the event being processed, for equal-time order */
     uint64_t cur_seq;
@@ -50,8 +51,18 @@ struct sim {
     int64_t uid;               /* ns-2 packet uid counter */
     uint64_t events;
     int stopped;
+    /* 1: every ns-2 clock value is the exact image of its integer time (no double-clock
+     * rounding drift; equal times tie-break by stamp and seq only). For exact recurrence
+     * (tcpchaos orbit --clock integer); 0, ns-2.35's clock, is the default. */
+    int int_clock;
     struct sim_hooks hooks;
 };
+
+/* An exact instant in ticks (ns * sched.div) as a double clock value (int_clock mode). */
+static inline double sim_ticks_clk(const struct sim *s, int64_t ticks)
+{
+    return (double)ticks / (double)s->sched.div / 1e9;
+}
 
 int sim_init(struct sim *s, const struct scenario *sc);
 void sim_free(struct sim *s);
