@@ -10,6 +10,7 @@ enum { EXIT_OK = 0, EXIT_FAIL = 1, EXIT_BADINPUT = 2 };
 
 int cmd_run(int argc, char **argv);
 int cmd_analyze(int argc, char **argv);
+int cmd_model(int argc, char **argv);
 int cmd_export_ns2(int argc, char **argv);
 int cmd_import_ns2(int argc, char **argv);
 int cmd_compare(int argc, char **argv);

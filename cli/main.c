@@ -21,6 +21,7 @@ static const struct command commands[] = {
     {"lyapunov", cmd_lyapunov, "Lyapunov exponent of the loss map, next to K1"},
     {"basin", cmd_basin, "cellular chaos: which perturbations converge back (Fig. 8)"},
     {"orbit", cmd_orbit, "exact periodic orbits: transient, period, GOY cell count"},
+    {"model", cmd_model, "run a scenario in the fluid+phase model (docs/model.md)"},
 };
 
 static void usage(FILE *fp)
