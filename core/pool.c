@@ -16,8 +16,7 @@ int pool_init(struct pool *p, int32_t cap)
 {
     memset(p, 0, sizeof *p);
     p->pk = calloc((size_t)cap, sizeof *p->pk);
-    if (!p->pk)
-        return -1;
+    if (!p->pk) return -1;
     p->cap = cap;
     p->free = -1;
     thread_free(p, 0);
@@ -34,8 +33,7 @@ int pool_clone(struct pool *d, const struct pool *s)
 {
     *d = *s;
     d->pk = malloc(sizeof *d->pk * (size_t)s->cap);
-    if (!d->pk)
-        return -1;
+    if (!d->pk) return -1;
     memcpy(d->pk, s->pk, sizeof *d->pk * (size_t)s->cap);
     return 0;
 }
@@ -45,8 +43,7 @@ int32_t pool_get(struct pool *p)
     if (p->free < 0) {
         int32_t old = p->cap;
         struct packet *pk = realloc(p->pk, sizeof *pk * (size_t)old * 2);
-        if (!pk)
-            return -1;
+        if (!pk) return -1;
         memset(pk + old, 0, sizeof *pk * (size_t)old);
         p->pk = pk;
         p->cap = old * 2;

@@ -18,15 +18,15 @@ enum pkt_type { PKT_DATA = 0, PKT_ACK = 1 };
 enum { PKT_F_CONG_ACTION = 1 }; /* ns-2 cong_action_: first new packet after a window cut */
 
 struct packet {
-    int32_t seqno;  /* data: sequence number; ack: cumulative ack */
-    int32_t size;   /* bytes on the wire */
-    int16_t flow;   /* flow index (0-based) */
-    int8_t type;    /* enum pkt_type */
-    int8_t flags;   /* PKT_F_*: ns-2 hdr_flags we model */
+    int32_t seqno;    /* data: sequence number; ack: cumulative ack */
+    int32_t size;     /* bytes on the wire */
+    int16_t flow;     /* flow index (0-based) */
+    int8_t type;      /* enum pkt_type */
+    int8_t flags;     /* PKT_F_*: ns-2 hdr_flags we model */
     int16_t src, dst; /* node indices */
-    tc_time ts;     /* sender's timestamp (ns-2 tcph->ts()) */
-    int64_t uid;    /* ns-2 style unique id, for traces */
-    int32_t next;   /* free-list link */
+    tc_time ts;       /* sender's timestamp (ns-2 tcph->ts()) */
+    int64_t uid;      /* ns-2 style unique id, for traces */
+    int32_t next;     /* free-list link */
 };
 
 struct pool {

@@ -44,12 +44,10 @@ int sched_event(struct sched *s, int kind, int owner)
     if (s->nev == s->cap) {
         int cap = s->cap * 2;
         struct event *ev = realloc(s->ev, sizeof *ev * cap);
-        if (!ev)
-            return -1;
+        if (!ev) return -1;
         s->ev = ev;
         struct hnode *h = realloc(s->heap, sizeof *h * cap);
-        if (!h)
-            return -1;
+        if (!h) return -1;
         s->heap = h;
         s->cap = cap;
     }
@@ -69,10 +67,8 @@ static inline int tie(const struct sched *s, const struct hnode *a, const struct
 static inline int tie(const struct sched *s, const struct hnode *a, const struct hnode *b)
 {
     const struct event *x = &s->ev[a->id], *y = &s->ev[b->id];
-    if (sched_before(x, y))
-        return 1;
-    if (sched_before(y, x))
-        return 0;
+    if (sched_before(x, y)) return 1;
+    if (sched_before(y, x)) return 0;
     /* Equal keys: the lower id, i.e. the event created first (no two events share a seq, so
      * this only makes the order total). */
     return a->id < b->id;
@@ -89,8 +85,7 @@ static void sift_up(struct sched *s, int slot)
     struct hnode h = s->heap[slot];
     while (slot > 0) {
         int parent = (slot - 1) / 2;
-        if (!less(&h, &s->heap[parent]))
-            break;
+        if (!less(&h, &s->heap[parent])) break;
         place(s, slot, &s->heap[parent]);
         slot = parent;
     }
@@ -102,12 +97,9 @@ static void sift_down(struct sched *s, int slot)
     struct hnode h = s->heap[slot];
     for (;;) {
         int c = 2 * slot + 1;
-        if (c >= s->n)
-            break;
-        if (c + 1 < s->n && less(&s->heap[c + 1], &s->heap[c]))
-            c++;
-        if (!less(&s->heap[c], &h))
-            break;
+        if (c >= s->n) break;
+        if (c + 1 < s->n && less(&s->heap[c + 1], &s->heap[c])) c++;
+        if (!less(&s->heap[c], &h)) break;
         place(s, slot, &s->heap[c]);
         slot = c;
     }
@@ -118,8 +110,7 @@ void sched_set_sub(struct sched *s, int id, tc_time time, int32_t sub, double cl
                    uint64_t seq)
 {
     struct event *e = &s->ev[id];
-    if (id == s->firing)
-        s->firing = -1; /* re-armed while being dispatched: keep it */
+    if (id == s->firing) s->firing = -1; /* re-armed while being dispatched: keep it */
     e->time = time;
     e->sub = sub;
     e->clk = clk;
@@ -144,8 +135,7 @@ static void remove_slot(struct sched *s, int slot)
 {
     int64_t id = s->heap[slot].id;
     s->ev[id].pos = -1;
-    if (--s->n == slot)
-        return;
+    if (--s->n == slot) return;
     struct hnode moved = s->heap[s->n];
     place(s, slot, &moved);
     sift_up(s, slot);
@@ -154,16 +144,13 @@ static void remove_slot(struct sched *s, int slot)
 
 void sched_cancel(struct sched *s, int id)
 {
-    if (id == s->firing)
-        s->firing = -1;
-    if (s->ev[id].pos >= 0)
-        remove_slot(s, s->ev[id].pos);
+    if (id == s->firing) s->firing = -1;
+    if (s->ev[id].pos >= 0) remove_slot(s, s->ev[id].pos);
 }
 
 int sched_pop(struct sched *s)
 {
-    if (s->n == 0)
-        return -1;
+    if (s->n == 0) return -1;
     int id = (int)s->heap[0].id;
     remove_slot(s, 0);
     return id;
@@ -171,15 +158,13 @@ int sched_pop(struct sched *s)
 
 int sched_next(struct sched *s)
 {
-    if (s->n == 0)
-        return -1;
+    if (s->n == 0) return -1;
     s->firing = (int)s->heap[0].id;
     return s->firing;
 }
 
 void sched_done(struct sched *s)
 {
-    if (s->firing >= 0 && s->ev[s->firing].pos >= 0)
-        remove_slot(s, s->ev[s->firing].pos);
+    if (s->firing >= 0 && s->ev[s->firing].pos >= 0) remove_slot(s, s->ev[s->firing].pos);
     s->firing = -1;
 }

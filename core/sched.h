@@ -11,10 +11,11 @@
  * scheduled and `seq` a global counter, so equal-time events run in the order they were
  * scheduled, as in ns-2. Ids are indices, so a scheduler can be copied with memcpy.
  *
- * Key = (time, sub, clk, stamp, seq): (time, sub) is the exact time (struct sched's div). `clk` is the event time computed in double precision exactly
- * as ns-2.35 computes it (clock_ + delay, one addition per hop). It only matters when two
- * integer times are equal: ns-2 then orders the events by the ulp-level rounding of its
- * doubles, and so do we, deliberately (docs/ns2-compatibility.md). */
+ * Key = (time, sub, clk, stamp, seq): (time, sub) is the exact time (struct sched's div). `clk` is
+ * the event time computed in double precision exactly as ns-2.35 computes it (clock_ + delay, one
+ * addition per hop). It only matters when two integer times are equal: ns-2 then orders the events
+ * by the ulp-level rounding of its doubles, and so do we, deliberately (docs/ns2-compatibility.md).
+ */
 #ifndef TC_SCHED_H
 #define TC_SCHED_H
 
@@ -43,7 +44,7 @@ struct hnode {
 struct sched {
     struct event *ev;
     struct hnode *heap;
-    int64_t div;  /* sub-ns ticks per ns (1 unless packet times are not whole ns) */
+    int64_t div; /* sub-ns ticks per ns (1 unless packet times are not whole ns) */
     int nev, cap, n;
     uint64_t seq; /* next scheduling sequence number */
     int firing;   /* event being dispatched by sched_next/sched_done, else -1 */
@@ -73,13 +74,19 @@ int sched_pop(struct sched *s); /* id of the earliest event, removed; -1 if empt
  * moves it in place with one sift; sched_done removes it if it was not re-armed. */
 int sched_next(struct sched *s);
 void sched_done(struct sched *s);
-static inline int sched_pending(const struct sched *s, int id) { return s->ev[id].pos >= 0; }
+static inline int sched_pending(const struct sched *s, int id)
+{
+    return s->ev[id].pos >= 0;
+}
 /* Pending and not the event being dispatched (which sched_done will remove unless re-armed). */
 static inline int sched_armed(const struct sched *s, int id)
 {
     return s->ev[id].pos >= 0 && id != s->firing;
 }
-static inline int sched_empty(const struct sched *s) { return s->n == 0; }
+static inline int sched_empty(const struct sched *s)
+{
+    return s->n == 0;
+}
 static inline const struct event *sched_top(const struct sched *s)
 {
     return s->n ? &s->ev[s->heap[0].id] : 0;
@@ -87,14 +94,10 @@ static inline const struct event *sched_top(const struct sched *s)
 /* a < b in event order */
 static inline int sched_before(const struct event *a, const struct event *b)
 {
-    if (a->time != b->time)
-        return a->time < b->time;
-    if (a->sub != b->sub)
-        return a->sub < b->sub;
-    if (a->clk != b->clk)
-        return a->clk < b->clk;
-    if (a->stamp != b->stamp)
-        return a->stamp < b->stamp;
+    if (a->time != b->time) return a->time < b->time;
+    if (a->sub != b->sub) return a->sub < b->sub;
+    if (a->clk != b->clk) return a->clk < b->clk;
+    if (a->stamp != b->stamp) return a->stamp < b->stamp;
     return a->seq < b->seq;
 }
 

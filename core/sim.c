@@ -19,7 +19,10 @@ int32_t sim_new_packet(struct sim *s)
     return i;
 }
 
-void sim_send(struct sim *s, int node, int32_t pkt) { sim_node_recv(s, node, pkt); }
+void sim_send(struct sim *s, int node, int32_t pkt)
+{
+    sim_node_recv(s, node, pkt);
+}
 
 void sim_node_recv(struct sim *s, int n, int32_t pkt)
 {
@@ -49,7 +52,8 @@ static int64_t gcd64(int64_t a, int64_t b)
  * b bytes takes 8e9*b/rate ns, so rate/gcd(rate, 8e9) ticks per ns suffice for every b. 1 for
  * the usual rates (1, 10, 100 Mb/s...). Time then stays exact: no rounding ever accumulates.
  * If the scenario's rates need more than 2^20 ticks per ns, or the run would not fit in int64
- * ticks, fall back to 1 (serialisation times rounded to the nearest ns; docs/ns2-compatibility.md). */
+ * ticks, fall back to 1 (serialisation times rounded to the nearest ns; docs/ns2-compatibility.md).
+ */
 static int64_t ticks_per_ns(const struct scenario *sc)
 {
     int64_t div = 1;
@@ -58,11 +62,9 @@ static int64_t ticks_per_ns(const struct scenario *sc)
             int64_t r = sc->links[l].rate_bps[d];
             int64_t need = r / gcd64(r, 8000000000LL);
             div = div / gcd64(div, need) * need;
-            if (div > (1 << 20))
-                return 1;
+            if (div > (1 << 20)) return 1;
         }
-    if ((double)div * (double)sc->duration > 4e18)
-        return 1;
+    if ((double)div * (double)sc->duration > 4e18) return 1;
     return div;
 }
 
@@ -79,8 +81,7 @@ int sim_init(struct sim *s, const struct scenario *sc)
     s->pend = calloc((size_t)s->ndirs + 1, sizeof *s->pend);
     s->tcp = calloc((size_t)s->nflows, sizeof *s->tcp);
     s->sink = calloc((size_t)s->nflows, sizeof *s->sink);
-    if (!s->dirs || !s->tcp || !s->sink || !s->pend)
-        goto oom;
+    if (!s->dirs || !s->tcp || !s->sink || !s->pend) goto oom;
     for (int l = 0; l < sc->nlinks; l++) {
         const struct sc_link *lk = &sc->links[l];
         for (int dir = 0; dir < 2; dir++) {
@@ -95,15 +96,13 @@ int sim_init(struct sim *s, const struct scenario *sc)
     double ticks[SC_MAX_FLOWS], drawn[SC_MAX_FLOWS];
     for (int f = 0; f < sc->nflows; f++)
         ticks[f] = sc->flows[f].tcp.tcpTick_;
-    if (rng_ns2_boot_times_seeded((uint32_t)sc->seed, sc->nflows, ticks, drawn) != 0)
-        goto oom;
+    if (rng_ns2_boot_times_seeded((uint32_t)sc->seed, sc->nflows, ticks, drawn) != 0) goto oom;
     for (int f = 0; f < sc->nflows; f++) {
         const struct sc_flow *fl = &sc->flows[f];
         double boot = fl->tcp.boot_time_ >= 0 ? fl->tcp.boot_time_ : drawn[f];
         struct tcp *t = &s->tcp[f];
         tcp_init(t, f, fl->src, fl->dst, &fl->tcp, boot);
-        if (sink_init(&s->sink[f], f, fl->dst, fl->src, fl->sink_packetSize_))
-            goto oom;
+        if (sink_init(&s->sink[f], f, fl->dst, fl->src, fl->sink_packetSize_)) goto oom;
         t->ev_rtx = sched_event(&s->sched, EV_RTX, f);
         t->ev_start = sched_event(&s->sched, EV_START, f);
         t->ev_stop = sched_event(&s->sched, EV_STOP, f);
@@ -115,13 +114,13 @@ int sim_init(struct sim *s, const struct scenario *sc)
     for (int f = 0; f < sc->nflows; f++) {
         sched_at(&s->sched, s->tcp[f].ev_start, sc->flows[f].start, tc_to_s(sc->flows[f].start), 0);
         if (sc->flows[f].stop >= 0)
-            sched_at(&s->sched, s->tcp[f].ev_stop, sc->flows[f].stop, tc_to_s(sc->flows[f].stop), 0);
+            sched_at(&s->sched, s->tcp[f].ev_stop, sc->flows[f].stop, tc_to_s(sc->flows[f].stop),
+                     0);
     }
     s->ev_end = sched_event(&s->sched, EV_END, 0);
     s->ev_sample = sched_event(&s->sched, EV_SAMPLE, 0);
     sched_at(&s->sched, s->ev_end, sc->duration, tc_to_s(sc->duration), 0);
-    if (s->ev_end < 0 || s->ev_sample < 0)
-        goto oom;
+    if (s->ev_end < 0 || s->ev_sample < 0) goto oom;
     return 0;
 oom:
     sim_free(s);
@@ -185,16 +184,26 @@ void sim_sample_every(struct sim *s, tc_time dt)
 static void dispatch(struct sim *s, const struct event *e)
 {
     switch (e->kind) {
-    case EV_DELIVER: link_deliver(s, e->owner); break;
-    case EV_RTX: tcp_rtx_fired(s, &s->tcp[e->owner]); break;
-    case EV_START: tcp_start(s, &s->tcp[e->owner]); break;
-    case EV_STOP: tcp_stop(s, &s->tcp[e->owner]); break;
-    case EV_SAMPLE:
-        if (s->hooks.sample)
-            s->hooks.sample(s->hooks.ctx, s);
-        sched_at(&s->sched, s->ev_sample, s->now + s->sample_dt, tc_to_s(s->now + s->sample_dt), s->now);
+    case EV_DELIVER:
+        link_deliver(s, e->owner);
         break;
-    case EV_END: s->stopped = 1; break;
+    case EV_RTX:
+        tcp_rtx_fired(s, &s->tcp[e->owner]);
+        break;
+    case EV_START:
+        tcp_start(s, &s->tcp[e->owner]);
+        break;
+    case EV_STOP:
+        tcp_stop(s, &s->tcp[e->owner]);
+        break;
+    case EV_SAMPLE:
+        if (s->hooks.sample) s->hooks.sample(s->hooks.ctx, s);
+        sched_at(&s->sched, s->ev_sample, s->now + s->sample_dt, tc_to_s(s->now + s->sample_dt),
+                 s->now);
+        break;
+    case EV_END:
+        s->stopped = 1;
+        break;
     }
 }
 
@@ -203,23 +212,17 @@ static void dispatch(struct sim *s, const struct event *e)
 static int free_before_event(const struct sim *s, const struct akey *a, const struct event *b)
 {
     int64_t bt = b->time * s->sched.div + b->sub;
-    if (a->ticks != bt)
-        return a->ticks < bt;
-    if (a->clk != b->clk)
-        return a->clk < b->clk;
-    if (a->stamp != b->stamp)
-        return a->stamp < b->stamp;
+    if (a->ticks != bt) return a->ticks < bt;
+    if (a->clk != b->clk) return a->clk < b->clk;
+    if (a->stamp != b->stamp) return a->stamp < b->stamp;
     return a->seq < b->seq;
 }
 
 static int free_less(const struct akey *a, const struct akey *b)
 {
-    if (a->ticks != b->ticks)
-        return a->ticks < b->ticks;
-    if (a->clk != b->clk)
-        return a->clk < b->clk;
-    if (a->stamp != b->stamp)
-        return a->stamp < b->stamp;
+    if (a->ticks != b->ticks) return a->ticks < b->ticks;
+    if (a->clk != b->clk) return a->clk < b->clk;
+    if (a->stamp != b->stamp) return a->stamp < b->stamp;
     return a->seq < b->seq;
 }
 
@@ -236,8 +239,7 @@ static int next_free(const struct sim *s, const struct event *next, tc_time unti
             *k = c;
         }
     }
-    if (best < 0)
-        return -1;
+    if (best < 0) return -1;
     if (next ? !free_before_event(s, k, next) : k->ticks > (until + 1) * s->sched.div - 1)
         return -1;
     return best;
@@ -247,8 +249,7 @@ int sim_run(struct sim *s, tc_time until)
 {
     while (!s->stopped) {
         const struct event *top = sched_top(&s->sched);
-        if (top && top->time > until)
-            top = NULL;
+        if (top && top->time > until) top = NULL;
         struct akey k;
         int d = next_free(s, top, until, &k);
         if (d >= 0) { /* ns-2's intr_ of direction d, in its place among the events */
@@ -261,8 +262,7 @@ int sim_run(struct sim *s, tc_time until)
             link_free_line(s, d);
             continue;
         }
-        if (!top)
-            break;
+        if (!top) break;
         int id = sched_next(&s->sched);
         struct event e = s->sched.ev[id]; /* a copy: the handler may re-arm it */
         s->now = e.time;

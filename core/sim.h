@@ -36,20 +36,20 @@ struct sim {
     const struct scenario *sc; /* not owned; immutable while running */
     tc_time now;               /* ns; the exact time is now + now_sub / sched.div ns */
     int32_t now_sub;
-    double now_clk;            /* now as ns-2's double clock holds it */
-    tc_time cur_stamp;         /* key of the event being processed, for equal-time order */
+    double now_clk;    /* now as ns-2's double clock holds it */
+    tc_time cur_stamp; /* key of the event being processed, for equal-time order */
     uint64_t cur_seq;
     struct sched sched;
     struct pool pool;
     struct route route;
     int ndirs, nflows;
-    struct linkdir *dirs;      /* 2 * nlinks: direction 2l is link l's from->to */
-    struct tcp *tcp;           /* one sender per flow */
-    struct sink *sink;         /* one sink per flow */
+    struct linkdir *dirs; /* 2 * nlinks: direction 2l is link l's from->to */
+    struct tcp *tcp;      /* one sender per flow */
+    struct sink *sink;    /* one sink per flow */
     int ev_end, ev_sample;
-    int *pend, npend;          /* directions with a pending line-free instant (net/link.h) */
+    int *pend, npend; /* directions with a pending line-free instant (net/link.h) */
     tc_time sample_dt;
-    int64_t uid;               /* ns-2 packet uid counter */
+    int64_t uid; /* ns-2 packet uid counter */
     uint64_t events;
     int stopped;
     /* 1: every ns-2 clock value is the exact image of its integer time (no double-clock

@@ -25,16 +25,17 @@ int summary_from_sim(struct run_stats *st, const struct sim *s, double wall)
         fs->fast_retransmits = t->nfastrx;
         fs->drops = t->drops;
         double active = t->started ? t_end - tc_to_s(t->active_since) : 0;
-        double area = (t->cwnd_area + (t->started ? t->cwnd * (double)(s->now - t->cwnd_since) : 0)) / 1e9;
+        double area =
+            (t->cwnd_area + (t->started ? t->cwnd * (double)(s->now - t->cwnd_since) : 0)) / 1e9;
         fs->mean_cwnd = active > 0 ? area / active : 0;
         /* in-order data packets at the sink, minus the SYN, times the payload */
         int64_t data = (int64_t)k->next - (t->p.syn_ ? 1 : 0);
-        fs->throughput_bps = active > 0 && data > 0 ? 8.0 * (double)data * t->p.packetSize_ / active : 0;
+        fs->throughput_bps =
+            active > 0 && data > 0 ? 8.0 * (double)data * t->p.packetSize_ / active : 0;
     }
     st->nqueues = s->ndirs;
     st->queues = calloc((size_t)s->ndirs, sizeof *st->queues);
-    if (!st->queues)
-        return -1;
+    if (!st->queues) return -1;
     for (int d = 0; d < s->ndirs; d++) {
         const struct linkdir *l = &s->dirs[d];
         struct queue_stats *q = &st->queues[d];
@@ -71,8 +72,7 @@ static int winner(const struct run_stats *st)
 {
     int w = 0;
     for (int f = 1; f < st->nflows; f++)
-        if (st->flows[f].throughput_bps > st->flows[w].throughput_bps)
-            w = f;
+        if (st->flows[f].throughput_bps > st->flows[w].throughput_bps) w = f;
     return w;
 }
 
@@ -99,9 +99,9 @@ int summary_write(const char *path, const struct scenario *sc, const struct run_
         snprintf(link, sizeof link, "%s-%s", sc->nodes[b.dir ? l->b : l->a].name,
                  sc->nodes[b.dir ? l->a : l->b].name);
         json_object_set_new(root, "loss_surface",
-                            json_pack("{s:s, s:f, s:i, s:i, s:f, s:o, s:f}", "link", link,
-                                      "C0_bps", b.C0_bps, "B", b.B, "P_bytes", b.P_bytes, "T0_s",
-                                      b.T0_s, "Ti_s", ti, "Q", b.Q));
+                            json_pack("{s:s, s:f, s:i, s:i, s:f, s:o, s:f}", "link", link, "C0_bps",
+                                      b.C0_bps, "B", b.B, "P_bytes", b.P_bytes, "T0_s", b.T0_s,
+                                      "Ti_s", ti, "Q", b.Q));
     } else {
         json_object_set_new(root, "loss_surface", json_null());
     }
@@ -129,12 +129,11 @@ int summary_write(const char *path, const struct scenario *sc, const struct run_
     json_t *queues = json_array();
     for (int q = 0; q < st->nqueues; q++) {
         const struct queue_stats *qs = &st->queues[q];
-        json_array_append_new(queues,
-                              json_pack("{s:s, s:i, s:I, s:I, s:I, s:i}", "link", qs->link,
-                                        "limit", qs->limit, "arrivals", (json_int_t)qs->arrivals,
-                                        "drops", (json_int_t)qs->drops, "data_drops",
-                                        (json_int_t)qs->data_drops, "max_occupancy",
-                                        qs->max_occupancy));
+        json_array_append_new(
+            queues, json_pack("{s:s, s:i, s:I, s:I, s:I, s:i}", "link", qs->link, "limit",
+                              qs->limit, "arrivals", (json_int_t)qs->arrivals, "drops",
+                              (json_int_t)qs->drops, "data_drops", (json_int_t)qs->data_drops,
+                              "max_occupancy", qs->max_occupancy));
     }
     json_object_set_new(root, "queues", queues);
     json_object_set_new(root, "losses", json_integer((json_int_t)st->losses));
@@ -142,12 +141,12 @@ int summary_write(const char *path, const struct scenario *sc, const struct run_
     json_object_set_new(root, "sim_seconds", json_real(st->sim_seconds));
     json_object_set_new(root, "complete", json_boolean(st->complete));
     /* wall-clock figures: the only fields that differ between two identical runs */
-    json_object_set_new(root, "timing",
-                        json_pack("{s:f, s:f}", "wall_seconds", st->wall_seconds,
-                                  "events_per_second",
-                                  st->wall_seconds > 0 ? (double)st->events / st->wall_seconds
-                                                       : 0.0));
-    int rc = json_dump_file(root, path, JSON_INDENT(2) | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(17));
+    json_object_set_new(
+        root, "timing",
+        json_pack("{s:f, s:f}", "wall_seconds", st->wall_seconds, "events_per_second",
+                  st->wall_seconds > 0 ? (double)st->events / st->wall_seconds : 0.0));
+    int rc =
+        json_dump_file(root, path, JSON_INDENT(2) | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(17));
     json_decref(root);
     return rc;
 }

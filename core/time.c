@@ -6,7 +6,10 @@
 #include <string.h>
 #include <strings.h>
 
-tc_time tc_from_s(double s) { return (tc_time)llround(s * 1e9); }
+tc_time tc_from_s(double s)
+{
+    return (tc_time)llround(s * 1e9);
+}
 
 /* Number followed by an optional unit; returns -1 on trailing garbage or no digits. */
 static int split_number(const char *s, double *v, const char **unit)
@@ -15,8 +18,7 @@ static int split_number(const char *s, double *v, const char **unit)
     while (*s == ' ')
         s++;
     *v = strtod(s, &end);
-    if (end == s || !isfinite(*v))
-        return -1;
+    if (end == s || !isfinite(*v)) return -1;
     while (*end == ' ')
         end++;
     *unit = end;
@@ -27,8 +29,7 @@ int tc_parse_time(const char *s, tc_time *out)
 {
     double v;
     const char *u;
-    if (split_number(s, &v, &u) != 0 || v < 0)
-        return -1;
+    if (split_number(s, &v, &u) != 0 || v < 0) return -1;
     double scale;
     if (*u == '\0' || !strcmp(u, "s"))
         scale = 1e9;
@@ -41,8 +42,7 @@ int tc_parse_time(const char *s, tc_time *out)
     else
         return -1;
     double ns = v * scale;
-    if (ns > 9.2e18)
-        return -1;
+    if (ns > 9.2e18) return -1;
     *out = (tc_time)llround(ns);
     return 0;
 }
@@ -51,15 +51,27 @@ int tc_parse_rate(const char *s, int64_t *bps)
 {
     double v;
     const char *u;
-    if (split_number(s, &v, &u) != 0 || v <= 0)
-        return -1;
+    if (split_number(s, &v, &u) != 0 || v <= 0) return -1;
     double scale = 1;
     /* ns-2's bw_parse: k/K = 1e3, m/M = 1e6, g/G = 1e9; then 'b', "bps" or nothing. */
     switch (*u) {
-    case 'k': case 'K': scale = 1e3; u++; break;
-    case 'm': case 'M': scale = 1e6; u++; break;
-    case 'g': case 'G': scale = 1e9; u++; break;
-    default: break;
+    case 'k':
+    case 'K':
+        scale = 1e3;
+        u++;
+        break;
+    case 'm':
+    case 'M':
+        scale = 1e6;
+        u++;
+        break;
+    case 'g':
+    case 'G':
+        scale = 1e9;
+        u++;
+        break;
+    default:
+        break;
     }
     /* ns-2's bw_parse: an upper-case B means bytes ("1MB" = 8 Mb/s); b, bps or nothing bits */
     if (!strcmp(u, "B") || !strcmp(u, "Bps"))
@@ -67,8 +79,7 @@ int tc_parse_rate(const char *s, int64_t *bps)
     else if (*u && strcmp(u, "b") && strcmp(u, "bps"))
         return -1;
     double r = v * scale;
-    if (r < 1 || r > 9.2e18)
-        return -1;
+    if (r < 1 || r > 9.2e18) return -1;
     *bps = (int64_t)llround(r);
     return 0;
 }

@@ -14,7 +14,10 @@ typedef int64_t tc_time;
 #define TC_S ((tc_time)1000000000)
 #define TC_NEVER INT64_MAX
 
-static inline double tc_to_s(tc_time t) { return (double)t / 1e9; }
+static inline double tc_to_s(tc_time t)
+{
+    return (double)t / 1e9;
+}
 /* Nearest ns to a seconds value (used for user input, never in the event path). */
 tc_time tc_from_s(double s);
 /* "200ms", "1.5s", "10us", "0.2" (seconds). 0 on success, -1 on a malformed string. */

@@ -17,8 +17,7 @@ void trace_headers(struct tracer *tr)
     for (int f = 0; f < tr->sc->nflows; f++)
         fprintf(tr->losses, ",w%d", f + 1);
     fputc('\n', tr->losses);
-    if (tr->cwnd && !tr->cwnd_grid)
-        fputs("time,flow,cwnd,ssthresh\n", tr->cwnd);
+    if (tr->cwnd && !tr->cwnd_grid) fputs("time,flow,cwnd,ssthresh\n", tr->cwnd);
     if (tr->cwnd && tr->cwnd_grid) {
         fputs("time", tr->cwnd);
         for (int f = 0; f < tr->sc->nflows; f++)
@@ -35,8 +34,7 @@ void trace_loss(struct tracer *tr, tc_time t, int flow, long seqno, const char *
     fprintf(fp, ",%d,%ld,%s,%s", flow + 1, seqno, node, link);
     for (int f = 0; f < tr->sc->nflows; f++)
         fprintf(fp, ",%.17g", w[f]);
-    if (fputc('\n', fp) == EOF)
-        tr->failed = 1;
+    if (fputc('\n', fp) == EOF) tr->failed = 1;
     tr->nlosses++;
 }
 
@@ -63,8 +61,7 @@ static void windows(const struct sim *s, double *w)
 static void on_drop(void *ctx, const struct sim *s, int d, const struct packet *p)
 {
     struct tracer *tr = ctx;
-    if (p->type != PKT_DATA)
-        return; /* ACK drops are counted per queue, but are not loss events */
+    if (p->type != PKT_DATA) return; /* ACK drops are counted per queue, but are not loss events */
     double w[SC_MAX_FLOWS];
     windows(s, w);
     const struct linkdir *l = &s->dirs[d];
@@ -88,8 +85,9 @@ static void on_sample(void *ctx, const struct sim *s)
 
 /* ns-2 Trace::format, deliberately the same bytes: "op time from to type size flags fid
  * src.port dst.port seqno uid", the time (ns-2's double clock, which we carry alongside the
- * integer one) rounded to the microsecond (BaseTrace::round) and printed %.15g. Ports are numbered per node in attach order, sender then sink for each flow in
- * turn, as `tcpchaos export-ns2` attaches them; fid is the 1-based flow. */
+ * integer one) rounded to the microsecond (BaseTrace::round) and printed %.15g. Ports are numbered
+ * per node in attach order, sender then sink for each flow in turn, as `tcpchaos export-ns2`
+ * attaches them; fid is the 1-based flow. */
 static void on_queue(void *ctx, const struct sim *s, char what, int d, const struct packet *p)
 {
     struct tracer *tr = ctx;

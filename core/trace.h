@@ -10,13 +10,13 @@
 
 struct tracer {
     const struct scenario *sc;
-    FILE *losses;   /* required */
-    FILE *cwnd;     /* NULL: off */
-    FILE *ns2;      /* NULL: off */
-    int cwnd_grid;  /* cwnd file is a sample grid rather than every change */
+    FILE *losses;  /* required */
+    FILE *cwnd;    /* NULL: off */
+    FILE *ns2;     /* NULL: off */
+    int cwnd_grid; /* cwnd file is a sample grid rather than every change */
     uint64_t nlosses;
     int sport[SC_MAX_FLOWS], dport[SC_MAX_FLOWS]; /* ns-2 agent ports, for the ns-2 trace */
-    int failed;     /* a write failed */
+    int failed;                                   /* a write failed */
 };
 
 void trace_attach(struct tracer *tr, struct sim *s); /* install the hooks */

@@ -16,8 +16,7 @@ static double rtt_prop(const struct scenario *sc, const int *dirs, int k, const 
         int common = 0;
         for (int j = 0; j < ns; j++)
             common |= dirs[i] == skip[j];
-        if (common)
-            continue;
+        if (common) continue;
         const struct sc_link *l = &sc->links[dirs[i] / 2];
         t += tc_to_s(l->delay[0]) + tc_to_s(l->delay[1]);
     }
@@ -52,8 +51,7 @@ int scenario_bottleneck(const struct scenario *sc, struct sc_bottleneck *b, char
                 found |= path[f][j] == path[0][i];
             all = found;
         }
-        if (all)
-            common[nc++] = path[0][i];
+        if (all) common[nc++] = path[0][i];
     }
     if (nc == 0) {
         snprintf(why, (size_t)len, "the flows share no link, so there is no common buffer");

@@ -37,8 +37,7 @@ int link_clone(struct linkdir *d, const struct linkdir *s)
 {
     *d = *s;
     d->ring = malloc(sizeof *d->ring * (s->mask + 1));
-    if (!d->ring)
-        return -1;
+    if (!d->ring) return -1;
     memcpy(d->ring, s->ring, sizeof *d->ring * (s->mask + 1));
     return 0;
 }
@@ -47,8 +46,7 @@ static int grow(struct linkdir *l)
 {
     uint32_t cap = l->mask + 1, ncap = cap * 2;
     struct lentry *r = malloc(sizeof *r * ncap);
-    if (!r)
-        return -1;
+    if (!r) return -1;
     for (uint32_t i = l->head; i != l->tail; i++)
         r[i & (ncap - 1)] = l->ring[i & l->mask];
     free(l->ring);
@@ -83,26 +81,22 @@ static void set_at(struct sim *s, int ev, int64_t ticks, double clk, tc_time sta
  * was scheduled right after the same packet's delivery). */
 static int freed_before(const struct sim *s, double clk, tc_time stamp, uint64_t seq)
 {
-    if (clk != s->now_clk)
-        return clk < s->now_clk;
-    if (stamp != s->cur_stamp)
-        return stamp < s->cur_stamp;
+    if (clk != s->now_clk) return clk < s->now_clk;
+    if (stamp != s->cur_stamp) return stamp < s->cur_stamp;
     return seq < s->cur_seq;
 }
 
 /* Has entry e left the queue (begun serialisation) before the event now being processed? */
 static int dequeued(const struct lentry *e, int64_t now)
 {
-    if (e->start != now)
-        return e->start < now;
+    if (e->start != now) return e->start < now;
     return e->ready; /* queued ones are dequeued by their line-free event */
 }
 
 /* Stamps are whole ns: they only order events of one exact time and one ns-2 clock value. */
 static void arm_delivery(struct sim *s, struct linkdir *l, const struct lentry *e)
 {
-    set_at(s, l->ev, e->end + l->delay * s->sched.div, e->deliver_clk, ns_of(s, e->start),
-           e->seq);
+    set_at(s, l->ev, e->end + l->delay * s->sched.div, e->deliver_clk, ns_of(s, e->start), e->seq);
 }
 
 /* Entry i waits for the line to free at the end of entry i-1's serialisation. */
@@ -131,8 +125,7 @@ int link_accept(struct sim *s, int d, int32_t pkt)
     struct linkdir *l = &s->dirs[d];
     struct packet *p = &s->pool.pk[pkt];
     l->arrivals++;
-    if (s->hooks.queue)
-        s->hooks.queue(s->hooks.ctx, s, '+', d, p);
+    if (s->hooks.queue) s->hooks.queue(s->hooks.ctx, s, '+', d, p);
     const int64_t now = now_ticks(s);
     while (l->wait != l->tail && dequeued(entry(l, l->wait), now))
         l->wait++;
@@ -143,10 +136,8 @@ int link_accept(struct sim *s, int d, int32_t pkt)
             l->data_drops++;
             s->tcp[p->flow].drops++;
         }
-        if (s->hooks.queue)
-            s->hooks.queue(s->hooks.ctx, s, 'd', d, p);
-        if (s->hooks.drop)
-            s->hooks.drop(s->hooks.ctx, s, d, p);
+        if (s->hooks.queue) s->hooks.queue(s->hooks.ctx, s, 'd', d, p);
+        if (s->hooks.drop) s->hooks.drop(s->hooks.ctx, s, d, p);
         pool_put(&s->pool, pkt);
         return 0;
     }
@@ -163,9 +154,9 @@ int link_accept(struct sim *s, int d, int32_t pkt)
     if (l->tail != l->head) {
         const struct lentry *last = entry(l, l->tail - 1);
         /* busy, or freeing exactly now but its line-free event comes after this arrival */
-        if (last->end > now || (last->end == now && !freed_before(s, last->end_clk,
-                                                                   ns_of(s, last->start),
-                                                                   last->seq))) {
+        if (last->end > now ||
+            (last->end == now &&
+             !freed_before(s, last->end_clk, ns_of(s, last->start), last->seq))) {
             e.queued = 1;
             e.start = last->end;
             e.start_clk = last->end_clk;
@@ -185,17 +176,13 @@ int link_accept(struct sim *s, int d, int32_t pkt)
                                  : e.start_clk + (l->tx_clk + l->delay_clk);
     e.ready = !e.queued;
     e.seq = e.ready ? s->sched.seq++ : 0;
-    if (e.queued && waiting + 1 > l->max_waiting)
-        l->max_waiting = waiting + 1;
+    if (e.queued && waiting + 1 > l->max_waiting) l->max_waiting = waiting + 1;
     int was_empty = l->tail == l->head;
     *entry(l, l->tail) = e;
     l->tail++;
-    if (was_empty)
-        arm_delivery(s, l, &e);
-    if (e.queued && !l->free_pending)
-        pend_free(s, d, l->tail - 1);
-    if (!e.queued && s->hooks.queue)
-        s->hooks.queue(s->hooks.ctx, s, '-', d, p);
+    if (was_empty) arm_delivery(s, l, &e);
+    if (e.queued && !l->free_pending) pend_free(s, d, l->tail - 1);
+    if (!e.queued && s->hooks.queue) s->hooks.queue(s->hooks.ctx, s, '-', d, p);
     return 1;
 }
 
@@ -206,7 +193,7 @@ void link_free_line(struct sim *s, int d)
     struct lentry *e = entry(l, i);
     e->ready = 1;
     e->seq = s->sched.seq++; /* its delivery is scheduled now, as ns-2 does */
-    if (i == l->head) /* a zero-delay line: the previous packet is already delivered */
+    if (i == l->head)        /* a zero-delay line: the previous packet is already delivered */
         arm_delivery(s, l, e);
     if (i + 1 != l->tail && entry(l, i + 1)->queued) {
         l->next_free = i + 1;
@@ -218,8 +205,7 @@ void link_free_line(struct sim *s, int d)
                 break;
             }
     }
-    if (s->hooks.queue)
-        s->hooks.queue(s->hooks.ctx, s, '-', d, &s->pool.pk[e->pkt]);
+    if (s->hooks.queue) s->hooks.queue(s->hooks.ctx, s, '-', d, &s->pool.pk[e->pkt]);
 }
 
 void link_deliver(struct sim *s, int d)
@@ -230,9 +216,7 @@ void link_deliver(struct sim *s, int d)
     l->departures++;
     if (l->wait - l->head > l->tail - l->head) /* wait fell behind head */
         l->wait = l->head;
-    if (l->head != l->tail && entry(l, l->head)->ready)
-        arm_delivery(s, l, entry(l, l->head));
-    if (s->hooks.queue)
-        s->hooks.queue(s->hooks.ctx, s, 'r', d, &s->pool.pk[pkt]);
+    if (l->head != l->tail && entry(l, l->head)->ready) arm_delivery(s, l, entry(l, l->head));
+    if (s->hooks.queue) s->hooks.queue(s->hooks.ctx, s, 'r', d, &s->pool.pk[pkt]);
     sim_node_recv(s, l->to, pkt);
 }

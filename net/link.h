@@ -29,28 +29,28 @@
 
 struct lentry {
     int32_t pkt;
-    int8_t queued;   /* it waited, and the previous packet's line-free event dequeues it */
-    int8_t ready;    /* dequeued: its delivery is scheduled, with key (end+delay, .., start, seq) */
+    int8_t queued; /* it waited, and the previous packet's line-free event dequeues it */
+    int8_t ready;  /* dequeued: its delivery is scheduled, with key (end+delay, .., start, seq) */
     int64_t start, end; /* exact times in ticks (ns * sched.div); delivery is end + delay */
     double start_clk, end_clk, deliver_clk; /* the same instants in ns-2's double clock */
-    uint64_t seq;    /* scheduling order of its delivery (assigned when it is dequeued) */
+    uint64_t seq; /* scheduling order of its delivery (assigned when it is dequeued) */
 };
 
 struct linkdir {
-    int from, to;      /* node indices */
+    int from, to; /* node indices */
     int64_t rate_bps;
     tc_time delay;
-    int limit;         /* ns-2 Queue limit_ */
-    double tx_clk;     /* ns-2: txt = 8. * size / bandwidth_, cached for tx_size */
-    int64_t tx_ticks;  /* the exact serialisation time of tx_size, in ticks */
+    int limit;        /* ns-2 Queue limit_ */
+    double tx_clk;    /* ns-2: txt = 8. * size / bandwidth_, cached for tx_size */
+    int64_t tx_ticks; /* the exact serialisation time of tx_size, in ticks */
     int tx_size;
-    double delay_clk;  /* ns-2's delay_ */
+    double delay_clk; /* ns-2's delay_ */
     struct lentry *ring;
-    uint32_t mask;     /* capacity - 1 (power of two) */
+    uint32_t mask;             /* capacity - 1 (power of two) */
     uint32_t head, wait, tail; /* free-running indices, see the diagram */
     uint32_t next_free; /* while free_pending: the queued entry the next line-free dequeues */
     int free_pending;
-    int ev;            /* delivery event */
+    int ev; /* delivery event */
     /* statistics */
     uint64_t arrivals, drops, data_drops, departures;
     int max_waiting;
@@ -78,6 +78,9 @@ void link_deliver(struct sim *s, int d);
 void link_free_key(const struct sim *s, int d, struct akey *k);
 /* Run direction d's pending line-free instant (the simulation's now is its time). */
 void link_free_line(struct sim *s, int d);
-static inline int link_waiting(const struct linkdir *l) { return (int)(l->tail - l->wait); }
+static inline int link_waiting(const struct linkdir *l)
+{
+    return (int)(l->tail - l->wait);
+}
 
 #endif

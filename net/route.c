@@ -7,8 +7,14 @@
 
 #include "net/scenario.h"
 
-static int dir_from(const struct sc_link *l, int dir) { return dir ? l->b : l->a; }
-static int dir_to(const struct sc_link *l, int dir) { return dir ? l->a : l->b; }
+static int dir_from(const struct sc_link *l, int dir)
+{
+    return dir ? l->b : l->a;
+}
+static int dir_to(const struct sc_link *l, int dir)
+{
+    return dir ? l->a : l->b;
+}
 
 int route_compute(struct route *rt, const struct scenario *sc)
 {
@@ -34,17 +40,14 @@ int route_compute(struct route *rt, const struct scenario *sc)
         for (;;) {
             int u = -1;
             for (int i = 0; i < n; i++)
-                if (!done[i] && dist[i] < INFINITY && (u < 0 || dist[i] < dist[u]))
-                    u = i;
-            if (u < 0)
-                break;
+                if (!done[i] && dist[i] < INFINITY && (u < 0 || dist[i] < dist[u])) u = i;
+            if (u < 0) break;
             done[u] = 1;
             /* relax every direction ending at u: its start node reaches dst via it */
             for (int l = 0; l < sc->nlinks; l++)
                 for (int d = 0; d < 2; d++) {
                     const struct sc_link *lk = &sc->links[l];
-                    if (dir_to(lk, d) != u)
-                        continue;
+                    if (dir_to(lk, d) != u) continue;
                     int v = dir_from(lk, d);
                     double nd = dist[u] + lk->cost;
                     if (nd < dist[v]) {
@@ -71,8 +74,7 @@ int route_path(const struct route *rt, const struct scenario *sc, int from, int 
     int k = 0;
     for (int at = from; at != to;) {
         int d = route_next(rt, at, to);
-        if (d < 0 || k == max)
-            return -1;
+        if (d < 0 || k == max) return -1;
         dirs[k++] = d;
         at = dir_to(&sc->links[d / 2], d % 2);
     }

@@ -43,6 +43,7 @@ struct tp_desc {
     enum tp_type type;
     size_t off;
 };
+/* clang-format off */
 #define TPI(n) {#n, TP_INT, offsetof(struct tcp_params, n)}
 #define TPD(n) {#n, TP_DBL, offsetof(struct tcp_params, n)}
 #define TPB(n) {#n, TP_BOOL, offsetof(struct tcp_params, n)}
@@ -63,6 +64,7 @@ static const char *const tp_refused[] = {
     "numdupacksFrac_", "windowThresh_", "windowConstant_", "max_connects_", "LimTransmitFix_",
     "bugFix_ack_", "bugFix_ts_", "lessCareful_", "oldCode_", "SetCWRonRetransmit_",
 };
+/* clang-format on */
 
 void tcp_params_ns2_defaults(struct tcp_params *p)
 {
@@ -108,11 +110,20 @@ void tcp_params_ns2_defaults(struct tcp_params *p)
 static int get_number(const config_setting_t *s, double *v)
 {
     switch (config_setting_type(s)) {
-    case CONFIG_TYPE_INT: *v = config_setting_get_int(s); return 0;
-    case CONFIG_TYPE_INT64: *v = (double)config_setting_get_int64(s); return 0;
-    case CONFIG_TYPE_FLOAT: *v = config_setting_get_float(s); return 0;
-    case CONFIG_TYPE_BOOL: *v = config_setting_get_bool(s); return 0;
-    default: return -1;
+    case CONFIG_TYPE_INT:
+        *v = config_setting_get_int(s);
+        return 0;
+    case CONFIG_TYPE_INT64:
+        *v = (double)config_setting_get_int64(s);
+        return 0;
+    case CONFIG_TYPE_FLOAT:
+        *v = config_setting_get_float(s);
+        return 0;
+    case CONFIG_TYPE_BOOL:
+        *v = config_setting_get_bool(s);
+        return 0;
+    default:
+        return -1;
     }
 }
 
@@ -128,13 +139,13 @@ static int apply_tcp_group(struct ctx *c, const config_setting_t *g, const char 
         snprintf(field, sizeof field, "%s.%s", where, name);
         const struct tp_desc *d = NULL;
         for (size_t k = 0; k < sizeof tp_table / sizeof tp_table[0]; k++)
-            if (!strcmp(tp_table[k].name, name))
-                d = &tp_table[k];
+            if (!strcmp(tp_table[k].name, name)) d = &tp_table[k];
         if (!d) {
             for (size_t k = 0; k < sizeof tp_refused / sizeof tp_refused[0]; k++)
                 if (!strcmp(tp_refused[k], name))
-                    return fail(c, s, field, "ns-2 parameter not modelled by tcpchaos "
-                                             "(see docs/scenarios.md)");
+                    return fail(c, s, field,
+                                "ns-2 parameter not modelled by tcpchaos "
+                                "(see docs/scenarios.md)");
             return fail(c, s, field, "unknown TCP parameter (ns-2 names, e.g. packetSize_)");
         }
         double v;
@@ -166,7 +177,8 @@ static int check_tcp(struct ctx *c, const config_setting_t *s, const char *where
     REQ(p->packetSize_ > 0 && p->packetSize_ <= 65535, "packetSize_", "must be in 1..65535 bytes");
     REQ(p->window_ >= 1, "window_", "must be at least 1 packet");
     REQ(p->windowInit_ >= 1, "windowInit_", "must be at least 1 packet");
-    REQ(p->windowInitOption_ == 1 || p->windowInitOption_ == 2, "windowInitOption_", "must be 1 or 2");
+    REQ(p->windowInitOption_ == 1 || p->windowInitOption_ == 2, "windowInitOption_",
+        "must be 1 or 2");
     REQ(p->tcpTick_ > 0 && p->tcpTick_ <= 10, "tcpTick_", "must be in (0, 10] seconds");
     REQ(p->minrto_ >= 0, "minrto_", "must be >= 0");
     REQ(p->maxrto_ > 0, "maxrto_", "must be > 0");
@@ -216,13 +228,11 @@ static int get_str(struct ctx *c, const config_setting_t *g, const char *key, co
     char f[160];
     snprintf(f, sizeof f, "%s.%s", where, key);
     if (!s) {
-        if (required)
-            return fail(c, g, f, "missing");
+        if (required) return fail(c, g, f, "missing");
         *out = NULL;
         return 0;
     }
-    if (config_setting_type(s) != CONFIG_TYPE_STRING)
-        return fail(c, s, f, "must be a string");
+    if (config_setting_type(s) != CONFIG_TYPE_STRING) return fail(c, s, f, "must be a string");
     *out = config_setting_get_string(s);
     return 0;
 }
@@ -234,8 +244,7 @@ static int get_time(struct ctx *c, const config_setting_t *g, const char *key, c
     char f[160];
     snprintf(f, sizeof f, "%s%s%s", where, *where ? "." : "", key);
     if (!s) {
-        if (required)
-            return fail(c, g, f, "missing");
+        if (required) return fail(c, g, f, "missing");
         *out = dflt;
         return 0;
     }
@@ -248,8 +257,7 @@ static int get_time(struct ctx *c, const config_setting_t *g, const char *key, c
     }
     if (get_number(s, &v) != 0 || config_setting_type(s) == CONFIG_TYPE_BOOL)
         return fail(c, s, f, "must be a time (seconds, or a string like \"200ms\")");
-    if (v < 0 || v > 9.2e9)
-        return fail(c, s, f, "must be in [0, 9.2e9] seconds, got %g", v);
+    if (v < 0 || v > 9.2e9) return fail(c, s, f, "must be in [0, 9.2e9] seconds, got %g", v);
     *out = tc_from_s(v);
     return 0;
 }
@@ -293,8 +301,7 @@ static int get_int(struct ctx *c, const config_setting_t *g, const char *key, co
 int scenario_node(const struct scenario *sc, const char *name)
 {
     for (int i = 0; i < sc->nnodes; i++)
-        if (!strcmp(sc->nodes[i].name, name))
-            return i;
+        if (!strcmp(sc->nodes[i].name, name)) return i;
     return -1;
 }
 
@@ -302,8 +309,7 @@ static int node_ref(struct ctx *c, struct scenario *sc, const config_setting_t *
                     const char *name, int create)
 {
     int i = scenario_node(sc, name);
-    if (i >= 0)
-        return i;
+    if (i >= 0) return i;
     if (!create) {
         fail(c, s, f, "unknown node \"%s\" (nodes are the ones named by links)", name);
         return -1;
@@ -323,30 +329,26 @@ static int node_ref(struct ctx *c, struct scenario *sc, const config_setting_t *
 
 static int parse_link(struct ctx *c, struct scenario *sc, const config_setting_t *g, int idx)
 {
-    static const char *const keys[] = {"from", "to", "rate", "delay", "limit", "reverse_limit",
-                                       "reverse_rate", "reverse_delay", "cost", NULL};
+    static const char *const keys[] = {
+        "from",          "to",           "rate",          "delay", "limit",
+        "reverse_limit", "reverse_rate", "reverse_delay", "cost",  NULL};
     char where[64], f[96];
     snprintf(where, sizeof where, "links[%d]", idx);
     if (!config_setting_is_group(g))
         return fail(c, g, where, "must be a group { from = ...; to = ...; ... }");
-    if (allowed_keys(c, g, where, keys) != 0)
-        return -1;
+    if (allowed_keys(c, g, where, keys) != 0) return -1;
     if (sc->nlinks == SC_MAX_LINKS)
         return fail(c, g, where, "too many links (max %d)", SC_MAX_LINKS);
     struct sc_link *l = &sc->links[sc->nlinks];
     memset(l, 0, sizeof *l);
     l->line = config_setting_source_line(g);
     const char *from, *to;
-    if (get_str(c, g, "from", where, 1, &from) || get_str(c, g, "to", where, 1, &to))
-        return -1;
+    if (get_str(c, g, "from", where, 1, &from) || get_str(c, g, "to", where, 1, &to)) return -1;
     snprintf(f, sizeof f, "%s.from", where);
-    if ((l->a = node_ref(c, sc, g, f, from, 1)) < 0)
-        return -1;
+    if ((l->a = node_ref(c, sc, g, f, from, 1)) < 0) return -1;
     snprintf(f, sizeof f, "%s.to", where);
-    if ((l->b = node_ref(c, sc, g, f, to, 1)) < 0)
-        return -1;
-    if (l->a == l->b)
-        return fail(c, g, f, "a link needs two different nodes (\"%s\" twice)", to);
+    if ((l->b = node_ref(c, sc, g, f, to, 1)) < 0) return -1;
+    if (l->a == l->b) return fail(c, g, f, "a link needs two different nodes (\"%s\" twice)", to);
     for (int i = 0; i < sc->nlinks; i++) {
         const struct sc_link *o = &sc->links[i];
         if ((o->a == l->a && o->b == l->b) || (o->a == l->b && o->b == l->a))
@@ -354,15 +356,12 @@ static int parse_link(struct ctx *c, struct scenario *sc, const config_setting_t
     }
     const config_setting_t *s = config_setting_get_member(g, "rate");
     snprintf(f, sizeof f, "%s.rate", where);
-    if (!s)
-        return fail(c, g, f, "missing");
-    if (get_rate(c, s, f, &l->rate_bps[0]))
-        return -1;
+    if (!s) return fail(c, g, f, "missing");
+    if (get_rate(c, s, f, &l->rate_bps[0])) return -1;
     l->rate_bps[1] = l->rate_bps[0];
     if ((s = config_setting_get_member(g, "reverse_rate"))) {
         snprintf(f, sizeof f, "%s.reverse_rate", where);
-        if (get_rate(c, s, f, &l->rate_bps[1]))
-            return -1;
+        if (get_rate(c, s, f, &l->rate_bps[1])) return -1;
     }
     if (get_time(c, g, "delay", where, 1, 0, &l->delay[0]) ||
         get_time(c, g, "reverse_delay", where, 0, l->delay[0], &l->delay[1]))
@@ -387,14 +386,13 @@ static int parse_link(struct ctx *c, struct scenario *sc, const config_setting_t
 static int parse_flow(struct ctx *c, struct scenario *sc, const config_setting_t *g, int idx,
                       const struct tcp_params *base)
 {
-    static const char *const keys[] = {"name", "from", "to", "start", "stop", "tcp",
-                                       "sink_packetSize_", "type", NULL};
+    static const char *const keys[] = {
+        "name", "from", "to", "start", "stop", "tcp", "sink_packetSize_", "type", NULL};
     char where[64], f[96];
     snprintf(where, sizeof where, "flows[%d]", idx);
     if (!config_setting_is_group(g))
         return fail(c, g, where, "must be a group { from = ...; to = ...; ... }");
-    if (allowed_keys(c, g, where, keys) != 0)
-        return -1;
+    if (allowed_keys(c, g, where, keys) != 0) return -1;
     if (sc->nflows == SC_MAX_FLOWS)
         return fail(c, g, where, "too many flows (max %d)", SC_MAX_FLOWS);
     struct sc_flow *fl = &sc->flows[sc->nflows];
@@ -421,13 +419,10 @@ static int parse_flow(struct ctx *c, struct scenario *sc, const config_setting_t
         if (!strcmp(sc->flows[i].name, fl->name))
             return fail(c, g, where, "duplicate flow name \"%s\"", fl->name);
     snprintf(f, sizeof f, "%s.from", where);
-    if ((fl->src = node_ref(c, sc, g, f, from, 0)) < 0)
-        return -1;
+    if ((fl->src = node_ref(c, sc, g, f, from, 0)) < 0) return -1;
     snprintf(f, sizeof f, "%s.to", where);
-    if ((fl->dst = node_ref(c, sc, g, f, to, 0)) < 0)
-        return -1;
-    if (fl->src == fl->dst)
-        return fail(c, g, f, "sender and sink are both at \"%s\"", to);
+    if ((fl->dst = node_ref(c, sc, g, f, to, 0)) < 0) return -1;
+    if (fl->src == fl->dst) return fail(c, g, f, "sender and sink are both at \"%s\"", to);
     if (get_time(c, g, "start", where, 0, 0, &fl->start) ||
         get_time(c, g, "stop", where, 0, -1, &fl->stop))
         return -1;
@@ -442,16 +437,13 @@ static int parse_flow(struct ctx *c, struct scenario *sc, const config_setting_t
         return fail(c, config_setting_get_member(g, "stop"), f, "must be after start");
     }
     long ack;
-    if (get_int(c, g, "sink_packetSize_", where, 1, 65535, 40, &ack))
-        return -1;
+    if (get_int(c, g, "sink_packetSize_", where, 1, 65535, 40, &ack)) return -1;
     fl->sink_packetSize_ = (int)ack;
     fl->tcp = *base;
     const config_setting_t *t = config_setting_get_member(g, "tcp");
     snprintf(f, sizeof f, "%s.tcp", where);
-    if (t && apply_tcp_group(c, t, f, &fl->tcp))
-        return -1;
-    if (check_tcp(c, t ? t : g, f, &fl->tcp))
-        return -1;
+    if (t && apply_tcp_group(c, t, f, &fl->tcp)) return -1;
+    if (check_tcp(c, t ? t : g, f, &fl->tcp)) return -1;
     sc->nflows++;
     return 0;
 }
@@ -459,10 +451,8 @@ static int parse_flow(struct ctx *c, struct scenario *sc, const config_setting_t
 static int parse_output(struct ctx *c, struct scenario *sc, const config_setting_t *g)
 {
     static const char *const keys[] = {"cwnd", "ns2_trace", NULL};
-    if (!config_setting_is_group(g))
-        return fail(c, g, "output", "must be a group");
-    if (allowed_keys(c, g, "output", keys))
-        return -1;
+    if (!config_setting_is_group(g)) return fail(c, g, "output", "must be a group");
+    if (allowed_keys(c, g, "output", keys)) return -1;
     const config_setting_t *s = config_setting_get_member(g, "cwnd");
     if (s) {
         if (config_setting_type(s) == CONFIG_TYPE_STRING) {
@@ -484,10 +474,8 @@ static int parse_output(struct ctx *c, struct scenario *sc, const config_setting
         }
     }
     const char *tr;
-    if (get_str(c, g, "ns2_trace", "output", 0, &tr))
-        return -1;
-    if (tr)
-        snprintf(sc->ns2_trace, sizeof sc->ns2_trace, "%s", tr);
+    if (get_str(c, g, "ns2_trace", "output", 0, &tr)) return -1;
+    if (tr) snprintf(sc->ns2_trace, sizeof sc->ns2_trace, "%s", tr);
     return 0;
 }
 
@@ -512,7 +500,8 @@ static int keep_model_group(struct ctx *c, struct scenario *sc, const config_set
             snprintf(k->value, sizeof k->value, "%.17g", config_setting_get_float(s));
             break;
         case CONFIG_TYPE_BOOL:
-            snprintf(k->value, sizeof k->value, "%s", config_setting_get_bool(s) ? "true" : "false");
+            snprintf(k->value, sizeof k->value, "%s",
+                     config_setting_get_bool(s) ? "true" : "false");
             break;
         case CONFIG_TYPE_STRING:
             snprintf(k->value, sizeof k->value, "%s", config_setting_get_string(s));
@@ -532,14 +521,12 @@ static config_setting_t *list_elem_by_name(config_setting_t *list, const char *s
         config_setting_t *e = config_setting_get_elem(list, (unsigned)i);
         const char *n = NULL, *a = NULL, *b = NULL;
         char ab[2 * SC_NAME_MAX + 2];
-        if (!config_setting_is_group(e))
-            continue;
-        if (config_setting_lookup_string(e, "name", &n) && !strcmp(n, seg))
-            return e;
-        if (config_setting_lookup_string(e, "from", &a) && config_setting_lookup_string(e, "to", &b)) {
+        if (!config_setting_is_group(e)) continue;
+        if (config_setting_lookup_string(e, "name", &n) && !strcmp(n, seg)) return e;
+        if (config_setting_lookup_string(e, "from", &a) &&
+            config_setting_lookup_string(e, "to", &b)) {
             snprintf(ab, sizeof ab, "%s-%s", a, b);
-            if (!strcmp(ab, seg))
-                return e;
+            if (!strcmp(ab, seg)) return e;
         }
     }
     return NULL;
@@ -557,18 +544,14 @@ static int set_value(config_setting_t *s, const char *v)
     switch (config_setting_type(s)) {
     case CONFIG_TYPE_INT:
     case CONFIG_TYPE_INT64:
-        if (is_int)
-            return config_setting_set_int64(s, iv) ? 0 : -1;
-        if (is_bool)
-            return config_setting_set_int64(s, v[0] == 't') ? 0 : -1;
+        if (is_int) return config_setting_set_int64(s, iv) ? 0 : -1;
+        if (is_bool) return config_setting_set_int64(s, v[0] == 't') ? 0 : -1;
         return -1;
     case CONFIG_TYPE_FLOAT:
         return is_num ? (config_setting_set_float(s, dv) ? 0 : -1) : -1;
     case CONFIG_TYPE_BOOL:
-        if (is_bool)
-            return config_setting_set_bool(s, v[0] == 't') ? 0 : -1;
-        if (is_int && (iv == 0 || iv == 1))
-            return config_setting_set_bool(s, (int)iv) ? 0 : -1;
+        if (is_bool) return config_setting_set_bool(s, v[0] == 't') ? 0 : -1;
+        if (is_int && (iv == 0 || iv == 1)) return config_setting_set_bool(s, (int)iv) ? 0 : -1;
         return -1;
     case CONFIG_TYPE_STRING:
         return config_setting_set_string(s, v) ? 0 : -1;
@@ -580,14 +563,11 @@ static int set_value(config_setting_t *s, const char *v)
 static int infer_type(const char *v)
 {
     char *end;
-    if (!strcmp(v, "true") || !strcmp(v, "false"))
-        return CONFIG_TYPE_BOOL;
+    if (!strcmp(v, "true") || !strcmp(v, "false")) return CONFIG_TYPE_BOOL;
     (void)strtoll(v, &end, 10);
-    if (*v && !*end)
-        return CONFIG_TYPE_INT64;
+    if (*v && !*end) return CONFIG_TYPE_INT64;
     (void)strtod(v, &end);
-    if (*v && !*end)
-        return CONFIG_TYPE_FLOAT;
+    if (*v && !*end) return CONFIG_TYPE_FLOAT;
     return CONFIG_TYPE_STRING;
 }
 
@@ -614,7 +594,8 @@ static int apply_override(struct ctx *c, config_t *cfg, const char *ov)
             child = (*seg && !*end) ? config_setting_get_elem(cur, (unsigned)k)
                                     : list_elem_by_name(cur, seg);
             if (!child) {
-                snprintf(c->err, (size_t)c->errlen, "%s: --set %s: no list entry \"%s\"", c->file, ov, seg);
+                snprintf(c->err, (size_t)c->errlen, "%s: --set %s: no list entry \"%s\"", c->file,
+                         ov, seg);
                 return -1;
             }
         } else if (config_setting_is_group(cur)) {
@@ -622,20 +603,22 @@ static int apply_override(struct ctx *c, config_t *cfg, const char *ov)
             if (!child)
                 child = config_setting_add(cur, seg, next ? CONFIG_TYPE_GROUP : infer_type(value));
             if (!child) {
-                snprintf(c->err, (size_t)c->errlen, "%s: --set %s: bad key \"%s\"", c->file, ov, seg);
+                snprintf(c->err, (size_t)c->errlen, "%s: --set %s: bad key \"%s\"", c->file, ov,
+                         seg);
                 return -1;
             }
         } else {
-            snprintf(c->err, (size_t)c->errlen, "%s: --set %s: \"%s\" is not a group or list", c->file, ov,
-                     seg);
+            snprintf(c->err, (size_t)c->errlen, "%s: --set %s: \"%s\" is not a group or list",
+                     c->file, ov, seg);
             return -1;
         }
         cur = child;
         seg = next;
     }
     int t = config_setting_type(cur);
-    if ((t == CONFIG_TYPE_INT || t == CONFIG_TYPE_INT64) && infer_type(value) == CONFIG_TYPE_FLOAT &&
-        config_setting_parent(cur) && config_setting_is_group(config_setting_parent(cur))) {
+    if ((t == CONFIG_TYPE_INT || t == CONFIG_TYPE_INT64) &&
+        infer_type(value) == CONFIG_TYPE_FLOAT && config_setting_parent(cur) &&
+        config_setting_is_group(config_setting_parent(cur))) {
         /* `duration = 10;` --set duration=2.5: a number is a number */
         config_setting_t *parent = config_setting_parent(cur);
         char name[256];
@@ -644,8 +627,8 @@ static int apply_override(struct ctx *c, config_t *cfg, const char *ov)
         cur = config_setting_add(parent, name, CONFIG_TYPE_FLOAT);
     }
     if (!cur || set_value(cur, value) != 0) {
-        snprintf(c->err, (size_t)c->errlen, "%s: --set %s: value \"%s\" does not fit the setting's type",
-                 c->file, ov, value);
+        snprintf(c->err, (size_t)c->errlen,
+                 "%s: --set %s: value \"%s\" does not fit the setting's type", c->file, ov, value);
         return -1;
     }
     return 0;
@@ -666,8 +649,7 @@ static uint64_t fnv1a(uint64_t h, const void *data, size_t n)
 static int hash_file(const char *file, uint64_t *h)
 {
     FILE *fp = fopen(file, "rb");
-    if (!fp)
-        return -1;
+    if (!fp) return -1;
     unsigned char buf[65536];
     size_t n;
     while ((n = fread(buf, 1, sizeof buf, fp)) > 0)
@@ -678,24 +660,19 @@ static int hash_file(const char *file, uint64_t *h)
 
 static int interpret(struct ctx *c, struct scenario *sc, config_t *cfg)
 {
-    static const char *const keys[] = {"name", "duration", "seed", "links", "tcp",
-                                       "flows", "output", "nodes", "model", NULL};
+    static const char *const keys[] = {"name",  "duration", "seed",  "links", "tcp",
+                                       "flows", "output",   "nodes", "model", NULL};
     const config_setting_t *root = config_root_setting(cfg);
-    if (allowed_keys(c, root, "", keys))
-        return -1;
+    if (allowed_keys(c, root, "", keys)) return -1;
     const char *name;
-    if (get_str(c, root, "name", "scenario", 0, &name))
-        return -1;
-    if (name)
-        snprintf(sc->name, sizeof sc->name, "%s", name);
-    if (get_time(c, root, "duration", "", 1, 0, &sc->duration))
-        return -1;
+    if (get_str(c, root, "name", "scenario", 0, &name)) return -1;
+    if (name) snprintf(sc->name, sizeof sc->name, "%s", name);
+    if (get_time(c, root, "duration", "", 1, 0, &sc->duration)) return -1;
     if (sc->duration <= 0)
         return fail(c, config_setting_get_member(root, "duration"), "duration", "must be > 0");
     long seed;
     /* ns-2's RNG accepts seeds 1 .. 2^31-2 (0 would mean "from the clock") */
-    if (get_int(c, root, "seed", "scenario", 1, 2147483646L, 1, &seed))
-        return -1;
+    if (get_int(c, root, "seed", "scenario", 1, 2147483646L, 1, &seed)) return -1;
     sc->seed = (uint64_t)seed;
 
     const config_setting_t *nodes = config_setting_get_member(root, "nodes");
@@ -708,18 +685,15 @@ static int interpret(struct ctx *c, struct scenario *sc, config_t *cfg)
                 return fail(c, n, "nodes", "entries must be strings");
             if (scenario_node(sc, config_setting_get_string(n)) >= 0)
                 return fail(c, n, "nodes", "duplicate node \"%s\"", config_setting_get_string(n));
-            if (node_ref(c, sc, n, "nodes", config_setting_get_string(n), 1) < 0)
-                return -1;
+            if (node_ref(c, sc, n, "nodes", config_setting_get_string(n), 1) < 0) return -1;
         }
     }
     const config_setting_t *links = config_setting_get_member(root, "links");
-    if (!links)
-        return fail(c, root, "links", "missing (a list of links)");
+    if (!links) return fail(c, root, "links", "missing (a list of links)");
     if (!config_setting_is_list(links) || config_setting_length(links) == 0)
         return fail(c, links, "links", "must be a non-empty list ( {...}, {...} )");
     for (int i = 0; i < config_setting_length(links); i++)
-        if (parse_link(c, sc, config_setting_get_elem(links, (unsigned)i), i))
-            return -1;
+        if (parse_link(c, sc, config_setting_get_elem(links, (unsigned)i), i)) return -1;
 
     struct tcp_params base;
     tcp_params_ns2_defaults(&base);
@@ -728,24 +702,19 @@ static int interpret(struct ctx *c, struct scenario *sc, config_t *cfg)
         return -1;
 
     const config_setting_t *flows = config_setting_get_member(root, "flows");
-    if (!flows)
-        return fail(c, root, "flows", "missing (a list of flows)");
+    if (!flows) return fail(c, root, "flows", "missing (a list of flows)");
     if (!config_setting_is_list(flows) || config_setting_length(flows) == 0)
         return fail(c, flows, "flows", "must be a non-empty list ( {...}, {...} )");
     for (int i = 0; i < config_setting_length(flows); i++)
-        if (parse_flow(c, sc, config_setting_get_elem(flows, (unsigned)i), i, &base))
-            return -1;
+        if (parse_flow(c, sc, config_setting_get_elem(flows, (unsigned)i), i, &base)) return -1;
 
     const config_setting_t *out = config_setting_get_member(root, "output");
-    if (out && parse_output(c, sc, out))
-        return -1;
+    if (out && parse_output(c, sc, out)) return -1;
     const config_setting_t *mg = config_setting_get_member(root, "model");
-    if (mg && keep_model_group(c, sc, mg))
-        return -1;
+    if (mg && keep_model_group(c, sc, mg)) return -1;
 
     struct route rt;
-    if (route_compute(&rt, sc) != 0)
-        return fail(c, NULL, "routing", "out of memory");
+    if (route_compute(&rt, sc) != 0) return fail(c, NULL, "routing", "out of memory");
     for (int i = 0; i < sc->nflows; i++) {
         const struct sc_flow *fl = &sc->flows[i];
         if (route_next(&rt, fl->src, fl->dst) < 0 || route_next(&rt, fl->dst, fl->src) < 0) {
@@ -788,8 +757,7 @@ int scenario_load(struct scenario *sc, const char *file, const char *const *over
         sc->hash = fnv1a(sc->hash, overrides[i], strlen(overrides[i]) + 1);
         rc = apply_override(&c, &cfg, overrides[i]);
     }
-    if (rc == 0)
-        rc = interpret(&c, sc, &cfg);
+    if (rc == 0) rc = interpret(&c, sc, &cfg);
     config_destroy(&cfg);
     return rc;
 }

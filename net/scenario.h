@@ -17,33 +17,33 @@
 
 /* ns-2.35 Agent/TCP/Reno parameters we model (names as in ns-default.tcl). */
 struct tcp_params {
-    int packetSize_;        /* payload bytes; wire size adds tcpip_base_hdr_size_ */
-    double window_;         /* receiver (advertised) window wnd_, packets */
-    double windowInit_;     /* initial window, packets */
-    int windowInitOption_;  /* 1: windowInit_; 2: RFC 3390 by size */
-    int syn_;               /* seqno 0 is a 40-byte SYN */
-    int delay_growth_;      /* cwnd = 1 until the SYN is acked */
-    double tcpTick_;        /* timer granularity, s */
+    int packetSize_;       /* payload bytes; wire size adds tcpip_base_hdr_size_ */
+    double window_;        /* receiver (advertised) window wnd_, packets */
+    double windowInit_;    /* initial window, packets */
+    int windowInitOption_; /* 1: windowInit_; 2: RFC 3390 by size */
+    int syn_;              /* seqno 0 is a 40-byte SYN */
+    int delay_growth_;     /* cwnd = 1 until the SYN is acked */
+    double tcpTick_;       /* timer granularity, s */
     double minrto_, maxrto_, rtxcur_init_;
     int srtt_init_, rttvar_init_; /* integers in ns-2 (bound as int): seconds */
     int T_SRTT_BITS, T_RTTVAR_BITS, rttvar_exp_;
     int numdupacks_;
     int bugFix_, bugfix_ss_;
-    int precisionReduce_;   /* 0: halve to int(int(cwnd)/2) (ns-2b5, the paper); 1: cwnd/2 */
+    int precisionReduce_; /* 0: halve to int(int(cwnd)/2) (ns-2b5, the paper); 1: cwnd/2 */
     int rfc2988_;
-    int singledup_;         /* limited transmit on the 1st and 2nd dupack */
+    int singledup_; /* limited transmit on the 1st and 2nd dupack */
     int exitFastRetrans_;
     int maxburst_;
     int maxcwnd_;
     double decrease_num_, increase_num_;
-    int windowOption_;      /* only 1 (standard Reno increase) is modelled */
+    int windowOption_; /* only 1 (standard Reno increase) is modelled */
     int restart_bugfix_, slow_start_restart_;
     int tcpip_base_hdr_size_;
     int useHeaders_;
     int timerfix_;
     int aggressive_maxburst_;
     int max_ssthresh_;
-    double boot_time_;      /* RTT-sampling clock offset in [0, tcpTick_); <0: draw as ns-2 does */
+    double boot_time_; /* RTT-sampling clock offset in [0, tcpTick_); <0: draw as ns-2 does */
 };
 
 struct sc_node {
@@ -52,21 +52,21 @@ struct sc_node {
 
 /* A duplex link a<->b. Direction 0 is a->b, direction 1 is b->a. */
 struct sc_link {
-    int a, b;                /* node indices */
-    int64_t rate_bps[2];     /* bits per second */
-    tc_time delay[2];        /* one-way propagation, ns */
-    int limit[2];            /* drop-tail queue limit_ (packets) of each direction */
-    double cost;             /* routing cost (ns-2: 1) */
-    int line;                /* line in the scenario file, for messages */
+    int a, b;            /* node indices */
+    int64_t rate_bps[2]; /* bits per second */
+    tc_time delay[2];    /* one-way propagation, ns */
+    int limit[2];        /* drop-tail queue limit_ (packets) of each direction */
+    double cost;         /* routing cost (ns-2: 1) */
+    int line;            /* line in the scenario file, for messages */
 };
 
 struct sc_flow {
     char name[SC_NAME_MAX];
-    int src, dst;            /* node indices: sender agent and sink */
-    tc_time start;           /* FTP start */
-    tc_time stop;            /* FTP stop, or -1: runs to the end */
+    int src, dst;  /* node indices: sender agent and sink */
+    tc_time start; /* FTP start */
+    tc_time stop;  /* FTP stop, or -1: runs to the end */
     struct tcp_params tcp;
-    int sink_packetSize_;    /* ACK size, bytes (ns-2: 40) */
+    int sink_packetSize_; /* ACK size, bytes (ns-2: 40) */
     int line;
 };
 
@@ -84,7 +84,7 @@ struct sc_setting {
 struct scenario {
     char file[1024];
     char name[64];
-    uint64_t hash;           /* FNV-1a of the file bytes and every --set override */
+    uint64_t hash; /* FNV-1a of the file bytes and every --set override */
     tc_time duration;
     uint64_t seed;
     int nnodes, nlinks, nflows;
@@ -101,13 +101,13 @@ struct scenario {
 
 /* The paper's Fig. 1 class: one shared drop-tail bottleneck. Filled by scenario_bottleneck(). */
 struct sc_bottleneck {
-    int link, dir;           /* the shared queue */
-    double C0_bps;           /* its rate */
-    int B;                   /* its limit_ */
-    int P_bytes;             /* on-wire data packet size (all flows equal) */
-    double T0_s;             /* round-trip propagation common to all flows */
-    double Ti_s[SC_MAX_FLOWS];  /* each flow's own round-trip propagation part */
-    double Q;                /* B + C0*T0/P + C0*sum(Ti)/(N*P), C0 in bytes/s */
+    int link, dir;             /* the shared queue */
+    double C0_bps;             /* its rate */
+    int B;                     /* its limit_ */
+    int P_bytes;               /* on-wire data packet size (all flows equal) */
+    double T0_s;               /* round-trip propagation common to all flows */
+    double Ti_s[SC_MAX_FLOWS]; /* each flow's own round-trip propagation part */
+    double Q;                  /* B + C0*T0/P + C0*sum(Ti)/(N*P), C0 in bytes/s */
 };
 
 void tcp_params_ns2_defaults(struct tcp_params *p);

@@ -219,8 +219,7 @@ int ns2_export_write(const struct scenario *sc, const struct ns2_export_opts *o,
     write_links(sc, out);
     write_flows(sc, o, out);
     fprintf(out, "\nproc finish {} {\n    global ns tf tcp\n");
-    if (o->trace_all)
-        fprintf(out, "    global af\n    $ns flush-trace\n    close $af\n");
+    if (o->trace_all) fprintf(out, "    global af\n    $ns flush-trace\n    close $af\n");
     fprintf(out, "    foreach k [lsort -integer [array names tcp]] {\n"
                  "        set s \"tcpchaos-f $k\"\n"
                  "        foreach v {ack_ ndatapack_ nrexmitpack_ nrexmit_ ndatabytes_} {\n"

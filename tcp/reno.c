@@ -30,21 +30,18 @@ void tcp_init(struct tcp *t, int flow, int node, int peer, const struct tcp_para
 
 void tcp_set_cwnd(struct sim *s, struct tcp *t, double v)
 {
-    if (t->started)
-        t->cwnd_area += t->cwnd * (double)(s->now - t->cwnd_since); /* packet-ns */
+    if (t->started) t->cwnd_area += t->cwnd * (double)(s->now - t->cwnd_since); /* packet-ns */
     t->cwnd_since = s->now;
     double old = t->cwnd;
     t->cwnd = v;
     /* ns-2's TracedDouble writes a trace line only when the value changes */
-    if (s->hooks.cwnd && v != old)
-        s->hooks.cwnd(s->hooks.ctx, s, t->flow);
+    if (s->hooks.cwnd && v != old) s->hooks.cwnd(s->hooks.ctx, s, t->flow);
 }
 
 int tcp_window(const struct tcp *t)
 {
     int win = (int)t->cwnd + t->dupwnd; /* Reno: inflated by dupwnd_ in fast recovery */
-    if (win > (int)t->p.window_)
-        win = (int)t->p.window_;
+    if (win > (int)t->p.window_) win = (int)t->p.window_;
     return win;
 }
 
@@ -64,8 +61,8 @@ static void set_rtx_timer(struct sim *s, struct tcp *t)
     t->rtx_armed = 1;
     t->rtx_time = s->now + t->rto_ns;
     t->rtx_sub = s->now_sub; /* the RTO is whole ns: the fraction is now's */
-    t->rtx_clk = s->int_clock ? sim_ticks_clk(s, t->rtx_time * s->sched.div + t->rtx_sub)
-                              : s->now_clk + rto;
+    t->rtx_clk =
+        s->int_clock ? sim_ticks_clk(s, t->rtx_time * s->sched.div + t->rtx_sub) : s->now_clk + rto;
     t->rtx_stamp = s->now;
     t->rtx_seq = s->sched.seq++;
     const struct event *e = &s->sched.ev[t->ev_rtx];
@@ -84,8 +81,7 @@ static void cancel_rtx_timer(struct sim *s, struct tcp *t)
 
 void tcp_rtx_fired(struct sim *s, struct tcp *t)
 {
-    if (!t->rtx_armed)
-        return;
+    if (!t->rtx_armed) return;
     const struct event *e = &s->sched.ev[t->ev_rtx];
     if (e->time != t->rtx_time || e->sub != t->rtx_sub || e->clk != t->rtx_clk ||
         e->stamp != t->rtx_stamp || e->seq != t->rtx_seq) {
@@ -100,8 +96,7 @@ void tcp_rtx_fired(struct sim *s, struct tcp *t)
 static void output(struct sim *s, struct tcp *t, int32_t seqno)
 {
     int32_t pk = sim_new_packet(s);
-    if (pk < 0)
-        return; /* out of memory: sim_new_packet stopped the run */
+    if (pk < 0) return; /* out of memory: sim_new_packet stopped the run */
     struct packet *p = &s->pool.pk[pk];
     p->type = PKT_DATA;
     p->flow = (int16_t)t->flow;
@@ -135,8 +130,7 @@ static void output(struct sim *s, struct tcp *t, int32_t seqno)
     } else {
         t->nrexmitpack++;
     }
-    if (!t->rtx_armed || force_set_rtx_timer)
-        set_rtx_timer(s, t);
+    if (!t->rtx_armed || force_set_rtx_timer) set_rtx_timer(s, t);
 }
 
 static void send_much(struct sim *s, struct tcp *t, int maxburst)
@@ -148,8 +142,7 @@ static void send_much(struct sim *s, struct tcp *t, int maxburst)
         npackets++;
         t->t_seqno++;
         win = tcp_window(t);
-        if (maxburst && npackets == maxburst)
-            break;
+        if (maxburst && npackets == maxburst) break;
     }
 }
 
@@ -167,11 +160,9 @@ static void send_one(struct sim *s, struct tcp *t)
  * timeout go back to the first unacknowledged packet. Karn: no RTT sample spans it. */
 static void reset_rtx_timer(struct sim *s, struct tcp *t, int mild, int backoff)
 {
-    if (backoff)
-        rtt_backoff(t);
+    if (backoff) rtt_backoff(t);
     set_rtx_timer(s, t);
-    if (!mild)
-        t->t_seqno = t->highest_ack + 1;
+    if (!mild) t->t_seqno = t->highest_ack + 1;
     t->rtt_active = 0;
 }
 
@@ -190,15 +181,13 @@ static void newack(struct sim *s, struct tcp *t, const struct packet *ack)
     t->dupacks = 0;
     t->last_ack = ack->seqno;
     t->highest_ack = t->last_ack;
-    if (t->t_seqno < t->last_ack + 1)
-        t->t_seqno = t->last_ack + 1;
+    if (t->t_seqno < t->last_ack + 1) t->t_seqno = t->last_ack + 1;
     if (t->rtt_active && ack->seqno >= t->rtt_seq) {
         t->t_backoff = 1;
         t->rtt_active = 0;
         rtt_update(t, s->now_clk, s->now_clk - t->rtt_ts);
     }
-    if (t->p.timerfix_)
-        newtimer(s, t, ack->seqno); /* after the RTT update */
+    if (t->p.timerfix_) newtimer(s, t, ack->seqno); /* after the RTT update */
 }
 
 static void dupack_action(struct sim *s, struct tcp *t)
@@ -222,18 +211,15 @@ void tcp_recv(struct sim *s, struct tcp *t, int32_t pkt)
     pool_put(&s->pool, pkt);
     t->nackpack++;
     if (ack.seqno > t->last_ack) {
-        if (t->last_cwnd_action == CWND_ACTION_DUPACK)
-            t->last_cwnd_action = CWND_ACTION_EXITED;
+        if (t->last_cwnd_action == CWND_ACTION_DUPACK) t->last_cwnd_action = CWND_ACTION_EXITED;
         t->dupwnd = 0;
         newack(s, t, &ack);
         t->cc->on_newack(s, t);
-        if (t->last_ack == 0 && t->p.delay_growth_)
-            t->cc->syn_acked(s, t);
+        if (t->last_ack == 0 && t->p.delay_growth_) t->cc->syn_acked(s, t);
     } else if (ack.seqno == t->last_ack) {
         if (++t->dupacks == t->p.numdupacks_) {
             dupack_action(s, t);
-            if (!t->p.exitFastRetrans_)
-                t->dupwnd = t->p.numdupacks_;
+            if (!t->p.exitFastRetrans_) t->dupwnd = t->p.numdupacks_;
         } else if (t->dupacks > t->p.numdupacks_ &&
                    (!t->p.exitFastRetrans_ || t->last_cwnd_action == CWND_ACTION_DUPACK)) {
             t->dupwnd++; /* fast recovery: each dupack means a packet left the network */
@@ -252,11 +238,9 @@ void tcp_timeout(struct sim *s, struct tcp *t)
     /* RenoTcpAgent::timeout */
     t->dupwnd = 0;
     t->dupacks = 0;
-    if (t->p.bugFix_)
-        t->recover = t->maxseq;
+    if (t->p.bugFix_) t->recover = t->maxseq;
     /* TcpAgent::timeout */
-    if (t->cwnd < 1)
-        tcp_set_cwnd(s, t, 1);
+    if (t->cwnd < 1) tcp_set_cwnd(s, t, 1);
     int idle = t->highest_ack == t->maxseq;
     if (!(idle && !t->p.slow_start_restart_)) {
         t->recover = t->maxseq;
@@ -285,8 +269,7 @@ void tcp_start(struct sim *s, struct tcp *t)
         t->active_since = s->now;
         t->cwnd_since = s->now;
     }
-    if (t->curseq <= TCP_MAXSEQ)
-        t->curseq = TCP_MAXSEQ;
+    if (t->curseq <= TCP_MAXSEQ) t->curseq = TCP_MAXSEQ;
     send_much(s, t, t->p.maxburst_);
 }
 

@@ -23,8 +23,7 @@ enum {
 static double initial_window(const struct tcp *t)
 {
     if (t->p.windowInitOption_ == 2) { /* RFC 3390 by segment size, as ns-2 */
-        if (t->p.packetSize_ <= 1095)
-            return 4.0;
+        if (t->p.packetSize_ <= 1095) return 4.0;
         return t->p.packetSize_ < 2190 ? 3.0 : 2.0;
     }
     return t->wnd_init;
@@ -40,7 +39,10 @@ static void cc_init(struct sim *s, struct tcp *t)
         t->ssthresh = t->p.max_ssthresh_;
 }
 
-static void cc_syn_acked(struct sim *s, struct tcp *t) { tcp_set_cwnd(s, t, initial_window(t)); }
+static void cc_syn_acked(struct sim *s, struct tcp *t)
+{
+    tcp_set_cwnd(s, t, initial_window(t));
+}
 
 static double limited_slow_start(double cwnd, int max_ssthresh, double increment)
 {
@@ -57,12 +59,12 @@ static void cc_on_newack(struct sim *s, struct tcp *t)
     } else {
         double inc = t->p.increase_num_ / w; /* congestion avoidance: ~1 packet per RTT */
         if ((t->last_cwnd_action == CWND_ACTION_NONE ||
-             t->last_cwnd_action == CWND_ACTION_TIMEOUT) && t->p.max_ssthresh_ > 0)
+             t->last_cwnd_action == CWND_ACTION_TIMEOUT) &&
+            t->p.max_ssthresh_ > 0)
             inc = limited_slow_start(w, t->p.max_ssthresh_, inc);
         w += inc;
     }
-    if (t->p.maxcwnd_ && (int)w > t->p.maxcwnd_)
-        w = t->p.maxcwnd_;
+    if (t->p.maxcwnd_ && (int)w > t->p.maxcwnd_) w = t->p.maxcwnd_;
     tcp_set_cwnd(s, t, w);
 }
 
@@ -94,10 +96,8 @@ static void slowdown(struct sim *s, struct tcp *t, int how)
     } else if (how & CLOSE_CWND_ONE) {
         tcp_set_cwnd(s, t, 1.0);
     }
-    if (t->ssthresh < 2)
-        t->ssthresh = 2;
-    if (how & (CLOSE_CWND_HALF | CLOSE_CWND_RESTART | CLOSE_CWND_ONE))
-        t->cong_action = 1;
+    if (t->ssthresh < 2) t->ssthresh = 2;
+    if (how & (CLOSE_CWND_HALF | CLOSE_CWND_RESTART | CLOSE_CWND_ONE)) t->cong_action = 1;
     t->first_decrease = 0;
 }
 

@@ -22,18 +22,14 @@ void rtt_update(struct tcp *t, double now, double tao)
     double sendtime = now - tao + t->boot_time;
     double tickoff = fmod(sendtime, tick);
     t->t_rtt = (int)((tao + tickoff) / tick);
-    if (t->t_rtt < 1)
-        t->t_rtt = 1;
+    if (t->t_rtt < 1) t->t_rtt = 1;
     const int sb = t->p.T_SRTT_BITS, vb = t->p.T_RTTVAR_BITS;
     if (t->t_srtt != 0) {
         short delta = (short)(t->t_rtt - (t->t_srtt >> sb)); /* ns-2 keeps it a short */
-        if ((t->t_srtt += delta) <= 0)
-            t->t_srtt = 1;
-        if (delta < 0)
-            delta = (short)-delta;
+        if ((t->t_srtt += delta) <= 0) t->t_srtt = 1;
+        if (delta < 0) delta = (short)-delta;
         delta = (short)(delta - (t->t_rttvar >> vb));
-        if ((t->t_rttvar += delta) <= 0)
-            t->t_rttvar = 1;
+        if ((t->t_rttvar += delta) <= 0) t->t_rttvar = 1;
     } else {
         t->t_srtt = t->t_rtt << sb;
         t->t_rttvar = t->t_rtt << (vb - 1);
@@ -51,20 +47,16 @@ double rtt_timeout(const struct tcp *t)
             timeout = t->t_rtxcur * t->t_backoff;
     } else {
         timeout = t->t_rtxcur * t->t_backoff;
-        if (timeout < t->p.minrto_)
-            timeout = t->p.minrto_;
+        if (timeout < t->p.minrto_) timeout = t->p.minrto_;
     }
-    if (timeout > t->p.maxrto_)
-        timeout = t->p.maxrto_;
-    if (timeout < 2.0 * t->p.tcpTick_)
-        timeout = 2.0 * t->p.tcpTick_;
+    if (timeout > t->p.maxrto_) timeout = t->p.maxrto_;
+    if (timeout < 2.0 * t->p.tcpTick_) timeout = 2.0 * t->p.tcpTick_;
     return timeout;
 }
 
 void rtt_backoff(struct tcp *t)
 {
-    if (t->t_backoff < 64 || (t->p.rfc2988_ && rtt_timeout(t) < t->p.maxrto_))
-        t->t_backoff <<= 1;
+    if (t->t_backoff < 64 || (t->p.rfc2988_ && rtt_timeout(t) < t->p.maxrto_)) t->t_backoff <<= 1;
     if (t->t_backoff > 8) {
         /* backed off this far: ns-2 folds srtt into the variance */
         t->t_rttvar += t->t_srtt >> t->p.T_SRTT_BITS;

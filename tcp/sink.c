@@ -31,8 +31,7 @@ int sink_clone(struct sink *d, const struct sink *s)
 {
     *d = *s;
     d->seen = malloc(s->mask + 1);
-    if (!d->seen)
-        return -1;
+    if (!d->seen) return -1;
     memcpy(d->seen, s->seen, s->mask + 1);
     return 0;
 }
@@ -41,14 +40,12 @@ int sink_clone(struct sink *d, const struct sink *s)
 static int fit(struct sink *k, int32_t seq)
 {
     uint32_t need = (uint32_t)(seq - k->next) + 2;
-    if (need <= k->mask + 1)
-        return 0;
+    if (need <= k->mask + 1) return 0;
     uint32_t cap = k->mask + 1;
     while (cap < need)
         cap *= 2;
     uint8_t *n = calloc(cap, 1);
-    if (!n)
-        return -1;
+    if (!n) return -1;
     for (int32_t i = k->next; i <= k->maxseen; i++)
         n[(uint32_t)i & (cap - 1)] = k->seen[(uint32_t)i & k->mask];
     free(k->seen);
@@ -69,8 +66,7 @@ void sink_recv(struct sim *s, struct sink *k, int32_t pkt)
     } else if (fit(k, seq) == 0) {
         for (int32_t i = k->maxseen + 1; i < seq; i++)
             k->seen[(uint32_t)i & k->mask] = 0;
-        if (seq > k->maxseen)
-            k->maxseen = seq;
+        if (seq > k->maxseen) k->maxseen = seq;
         k->seen[(uint32_t)seq & k->mask] = 1;
         while (k->next <= k->maxseen && k->seen[(uint32_t)k->next & k->mask]) {
             k->seen[(uint32_t)k->next & k->mask] = 0;

@@ -9,12 +9,12 @@ struct sim;
 struct sink {
     int flow, node, peer; /* its node and the sender's node */
     int ack_size;
-    int32_t next;         /* next in-order seqno expected (ns-2 Acker next_) */
+    int32_t next; /* next in-order seqno expected (ns-2 Acker next_) */
     int32_t maxseen;
-    uint8_t *seen;        /* out-of-order arrivals, indexed seqno & mask */
+    uint8_t *seen; /* out-of-order arrivals, indexed seqno & mask */
     uint32_t mask;
     uint64_t received, dups;
-    uint64_t bytes;       /* in-order bytes delivered to the application */
+    uint64_t bytes; /* in-order bytes delivered to the application */
 };
 
 int sink_init(struct sink *k, int flow, int node, int peer, int ack_size);

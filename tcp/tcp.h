@@ -19,17 +19,22 @@ struct tcp;
 /* Congestion-window rules: what Reno does to cwnd_/ssthresh_, and nothing else. */
 struct tcp_cc_ops {
     const char *name;
-    void (*init)(struct sim *s, struct tcp *t);          /* initial cwnd_ and ssthresh_ */
-    void (*syn_acked)(struct sim *s, struct tcp *t);     /* delay_growth_: open to windowInit_ */
-    void (*on_newack)(struct sim *s, struct tcp *t);     /* ns-2 opencwnd() */
-    void (*on_dupack_loss)(struct sim *s, struct tcp *t); /* fast retransmit: halve */
-    void (*on_timeout)(struct sim *s, struct tcp *t);    /* RTO: ssthresh_ = w/2, cwnd_ = 1 */
+    void (*init)(struct sim *s, struct tcp *t);            /* initial cwnd_ and ssthresh_ */
+    void (*syn_acked)(struct sim *s, struct tcp *t);       /* delay_growth_: open to windowInit_ */
+    void (*on_newack)(struct sim *s, struct tcp *t);       /* ns-2 opencwnd() */
+    void (*on_dupack_loss)(struct sim *s, struct tcp *t);  /* fast retransmit: halve */
+    void (*on_timeout)(struct sim *s, struct tcp *t);      /* RTO: ssthresh_ = w/2, cwnd_ = 1 */
     void (*on_idle_timeout)(struct sim *s, struct tcp *t); /* RTO with nothing outstanding */
 };
 extern const struct tcp_cc_ops reno_cc;
 
-enum { CWND_ACTION_NONE = 0, CWND_ACTION_DUPACK = 1, CWND_ACTION_TIMEOUT = 2,
-       CWND_ACTION_ECN = 3, CWND_ACTION_EXITED = 4 };
+enum {
+    CWND_ACTION_NONE = 0,
+    CWND_ACTION_DUPACK = 1,
+    CWND_ACTION_TIMEOUT = 2,
+    CWND_ACTION_ECN = 3,
+    CWND_ACTION_EXITED = 4
+};
 
 #define TCP_MAXSEQ 1073741824 /* ns-2's "infinite" FTP backlog */
 
@@ -41,15 +46,15 @@ struct tcp {
     int32_t t_seqno, curseq, highest_ack, last_ack, maxseq, recover;
     int dupacks, dupwnd;
     /* window state */
-    double cwnd;   /* cwnd_ */
-    int ssthresh;  /* ssthresh_ (an int in ns-2) */
+    double cwnd;  /* cwnd_ */
+    int ssthresh; /* ssthresh_ (an int in ns-2) */
     double wnd_init;
     int first_decrease, last_cwnd_action;
     int cong_action; /* mark the next new packet (ns-2 cong_action_, a trace flag only) */
     /* RTT estimator (ticks, fixed point as ns-2) and retransmission timer */
     int rtt_active;
     int32_t rtt_seq;
-    double rtt_ts;  /* ns-2 clock at the timed send */
+    double rtt_ts; /* ns-2 clock at the timed send */
     int t_rtt, t_srtt, t_rttvar, t_backoff;
     double t_rtxcur;
     double boot_time;
@@ -74,13 +79,13 @@ struct tcp {
 
 void tcp_init(struct tcp *t, int flow, int node, int peer, const struct tcp_params *p,
               double boot_time);
-void tcp_start(struct sim *s, struct tcp *t);   /* FTP start: infinite backlog */
-void tcp_stop(struct sim *s, struct tcp *t);    /* FTP stop: no new data */
-void tcp_recv(struct sim *s, struct tcp *t, int32_t pkt); /* an ACK arrived */
-void tcp_rtx_fired(struct sim *s, struct tcp *t); /* the timer's heap entry fired */
-void tcp_timeout(struct sim *s, struct tcp *t); /* the retransmission timeout proper */
+void tcp_start(struct sim *s, struct tcp *t);              /* FTP start: infinite backlog */
+void tcp_stop(struct sim *s, struct tcp *t);               /* FTP stop: no new data */
+void tcp_recv(struct sim *s, struct tcp *t, int32_t pkt);  /* an ACK arrived */
+void tcp_rtx_fired(struct sim *s, struct tcp *t);          /* the timer's heap entry fired */
+void tcp_timeout(struct sim *s, struct tcp *t);            /* the retransmission timeout proper */
 void tcp_set_cwnd(struct sim *s, struct tcp *t, double v); /* every cwnd_ assignment */
-int tcp_window(const struct tcp *t);   /* Reno window(): int(cwnd_) + dupwnd_, <= wnd_ */
+int tcp_window(const struct tcp *t); /* Reno window(): int(cwnd_) + dupwnd_, <= wnd_ */
 double tcp_windowd(const struct tcp *t);
 
 /* rtt.c: the RFC 2988 estimator in ns-2's fixed-point ticks */

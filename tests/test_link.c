@@ -69,8 +69,7 @@ static void on_queue(void *ctx, const struct sim *s, char what, int d, const str
 {
     (void)ctx;
     if (d != 0) { /* the ACKs the sink sends back travel on direction 1 */
-        if (what == '+' && p->type == PKT_ACK && nacks < MAXREC)
-            acks[nacks++] = p->seqno;
+        if (what == '+' && p->type == PKT_ACK && nacks < MAXREC) acks[nacks++] = p->seqno;
         return;
     }
     assert_true(nq < MAXREC);
@@ -81,8 +80,7 @@ static void on_drop(void *ctx, const struct sim *s, int d, const struct packet *
 {
     (void)ctx;
     (void)s;
-    if (d == 0)
-        dropped[ndrop++] = p->seqno;
+    if (d == 0) dropped[ndrop++] = p->seqno;
 }
 
 static struct sim S;
@@ -127,8 +125,7 @@ static int events(char what, struct rec *out, int max)
 static int teardown_sim(void **state)
 {
     (void)state;
-    if (S.sc)
-        sim_free(&S);
+    if (S.sc) sim_free(&S);
     return 0;
 }
 
@@ -426,8 +423,7 @@ static void test_sink_acks(void **state)
     }
     assert_int_equal(nacks, n);
     for (int i = 0; i < n; i++)
-        if (acks[i] != want[i])
-            fail_msg("ACK %d: %d, want %d", i, acks[i], want[i]);
+        if (acks[i] != want[i]) fail_msg("ACK %d: %d, want %d", i, acks[i], want[i]);
     const struct sink *k = &S.sink[0];
     assert_int_equal(k->received, (uint64_t)n);
     assert_int_equal(k->dups, 1);

@@ -53,20 +53,16 @@ struct ref {
 static int cmp_time_then_order(const void *a, const void *b)
 {
     const struct ref *x = a, *y = b;
-    if (x->time != y->time)
-        return x->time < y->time ? -1 : 1;
+    if (x->time != y->time) return x->time < y->time ? -1 : 1;
     return x->order < y->order ? -1 : x->order > y->order;
 }
 
 static int cmp_key(const void *a, const void *b)
 {
     const struct ref *x = a, *y = b;
-    if (x->time != y->time)
-        return x->time < y->time ? -1 : 1;
-    if (x->clk != y->clk)
-        return x->clk < y->clk ? -1 : 1;
-    if (x->stamp != y->stamp)
-        return x->stamp < y->stamp ? -1 : 1;
+    if (x->time != y->time) return x->time < y->time ? -1 : 1;
+    if (x->clk != y->clk) return x->clk < y->clk ? -1 : 1;
+    if (x->stamp != y->stamp) return x->stamp < y->stamp ? -1 : 1;
     return x->seq < y->seq ? -1 : x->seq > y->seq;
 }
 
@@ -147,8 +143,7 @@ static void test_order_full_key_1e5(void **state)
         struct event e = s.ev[id];
         assert_true(e.time == r[k].time && e.clk == r[k].clk && e.stamp == r[k].stamp &&
                     e.seq == r[k].seq);
-        if (k)
-            assert_false(sched_before(&e, &prev));
+        if (k) assert_false(sched_before(&e, &prev));
         prev = e;
     }
     free(r);
@@ -166,15 +161,14 @@ static int naive_min(const struct naive *nv, int nev)
 {
     int best = -1;
     for (int i = 0; i < nev; i++) {
-        if (!nv->armed[i])
-            continue;
+        if (!nv->armed[i]) continue;
         if (best < 0)
             best = i;
         else {
             struct event a = {.time = nv->time[i], .stamp = nv->stamp[i], .seq = nv->seq[i]};
-            struct event b = {.time = nv->time[best], .stamp = nv->stamp[best], .seq = nv->seq[best]};
-            if (sched_before(&a, &b))
-                best = i;
+            struct event b = {
+                .time = nv->time[best], .stamp = nv->stamp[best], .seq = nv->seq[best]};
+            if (sched_before(&a, &b)) best = i;
         }
     }
     return best;
@@ -206,8 +200,7 @@ static void test_against_naive(void **state)
         int want = naive_min(&nv, NEV);
         int id = sched_next(&s);
         assert_int_equal(id, want);
-        if (id < 0)
-            break;
+        if (id < 0) break;
         assert_true(s.ev[id].time >= now);
         now = s.ev[id].time;
         /* the "handler" */
@@ -239,8 +232,7 @@ static void test_against_naive(void **state)
         }
         sched_done(&s);
         assert_int_equal(sched_pending(&s, id), nv.armed[id]);
-        if ((step & 1023) == 0)
-            check_heap(&s);
+        if ((step & 1023) == 0) check_heap(&s);
     }
     check_heap(&s);
     sched_free(&s);
@@ -307,13 +299,12 @@ static void test_cancel(void **state)
     assert_int_equal(s.n, 0);
     for (int i = 0; i < 40; i++)
         sched_at(&s, id[i], 100 - i, (double)(100 - i), 0); /* id 39 is earliest */
-    sched_cancel(&s, id[39]);            /* top */
-    sched_cancel(&s, id[20]);            /* middle */
-    sched_cancel(&s, (int)s.heap[s.n - 1].id);   /* last slot */
+    sched_cancel(&s, id[39]);                               /* top */
+    sched_cancel(&s, id[20]);                               /* middle */
+    sched_cancel(&s, (int)s.heap[s.n - 1].id);              /* last slot */
     int last = -1;
     for (int i = 0; i < 40; i++)
-        if (i != 39 && i != 20 && !sched_pending(&s, id[i]))
-            last = i;
+        if (i != 39 && i != 20 && !sched_pending(&s, id[i])) last = i;
     assert_true(last >= 0);
     sched_cancel(&s, id[20]); /* twice: no-op */
     check_heap(&s);
@@ -453,9 +444,12 @@ static void test_clone(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_order_stable_1e5), cmocka_unit_test(test_order_full_key_1e5),
-        cmocka_unit_test(test_against_naive),    cmocka_unit_test(test_set_moves),
-        cmocka_unit_test(test_cancel),           cmocka_unit_test(test_next_done),
+        cmocka_unit_test(test_order_stable_1e5),
+        cmocka_unit_test(test_order_full_key_1e5),
+        cmocka_unit_test(test_against_naive),
+        cmocka_unit_test(test_set_moves),
+        cmocka_unit_test(test_cancel),
+        cmocka_unit_test(test_next_done),
         cmocka_unit_test(test_clone),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

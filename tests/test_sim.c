@@ -79,11 +79,10 @@ static void same_drops(const struct drops *a, const struct drops *b, const char 
     int n = a->n < b->n ? a->n : b->n;
     for (int i = 0; i < n; i++)
         if (memcmp(&a->v[i], &b->v[i], sizeof a->v[i]) != 0)
-            fail_msg("%s: loss %d differs: t=%.9f flow %d seq %d vs t=%.9f flow %d seq %d", what,
-                     i, tc_to_s(a->v[i].t), a->v[i].flow, a->v[i].seqno, tc_to_s(b->v[i].t),
+            fail_msg("%s: loss %d differs: t=%.9f flow %d seq %d vs t=%.9f flow %d seq %d", what, i,
+                     tc_to_s(a->v[i].t), a->v[i].flow, a->v[i].seqno, tc_to_s(b->v[i].t),
                      b->v[i].flow, b->v[i].seqno);
-    if (a->n != b->n)
-        fail_msg("%s: %d losses vs %d", what, a->n, b->n);
+    if (a->n != b->n) fail_msg("%s: %d losses vs %d", what, a->n, b->n);
 }
 
 /* ---- conservation ---- */
@@ -124,15 +123,16 @@ static void check_conservation(const struct sim *s, const struct drops *r)
         uint64_t rhs = k->received + r->by_flow[f][PKT_DATA] + fly[f][PKT_DATA];
         if (t->ndatapack != rhs)
             fail_msg("t=%.3f flow %d: data sent %llu != received %llu + dropped %llu + in flight "
-                     "%llu", tc_to_s(s->now), f + 1, (unsigned long long)t->ndatapack,
-                     (unsigned long long)k->received,
-                     (unsigned long long)r->by_flow[f][PKT_DATA],
+                     "%llu",
+                     tc_to_s(s->now), f + 1, (unsigned long long)t->ndatapack,
+                     (unsigned long long)k->received, (unsigned long long)r->by_flow[f][PKT_DATA],
                      (unsigned long long)fly[f][PKT_DATA]);
         /* one ACK per data packet received */
         uint64_t arhs = t->nackpack + r->by_flow[f][PKT_ACK] + fly[f][PKT_ACK];
         if (k->received != arhs)
             fail_msg("t=%.3f flow %d: ACKs sent %llu != received %llu + dropped %llu + in flight "
-                     "%llu", tc_to_s(s->now), f + 1, (unsigned long long)k->received,
+                     "%llu",
+                     tc_to_s(s->now), f + 1, (unsigned long long)k->received,
                      (unsigned long long)t->nackpack, (unsigned long long)r->by_flow[f][PKT_ACK],
                      (unsigned long long)fly[f][PKT_ACK]);
         /* sequence sanity */
@@ -237,8 +237,8 @@ static void test_summary_stats(void **state)
         assert_true(st.queues[q].max_occupancy <= st.queues[q].limit - 1);
     }
     assert_int_equal(qdata, fdrops);
-    assert_int_equal(qdrops, fdrops); /* the ACK path never overflows here */
-    assert_true(st.queues[0].max_occupancy == 99);      /* r0-r1 fills (limit 100) */
+    assert_int_equal(qdrops, fdrops);              /* the ACK path never overflows here */
+    assert_true(st.queues[0].max_occupancy == 99); /* r0-r1 fills (limit 100) */
     assert_string_equal(st.queues[0].link, "r0-r1");
     summary_release(&st);
     sim_free(&s);
@@ -367,8 +367,8 @@ static void test_routes(void **state)
     assert_int_equal(route_compute(&rt, &d), 0);
     n = route_path(&rt, &d, 0, 3, path, 8);
     assert_int_equal(n, 2);
-    assert_int_equal(path[0], 2); /* a->c */
-    assert_int_equal(path[1], 6); /* c->d */
+    assert_int_equal(path[0], 2);           /* a->c */
+    assert_int_equal(path[1], 6);           /* c->d */
     n = route_path(&rt, &d, 1, 0, path, 8); /* b->a: direct costs 5, b-d-c-a costs 3 */
     assert_int_equal(n, 3);
     route_free(&rt);
@@ -402,8 +402,8 @@ static void test_seed(void **state)
 }
 
 /* Time is exact: an event's time is now + now_sub / div ns (core/sim.h), whole ticks of 1/div ns
- * chosen so that every packet time is whole, so it must equal the true time. ns-2's double clock_ is
- * the true time to ~1e-6 ns at these magnitudes (ulp(30 s) = 3.6e-6 ns), and s->now_clk holds
+ * chosen so that every packet time is whole, so it must equal the true time. ns-2's double clock_
+ * is the true time to ~1e-6 ns at these magnitudes (ulp(30 s) = 3.6e-6 ns), and s->now_clk holds
  * it. A 1.5 Mb/s line makes packet times non-integral (40 B = 213333.33 ns, 552 B =
  * 2944000 ns), so any rounding that is not carried drifts. */
 static double drift_max;
@@ -429,8 +429,7 @@ static void test_integer_clock_no_drift(void **state)
     const char *src = getenv("TCPCHAOS_SRC");
     snprintf(path, sizeof path, "%s/scenarios/single-loss.cfg", src ? src : ".");
     const char *ov[] = {"links.r-d.rate=1.5Mb"};
-    if (scenario_load(&sc, path, ov, 1, err, sizeof err) != 0)
-        fail_msg("%s", err);
+    if (scenario_load(&sc, path, ov, 1, err, sizeof err) != 0) fail_msg("%s", err);
     static struct sim s;
     assert_int_equal(sim_init(&s, &sc), 0);
     drift_max = 0;

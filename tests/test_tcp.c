@@ -59,8 +59,7 @@ static double cwnd_at(tc_time t)
 {
     double w = -1;
     for (int i = 0; i < ntrace && trace[i].t <= t; i++)
-        if (trace[i].flow == 0)
-            w = trace[i].cwnd;
+        if (trace[i].flow == 0) w = trace[i].cwnd;
     return w;
 }
 
@@ -111,8 +110,7 @@ static void test_slowstart_doubling(void **state)
         double w = cwnd_at(t);
         print_message("slow start: cwnd_(%.2f s) = %g\n", tc_to_s(t), w);
         assert_true(w == ldexp(1.0, k + 1)); /* 2, 4, 8, ..., 1024 */
-        if (k)
-            assert_true(w == 2 * prev);
+        if (k) assert_true(w == 2 * prev);
         prev = w;
     }
     /* and each step is one ACK's +1 */
@@ -135,8 +133,7 @@ static void test_ca_per_rtt(void **state)
     /* the last decrease: the start of the loss-free congestion-avoidance epoch */
     int last = -1;
     for (int i = 1; i < ntrace; i++)
-        if (trace[i].cwnd < trace[i - 1].cwnd)
-            last = i;
+        if (trace[i].cwnd < trace[i - 1].cwnd) last = i;
     assert_true(last > 0);
     int ssth = s.tcp[0].ssthresh;
     print_message("CA epoch from t=%.3f s, ssthresh_ %d\n", tc_to_s(trace[last].t), ssth);
@@ -147,8 +144,7 @@ static void test_ca_per_rtt(void **state)
         cross[k] = -1;
     for (int i = last; i < ntrace; i++)
         for (int k = 1; k < 64; k++)
-            if (cross[k] < 0 && trace[i].cwnd >= k)
-                cross[k] = trace[i].t;
+            if (cross[k] < 0 && trace[i].cwnd >= k) cross[k] = trace[i].t;
     /* From ssthresh_+1 to the receiver window (40) the flight is cwnd_ packets and nothing is
      * lost; one RTT is max(propagation + serialisation, cwnd_ packets at 1 Mb/s). */
     const double P = 552 * 8 / 1e6, rtt0 = 0.110 + 552 * 8 / 1e7 + P + 40 * 8 / 1e7 + 40 * 8 / 1e6;
@@ -187,23 +183,20 @@ struct rules {
 static int halfwin_int(const struct tcp *t, double w)
 {
     int win = (int)w + t->dupwnd;
-    if (win > (int)t->p.window_)
-        win = (int)t->p.window_;
+    if (win > (int)t->p.window_) win = (int)t->p.window_;
     return win / 2;
 }
 
 static double halfwin_prec(const struct tcp *t, double w)
 {
     double win = w + t->dupwnd;
-    if (win > t->p.window_)
-        win = t->p.window_;
+    if (win > t->p.window_) win = t->p.window_;
     return win / 2;
 }
 
 #define RULE(cond, ...)                                                                            \
     do {                                                                                           \
-        if (!(cond) && !r->err[0])                                                                 \
-            snprintf(r->err, sizeof r->err, __VA_ARGS__);                                          \
+        if (!(cond) && !r->err[0]) snprintf(r->err, sizeof r->err, __VA_ARGS__);                   \
     } while (0)
 
 /* A fast retransmit or a timeout happened since the last look (the counters moved): check the
@@ -218,19 +211,20 @@ static int reduction(struct rules *r, const struct sim *s, int f)
         r->fastrx[f] = t->nfastrx;
         r->n_fr++;
         if (t->p.precisionReduce_) {
-            RULE(t->cwnd == halfwin_prec(t, w), "t=%.9f flow %d: fast retransmit from %.17g: "
-                 "cwnd_ %.17g, want windowd()/2 = %.17g", now, f + 1, w, t->cwnd,
-                 halfwin_prec(t, w));
+            RULE(t->cwnd == halfwin_prec(t, w),
+                 "t=%.9f flow %d: fast retransmit from %.17g: "
+                 "cwnd_ %.17g, want windowd()/2 = %.17g",
+                 now, f + 1, w, t->cwnd, halfwin_prec(t, w));
             r->want_ssthresh[f] = (int)halfwin_prec(t, w);
             r->n_fr_frac += halfwin_prec(t, w) != (double)halfwin_int(t, w);
         } else {
-            RULE(t->cwnd == (double)halfwin_int(t, w), "t=%.9f flow %d: fast retransmit from "
-                 "%.17g: cwnd_ %.17g, want int(int(w)/2) = %d", now, f + 1, w, t->cwnd,
-                 halfwin_int(t, w));
+            RULE(t->cwnd == (double)halfwin_int(t, w),
+                 "t=%.9f flow %d: fast retransmit from "
+                 "%.17g: cwnd_ %.17g, want int(int(w)/2) = %d",
+                 now, f + 1, w, t->cwnd, halfwin_int(t, w));
             r->want_ssthresh[f] = halfwin_int(t, w);
         }
-        if (r->want_ssthresh[f] < 2)
-            r->want_ssthresh[f] = 2;
+        if (r->want_ssthresh[f] < 2) r->want_ssthresh[f] = 2;
         r->pending[f] = 1;
         return 1;
     }
@@ -248,9 +242,10 @@ static int reduction(struct rules *r, const struct sim *s, int f)
             tc_time iv = s->now - r->to_time[f];
             if (r->to_chain[f] && iv < tc_from_s(t->p.maxrto_)) {
                 r->n_backoff_chk++;
-                RULE(llabs(iv - 2 * r->to_interval[f]) <= 2, "t=%.9f flow %d: back-to-back "
-                     "timeouts %.9f s apart after %.9f s: the RTO did not double", now, f + 1,
-                     tc_to_s(iv), tc_to_s(r->to_interval[f]));
+                RULE(llabs(iv - 2 * r->to_interval[f]) <= 2,
+                     "t=%.9f flow %d: back-to-back "
+                     "timeouts %.9f s apart after %.9f s: the RTO did not double",
+                     now, f + 1, tc_to_s(iv), tc_to_s(r->to_interval[f]));
             }
             r->to_interval[f] = iv;
             r->to_chain[f] = 1;
@@ -275,16 +270,18 @@ static void on_cwnd_rules(void *ctx, const struct sim *s, int f)
         /* the SYN's ACK: opencwnd() (the first assignment, checked below), then
          * cwnd_ = initial_window(), which is seen only when it changes cwnd_ */
         r->n_syn++;
-        RULE(t->cwnd == t->wnd_init, "t=%.9f flow %d: SYN acked: cwnd_ %.17g, want %g", now,
-             f + 1, t->cwnd, t->wnd_init);
+        RULE(t->cwnd == t->wnd_init, "t=%.9f flow %d: SYN acked: cwnd_ %.17g, want %g", now, f + 1,
+             t->cwnd, t->wnd_init);
     } else if (w < t->ssthresh) {
         r->n_ss++;
-        RULE(t->cwnd == w + 1, "t=%.9f flow %d: slow start from %.17g (ssthresh_ %d): %.17g",
-             now, f + 1, w, t->ssthresh, t->cwnd);
+        RULE(t->cwnd == w + 1, "t=%.9f flow %d: slow start from %.17g (ssthresh_ %d): %.17g", now,
+             f + 1, w, t->ssthresh, t->cwnd);
     } else {
         r->n_ca++;
-        RULE(t->cwnd == w + t->p.increase_num_ / w, "t=%.9f flow %d: congestion avoidance from "
-             "%.17g: %.17g, want + 1/cwnd_", now, f + 1, w, t->cwnd);
+        RULE(t->cwnd == w + t->p.increase_num_ / w,
+             "t=%.9f flow %d: congestion avoidance from "
+             "%.17g: %.17g, want + 1/cwnd_",
+             now, f + 1, w, t->cwnd);
     }
     RULE(t->cwnd != w, "t=%.9f flow %d: hooks.cwnd for an unchanged cwnd_ %.17g", now, f + 1, w);
     r->prev[f] = t->cwnd;
@@ -294,37 +291,38 @@ static void on_queue_rules(void *ctx, const struct sim *s, char what, int d, con
 {
     (void)d;
     struct rules *r = ctx;
-    if (what != '+' || p->type != PKT_DATA)
-        return;
+    if (what != '+' || p->type != PKT_DATA) return;
     int f = p->flow;
     const struct tcp *t = &s->tcp[f];
-    if (p->src != t->node)
-        return;
+    if (p->src != t->node) return;
     if (reduction(r, s, f) == 2) /* a timeout that left cwnd_ at 1: already backed off */
         r->backoff_before[f] = t->t_backoff < 64 ? t->t_backoff / 2 : -1;
-    if (!r->pending[f])
-        return;
+    if (!r->pending[f]) return;
     double now = tc_to_s(s->now);
     /* the first packet the sender emits after the reduction is the retransmission */
-    RULE(p->seqno == t->last_ack + 1, "t=%.9f flow %d: first packet after a %s is %d, want "
-         "highest_ack_+1 = %d", now, f + 1, r->pending[f] == 1 ? "fast retransmit" : "timeout",
-         p->seqno, t->last_ack + 1);
+    RULE(p->seqno == t->last_ack + 1,
+         "t=%.9f flow %d: first packet after a %s is %d, want "
+         "highest_ack_+1 = %d",
+         now, f + 1, r->pending[f] == 1 ? "fast retransmit" : "timeout", p->seqno, t->last_ack + 1);
     RULE(t->ssthresh == r->want_ssthresh[f], "t=%.9f flow %d: after a %s ssthresh_ %d, want %d",
          now, f + 1, r->pending[f] == 1 ? "fast retransmit" : "timeout", t->ssthresh,
          r->want_ssthresh[f]);
     /* the retransmission timer: armed for now + RTO (its heap entry may be earlier: the timer
      * is lazy, the entry re-arms itself when it fires early; never later) */
     tc_time rto = tc_from_s(rtt_timeout(t));
-    RULE(t->rtx_armed && t->rtx_time == s->now + rto, "t=%.9f flow %d: timer %s at %.9f, want "
-         "now + %.9f", now, f + 1, t->rtx_armed ? "armed" : "not armed", tc_to_s(t->rtx_time),
-         tc_to_s(rto));
+    RULE(t->rtx_armed && t->rtx_time == s->now + rto,
+         "t=%.9f flow %d: timer %s at %.9f, want "
+         "now + %.9f",
+         now, f + 1, t->rtx_armed ? "armed" : "not armed", tc_to_s(t->rtx_time), tc_to_s(rto));
     RULE(sched_pending(&s->sched, t->ev_rtx) && s->sched.ev[t->ev_rtx].time <= t->rtx_time,
          "t=%.9f flow %d: the timer's heap entry is missing or late", now, f + 1);
     if (r->pending[f] == 2) {
         int b = r->backoff_before[f];
         if (b >= 0)
-            RULE(t->t_backoff == (b < 64 ? 2 * b : b), "t=%.9f flow %d: timeout: t_backoff_ %d "
-                 "-> %d", now, f + 1, b, t->t_backoff);
+            RULE(t->t_backoff == (b < 64 ? 2 * b : b),
+                 "t=%.9f flow %d: timeout: t_backoff_ %d "
+                 "-> %d",
+                 now, f + 1, b, t->t_backoff);
         RULE(t->t_seqno == p->seqno, "t=%.9f flow %d: timeout: t_seqno_ %d", now, f + 1,
              t->t_seqno);
         r->n_tosent++;
@@ -351,10 +349,9 @@ static void run_rules(const char *file, const char *const *ov, int nov, tc_time 
     sim_run(&s, until);
     print_message("%s%s%s: %d slow-start, %d CA, %d SYN-acked, %d fast retransmits (%d sent), "
                   "%d timeouts (%d sent), %d fractional halvings, %d backoff doublings checked\n",
-                  file, nov ? " --set " : "", nov ? ov[0] : "", r->n_ss, r->n_ca, r->n_syn,
-                  r->n_fr, r->n_frsent, r->n_to, r->n_tosent, r->n_fr_frac, r->n_backoff_chk);
-    if (r->err[0])
-        fail_msg("%s: %s", file, r->err);
+                  file, nov ? " --set " : "", nov ? ov[0] : "", r->n_ss, r->n_ca, r->n_syn, r->n_fr,
+                  r->n_frsent, r->n_to, r->n_tosent, r->n_fr_frac, r->n_backoff_chk);
+    if (r->err[0]) fail_msg("%s: %s", file, r->err);
     assert_true(r->n_syn <= s.nflows);
     sim_free(&s);
 }
@@ -388,7 +385,7 @@ static void test_rules_ca_scenario(void **state)
     struct rules r;
     run_rules("scenarios/test-ca.cfg", NULL, 0, 8 * TC_S, &r);
     assert_int_equal(r.n_syn, 1); /* windowInit_ 60: the SYN's ACK changes cwnd_ 2 -> 60 */
-    assert_int_equal(r.n_fr, 1); /* from 60, capped by window_ 40: cwnd_ 20 */
+    assert_int_equal(r.n_fr, 1);  /* from 60, capped by window_ 40: cwnd_ 20 */
     assert_int_equal(r.n_to, 1);
 }
 
@@ -432,10 +429,9 @@ static void test_timeout_backoff_noack(void **state)
     s.hooks.cwnd = on_cwnd_rules;
     s.hooks.queue = on_queue_timeouts;
     sim_run(&s, sc.duration);
-    if (r.err[0])
-        fail_msg("%s", r.err);
-    const tc_time want[] = {3 * TC_S, 9 * TC_S, 21 * TC_S, 45 * TC_S, 93 * TC_S,
-                            153 * TC_S, 213 * TC_S, 273 * TC_S};
+    if (r.err[0]) fail_msg("%s", r.err);
+    const tc_time want[] = {3 * TC_S,  9 * TC_S,   21 * TC_S,  45 * TC_S,
+                            93 * TC_S, 153 * TC_S, 213 * TC_S, 273 * TC_S};
     for (int i = 0; i < nto; i++)
         print_message("timeout %d at %.9f s, t_backoff_ now %d\n", i + 1, tc_to_s(to_times[i]),
                       i == nto - 1 ? s.tcp[0].t_backoff : 0);
@@ -501,7 +497,8 @@ struct tfx {
     char err[256];
 };
 static struct tfx tfx;
-static void on_queue_timerfix(void *ctx, const struct sim *s, char what, int d, const struct packet *p)
+static void on_queue_timerfix(void *ctx, const struct sim *s, char what, int d,
+                              const struct packet *p)
 {
     (void)ctx;
     const struct tcp *t = &s->tcp[p->flow];
@@ -529,9 +526,11 @@ static void on_cwnd_timerfix(void *ctx, const struct sim *s, int f)
     tfx.checked++;
     tfx.differ += want_after != want_before;
     if (t->rtx_time != want && !tfx.err[0])
-        snprintf(tfx.err, sizeof tfx.err, "timerfix_ %d, t=%.9f: timer at %.9f; with the RTO "
-                 "before the sample it is %.9f, after it %.9f", t->p.timerfix_, tc_to_s(s->now),
-                 tc_to_s(t->rtx_time), tc_to_s(want_before), tc_to_s(want_after));
+        snprintf(tfx.err, sizeof tfx.err,
+                 "timerfix_ %d, t=%.9f: timer at %.9f; with the RTO "
+                 "before the sample it is %.9f, after it %.9f",
+                 t->p.timerfix_, tc_to_s(s->now), tc_to_s(t->rtx_time), tc_to_s(want_before),
+                 tc_to_s(want_after));
 }
 
 static void run_timerfix(const char *setting)
@@ -555,8 +554,7 @@ static void run_timerfix(const char *setting)
     sim_free(&s);
     print_message("%s: %d RTT-sample ACKs checked, %d where the two orders differ\n", setting,
                   tfx.checked, tfx.differ);
-    if (tfx.err[0])
-        fail_msg("%s", tfx.err);
+    if (tfx.err[0]) fail_msg("%s", tfx.err);
     assert_true(tfx.checked > 100);
     assert_true(tfx.differ > 10);
 }
@@ -701,8 +699,8 @@ static void test_rtt_init(void **state)
     (void)state;
     struct tcp t;
     mk_tcp(&t, 0.005);
-    assert_int_equal(t.t_srtt, 0);                 /* int(srtt_init_/tcpTick_) << 3 */
-    assert_int_equal(t.t_rttvar, 1200 << 2);       /* int(12/0.01) << 2 */
+    assert_int_equal(t.t_srtt, 0);           /* int(srtt_init_/tcpTick_) << 3 */
+    assert_int_equal(t.t_rttvar, 1200 << 2); /* int(12/0.01) << 2 */
     assert_true(t.t_rtxcur == 3.0);
     assert_int_equal(t.t_backoff, 1);
     assert_true(rtt_timeout(&t) == 3.0);
@@ -717,9 +715,9 @@ static void test_rtt_samples(void **state)
         double tao;
         int rtt, srtt, rttvar, rtx;
     } want[] = {
-        {0.5, 50, 400, 100, 150}, /* first sample: srtt = rtt, rttvar = rtt/2 */
-        {0.3, 30, 380, 95, 142},  /* d=-20: srtt 400-20; |d|-25 = -5 */
-        {0.8, 80, 413, 105, 156}, /* d=33 */
+        {0.5, 50, 400, 100, 150},  /* first sample: srtt = rtt, rttvar = rtt/2 */
+        {0.3, 30, 380, 95, 142},   /* d=-20: srtt 400-20; |d|-25 = -5 */
+        {0.8, 80, 413, 105, 156},  /* d=33 */
         {0.001, 1, 363, 129, 174}, /* int(0.6) = 0, floored to 1 tick */
     };
     double now = 10.0;
@@ -745,7 +743,7 @@ static void test_rtt_samples(void **state)
     t.t_rttvar = 2;
     rtt_update(&t, 500.0, 400.0);
     assert_int_equal(t.t_rtt, 40000);
-    assert_int_equal(t.t_srtt, 1);      /* 8 + (short)39999 <= 0 */
+    assert_int_equal(t.t_srtt, 1);       /* 8 + (short)39999 <= 0 */
     assert_int_equal(t.t_rttvar, 25539); /* 2 + 25537 */
     assert_true(t.t_rtxcur == 25539 * 0.01);
 }
@@ -780,7 +778,7 @@ static void test_rto_backoff(void **state)
     assert_int_equal(t.t_rttvar, 60);
     assert_true(t.t_rtxcur == 90 * 0.01);
     assert_true(rtt_timeout(&t) == 90 * 0.01 * 64); /* still backed off: 57.6 s < 60 */
-    t.t_backoff = 1;                                 /* what newack() does */
+    t.t_backoff = 1;                                /* what newack() does */
     assert_true(rtt_timeout(&t) == 0.9);
 }
 
