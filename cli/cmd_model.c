@@ -2,7 +2,6 @@
  * run the fluid+phase model (docs/model.md) on a scenario and write the same run directory as
  * `tcpchaos run` (losses.csv, summary.json, cwnd.csv) plus model.json, the resolved model. */
 #include <errno.h>
-#include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,12 +10,11 @@
 #include <unistd.h>
 
 #include "cli/cli.h"
+#include "cli/scen_opts.h"
 #include "core/summary.h"
 #include "core/trace.h"
 #include "model/model.h"
 #include "model/model_out.h"
-
-#define MAX_SETS 128
 
 static void model_usage(FILE *fp)
 {
@@ -156,74 +154,14 @@ done:
 
 int cmd_model(int argc, char **argv)
 {
-    static const struct option opts[] = {{"output", required_argument, 0, 'o'},
-                                         {"duration", required_argument, 0, 'd'},
-                                         {"set", required_argument, 0, 's'},
-                                         {"cwnd", required_argument, 0, 'c'},
-                                         {"quiet", no_argument, 0, 'q'},
-                                         {"help", no_argument, 0, 'h'},
-                                         {0, 0, 0, 0}};
-    const char *out = NULL, *cwnd = NULL;
-    const char *sets[MAX_SETS + 1];
-    char durset[64];
-    int nsets = 0, quiet = 0, c;
-    optind = 1;
-    while ((c = getopt_long(argc, argv, "o:qh", opts, NULL)) != -1) {
-        switch (c) {
-        case 'o':
-            out = optarg;
-            break;
-        case 'd':
-            snprintf(durset, sizeof durset, "duration=%s", optarg);
-            if (nsets < MAX_SETS) sets[nsets++] = durset;
-            break;
-        case 's':
-            if (nsets == MAX_SETS) {
-                fprintf(stderr, "tcpchaos model: too many --set (max %d)\n", MAX_SETS);
-                return EXIT_BADINPUT;
-            }
-            sets[nsets++] = optarg;
-            break;
-        case 'c':
-            cwnd = optarg;
-            break;
-        case 'q':
-            quiet = 1;
-            break;
-        case 'h':
-            model_usage(stdout);
-            return EXIT_OK;
-        default:
-            model_usage(stderr);
-            return EXIT_BADINPUT;
-        }
-    }
-    if (optind != argc - 1) {
-        model_usage(stderr);
-        return EXIT_BADINPUT;
-    }
-    const char *file = argv[optind];
+    struct scen_opts o;
+    int rc = scen_opts_parse(&o, "model", argc, argv, 0, model_usage);
+    if (rc >= 0) return rc;
     static struct scenario sc; /* large; one per process */
     static struct model m;
     char err[1024];
-    if (scenario_load(&sc, file, sets, nsets, err, sizeof err) != 0) {
-        fprintf(stderr, "tcpchaos model: %s\n", err);
-        return EXIT_BADINPUT;
-    }
-    if (cwnd) {
-        if (!strcmp(cwnd, "every"))
-            sc.cwnd = CWND_EVERY;
-        else if (!strcmp(cwnd, "off"))
-            sc.cwnd = CWND_OFF;
-        else if (tc_parse_time(cwnd, &sc.cwnd_dt) == 0 && sc.cwnd_dt > 0)
-            sc.cwnd = CWND_GRID;
-        else {
-            fprintf(stderr,
-                    "tcpchaos model: --cwnd: expected 'every', 'off' or an interval, got '%s'\n",
-                    cwnd);
-            return EXIT_BADINPUT;
-        }
-    }
+    if ((rc = scen_opts_load(&o, &sc)) != 0) return rc;
+    const char *file = o.file;
     struct model_params p;
     struct model_setup su;
     if (model_params_parse(&p, &sc, err, sizeof err) != 0) {
@@ -236,13 +174,6 @@ int cmd_model(int argc, char **argv)
     }
     model_init(&m, &su, &p);
     char dflt[256];
-    if (!out) {
-        if (mkdir("runs", 0777) != 0 && errno != EEXIST) {
-            fprintf(stderr, "tcpchaos model: cannot create runs/: %s\n", strerror(errno));
-            return EXIT_FAIL;
-        }
-        snprintf(dflt, sizeof dflt, "runs/%s-model", sc.name);
-        out = dflt;
-    }
-    return model_to_dir(&sc, &m, out, quiet);
+    const char *out = scen_opts_outdir(&o, &sc, "-model", dflt, sizeof dflt);
+    return out ? model_to_dir(&sc, &m, out, o.quiet) : EXIT_FAIL;
 }

@@ -1,7 +1,6 @@
 /* cmd_run.c: `tcpchaos run SCENARIO [-o DIR] [--duration S] [--set k=v]... [--cwnd MODE]
  * [--ns2-trace FILE] [--quiet]`: run the packet-level simulator and write a run directory. */
 #include <errno.h>
-#include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -10,11 +9,10 @@
 #include <unistd.h>
 
 #include "cli/cli.h"
+#include "cli/scen_opts.h"
 #include "core/sim.h"
 #include "core/summary.h"
 #include "core/trace.h"
-
-#define MAX_SETS 128
 
 static void run_usage(FILE *fp)
 {
@@ -161,86 +159,12 @@ done:
 
 int cmd_run(int argc, char **argv)
 {
-    static const struct option opts[] = {{"output", required_argument, 0, 'o'},
-                                         {"duration", required_argument, 0, 'd'},
-                                         {"set", required_argument, 0, 's'},
-                                         {"cwnd", required_argument, 0, 'c'},
-                                         {"ns2-trace", required_argument, 0, 't'},
-                                         {"quiet", no_argument, 0, 'q'},
-                                         {"help", no_argument, 0, 'h'},
-                                         {0, 0, 0, 0}};
-    const char *out = NULL, *cwnd = NULL, *ns2 = NULL;
-    const char *sets[MAX_SETS + 1];
-    char durset[64];
-    int nsets = 0, quiet = 0, c;
-    optind = 1;
-    while ((c = getopt_long(argc, argv, "o:qh", opts, NULL)) != -1) {
-        switch (c) {
-        case 'o':
-            out = optarg;
-            break;
-        case 'd':
-            snprintf(durset, sizeof durset, "duration=%s", optarg);
-            if (nsets < MAX_SETS) sets[nsets++] = durset;
-            break;
-        case 's':
-            if (nsets == MAX_SETS) {
-                fprintf(stderr, "tcpchaos run: too many --set (max %d)\n", MAX_SETS);
-                return EXIT_BADINPUT;
-            }
-            sets[nsets++] = optarg;
-            break;
-        case 'c':
-            cwnd = optarg;
-            break;
-        case 't':
-            ns2 = optarg;
-            break;
-        case 'q':
-            quiet = 1;
-            break;
-        case 'h':
-            run_usage(stdout);
-            return EXIT_OK;
-        default:
-            run_usage(stderr);
-            return EXIT_BADINPUT;
-        }
-    }
-    if (optind != argc - 1) {
-        run_usage(stderr);
-        return EXIT_BADINPUT;
-    }
-    const char *file = argv[optind];
+    struct scen_opts o;
+    int rc = scen_opts_parse(&o, "run", argc, argv, 1, run_usage);
+    if (rc >= 0) return rc;
     static struct scenario sc; /* large; one per process */
-    char err[1024];
-    if (scenario_load(&sc, file, sets, nsets, err, sizeof err) != 0) {
-        fprintf(stderr, "tcpchaos run: %s\n", err);
-        return EXIT_BADINPUT;
-    }
-    if (cwnd) {
-        if (!strcmp(cwnd, "every"))
-            sc.cwnd = CWND_EVERY;
-        else if (!strcmp(cwnd, "off"))
-            sc.cwnd = CWND_OFF;
-        else if (tc_parse_time(cwnd, &sc.cwnd_dt) == 0 && sc.cwnd_dt > 0)
-            sc.cwnd = CWND_GRID;
-        else {
-            fprintf(stderr,
-                    "tcpchaos run: --cwnd: expected 'every', 'off' or an interval, got '%s'\n",
-                    cwnd);
-            return EXIT_BADINPUT;
-        }
-    }
-    if (ns2) snprintf(sc.ns2_trace, sizeof sc.ns2_trace, "%s", ns2);
+    if ((rc = scen_opts_load(&o, &sc)) != 0) return rc;
     char dflt[256];
-    if (!out) {
-        if (mkdir("runs", 0777) != 0 && errno != EEXIST) {
-            fprintf(stderr, "tcpchaos run: cannot create runs/: %s\n", strerror(errno));
-            return EXIT_FAIL;
-        }
-        snprintf(dflt, sizeof dflt, "runs/%s", sc.name);
-        out = dflt;
-    }
-    return run_to_dir(&sc, out, quiet);
+    const char *out = scen_opts_outdir(&o, &sc, "", dflt, sizeof dflt);
+    return out ? run_to_dir(&sc, out, o.quiet) : EXIT_FAIL;
 }
