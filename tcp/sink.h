@@ -14,7 +14,7 @@ struct sink {
     uint8_t *seen; /* out-of-order arrivals, indexed seqno & mask */
     uint32_t mask;
     uint64_t received, dups;
-    uint64_t bytes; /* in-order bytes delivered to the application */
+    uint64_t bytes; /* wire bytes of every distinct data packet received */
 };
 
 int sink_init(struct sink *k, int flow, int node, int peer, int ack_size);
