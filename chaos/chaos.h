@@ -26,6 +26,8 @@ void chaos_rec_free(struct chaos_rec *r);
 /* Point s's drop hook (and hooks.ctx) at r; other hooks are cleared. */
 void chaos_rec_attach(struct chaos_rec *r, struct sim *s);
 int chaos_rec_copy(struct chaos_rec *dst, const struct chaos_rec *src);
+/* Append one loss event (w: every flow's window); sets oom instead on ENOMEM. */
+void chaos_rec_push(struct chaos_rec *r, tc_time t, int flow, int dir, long seqno, const double *w);
 
 /* Run every event of the next instant (the earliest pending time). 1: the run ended. */
 int chaos_step(struct sim *s);

@@ -42,21 +42,29 @@ static int rec_grow(struct chaos_rec *r, size_t need)
     return 0;
 }
 
-static void on_drop(void *ctx, const struct sim *s, int d, const struct packet *p)
+void chaos_rec_push(struct chaos_rec *r, tc_time t, int flow, int dir, long seqno, const double *w)
 {
-    struct chaos_rec *r = ctx;
-    if (p->type != PKT_DATA || r->oom) return;
+    if (r->oom) return;
     if (rec_grow(r, r->n + 1) != 0) {
         r->oom = 1;
         return;
     }
-    r->t[r->n] = s->now;
-    r->flow[r->n] = p->flow;
-    r->dir[r->n] = (int16_t)d;
-    r->seqno[r->n] = p->seqno;
-    for (int f = 0; f < r->nflows; f++)
-        r->w[r->n * (size_t)r->nflows + (size_t)f] = s->tcp[f].cwnd;
+    r->t[r->n] = t;
+    r->flow[r->n] = (int16_t)flow;
+    r->dir[r->n] = (int16_t)dir;
+    r->seqno[r->n] = (int32_t)seqno;
+    memcpy(r->w + r->n * (size_t)r->nflows, w, (size_t)r->nflows * sizeof *w);
     r->n++;
+}
+
+static void on_drop(void *ctx, const struct sim *s, int d, const struct packet *p)
+{
+    struct chaos_rec *r = ctx;
+    if (p->type != PKT_DATA) return;
+    double w[SC_MAX_FLOWS];
+    for (int f = 0; f < r->nflows; f++)
+        w[f] = s->tcp[f].cwnd;
+    chaos_rec_push(r, s->now, p->flow, d, p->seqno, w);
 }
 
 void chaos_rec_attach(struct chaos_rec *r, struct sim *s)

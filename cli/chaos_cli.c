@@ -45,11 +45,8 @@ int cc_option(struct cc_common *o, int c, const char *arg)
         o->render = 0;
         return 1;
     case CC_MODEL:
-        fprintf(stderr,
-                "tcpchaos %s: --model: the fluid+phase model is not part of this build yet "
-                "(it lands with `tcpchaos model`)\n",
-                o->cmd);
-        return -1;
+        o->model = 1;
+        return 1;
     case CC_QUIET:
         o->quiet = 1;
         return 1;
@@ -66,6 +63,15 @@ int cc_load(struct cc_common *o, const char *file, struct scenario *sc)
         return EXIT_BADINPUT;
     }
     return 0;
+}
+
+int cc_engine(const struct cc_common *o, const struct scenario *sc, struct chaos_engine *e)
+{
+    char err[1200];
+    int rc = chaos_eng_open(e, sc, o->model, err, sizeof err);
+    if (rc == 0) return 0;
+    fprintf(stderr, "tcpchaos %s: %s: %s\n", o->cmd, sc->name, err);
+    return rc == -1 ? EXIT_BADINPUT : EXIT_FAIL;
 }
 
 const char *cc_outdir(struct cc_common *o, const struct scenario *sc, char *buf, size_t len)

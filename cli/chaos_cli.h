@@ -7,6 +7,7 @@
 #include <stdio.h>
 
 #include "chaos/chaos.h"
+#include "chaos/chaos_engine.h"
 #include "net/scenario.h"
 
 #define CC_MAX_SETS 128
@@ -17,6 +18,7 @@ struct cc_common {
     const char *sets[CC_MAX_SETS + 1];
     int nsets;
     int workers, render, quiet;
+    int model; /* --model: the fluid+phase model instead of the packet simulator */
     char durset[64];
 };
 
@@ -44,7 +46,7 @@ enum {
     "      --duration S     simulated seconds available to the runs\n"                             \
     "      --workers N      worker processes (default: one per CPU)\n"                             \
     "      --no-render      write data and gnuplot scripts, do not run gnuplot\n"                  \
-    "      --model          run on the fluid+phase model (not in this build yet: exit 2)\n"        \
+    "      --model          run on the fluid+phase model (docs/model.md), not the packets\n"       \
     "      --quiet          no result lines on stdout\n"
 
 void cc_init(struct cc_common *o, const char *cmd);
@@ -52,6 +54,9 @@ void cc_init(struct cc_common *o, const char *cmd);
 int cc_option(struct cc_common *o, int c, const char *arg);
 /* Load the scenario with the overrides; 0 or EXIT_BADINPUT (message printed). */
 int cc_load(struct cc_common *o, const char *file, struct scenario *sc);
+/* A fresh engine for sc (packet, or the model with --model): 0, or EXIT_BADINPUT /
+ * EXIT_FAIL with the message printed. */
+int cc_engine(const struct cc_common *o, const struct scenario *sc, struct chaos_engine *e);
 /* The output directory: -o, or runs/NAME-CMD (runs/ created). NULL on failure (printed). */
 const char *cc_outdir(struct cc_common *o, const struct scenario *sc, char *buf, size_t len);
 /* A number option within [lo, hi]: 0, or -1 with "tcpchaos CMD: --OPT: ..." printed. */

@@ -112,15 +112,14 @@ static int scripts(const char *dir, const struct scenario *sc, const struct bopt
 }
 
 static int experiment(const struct scenario *sc, const struct bopts *o, struct cc_common *cc,
-                      const char *dir)
+                      struct chaos_engine *ref, const char *dir)
 {
-    struct sim ref, twin;
+    struct chaos_engine twin;
     struct chaos_rec rr, rt;
     int n = sc->nflows, rc = EXIT_FAIL, have_twin = 0;
-    if (sim_init(&ref, sc) != 0) return EXIT_FAIL;
     chaos_rec_init(&rr, n);
     chaos_rec_init(&rt, n);
-    chaos_rec_attach(&rr, &ref);
+    ref->ops->attach(ref, &rr);
     struct outdir od;
     if (outdir_begin(&od, dir) != 0) {
         fprintf(stderr, "tcpchaos butterfly: cannot create %s\n", dir);
@@ -155,33 +154,36 @@ static int experiment(const struct scenario *sc, const struct bopts *o, struct c
         if (t > o->until) t = o->until;
         int at_or_after = t >= o->at;
         if (!have_twin && t >= o->at) {
-            sim_run(&ref, o->at);
-            if (sim_clone(&twin, &ref) != 0 || chaos_rec_copy(&rt, &rr) != 0) {
+            ref->ops->run(ref, o->at);
+            if (ref->ops->clone(&twin, ref) != 0 || chaos_rec_copy(&rt, &rr) != 0) {
                 free(adw), free(ts);
                 goto fail;
             }
             have_twin = 1;
             nbefore = rr.n;
-            chaos_rec_attach(&rt, &twin);
-            chaos_perturb(&twin, o->dw);
+            twin.ops->attach(&twin, &rt);
+            twin.ops->perturb(&twin, o->dw);
         }
-        sim_run(&ref, t);
-        if (have_twin) sim_run(&twin, t);
-        const struct sim *tw = have_twin ? &twin : &ref;
+        ref->ops->run(ref, t);
+        if (have_twin) twin.ops->run(&twin, t);
+        const struct chaos_engine *tw = have_twin ? &twin : ref;
+        double wr[SC_MAX_FLOWS], wt[SC_MAX_FLOWS];
+        ref->ops->windows(ref, wr);
+        tw->ops->windows(tw, wt);
         put_time(ft, t);
         for (int f = 0; f < n; f++)
-            fprintf(ft, ",%.17g", ref.tcp[f].cwnd);
+            fprintf(ft, ",%.17g", wr[f]);
         for (int f = 0; f < n; f++)
-            fprintf(ft, ",%.17g", tw->tcp[f].cwnd);
+            fprintf(ft, ",%.17g", wt[f]);
         fputc('\n', ft);
         if (at_or_after) {
-            double d = chaos_distance(&ref, tw, dws);
+            double d = chaos_eng_distance(ref, tw, dws);
             dmax = d > dmax ? d : dmax;
             put_time(fd, t);
             fprintf(fd, ",%.17g", d);
             for (int f = 0; f < n; f++) {
                 fprintf(fd, ",%.17g", dws[f]);
-                mean[f] += ref.tcp[f].cwnd;
+                mean[f] += wr[f];
                 adw[k * (size_t)n + (size_t)f] = fabs(dws[f]);
             }
             fputc('\n', fd);
@@ -224,8 +226,9 @@ static int experiment(const struct scenario *sc, const struct bopts *o, struct c
     FILE *fj = fopen(outdir_path(&od, "butterfly.json", path, sizeof path), "w");
     if (!fj) goto fail;
     fprintf(fj,
-            "{\n  \"program\": \"tcpchaos\", \"version\": \"%s\", \"command\": \"butterfly\",\n",
-            TCPCHAOS_VERSION);
+            "{\n  \"program\": \"tcpchaos\", \"version\": \"%s\", \"command\": \"butterfly\",\n"
+            "  \"engine\": \"%s\",\n",
+            TCPCHAOS_VERSION, ref->ops->name);
     fprintf(fj, "  \"scenario\": {\"name\": \"%s\", \"hash\": \"fnv1a64:%016llx\"},\n", sc->name,
             (unsigned long long)sc->hash);
     fprintf(fj, "  \"at_s\": %.9f, \"until_s\": %.9f, \"dt_s\": %.9f, \"delta\": %.17g,\n",
@@ -288,8 +291,7 @@ fail:
     fprintf(stderr, "tcpchaos butterfly: writing %s failed\n", dir);
     outdir_abort(&od);
 out:
-    if (have_twin) sim_free(&twin);
-    sim_free(&ref);
+    if (have_twin) twin.ops->free(&twin);
     chaos_rec_free(&rr);
     chaos_rec_free(&rt);
     return rc;
@@ -372,5 +374,10 @@ int cmd_butterfly(int argc, char **argv)
     }
     char dbuf[512];
     const char *dir = cc_outdir(&cc, &sc, dbuf, sizeof dbuf);
-    return dir ? experiment(&sc, &o, &cc, dir) : EXIT_FAIL;
+    if (!dir) return EXIT_FAIL;
+    struct chaos_engine ref;
+    if ((rc = cc_engine(&cc, &sc, &ref)) != 0) return rc;
+    rc = experiment(&sc, &o, &cc, &ref, dir);
+    ref.ops->free(&ref);
+    return rc;
 }

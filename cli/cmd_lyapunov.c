@@ -42,7 +42,7 @@ struct lopts {
 
 struct job {
     const struct lopts *o;
-    struct sim *base; /* clones of the reference at each base point */
+    struct chaos_engine *base; /* clones of the reference at each base point */
 };
 
 /* One base point: d[k] = |dw| after the reference's k-th loss event from the base (k >= 1),
@@ -51,42 +51,43 @@ static int task(void *ctx, size_t i, struct wp_out *out)
 {
     const struct job *j = ctx;
     const struct lopts *o = j->o;
-    struct sim ref, twin;
+    const struct chaos_engine *b = &j->base[i];
+    struct chaos_engine ref, twin;
     struct chaos_rec rr, rt;
     double dw[SC_MAX_FLOWS], *d = malloc(((size_t)o->horizon + 1) * sizeof *d);
     if (!d) return -1;
-    if (sim_clone(&ref, &j->base[i]) != 0) {
+    if (b->ops->clone(&ref, b) != 0) {
         free(d);
         return -1;
     }
-    if (sim_clone(&twin, &j->base[i]) != 0) {
-        sim_free(&ref);
+    if (b->ops->clone(&twin, b) != 0) {
+        ref.ops->free(&ref);
         free(d);
         return -1;
     }
     chaos_rec_init(&rr, ref.nflows);
     chaos_rec_init(&rt, ref.nflows);
-    chaos_rec_attach(&rr, &ref);
-    chaos_rec_attach(&rt, &twin);
+    ref.ops->attach(&ref, &rr);
+    twin.ops->attach(&twin, &rt);
     for (int f = 0; f < ref.nflows; f++)
         dw[f] = o->delta / sqrt((double)ref.nflows);
-    chaos_perturb(&twin, dw);
-    d[0] = chaos_distance(&ref, &twin, NULL);
+    twin.ops->perturb(&twin, dw);
+    d[0] = chaos_eng_distance(&ref, &twin, NULL);
     for (long k = 1; k <= o->horizon; k++)
         d[k] = -1;
     size_t n0 = rr.n;
     while (rr.n - n0 < (size_t)o->horizon) {
-        if (chaos_next_loss(&ref, &rr, TC_NEVER)) break;
-        sim_run(&twin, ref.now);
-        double x = chaos_distance(&ref, &twin, NULL);
+        if (ref.ops->next_loss(&ref, &rr, TC_NEVER)) break;
+        twin.ops->run(&twin, ref.ops->now(&ref));
+        double x = chaos_eng_distance(&ref, &twin, NULL);
         for (size_t k = rr.n - n0; k >= 1 && k <= (size_t)o->horizon && d[k] < 0; k--)
             d[k] = x; /* several losses in one instant share its distance */
         if (x >= o->sat) break;
     }
     int bad = wp_out_put(out, d, ((size_t)o->horizon + 1) * sizeof *d);
     free(d);
-    sim_free(&ref);
-    sim_free(&twin);
+    ref.ops->free(&ref);
+    twin.ops->free(&twin);
     chaos_rec_free(&rr);
     chaos_rec_free(&rt);
     return bad ? -1 : 0;
@@ -222,32 +223,33 @@ int cmd_lyapunov(int argc, char **argv)
     const char *dir = cc_outdir(&cc, &sc, dbuf, sizeof dbuf);
     if (!dir) return EXIT_FAIL;
     /* the reference: one run, cloned at every base point */
-    struct sim ref;
+    struct chaos_engine ref;
     struct chaos_rec rr;
-    struct sim *bases = calloc((size_t)o.bases, sizeof *bases);
-    if (!bases || sim_init(&ref, &sc) != 0) {
-        free(bases);
+    if ((rc = cc_engine(&cc, &sc, &ref)) != 0) return rc;
+    struct chaos_engine *bases = calloc((size_t)o.bases, sizeof *bases);
+    if (!bases) {
+        ref.ops->free(&ref);
         fprintf(stderr, "tcpchaos lyapunov: out of memory\n");
         return EXIT_FAIL;
     }
     chaos_rec_init(&rr, sc.nflows);
-    chaos_rec_attach(&rr, &ref);
+    ref.ops->attach(&ref, &rr);
     long nb = 0;
     for (; nb < o.bases; nb++) {
-        sim_run(&ref, o.skip + (tc_time)nb * o.spacing);
-        if (sim_clone(&bases[nb], &ref) != 0) break;
-        memset(&bases[nb].hooks, 0, sizeof bases[nb].hooks);
+        ref.ops->run(&ref, o.skip + (tc_time)nb * o.spacing);
+        if (ref.ops->clone(&bases[nb], &ref) != 0) break;
     }
-    sim_run(&ref, sc.duration);
+    ref.ops->run(&ref, sc.duration);
     int fail = nb < o.bases || rr.oom;
     struct job job = {&o, bases};
     struct wp pool = {0};
     struct wp_opts wo = {cc.workers, isatty(2) && !cc.quiet, "lyapunov"};
     int prc = fail ? WP_FAILED : wp_run(&pool, (size_t)o.bases, task, &job, &wo);
     for (long i = 0; i < nb; i++)
-        sim_free(&bases[i]);
+        bases[i].ops->free(&bases[i]);
     free(bases);
-    sim_free(&ref);
+    const char *engine = ref.ops->name;
+    ref.ops->free(&ref);
     if (prc == WP_FAILED) {
         fprintf(stderr, "tcpchaos lyapunov: %s\n", fail ? "out of memory" : pool.err);
         wp_free(&pool);
@@ -363,8 +365,9 @@ int cmd_lyapunov(int argc, char **argv)
     bad |= !fj;
     if (fj) {
         fprintf(fj,
-                "{\n  \"program\": \"tcpchaos\", \"version\": \"%s\", \"command\": \"lyapunov\",\n",
-                TCPCHAOS_VERSION);
+                "{\n  \"program\": \"tcpchaos\", \"version\": \"%s\", \"command\": \"lyapunov\",\n"
+                "  \"engine\": \"%s\",\n",
+                TCPCHAOS_VERSION, engine);
         fprintf(fj, "  \"scenario\": {\"name\": \"%s\", \"hash\": \"fnv1a64:%016llx\"},\n", sc.name,
                 (unsigned long long)sc.hash);
         fprintf(fj, "  \"duration_s\": %.9f, \"loss_events\": %zu,\n", tc_to_s(sc.duration), rr.n);

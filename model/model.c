@@ -163,3 +163,35 @@ void model_stats(struct model *m, struct run_stats *st)
         tc_to_s(m->n * m->su.tau_ns < m->su.end_ns ? m->n * m->su.tau_ns : m->su.end_ns);
     st->complete = m->n >= m->su.end;
 }
+
+void model_perturb(struct model *m, const double *dw)
+{
+    double w[SC_MAX_FLOWS], wnew[SC_MAX_FLOWS];
+    int any = 0;
+    model_windows(m, m->n, w);
+    for (int i = 0; i < m->su.n; i++) {
+        int on = m->f[i].mode != MF_OFF && dw[i] != 0;
+        wnew[i] = on ? fmax(1, w[i] + dw[i]) : w[i];
+        any |= on;
+    }
+    if (any) model_reanchor(m, m->n, w, wnew);
+}
+
+static int flow_same(const struct model_flow *a, const struct model_flow *b)
+{
+    return a->mode == b->mode && a->ssthresh == b->ssthresh && a->notify == b->notify &&
+           a->first_drop == b->first_drop && a->leave == b->leave && a->timeout == b->timeout &&
+           a->ep_drops == b->ep_drops && a->ep_timeout == b->ep_timeout &&
+           a->started == b->started && a->last_timeout == b->last_timeout &&
+           a->backoff == b->backoff;
+}
+
+int model_same_state(const struct model *a, const struct model *b)
+{
+    if (a->n != b->n || a->qon != b->qon || a->qlen != b->qlen || a->su.n != b->su.n) return 0;
+    if (a->node != b->node || a->span != b->span) return 0;
+    for (int i = 0; i < a->su.n; i++)
+        if (a->wn[i] != b->wn[i] || a->seg[i] != b->seg[i] || !flow_same(&a->f[i], &b->f[i]))
+            return 0;
+    return 1;
+}

@@ -76,6 +76,10 @@ void model_run(struct model *m, int64_t until);
 /* Windows at slot s (node <= s <= node + span): a pure function of the node. */
 void model_node(struct model *m); /* build the node's cubic from wn[] */
 void model_windows(const struct model *m, int64_t s, double *w);
+/* w[i] += dw[i] at the current slot for every started flow (a new node); no-op if all 0. */
+void model_perturb(struct model *m, const double *dw);
+/* The dynamic state of a and b is identical (same slot, windows, modes, timers, queue). */
+int model_same_state(const struct model *a, const struct model *b);
 /* Close the last segment at the end of the run (call once, after model_run to the end). */
 void model_finish(struct model *m);
 /* st->queues points into m (one entry: the bottleneck); no summary_release needed. */
