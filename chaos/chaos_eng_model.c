@@ -93,9 +93,21 @@ static int em_same(const struct chaos_engine *a, const struct chaos_engine *b)
     return model_same_state(&M(a)->m, &M(b)->m);
 }
 
+static uint64_t em_halvings(const struct chaos_engine *e, int f)
+{
+    const struct flow_stats *st = &M(e)->m.f[f].st;
+    return st->fast_retransmits + st->timeouts;
+}
+
+static tc_time em_next_time(const struct chaos_engine *e)
+{
+    const struct model *m = &M(e)->m;
+    return m->n >= m->su.end ? TC_NEVER : (m->n + 1) * m->su.tau_ns;
+}
+
 static const struct chaos_eng_ops model_ops = {
-    "model", em_clone,     em_free, em_attach,  em_perturb,
-    em_run,  em_next_loss, em_now,  em_windows, em_same,
+    "model",      em_clone, em_free,    em_attach, em_perturb,  em_run,
+    em_next_loss, em_now,   em_windows, em_same,   em_halvings, em_next_time,
 };
 
 int chaos_eng_open_model(struct chaos_engine *e, const struct scenario *sc, char *err, size_t len)

@@ -77,9 +77,20 @@ static int es_same(const struct chaos_engine *a, const struct chaos_engine *b)
     return same;
 }
 
+static uint64_t es_halvings(const struct chaos_engine *e, int f)
+{
+    return chaos_halvings(S(e), f);
+}
+
+static tc_time es_next_time(const struct chaos_engine *e)
+{
+    const struct event *top = sched_top(&S(e)->sched);
+    return S(e)->stopped || !top ? TC_NEVER : top->time;
+}
+
 static const struct chaos_eng_ops sim_ops = {
-    "packet", es_clone,     es_free, es_attach,  es_perturb,
-    es_run,   es_next_loss, es_now,  es_windows, es_same,
+    "packet",     es_clone, es_free,    es_attach, es_perturb,  es_run,
+    es_next_loss, es_now,   es_windows, es_same,   es_halvings, es_next_time,
 };
 
 int chaos_eng_open_sim(struct chaos_engine *e, const struct scenario *sc)

@@ -25,6 +25,8 @@ struct chaos_eng_ops {
     tc_time (*now)(const struct chaos_engine *e);
     void (*windows)(const struct chaos_engine *e, double *w);
     int (*same)(const struct chaos_engine *a, const struct chaos_engine *b); /* dynamic state */
+    uint64_t (*halvings)(const struct chaos_engine *e, int f); /* fast retransmits + timeouts */
+    tc_time (*next_time)(const struct chaos_engine *e);        /* next instant; TC_NEVER: ended */
 };
 
 struct chaos_engine {

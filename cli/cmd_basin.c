@@ -43,7 +43,7 @@ struct bopts {
 
 struct job {
     const struct bopts *o;
-    const struct sim *base; /* the reference at T */
+    const struct chaos_engine *base; /* the reference at T */
     int nflows;
 };
 
@@ -71,10 +71,10 @@ static void perturbation(const struct bopts *o, int n, size_t i, double *dw)
     }
 }
 
-static int all_halved(const struct sim *s, const uint64_t *h0, long times)
+static int all_halved(const struct chaos_engine *e, const uint64_t *h0, long times)
 {
-    for (int f = 0; f < s->nflows; f++)
-        if (chaos_halvings(s, f) < h0[f] + (uint64_t)times) return 0;
+    for (int f = 0; f < e->nflows; f++)
+        if (e->ops->halvings(e, f) < h0[f] + (uint64_t)times) return 0;
     return 1;
 }
 
@@ -86,50 +86,36 @@ struct outcome {
 static int task(void *ctx, size_t i, struct wp_out *out)
 {
     const struct job *j = ctx;
-    struct sim ref, twin;
+    const struct chaos_engine *b = j->base;
+    struct chaos_engine ref, twin;
     struct outcome oc = {0, 0, 0, 0};
-    if (sim_clone(&ref, j->base) != 0) return -1;
-    if (sim_clone(&twin, j->base) != 0) {
-        sim_free(&ref);
+    if (b->ops->clone(&ref, b) != 0) return -1;
+    if (b->ops->clone(&twin, b) != 0) {
+        ref.ops->free(&ref);
         return -1;
     }
-    memset(&ref.hooks, 0, sizeof ref.hooks);
-    memset(&twin.hooks, 0, sizeof twin.hooks);
     uint64_t h0[SC_MAX_FLOWS];
     for (int f = 0; f < ref.nflows; f++)
-        h0[f] = chaos_halvings(&ref, f);
+        h0[f] = ref.ops->halvings(&ref, f);
     double dw[SC_MAX_FLOWS];
     perturbation(j->o, j->nflows, i, dw);
-    chaos_perturb(&twin, dw);
+    twin.ops->perturb(&twin, dw);
     /* step both in lockstep, instant by instant, until each has halved every window */
     while (!(all_halved(&ref, h0, j->o->halvings) && all_halved(&twin, h0, j->o->halvings))) {
-        const struct event *a = sched_top(&ref.sched), *b = sched_top(&twin.sched);
-        if (ref.stopped || twin.stopped || !a || !b) {
+        tc_time ta = ref.ops->next_time(&ref), tb = twin.ops->next_time(&twin);
+        if (ta == TC_NEVER || tb == TC_NEVER) {
             oc.ended = 1;
             break;
         }
-        tc_time t = a->time < b->time ? a->time : b->time;
-        sim_run(&ref, t);
-        sim_run(&twin, t);
+        tc_time t = ta < tb ? ta : tb;
+        ref.ops->run(&ref, t);
+        twin.ops->run(&twin, t);
     }
-    oc.t_compare = tc_to_s(ref.now);
-    oc.dist = chaos_distance(&ref, &twin, NULL);
-    if (!oc.ended) {
-        struct state_buf sa, sb;
-        state_buf_init(&sa);
-        state_buf_init(&sb);
-        int ok = state_serialize(&ref, &sa) == 0 && state_serialize(&twin, &sb) == 0;
-        oc.converged = ok && state_equal(&sa, &sb);
-        state_buf_free(&sa);
-        state_buf_free(&sb);
-        if (!ok) {
-            sim_free(&ref);
-            sim_free(&twin);
-            return -1;
-        }
-    }
-    sim_free(&ref);
-    sim_free(&twin);
+    oc.t_compare = tc_to_s(ref.ops->now(&ref));
+    oc.dist = chaos_eng_distance(&ref, &twin, NULL);
+    if (!oc.ended) oc.converged = ref.ops->same(&ref, &twin);
+    ref.ops->free(&ref);
+    twin.ops->free(&twin);
     return wp_out_put(out, &oc, sizeof oc) ? -1 : 0;
 }
 
@@ -177,40 +163,38 @@ static int write_script(const char *dir, const struct scenario *sc, const struct
     return chaos_gp_end(fp);
 }
 
-/* The reference's windows at every change within 2 s around T (the green line of Fig. 8). */
-struct traj {
-    FILE *fp;
-    int n;
-};
-
-static void on_cwnd(void *ctx, const struct sim *s, int f)
+/* The reference's windows at every instant they changed within 2 s around T (the green line
+ * of Fig. 8). */
+static void traj_row(FILE *fp, tc_time t, const double *w, int n)
 {
-    struct traj *t = ctx;
-    (void)f;
-    fprintf(t->fp, "%.9f", tc_to_s(s->now));
-    for (int k = 0; k < t->n; k++)
-        fprintf(t->fp, ",%.17g", s->tcp[k].cwnd);
-    fputc('\n', t->fp);
+    fprintf(fp, "%.9f", tc_to_s(t));
+    for (int k = 0; k < n; k++)
+        fprintf(fp, ",%.17g", w[k]);
+    fputc('\n', fp);
 }
 
-static int write_trajectory(const char *path, const struct sim *base, tc_time until)
+static int write_trajectory(const char *path, const struct chaos_engine *base, tc_time until)
 {
     FILE *fp = fopen(path, "w");
     if (!fp) return -1;
+    int n = base->nflows, rc = -1;
     fprintf(fp, "time");
-    for (int f = 0; f < base->nflows; f++)
+    for (int f = 0; f < n; f++)
         fprintf(fp, ",w%d", f + 1);
     fputc('\n', fp);
-    struct traj t = {fp, base->nflows};
-    struct sim s;
-    int rc = -1;
-    if (sim_clone(&s, base) == 0) {
-        memset(&s.hooks, 0, sizeof s.hooks);
-        on_cwnd(&t, &s, 0);
-        s.hooks.ctx = &t;
-        s.hooks.cwnd = on_cwnd;
-        sim_run(&s, until);
-        sim_free(&s);
+    struct chaos_engine e;
+    if (base->ops->clone(&e, base) == 0) {
+        double last[SC_MAX_FLOWS], w[SC_MAX_FLOWS];
+        e.ops->windows(&e, last);
+        traj_row(fp, e.ops->now(&e), last, n);
+        for (tc_time t; (t = e.ops->next_time(&e)) != TC_NEVER && t <= until;) {
+            e.ops->run(&e, t);
+            e.ops->windows(&e, w);
+            if (memcmp(w, last, (size_t)n * sizeof *w) == 0) continue;
+            traj_row(fp, e.ops->now(&e), w, n);
+            memcpy(last, w, sizeof last);
+        }
+        e.ops->free(&e);
         rc = 0;
     }
     int bad = ferror(fp);
@@ -295,15 +279,12 @@ int cmd_basin(int argc, char **argv)
     char dbuf[512];
     const char *dir = cc_outdir(&cc, &sc, dbuf, sizeof dbuf);
     if (!dir) return EXIT_FAIL;
-    struct sim base;
-    if (sim_init(&base, &sc) != 0) {
-        fprintf(stderr, "tcpchaos basin: out of memory\n");
-        return EXIT_FAIL;
-    }
-    sim_run(&base, o.at);
+    struct chaos_engine base;
+    int erc = cc_engine(&cc, &sc, &base);
+    if (erc) return erc;
+    base.ops->run(&base, o.at);
     double w0[SC_MAX_FLOWS];
-    for (int f = 0; f < sc.nflows; f++)
-        w0[f] = base.tcp[f].cwnd;
+    base.ops->windows(&base, w0);
     struct job job = {&o, &base, sc.nflows};
     struct wp pool;
     struct wp_opts wo = {cc.workers, isatty(2) && !cc.quiet, "basin"};
@@ -311,14 +292,14 @@ int cmd_basin(int argc, char **argv)
     if (prc == WP_FAILED) {
         fprintf(stderr, "tcpchaos basin: %s\n", pool.err);
         wp_free(&pool);
-        sim_free(&base);
+        base.ops->free(&base);
         return EXIT_FAIL;
     }
     struct outdir od;
     if (outdir_begin(&od, dir) != 0) {
         fprintf(stderr, "tcpchaos basin: cannot create %s\n", dir);
         wp_free(&pool);
-        sim_free(&base);
+        base.ops->free(&base);
         return EXIT_FAIL;
     }
     char path[4200];
@@ -388,8 +369,9 @@ int cmd_basin(int argc, char **argv)
     bad |= !fj;
     if (fj) {
         fprintf(fj,
-                "{\n  \"program\": \"tcpchaos\", \"version\": \"%s\", \"command\": \"basin\",\n",
-                TCPCHAOS_VERSION);
+                "{\n  \"program\": \"tcpchaos\", \"version\": \"%s\", \"command\": \"basin\",\n"
+                "  \"engine\": \"%s\",\n",
+                TCPCHAOS_VERSION, base.ops->name);
         fprintf(fj, "  \"scenario\": {\"name\": \"%s\", \"hash\": \"fnv1a64:%016llx\"},\n", sc.name,
                 (unsigned long long)sc.hash);
         fprintf(fj, "  \"at_s\": %.9f, \"w_at\": [", tc_to_s(o.at));
@@ -422,7 +404,7 @@ int cmd_basin(int argc, char **argv)
         bad |= fclose(fj) != 0;
     }
     wp_free(&pool);
-    sim_free(&base);
+    base.ops->free(&base);
     if (bad || outdir_commit(&od) != 0) {
         fprintf(stderr, "tcpchaos basin: writing %s failed\n", dir);
         outdir_abort(&od);

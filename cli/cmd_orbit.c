@@ -262,6 +262,14 @@ int cmd_orbit(int argc, char **argv)
         usage(stderr);
         return EXIT_BADINPUT;
     }
+    if (cc.model) {
+        fprintf(stderr,
+                "tcpchaos orbit: --model: exact recurrence is not meaningful for the fluid+phase "
+                "model: its windows are continuous (real-valued, coupled through the queue), so "
+                "its state practically never repeats exactly; use butterfly, lyapunov or basin "
+                "--model, or orbit on the packet level\n");
+        return EXIT_BADINPUT;
+    }
     int has_dur = 0;
     for (int i = 0; i < cc.nsets; i++)
         has_dur |= !strncmp(cc.sets[i], "duration=", 9);

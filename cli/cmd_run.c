@@ -18,20 +18,21 @@
 
 static void run_usage(FILE *fp)
 {
-    fputs("usage: tcpchaos run SCENARIO [options]\n"
-          "Run SCENARIO (a libconfig file, see docs/scenarios.md) in the packet-level simulator.\n\n"
-          "  -o, --output DIR     run directory (default runs/NAME); written atomically\n"
-          "      --duration S     simulated seconds (overrides the scenario's duration)\n"
-          "      --set KEY=VALUE  override any scenario setting, e.g. tcp.windowInit_=1,\n"
-          "                       flows.tcp2.start=0.5, links.r0-r1.limit=80 (repeatable)\n"
-          "      --cwnd MODE      cwnd.csv: 'every' change, a sample interval DT (s), or 'off'\n"
-          "      --ns2-trace FILE also write an ns-2 queue trace (+ - r d lines) to FILE,\n"
-          "                       byte-compatible with ns-2.35's trace-all; '-' for stdout\n"
-          "  -q, --quiet          no per-flow table on stdout\n"
-          "  -h, --help           this help\n\n"
-          "Outputs: DIR/losses.csv, DIR/summary.json, DIR/cwnd.csv (docs/formats.md).\n"
-          "Exit status: 0 done, 1 runtime failure, 2 bad scenario or options.\n",
-          fp);
+    fputs(
+        "usage: tcpchaos run SCENARIO [options]\n"
+        "Run SCENARIO (a libconfig file, see docs/scenarios.md) in the packet-level simulator.\n\n"
+        "  -o, --output DIR     run directory (default runs/NAME); written atomically\n"
+        "      --duration S     simulated seconds (overrides the scenario's duration)\n"
+        "      --set KEY=VALUE  override any scenario setting, e.g. tcp.windowInit_=1,\n"
+        "                       flows.tcp2.start=0.5, links.r0-r1.limit=80 (repeatable)\n"
+        "      --cwnd MODE      cwnd.csv: 'every' change, a sample interval DT (s), or 'off'\n"
+        "      --ns2-trace FILE also write an ns-2 queue trace (+ - r d lines) to FILE,\n"
+        "                       byte-compatible with ns-2.35's trace-all; '-' for stdout\n"
+        "  -q, --quiet          no per-flow table on stdout\n"
+        "  -h, --help           this help\n\n"
+        "Outputs: DIR/losses.csv, DIR/summary.json, DIR/cwnd.csv (docs/formats.md).\n"
+        "Exit status: 0 done, 1 runtime failure, 2 bad scenario or options.\n",
+        fp);
 }
 
 static double wall_now(void)
@@ -100,29 +101,25 @@ static int run_to_dir(const struct scenario *sc, const char *dir, int quiet)
     }
     have_sim = 1;
     trace_attach(&tr, &s);
-    if (sc->cwnd == CWND_GRID)
-        sim_sample_every(&s, sc->cwnd_dt);
+    if (sc->cwnd == CWND_GRID) sim_sample_every(&s, sc->cwnd_dt);
     int tty = isatty(2);
     double t0 = wall_now(), last = t0;
     tc_time chunk = sc->duration / 200 > TC_S ? sc->duration / 200 : TC_S;
     while (!sim_run(&s, s.now + chunk)) {
-        if (s.stopped < 0)
-            break;
+        if (s.stopped < 0) break;
         if (tty && wall_now() - last > 0.25) {
             progress(&s, t0, 0);
             last = wall_now();
         }
     }
     double wall = wall_now() - t0;
-    if (tty && wall > 0.25)
-        progress(&s, t0, 1);
+    if (tty && wall > 0.25) progress(&s, t0, 1);
     if (s.stopped < 0) {
         fprintf(stderr, "tcpchaos run: out of memory at t=%.9f s\n", tc_to_s(s.now));
         goto done;
     }
     struct run_stats st;
-    if (summary_from_sim(&st, &s, wall) != 0)
-        goto done;
+    if (summary_from_sim(&st, &s, wall) != 0) goto done;
     st.losses = tr.nlosses;
     char path[4200];
     int ok = !tr.failed && fclose(tr.losses) == 0;
@@ -154,26 +151,24 @@ static int run_to_dir(const struct scenario *sc, const char *dir, int quiet)
     summary_release(&st);
     rc = EXIT_OK;
 done:
-    if (tr.losses)
-        fclose(tr.losses);
-    if (tr.cwnd)
-        fclose(tr.cwnd);
-    if (ns2.fp)
-        af_close(&ns2, 0);
-    if (rc != EXIT_OK)
-        outdir_abort(&od);
-    if (have_sim)
-        sim_free(&s);
+    if (tr.losses) fclose(tr.losses);
+    if (tr.cwnd) fclose(tr.cwnd);
+    if (ns2.fp) af_close(&ns2, 0);
+    if (rc != EXIT_OK) outdir_abort(&od);
+    if (have_sim) sim_free(&s);
     return rc;
 }
 
 int cmd_run(int argc, char **argv)
 {
-    static const struct option opts[] = {
-        {"output", required_argument, 0, 'o'}, {"duration", required_argument, 0, 'd'},
-        {"set", required_argument, 0, 's'},    {"cwnd", required_argument, 0, 'c'},
-        {"ns2-trace", required_argument, 0, 't'}, {"quiet", no_argument, 0, 'q'},
-        {"help", no_argument, 0, 'h'},         {0, 0, 0, 0}};
+    static const struct option opts[] = {{"output", required_argument, 0, 'o'},
+                                         {"duration", required_argument, 0, 'd'},
+                                         {"set", required_argument, 0, 's'},
+                                         {"cwnd", required_argument, 0, 'c'},
+                                         {"ns2-trace", required_argument, 0, 't'},
+                                         {"quiet", no_argument, 0, 'q'},
+                                         {"help", no_argument, 0, 'h'},
+                                         {0, 0, 0, 0}};
     const char *out = NULL, *cwnd = NULL, *ns2 = NULL;
     const char *sets[MAX_SETS + 1];
     char durset[64];
@@ -181,11 +176,12 @@ int cmd_run(int argc, char **argv)
     optind = 1;
     while ((c = getopt_long(argc, argv, "o:qh", opts, NULL)) != -1) {
         switch (c) {
-        case 'o': out = optarg; break;
+        case 'o':
+            out = optarg;
+            break;
         case 'd':
             snprintf(durset, sizeof durset, "duration=%s", optarg);
-            if (nsets < MAX_SETS)
-                sets[nsets++] = durset;
+            if (nsets < MAX_SETS) sets[nsets++] = durset;
             break;
         case 's':
             if (nsets == MAX_SETS) {
@@ -194,11 +190,21 @@ int cmd_run(int argc, char **argv)
             }
             sets[nsets++] = optarg;
             break;
-        case 'c': cwnd = optarg; break;
-        case 't': ns2 = optarg; break;
-        case 'q': quiet = 1; break;
-        case 'h': run_usage(stdout); return EXIT_OK;
-        default: run_usage(stderr); return EXIT_BADINPUT;
+        case 'c':
+            cwnd = optarg;
+            break;
+        case 't':
+            ns2 = optarg;
+            break;
+        case 'q':
+            quiet = 1;
+            break;
+        case 'h':
+            run_usage(stdout);
+            return EXIT_OK;
+        default:
+            run_usage(stderr);
+            return EXIT_BADINPUT;
         }
     }
     if (optind != argc - 1) {
@@ -220,13 +226,13 @@ int cmd_run(int argc, char **argv)
         else if (tc_parse_time(cwnd, &sc.cwnd_dt) == 0 && sc.cwnd_dt > 0)
             sc.cwnd = CWND_GRID;
         else {
-            fprintf(stderr, "tcpchaos run: --cwnd: expected 'every', 'off' or an interval, got '%s'\n",
+            fprintf(stderr,
+                    "tcpchaos run: --cwnd: expected 'every', 'off' or an interval, got '%s'\n",
                     cwnd);
             return EXIT_BADINPUT;
         }
     }
-    if (ns2)
-        snprintf(sc.ns2_trace, sizeof sc.ns2_trace, "%s", ns2);
+    if (ns2) snprintf(sc.ns2_trace, sizeof sc.ns2_trace, "%s", ns2);
     char dflt[256];
     if (!out) {
         if (mkdir("runs", 0777) != 0 && errno != EEXIST) {

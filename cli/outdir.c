@@ -19,30 +19,34 @@ static int rm_entry(const char *path, const struct stat *sb, int flag, struct FT
     return remove(path);
 }
 
-static void rm_tree(const char *path) { nftw(path, rm_entry, 16, FTW_DEPTH | FTW_PHYS); }
+static void rm_tree(const char *path)
+{
+    nftw(path, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
+}
 
 /* May DIR be replaced? Only if it is absent, empty, or an earlier output of ours. */
 static int replaceable(const char *dir)
 {
     struct stat st;
-    if (stat(dir, &st) != 0)
-        return errno == ENOENT ? 0 : -1;
+    if (stat(dir, &st) != 0) return errno == ENOENT ? 0 : -1;
     if (!S_ISDIR(st.st_mode)) {
         errno = ENOTDIR;
         return -1;
     }
     char path[4200];
-    static const char *const marks[] = {"summary.json",  "analysis.json", "butterfly.json",
-                                        "basin.json",    "lyapunov.json", "orbit.json",
+    static const char *const marks[] = {"summary.json",
+                                        "analysis.json",
+                                        "butterfly.json",
+                                        "basin.json",
+                                        "lyapunov.json",
+                                        "orbit.json",
                                         NULL};
     for (const char *const *m = marks; *m; m++) {
         snprintf(path, sizeof path, "%s/%s", dir, *m);
-        if (access(path, F_OK) == 0)
-            return 0;
+        if (access(path, F_OK) == 0) return 0;
     }
     DIR *d = opendir(dir);
-    if (!d)
-        return -1;
+    if (!d) return -1;
     int n = 0;
     for (struct dirent *e; (e = readdir(d));)
         n += strcmp(e->d_name, ".") && strcmp(e->d_name, "..");
@@ -65,8 +69,7 @@ int outdir_begin(struct outdir *o, const char *final)
     }
     memcpy(o->final, final, n);
     o->final[n] = '\0';
-    if (replaceable(o->final) != 0)
-        return -1;
+    if (replaceable(o->final) != 0) return -1;
     snprintf(o->tmp, sizeof o->tmp, "%s.tmp.%ld", o->final, (long)getpid());
     rm_tree(o->tmp);
     return mkdir(o->tmp, 0777);
@@ -84,14 +87,16 @@ int outdir_commit(struct outdir *o)
     if (stat(o->final, &st) == 0) {
         char old[4200];
         snprintf(old, sizeof old, "%s.old.%ld", o->final, (long)getpid());
-        if (rename(o->final, old) != 0)
-            return -1;
+        if (rename(o->final, old) != 0) return -1;
         rm_tree(old);
     }
     return rename(o->tmp, o->final);
 }
 
-void outdir_abort(struct outdir *o) { rm_tree(o->tmp); }
+void outdir_abort(struct outdir *o)
+{
+    rm_tree(o->tmp);
+}
 
 int af_open(struct afile *f, const char *path)
 {
@@ -103,11 +108,9 @@ int af_open(struct afile *f, const char *path)
 
 int af_close(struct afile *f, int ok)
 {
-    if (!f->fp)
-        return -1;
+    if (!f->fp) return -1;
     int err = ferror(f->fp);
-    if (fclose(f->fp) != 0)
-        err = 1;
+    if (fclose(f->fp) != 0) err = 1;
     f->fp = NULL;
     if (!ok || err) {
         remove(f->tmp);
