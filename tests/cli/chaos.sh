@@ -2,7 +2,8 @@
 # chaos.sh: the chaos commands end to end (short runs): butterfly (outputs, delta 0 changes
 # nothing, byte-identical rerun), basin (1 and 2 workers give identical bytes), lyapunov,
 # orbit (known period of single-loss), Ctrl-C of a pool run (partial, marked incomplete), and
-# bad input (exit 2, message naming the option/file, no output directory).
+# bad input (exit 2, message naming the option/file, no output directory); --model runs of
+# butterfly, lyapunov and basin (delta 0, reruns, workers), orbit --model refused.
 set -u
 TCPCHAOS=${TCPCHAOS:?path of the tcpchaos binary}
 SRC=${TCPCHAOS_SRC:-.}
@@ -98,10 +99,32 @@ check "base points past the end: exit 2" test $? -eq 2
 "$TCPCHAOS" butterfly "$S3" --at 500 --until 400 -o "$work/bad5" 2>"$work/err"
 check "--at after --until: exit 2" test $? -eq 2
 
-"$TCPCHAOS" basin "$S3" --model -o "$work/bad6" 2>"$work/err"
-check "--model (not built yet): exit 2" test $? -eq 2
-check "--model message" grep -q -- '--model' "$work/err"
-check "--model no output" test ! -e "$work/bad6"
+# --model: the same experiments on the fluid+phase model
+"$TCPCHAOS" butterfly "$S3" --model --at 120 --delta 0.01 --until 200 -o "$work/bfm" --no-render >/dev/null 2>&1
+check "butterfly --model exits 0" test $? -eq 0
+check "butterfly --model engine" has "$work/bfm/butterfly.json" '"engine":"model"'
+check "butterfly --model first differing loss" has "$work/bfm/butterfly.json" '"first_differing_loss":{"index":[0-9]'
+check "butterfly --model divergence starts at delta*sqrt(3)" grep -q '^120.000000000,0.01732050807568' "$work/bfm/divergence.csv"
+"$TCPCHAOS" butterfly "$S3" --model --at 120 --delta 0.01 --until 200 -o "$work/bfm2" --no-render >/dev/null 2>&1
+check "butterfly --model byte-identical rerun" diff -r "$work/bfm" "$work/bfm2"
+"$TCPCHAOS" butterfly "$S3" --model --at 120 --delta 0 --until 200 -o "$work/bfm0" --no-render >/dev/null 2>&1
+check "butterfly --model delta 0: no differing loss" has "$work/bfm0/butterfly.json" '"first_differing_loss":null'
+check "butterfly --model delta 0: identical loss streams" cmp "$work/bfm0/losses_ref.csv" "$work/bfm0/losses_twin.csv"
+"$TCPCHAOS" lyapunov "$S3" --model --duration 3000 --bases 10 --skip 500 --spacing 200 -o "$work/lym" --no-render >/dev/null 2>&1
+check "lyapunov --model exits 0" test $? -eq 0
+check "lyapunov --model lambda" has "$work/lym/lyapunov.json" '"lambda":{"mean":[0-9]'
+"$TCPCHAOS" basin "$S3" --model --at 120 --radius 0.002 --grid 3 --workers 1 -o "$work/bm1" --no-render >/dev/null 2>&1
+check "basin --model exits 0" test $? -eq 0
+"$TCPCHAOS" basin "$S3" --model --at 120 --radius 0.002 --grid 3 --workers 2 -o "$work/bm2" --no-render >/dev/null 2>&1
+check "basin --model 1 vs 2 workers identical" diff -r "$work/bm1" "$work/bm2"
+check "basin --model: the zero perturbation converges" grep -q '^13,0,0,0,0,0,1,' "$work/bm1/basin.csv"
+"$TCPCHAOS" orbit "$S1" --model -o "$work/bad6" 2>"$work/err"
+check "orbit --model: exit 2" test $? -eq 2
+check "orbit --model message" grep -q -- 'not meaningful' "$work/err"
+check "orbit --model no output" test ! -e "$work/bad6"
+"$TCPCHAOS" butterfly "$SRC/scenarios/test-twoway.cfg" --model -o "$work/bad7" 2>"$work/err"
+check "butterfly --model outside the model's class: exit 2" test $? -eq 2
+check "butterfly --model outside: no output" test ! -e "$work/bad7"
 
 echo "chaos.sh: $pass passed, $fails failed"
 test $fails -eq 0
