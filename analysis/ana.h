@@ -88,5 +88,8 @@ int ana_write_scripts(const char *dir, const struct ana_opts *o, const struct an
                       const struct ana_result *r);
 /* Renders every script with gnuplot; 1 rendered, 0 not (r->notice says why). */
 int ana_render(const char *dir, struct ana_result *r);
+/* Run `gnuplot NAME.gp` in dir for each of n names ($TCPCHAOS_GNUPLOT overrides the program).
+ * 1 all rendered; 0 with a one-line notice (gnuplot missing or failing). */
+int ana_gp_render(const char *dir, const char *const *names, int n, char *notice, size_t len);
 
 #endif

@@ -297,25 +297,30 @@ static int run_gnuplot(const char *prog, const char *dir, const char *script)
     return WIFEXITED(st) ? WEXITSTATUS(st) : 128;
 }
 
-int ana_render(const char *dir, struct ana_result *r)
+int ana_gp_render(const char *dir, const char *const *names, int n, char *notice, size_t len)
 {
     const char *prog = getenv("TCPCHAOS_GNUPLOT");
     if (!prog || !*prog) prog = "gnuplot";
-    for (int i = 0; i < NFIG; i++) {
-        char script[64];
-        snprintf(script, sizeof script, "%s.gp", figures[i]);
+    for (int i = 0; i < n; i++) {
+        char script[256];
+        snprintf(script, sizeof script, "%s.gp", names[i]);
         int st = run_gnuplot(prog, dir, script);
         if (st == 127) {
-            snprintf(r->notice, sizeof r->notice,
+            snprintf(notice, len,
                      "%s not found: data and gnuplot scripts written, figures not rendered", prog);
             return 0;
         }
         if (st != 0) {
-            snprintf(r->notice, sizeof r->notice, "%s failed on %s (status %d): figures incomplete",
-                     prog, script, st);
+            snprintf(notice, len, "%s failed on %s (status %d): figures incomplete", prog, script,
+                     st);
             return 0;
         }
     }
-    r->notice[0] = '\0';
+    notice[0] = '\0';
     return 1;
+}
+
+int ana_render(const char *dir, struct ana_result *r)
+{
+    return ana_gp_render(dir, figures, NFIG, r->notice, sizeof r->notice);
 }
