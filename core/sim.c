@@ -232,11 +232,10 @@ static int next_free(const struct sim *s, const struct event *next, tc_time unti
 {
     int best = -1;
     for (int i = 0; i < s->npend; i++) {
-        struct akey c;
-        link_free_key(s, s->pend[i], &c);
-        if (best < 0 || free_less(&c, k)) {
+        const struct akey *c = &s->dirs[s->pend[i]].free_key;
+        if (best < 0 || free_less(c, k)) {
             best = s->pend[i];
-            *k = c;
+            *k = *c;
         }
     }
     if (best < 0) return -1;

@@ -99,25 +99,26 @@ static void arm_delivery(struct sim *s, struct linkdir *l, const struct lentry *
     set_at(s, l->ev, e->end + l->delay * s->sched.div, e->deliver_clk, ns_of(s, e->start), e->seq);
 }
 
-/* Entry i waits for the line to free at the end of entry i-1's serialisation. */
+/* Entry i waits for the line to free at the end of entry i-1's serialisation; the line-free
+ * instant is keyed as ns-2 schedules it, with i-1's delivery (its key is final: i-1 is ready). */
+static void set_free(struct sim *s, struct linkdir *l, uint32_t i)
+{
+    const struct lentry *prev = entry(l, i - 1);
+    l->next_free = i;
+    l->free_key.ticks = prev->end;
+    l->free_key.clk = prev->end_clk;
+    l->free_key.stamp = ns_of(s, prev->start);
+    l->free_key.seq = prev->seq;
+}
+
 static void pend_free(struct sim *s, int d, uint32_t i)
 {
     struct linkdir *l = &s->dirs[d];
-    l->next_free = i;
+    set_free(s, l, i);
     if (!l->free_pending) {
         l->free_pending = 1;
         s->pend[s->npend++] = d;
     }
-}
-
-void link_free_key(const struct sim *s, int d, struct akey *k)
-{
-    const struct linkdir *l = &s->dirs[d];
-    const struct lentry *prev = entry(l, l->next_free - 1);
-    k->ticks = prev->end;
-    k->clk = prev->end_clk;
-    k->stamp = ns_of(s, prev->start);
-    k->seq = prev->seq;
 }
 
 int link_accept(struct sim *s, int d, int32_t pkt)
@@ -196,7 +197,7 @@ void link_free_line(struct sim *s, int d)
     if (i == l->head)        /* a zero-delay line: the previous packet is already delivered */
         arm_delivery(s, l, e);
     if (i + 1 != l->tail && entry(l, i + 1)->queued) {
-        l->next_free = i + 1;
+        set_free(s, l, i + 1);
     } else {
         l->free_pending = 0;
         for (int k = 0; k < s->npend; k++)

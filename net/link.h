@@ -36,6 +36,14 @@ struct lentry {
     uint64_t seq; /* scheduling order of its delivery (assigned when it is dequeued) */
 };
 
+/* An event key (core/sched.h): exact time in ticks, ns-2 clock, stamp, seq. */
+struct akey {
+    int64_t ticks;
+    double clk;
+    tc_time stamp;
+    uint64_t seq;
+};
+
 struct linkdir {
     int from, to; /* node indices */
     int64_t rate_bps;
@@ -50,18 +58,11 @@ struct linkdir {
     uint32_t head, wait, tail; /* free-running indices, see the diagram */
     uint32_t next_free; /* while free_pending: the queued entry the next line-free dequeues */
     int free_pending;
-    int ev; /* delivery event */
+    struct akey free_key; /* its key: scheduled with the previous packet's delivery, after it */
+    int ev;               /* delivery event */
     /* statistics */
     uint64_t arrivals, drops, data_drops, departures;
     int max_waiting;
-};
-
-/* An event key (core/sched.h): exact time in ticks, ns-2 clock, stamp, seq. */
-struct akey {
-    int64_t ticks;
-    double clk;
-    tc_time stamp;
-    uint64_t seq;
 };
 
 struct sim;
@@ -73,9 +74,6 @@ int link_clone(struct linkdir *dst, const struct linkdir *src);
 int link_accept(struct sim *s, int d, int32_t pkt);
 /* The delivery event of direction d fired: hand its head packet to the next node. */
 void link_deliver(struct sim *s, int d);
-/* The key of direction d's pending line-free instant (l->free_pending must be set): it is
- * scheduled with the previous packet's delivery, just after it. */
-void link_free_key(const struct sim *s, int d, struct akey *k);
 /* Run direction d's pending line-free instant (the simulation's now is its time). */
 void link_free_line(struct sim *s, int d);
 static inline int link_waiting(const struct linkdir *l)
