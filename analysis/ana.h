@@ -3,6 +3,7 @@
 #ifndef TC_ANA_H
 #define TC_ANA_H
 
+#include <stdio.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -88,6 +89,10 @@ int ana_write_scripts(const char *dir, const struct ana_opts *o, const struct an
                       const struct ana_result *r);
 /* Renders every script with gnuplot; 1 rendered, 0 not (r->notice says why). */
 int ana_render(const char *dir, struct ana_result *r);
+/* A gnuplot script DIR/NAME.gp that renders NAME.png and NAME.svg (the CSV conventions of every
+ * figure); write the plot commands, then ana_gp_end (0, or -1 on a write error). */
+FILE *ana_gp_begin(const char *dir, const char *name, const char *what);
+int ana_gp_end(FILE *fp);
 /* Run `gnuplot NAME.gp` in dir for each of n names ($TCPCHAOS_GNUPLOT overrides the program).
  * 1 all rendered; 0 with a one-line notice (gnuplot missing or failing). */
 int ana_gp_render(const char *dir, const char *const *names, int n, char *notice, size_t len);

@@ -17,7 +17,7 @@ enum { NFIG = sizeof figures / sizeof figures[0], KQ_COL = 10 };
 /* An empty frame for a figure with nothing to show (gnuplot refuses a plot with no points). */
 #define PLACEHOLDER "set xrange [0:1]\nset yrange [0:1]\nplot -1 "
 
-static FILE *script_begin(const char *dir, const char *name, const char *what)
+FILE *ana_gp_begin(const char *dir, const char *name, const char *what)
 {
     char path[4200];
     snprintf(path, sizeof path, "%s/%s.gp", dir, name);
@@ -34,7 +34,7 @@ static FILE *script_begin(const char *dir, const char *name, const char *what)
     return fp;
 }
 
-static int script_end(FILE *fp)
+int ana_gp_end(FILE *fp)
 {
     fprintf(fp, "unset output\n}\n");
     int bad = ferror(fp);
@@ -63,7 +63,7 @@ static void inset_linear(FILE *fp, const struct ana_result *r)
 
 static int topo(const char *dir, const struct ana_result *r)
 {
-    FILE *fp = script_begin(dir, "topo", "number of distinct words N(n) (paper Figs. 2, 7)");
+    FILE *fp = ana_gp_begin(dir, "topo", "number of distinct words N(n) (paper Figs. 2, 7)");
     if (!fp) return -1;
     if (r->sat.detected) fprintf(fp, "set multiplot\n");
     fprintf(fp, "set title \"Distinct words of length n\"\nset xlabel \"n\"\nset ylabel "
@@ -80,7 +80,7 @@ static int topo(const char *dir, const struct ana_result *r)
         inset_linear(fp, r);
         fprintf(fp, "unset multiplot\n");
     }
-    return script_end(fp);
+    return ana_gp_end(fp);
 }
 
 static void fit_term(FILE *fp, const struct ana_fit *f, int col, const char *name, int lc)
@@ -98,7 +98,7 @@ static void fit_term(FILE *fp, const struct ana_fit *f, int col, const char *nam
 static int ks(const char *dir, const struct ana_opts *o, const struct ana_result *r)
 {
     int col = q_col(o, 1);
-    FILE *fp = script_begin(dir, "ks", "Kolmogorov-Sinai block entropy K1(n) (paper Figs. 5, 8)");
+    FILE *fp = ana_gp_begin(dir, "ks", "Kolmogorov-Sinai block entropy K1(n) (paper Figs. 5, 8)");
     if (!fp) return -1;
     fprintf(fp, "set title \"Shannon block entropy\"\nset xlabel \"n\"\nset ylabel \"K1(n)\"\n"
                 "set key bottom right\n");
@@ -110,12 +110,12 @@ static int ks(const char *dir, const struct ana_opts *o, const struct ana_result
         fprintf(fp, "set label 1 \"q = 1 not in --q\" at graph 0.5,0.5 center\n" PLACEHOLDER
                     "notitle\n");
     }
-    return script_end(fp);
+    return ana_gp_end(fp);
 }
 
 static int renyi(const char *dir, const struct ana_opts *o, const struct ana_result *r)
 {
-    FILE *fp = script_begin(dir, "renyi", "Renyi block entropies Kq(n) for every q");
+    FILE *fp = ana_gp_begin(dir, "renyi", "Renyi block entropies Kq(n) for every q");
     if (!fp) return -1;
     fprintf(fp, "set title \"Renyi block entropies\"\nset xlabel \"n\"\nset ylabel "
                 "\"Kq(n)\"\nset key bottom right\nplot 1/0 notitle");
@@ -125,19 +125,19 @@ static int renyi(const char *dir, const struct ana_opts *o, const struct ana_res
         fit_term(fp, &r->kq[k], KQ_COL + k, name, k + 1);
     }
     fprintf(fp, "\n");
-    return script_end(fp);
+    return ana_gp_end(fp);
 }
 
 static int multifractal(const char *dir, const struct ana_result *r)
 {
-    FILE *fp = script_begin(dir, "multifractal", "symbol probabilities P(x) (paper Fig. 6)");
+    FILE *fp = ana_gp_begin(dir, "multifractal", "symbol probabilities P(x) (paper Fig. 6)");
     if (!fp) return -1;
     fprintf(fp,
             "set title \"Probability of words of length %d\"\nset xlabel \"x = sum (S_i - 1) "
             "L^-i\"\nset ylabel \"P(x)\"\nset xrange [0:1]\nset yrange [0:*]\n"
             "plot \"multifractal.csv\" skip 1 using 1:2 with impulses lc 1 notitle\n",
             r->mf_n);
-    return script_end(fp);
+    return ana_gp_end(fp);
 }
 
 static int cmp_double(const void *a, const void *b)
@@ -216,7 +216,7 @@ static int section3(FILE *fp, const struct ana_result *r, int every)
 
 static int section(const char *dir, const struct ana_input *in, const struct ana_result *r)
 {
-    FILE *fp = script_begin(dir, "section", "Poincare section (paper Figs. 3, 9)");
+    FILE *fp = ana_gp_begin(dir, "section", "Poincare section (paper Figs. 3, 9)");
     if (!fp) return -1;
     int every = (int)(r->m / 50000) + 1; /* keep the SVG a sane size */
     int rc = 0;
@@ -231,7 +231,7 @@ static int section(const char *dir, const struct ana_input *in, const struct ana
         fclose(fp);
         return -1;
     }
-    return script_end(fp);
+    return ana_gp_end(fp);
 }
 
 static void dim_term(FILE *fp, const struct ana_result *r, const struct ana_fit *f, int q)
@@ -248,12 +248,12 @@ static void dim_term(FILE *fp, const struct ana_result *r, const struct ana_fit 
 
 static int dimensions(const char *dir, const struct ana_result *r)
 {
-    FILE *fp = script_begin(dir, "dimensions", "box-counting D0 and correlation D2 (paper Fig. 4)");
+    FILE *fp = ana_gp_begin(dir, "dimensions", "box-counting D0 and correlation D2 (paper Fig. 4)");
     if (!fp) return -1;
     if (r->nscales == 0) {
         fprintf(fp, "set label 1 \"no section to measure\" at graph 0.5,0.5 center\n" PLACEHOLDER
                     "notitle\n");
-        return script_end(fp);
+        return ana_gp_end(fp);
     }
     fprintf(fp, "set title \"Dimensions of the section projected on sum w = const\"\n"
                 "set xlabel \"log10(eps)\"\nset ylabel \"log10 N(eps),  log10 sum p_i^2\"\n"
@@ -264,7 +264,7 @@ static int dimensions(const char *dir, const struct ana_result *r)
     dim_term(fp, r, &r->d0, 0);
     dim_term(fp, r, &r->d2, 2);
     fprintf(fp, "\n");
-    return script_end(fp);
+    return ana_gp_end(fp);
 }
 
 int ana_write_scripts(const char *dir, const struct ana_opts *o, const struct ana_input *in,
