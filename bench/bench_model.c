@@ -42,8 +42,8 @@ int main(int argc, char **argv)
     static struct sim s;
     static struct model m;
     char err[1024];
-    if (scenario_load(&sc, file, (const char *const *)(argv + 3), argc > 3 ? argc - 3 : 0, err,
-                      sizeof err) != 0) {
+    if ((scenario_free(&sc), scenario_load)(&sc, file, (const char *const *)(argv + 3),
+                                            argc > 3 ? argc - 3 : 0, err, sizeof err) != 0) {
         fprintf(stderr, "bench_model: %s\n", err);
         return 2;
     }

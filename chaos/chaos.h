@@ -10,6 +10,10 @@
 
 #include "core/sim.h"
 
+/* The chaos experiments perturb and compare every window of a few flows; like the fluid model
+ * they keep them in fixed arrays (chaos_cli refuses more flows). The packet engine has no limit. */
+#define CHAOS_MAX_FLOWS 64
+
 /* Every data-packet drop of one simulation: time, losing flow, seqno, all windows. */
 struct chaos_rec {
     int nflows;

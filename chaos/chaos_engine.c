@@ -15,7 +15,7 @@ int chaos_eng_open(struct chaos_engine *e, const struct scenario *sc, int model,
 
 double chaos_eng_distance(const struct chaos_engine *a, const struct chaos_engine *b, double *d)
 {
-    double wa[SC_MAX_FLOWS], wb[SC_MAX_FLOWS], sum = 0;
+    double wa[CHAOS_MAX_FLOWS], wb[CHAOS_MAX_FLOWS], sum = 0;
     a->ops->windows(a, wa);
     b->ops->windows(b, wb);
     for (int f = 0; f < a->nflows; f++) {

@@ -61,7 +61,7 @@ static void on_drop(void *ctx, const struct sim *s, int d, const struct packet *
 {
     struct chaos_rec *r = ctx;
     if (p->type != PKT_DATA) return;
-    double w[SC_MAX_FLOWS];
+    double w[CHAOS_MAX_FLOWS];
     for (int f = 0; f < r->nflows; f++)
         w[f] = s->tcp[f].cwnd;
     chaos_rec_push(r, s->now, p->flow, d, p->seqno, w);

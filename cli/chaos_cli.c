@@ -62,6 +62,12 @@ int cc_load(struct cc_common *o, const char *file, struct scenario *sc)
         fprintf(stderr, "tcpchaos %s: %s\n", o->cmd, err);
         return EXIT_BADINPUT;
     }
+    if (sc->nflows > CHAOS_MAX_FLOWS) {
+        fprintf(stderr, "tcpchaos %s: %s: the chaos experiments take at most %d flows, it has %d\n",
+                o->cmd, file, CHAOS_MAX_FLOWS, sc->nflows);
+        scenario_free(sc);
+        return EXIT_BADINPUT;
+    }
     return 0;
 }
 
@@ -135,9 +141,7 @@ int cc_write_losses(const char *path, const struct scenario *sc, const struct ch
         int d = r->dir[i];
         const struct sc_link *l = &sc->links[d / 2];
         int a = d % 2 ? l->b : l->a, b = d % 2 ? l->a : l->b;
-        char link[2 * SC_NAME_MAX + 2];
-        snprintf(link, sizeof link, "%s-%s", sc->nodes[a].name, sc->nodes[b].name);
-        trace_loss(&tr, r->t[i], r->flow[i], r->seqno[i], sc->nodes[a].name, link,
+        trace_loss(&tr, r->t[i], r->flow[i], r->seqno[i], sc->nodes[a].name, sc->nodes[b].name,
                    r->w + i * (size_t)r->nflows);
     }
     int bad = tr.failed || ferror(fp);

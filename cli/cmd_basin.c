@@ -94,10 +94,10 @@ static int task(void *ctx, size_t i, struct wp_out *out)
         ref.ops->free(&ref);
         return -1;
     }
-    uint64_t h0[SC_MAX_FLOWS];
+    uint64_t h0[CHAOS_MAX_FLOWS];
     for (int f = 0; f < ref.nflows; f++)
         h0[f] = ref.ops->halvings(&ref, f);
-    double dw[SC_MAX_FLOWS];
+    double dw[CHAOS_MAX_FLOWS];
     perturbation(j->o, j->nflows, i, dw);
     twin.ops->perturb(&twin, dw);
     /* step both in lockstep, instant by instant, until each has halved every window */
@@ -184,7 +184,7 @@ static int write_trajectory(const char *path, const struct chaos_engine *base, t
     fputc('\n', fp);
     struct chaos_engine e;
     if (base->ops->clone(&e, base) == 0) {
-        double last[SC_MAX_FLOWS], w[SC_MAX_FLOWS];
+        double last[CHAOS_MAX_FLOWS], w[CHAOS_MAX_FLOWS];
         e.ops->windows(&e, last);
         traj_row(fp, e.ops->now(&e), last, n);
         for (tc_time t; (t = e.ops->next_time(&e)) != TC_NEVER && t <= until;) {
@@ -283,7 +283,7 @@ int cmd_basin(int argc, char **argv)
     int erc = cc_engine(&cc, &sc, &base);
     if (erc) return erc;
     base.ops->run(&base, o.at);
-    double w0[SC_MAX_FLOWS];
+    double w0[CHAOS_MAX_FLOWS];
     base.ops->windows(&base, w0);
     struct job job = {&o, &base, sc.nflows};
     struct wp pool;
@@ -319,7 +319,7 @@ int cmd_basin(int argc, char **argv)
             if (!res->done || res->status != 0 || res->n != sizeof(struct outcome)) continue;
             struct outcome oc;
             memcpy(&oc, res->data, sizeof oc);
-            double dw[SC_MAX_FLOWS], nrm = 0, inf = 0;
+            double dw[CHAOS_MAX_FLOWS], nrm = 0, inf = 0;
             perturbation(&o, n, i, dw);
             fprintf(fp, "%zu", i);
             for (int f = 0; f < n; f++) {

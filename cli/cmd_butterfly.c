@@ -33,7 +33,7 @@ static void usage(FILE *fp)
 struct bopts {
     tc_time at, until, dt;
     double delta, depart;
-    double dw[SC_MAX_FLOWS];
+    double dw[CHAOS_MAX_FLOWS];
 };
 
 static int parse_flows(const struct cc_common *cc, const char *s, int nflows, double delta,
@@ -139,7 +139,7 @@ static int experiment(const struct scenario *sc, const struct bopts *o, struct c
         fprintf(fd, ",dw%d", f + 1);
     fputc('\n', ft);
     fputc('\n', fd);
-    double mean[SC_MAX_FLOWS] = {0}, dws[SC_MAX_FLOWS], dmax = 0;
+    double mean[CHAOS_MAX_FLOWS] = {0}, dws[CHAOS_MAX_FLOWS], dmax = 0;
     long nmean = 0;
     size_t nbefore = 0;
     /* dominant-flow departure needs the samples: keep |dw_f| per sample in memory */
@@ -167,7 +167,7 @@ static int experiment(const struct scenario *sc, const struct bopts *o, struct c
         ref->ops->run(ref, t);
         if (have_twin) twin.ops->run(&twin, t);
         const struct chaos_engine *tw = have_twin ? &twin : ref;
-        double wr[SC_MAX_FLOWS], wt[SC_MAX_FLOWS];
+        double wr[CHAOS_MAX_FLOWS], wt[CHAOS_MAX_FLOWS];
         ref->ops->windows(ref, wr);
         tw->ops->windows(tw, wt);
         put_time(ft, t);

@@ -80,8 +80,9 @@ static void row_text(const struct row *r, const char *unit_pp)
 
 static void flow_rows(const struct rundir *a, const struct rundir *b, int k, struct row *rows)
 {
-    const struct rundir_flow *fa = &a->flow[k - 1], *fb = &b->flow[k - 1];
+    static const struct rundir_flow none; /* a flow only the other run has */
     int ia = k <= a->nflows, ib = k <= b->nflows;
+    const struct rundir_flow *fa = ia ? &a->flow[k - 1] : &none, *fb = ib ? &b->flow[k - 1] : &none;
     rows[0] = (struct row){"throughput_share", fa->share.v, fb->share.v, ia && fa->share.have,
                            ib && fb->share.have};
     rows[1] = (struct row){"drops", (double)drops(a, k), (double)drops(b, k), ia, ib};

@@ -55,11 +55,12 @@ int cmd_export_ns2(int argc, char **argv)
         return EXIT_BADINPUT;
     }
     char err[1200], tbuf[4096];
-    struct scenario *sc = malloc(sizeof *sc);
+    struct scenario *sc = calloc(1, sizeof *sc);
     if (!sc) return EXIT_FAIL;
     if (scenario_load(sc, scen, sets, nsets, err, sizeof err) != 0 ||
         ns2_export_check(sc, err, sizeof err) != 0) {
         fprintf(stderr, "tcpchaos export-ns2: %s: %s\n", scen, err);
+        scenario_free(sc);
         free(sc);
         return EXIT_BADINPUT;
     }
@@ -74,12 +75,14 @@ int cmd_export_ns2(int argc, char **argv)
     if (strpbrk(trace, "{}\\\n")) {
         fprintf(stderr, "tcpchaos export-ns2: trace path '%s' has a Tcl-special character\n",
                 trace);
+        scenario_free(sc);
         free(sc);
         return EXIT_BADINPUT;
     }
     if (trace_all && strpbrk(trace_all, "{}\\\n")) {
         fprintf(stderr, "tcpchaos export-ns2: --trace-all path '%s' has a Tcl-special character\n",
                 trace_all);
+        scenario_free(sc);
         free(sc);
         return EXIT_BADINPUT;
     }
@@ -97,6 +100,7 @@ int cmd_export_ns2(int argc, char **argv)
     } else if (ns2_export_write(sc, &o, stdout) != 0 || fflush(stdout) != 0) {
         rc = EXIT_FAIL;
     }
+    scenario_free(sc);
     free(sc);
     return rc;
 }

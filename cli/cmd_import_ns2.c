@@ -70,14 +70,17 @@ int cmd_import_ns2(int argc, char **argv)
     if (!t) return EXIT_FAIL;
     ns2_trace_init(t);
     if (scen) {
-        sc = malloc(sizeof *sc);
+        sc = calloc(1, sizeof *sc);
         if (!sc || scenario_load(sc, scen, sets, nsets, err, sizeof err) != 0) goto done;
         char why[200];
         if (scenario_bottleneck(sc, &bn, why, sizeof why) == 0) bp = &bn;
     }
     if (read_file(t, trace, err, sizeof err) || (cwnd && read_file(t, cwnd, err, sizeof err)))
         goto done;
-    if (sc && t->nflows < sc->nflows) t->nflows = sc->nflows;
+    if (sc && t->nflows < sc->nflows && ns2_trace_fit_flows(t, sc->nflows)) {
+        snprintf(err, sizeof err, "out of memory");
+        goto done;
+    }
     if (ns2_trace_finish(t, err, sizeof err)) goto done;
     struct outdir od;
     if (outdir_begin(&od, out) != 0) {
@@ -98,6 +101,8 @@ done:
     if (rc != EXIT_OK) fprintf(stderr, "tcpchaos import-ns2: %s\n", err);
     ns2_trace_free(t);
     free(t);
+    if (bp) scenario_bottleneck_free(bp);
+    if (sc) scenario_free(sc);
     free(sc);
     return rc;
 }

@@ -54,7 +54,7 @@ static int task(void *ctx, size_t i, struct wp_out *out)
     const struct chaos_engine *b = &j->base[i];
     struct chaos_engine ref, twin;
     struct chaos_rec rr, rt;
-    double dw[SC_MAX_FLOWS], *d = malloc(((size_t)o->horizon + 1) * sizeof *d);
+    double dw[CHAOS_MAX_FLOWS], *d = malloc(((size_t)o->horizon + 1) * sizeof *d);
     if (!d) return -1;
     if (b->ops->clone(&ref, b) != 0) {
         free(d);

@@ -31,6 +31,7 @@ static void model_usage(FILE *fp)
           "                       model.fast=, model.macro=SLOTS (true/false; repeatable)\n"
           "      --cwnd MODE      cwnd.csv: 'every' discrete change, a sample interval DT (s), "
           "'off'\n"
+          "      --windows MODE   losses.csv: 'all', 'loser' or 'auto' (docs/formats.md)\n"
           "  -q, --quiet          no per-flow table on stdout\n"
           "  -h, --help           this help\n\n"
           "Outputs: DIR/losses.csv, DIR/summary.json (engine \"model\"), DIR/cwnd.csv, "
@@ -90,7 +91,7 @@ static int model_to_dir(const struct scenario *sc, struct model *m, const char *
         return EXIT_FAIL;
     }
     struct tracer tr = {.sc = sc};
-    struct model_out mo = {.tr = &tr, .node = m->su.node, .link = m->su.link};
+    struct model_out mo = {.tr = &tr, .node = m->su.node, .link = m->su.to};
     int rc = EXIT_FAIL;
     tr.losses = open_in(&od, "losses.csv");
     if (sc->cwnd != CWND_OFF) {

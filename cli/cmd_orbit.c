@@ -43,14 +43,15 @@ struct job {
 
 /* Initial condition k: 0 is the scenario itself; k > 0 shifts flow f's start by
  * 0.1 s * (k(2f+3) mod 17) and sets every windowInit_ to 1 + k mod 4. */
-static void ic_scenario(const struct scenario *base, int k, struct scenario *sc)
+static int ic_scenario(const struct scenario *base, int k, struct scenario *sc)
 {
-    *sc = *base;
-    if (k == 0) return;
+    if (scenario_copy(sc, base)) return -1;
+    if (k == 0) return 0;
     for (int f = 0; f < sc->nflows; f++) {
         sc->flows[f].start += (tc_time)((k * (2 * f + 3)) % 17) * (TC_S / 10);
         sc->flows[f].tcp.windowInit_ = 1 + k % 4;
     }
+    return 0;
 }
 
 struct wire {
@@ -72,9 +73,12 @@ static int put_rec(struct wp_out *out, const struct chaos_rec *r)
 static int task(void *ctx, size_t k, struct wp_out *out)
 {
     const struct job *j = ctx;
-    struct scenario *sc = malloc(sizeof *sc);
+    struct scenario *sc = calloc(1, sizeof *sc);
     if (!sc) return -1;
-    ic_scenario(j->base, (int)k, sc);
+    if (ic_scenario(j->base, (int)k, sc)) {
+        free(sc);
+        return -1;
+    }
     struct orbit_result r;
     int rc = orbit_find(sc, &j->oo, &r);
     struct wire w = {r.found,  r.confirmed, r.oom || rc != 0, r.rec.nflows, r.first_point,
@@ -82,6 +86,7 @@ static int task(void *ctx, size_t k, struct wp_out *out)
                      r.rec.n,  r.t_first,   r.t_period};
     int bad = wp_out_put(out, &w, sizeof w) || put_rec(out, &r.rec);
     orbit_result_free(&r);
+    scenario_free(sc);
     free(sc);
     return bad ? -1 : 0;
 }
@@ -142,9 +147,12 @@ static size_t rotation(const struct ic *ic)
 
 static void json_ic(FILE *fp, const struct scenario *base, int k, const struct ic *ic, int last)
 {
-    struct scenario *sc = malloc(sizeof *sc);
+    struct scenario *sc = calloc(1, sizeof *sc);
     if (!sc) return;
-    ic_scenario(base, k, sc);
+    if (ic_scenario(base, k, sc)) {
+        free(sc);
+        return;
+    }
     fprintf(fp, "    {\"ic\": %d, \"start_s\": [", k);
     for (int f = 0; f < sc->nflows; f++)
         fprintf(fp, "%s%.9g", f ? ", " : "", tc_to_s(sc->flows[f].start));
@@ -166,6 +174,7 @@ static void json_ic(FILE *fp, const struct scenario *base, int k, const struct i
         fprintf(fp, "     \"transient\": null, \"period\": null, \"same_cycle_as_ic\": null, ");
     fprintf(fp, "\"hash_collisions\": %llu, \"state_words\": %llu}%s\n",
             (unsigned long long)w->collisions, (unsigned long long)w->state_words, last ? "" : ",");
+    scenario_free(sc);
     free(sc);
 }
 

@@ -24,6 +24,8 @@ static void run_usage(FILE *fp)
         "      --set KEY=VALUE  override any scenario setting, e.g. tcp.windowInit_=1,\n"
         "                       flows.tcp2.start=0.5, links.r0-r1.limit=80 (repeatable)\n"
         "      --cwnd MODE      cwnd.csv: 'every' change, a sample interval DT (s), or 'off'\n"
+        "      --windows MODE   losses.csv: 'all' flows' windows per loss, 'loser' only, or\n"
+        "                       'auto' (all up to 64 flows; the default)\n"
         "      --ns2-trace FILE also write an ns-2 queue trace (+ - r d lines) to FILE,\n"
         "                       byte-compatible with ns-2.35's trace-all; '-' for stdout\n"
         "  -q, --quiet          no per-flow table on stdout\n"
@@ -98,7 +100,10 @@ static int run_to_dir(const struct scenario *sc, const char *dir, int quiet)
         goto done;
     }
     have_sim = 1;
-    trace_attach(&tr, &s);
+    if (trace_attach(&tr, &s) != 0) {
+        fprintf(stderr, "tcpchaos run: out of memory building the simulation\n");
+        goto done;
+    }
     if (sc->cwnd == CWND_GRID) sim_sample_every(&s, sc->cwnd_dt);
     int tty = isatty(2);
     double t0 = wall_now(), last = t0;
@@ -154,6 +159,7 @@ done:
     if (ns2.fp) af_close(&ns2, 0);
     if (rc != EXIT_OK) outdir_abort(&od);
     if (have_sim) sim_free(&s);
+    trace_release(&tr);
     return rc;
 }
 
@@ -166,5 +172,7 @@ int cmd_run(int argc, char **argv)
     if ((rc = scen_opts_load(&o, &sc)) != 0) return rc;
     char dflt[256];
     const char *out = scen_opts_outdir(&o, &sc, "", dflt, sizeof dflt);
-    return out ? run_to_dir(&sc, out, o.quiet) : EXIT_FAIL;
+    rc = out ? run_to_dir(&sc, out, o.quiet) : EXIT_FAIL;
+    scenario_free(&sc);
+    return rc;
 }

@@ -22,7 +22,7 @@ double cmp_mean_w_at_loss(const struct rundir *r, int k)
     long n = 0;
     for (long i = 0; i < r->nloss; i++)
         if (r->loss[i].flow == k) {
-            s += r->w[i * r->nflows + k - 1];
+            s += r->wl[i]; /* the loser's window: in both layouts */
             n++;
         }
     return n ? s / (double)n : NAN;
@@ -105,7 +105,8 @@ static double mean_dist(const struct rundir *p, const struct rundir *q)
 
 double cmp_energy_distance(const struct rundir *a, const struct rundir *b)
 {
-    if (a->nflows != b->nflows || a->nloss == 0 || b->nloss == 0) return NAN;
+    if (a->nflows != b->nflows || a->nloss == 0 || b->nloss == 0 || !a->wide || !b->wide)
+        return NAN; /* the Poincare clouds need every window (losses.csv's wide layout) */
     double e = 2 * mean_dist(a, b) - mean_dist(a, a) - mean_dist(b, b);
     return e < 0 ? 0 : e;
 }

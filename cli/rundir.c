@@ -19,9 +19,10 @@ static int fail(char *err, int errlen, const char *fmt, ...)
     return -1;
 }
 
-/* header: time,flow,seqno,node,link,w1..wN */
+/* header: time,flow,seqno,node,link then w1..wN (wide) or cwnd (narrow, docs/formats.md) */
 static int header(struct rundir *r, char *line, const char *path, char *err, int errlen)
 {
+    r->wide = 1;
     static const char *want[] = {"time", "flow", "seqno", "node", "link"};
     char *save = NULL;
     int i = 0;
@@ -29,22 +30,24 @@ static int header(struct rundir *r, char *line, const char *path, char *err, int
         if (i < 5 && strcmp(tok, want[i]))
             return fail(err, errlen, "%s:1: header: column %d is '%s', expected '%s'", path, i + 1,
                         tok, want[i]);
-        if (i >= 5 && (tok[0] != 'w' || atoi(tok + 1) != i - 4))
-            return fail(err, errlen, "%s:1: header: column %d is '%s', expected 'w%d'", path, i + 1,
-                        tok, i - 4);
+        if (i == 5 && !strcmp(tok, "cwnd"))
+            r->wide = 0;
+        else if (i >= 5 && (!r->wide || tok[0] != 'w' || atoi(tok + 1) != i - 4))
+            return fail(err, errlen, "%s:1: header: column %d is '%s', expected %s", path, i + 1,
+                        tok, r->wide ? "w1..wN or cwnd" : "nothing after cwnd");
         i++;
     }
-    if (i < 5 || i - 5 > SC_MAX_FLOWS)
-        return fail(err, errlen, "%s:1: header: %d columns", path, i);
-    r->nflows = i - 5;
+    if (i < 6) return fail(err, errlen, "%s:1: header: %d columns", path, i);
+    r->nflows = r->wide ? i - 5 : 0; /* narrow: the largest flow seen, or summary.json's count */
     return 0;
 }
 
-static int row(struct rundir *r, char *line, long ln, const char *path, char *err, int errlen)
+static int row(struct rundir *r, char *line, long ln, const char *path, char **f, char *err,
+               int errlen)
 {
-    char *f[5 + SC_MAX_FLOWS + 1], *p = line;
-    int n = 0;
-    while (n < 5 + SC_MAX_FLOWS + 1) {
+    char *p = line;
+    int n = 0, want = 5 + (r->wide ? r->nflows : 1);
+    while (n < want + 1) {
         f[n++] = p;
         char *c = strchr(p, ',');
         if (!c) break;
@@ -52,52 +55,64 @@ static int row(struct rundir *r, char *line, long ln, const char *path, char *er
         p = c + 1;
     }
     p[strcspn(p, "\r\n")] = '\0';
-    if (n != 5 + r->nflows)
-        return fail(err, errlen, "%s:%ld: row: %d columns, expected %d", path, ln, n,
-                    5 + r->nflows);
+    if (n != want)
+        return fail(err, errlen, "%s:%ld: row: %d columns, expected %d", path, ln, n, want);
     struct rundir_loss *l = &r->loss[r->nloss];
     char *end;
     l->time = strtod(f[0], &end);
     if (end == f[0] || *end) return fail(err, errlen, "%s:%ld: time: '%s'", path, ln, f[0]);
-    l->flow = (int)strtol(f[1], &end, 10);
-    if (end == f[1] || *end || l->flow < 1 || l->flow > r->nflows)
+    long fl = strtol(f[1], &end, 10);
+    if (end == f[1] || *end || fl < 1 || (r->wide && fl > r->nflows) || fl > 0x3fffffff)
         return fail(err, errlen, "%s:%ld: flow: '%s'", path, ln, f[1]);
+    l->flow = (int)fl;
+    if (!r->wide && l->flow > r->nflows) r->nflows = l->flow;
     l->seqno = strtol(f[2], &end, 10);
     if (end == f[2] || *end) return fail(err, errlen, "%s:%ld: seqno: '%s'", path, ln, f[2]);
-    for (int k = 0; k < r->nflows; k++) {
+    for (int k = 0; r->wide && k < r->nflows; k++) {
         double *w = &r->w[r->nloss * r->nflows + k];
         *w = strtod(f[5 + k], &end);
         if (end == f[5 + k] || *end)
             return fail(err, errlen, "%s:%ld: w%d: '%s'", path, ln, k + 1, f[5 + k]);
     }
+    const char *wl = f[r->wide ? 4 + l->flow : 5];
+    r->wl[r->nloss] = strtod(wl, &end);
+    if (end == wl || *end) return fail(err, errlen, "%s:%ld: cwnd: '%s'", path, ln, wl);
     r->nloss++;
     return 0;
 }
 
 static int load_losses(struct rundir *r, char *err, int errlen)
 {
-    char path[4200], line[8192];
+    char path[4200], *line = NULL, **f = NULL;
+    size_t lcap = 0;
     snprintf(path, sizeof path, "%s/losses.csv", r->path);
     FILE *fp = fopen(path, "r");
     if (!fp) return fail(err, errlen, "%s: %s", path, strerror(errno));
-    int rc = fgets(line, sizeof line, fp) ? header(r, line, path, err, errlen)
-                                          : fail(err, errlen, "%s:1: empty file", path);
+    int rc = getline(&line, &lcap, fp) >= 0 ? header(r, line, path, err, errlen)
+                                            : fail(err, errlen, "%s:1: empty file", path);
+    if (rc == 0 && !(f = malloc(sizeof *f * ((size_t)r->nflows + 7))))
+        rc = fail(err, errlen, "out of memory");
     long cap = 0, ln = 1;
-    while (rc == 0 && fgets(line, sizeof line, fp)) {
+    while (rc == 0 && getline(&line, &lcap, fp) >= 0) {
         ln++;
         if (r->nloss == cap) {
             cap = cap ? 2 * cap : 4096;
             void *a = realloc(r->loss, sizeof *r->loss * (size_t)cap);
             if (a) r->loss = a;
-            void *b = realloc(r->w, sizeof *r->w * (size_t)cap * (size_t)(r->nflows + 1));
-            if (b) r->w = b;
-            if (!a || !b) {
+            void *b =
+                r->wide ? realloc(r->w, sizeof *r->w * (size_t)cap * (size_t)(r->nflows + 1)) : r;
+            if (b && r->wide) r->w = b;
+            void *c = realloc(r->wl, sizeof *r->wl * (size_t)cap);
+            if (c) r->wl = c;
+            if (!a || !b || !c) {
                 rc = fail(err, errlen, "out of memory");
                 break;
             }
         }
-        rc = row(r, line, ln, path, err, errlen);
+        rc = row(r, line, ln, path, f, err, errlen);
     }
+    free(line);
+    free(f);
     fclose(fp);
     return rc;
 }
@@ -119,12 +134,21 @@ static void load_summary(struct rundir *r)
     size_t i;
     json_t *f;
     fl = json_object_get(o, "flows");
+    size_t n = json_array_size(fl);
+    if (!r->wide && (size_t)r->nflows < n && n < 0x3fffffff) r->nflows = (int)n;
+    struct rundir_flow *nf = realloc(r->flow, sizeof *nf * ((size_t)r->nflows + 1));
+    if (!nf) {
+        json_decref(o);
+        return;
+    }
+    r->flow = nf;
+    memset(r->flow, 0, sizeof *nf * ((size_t)r->nflows + 1));
     json_array_foreach(fl, i, f)
     {
-        if (i >= SC_MAX_FLOWS) break;
+        if (i >= (size_t)r->nflows) break;
         struct rundir_flow *rf = &r->flow[i];
         const char *nm = json_string_value(json_object_get(f, "name"));
-        snprintf(rf->name, sizeof rf->name, "%s", nm ? nm : "");
+        rf->name = strdup(nm ? nm : "");
         val(&rf->share, json_object_get(f, "throughput_share"));
         val(&rf->loss_rate, json_object_get(f, "loss_rate"));
         val(&rf->timeouts, json_object_get(f, "timeouts"));
@@ -171,14 +195,25 @@ int rundir_load(struct rundir *r, const char *dir, char *err, int errlen)
         return -1;
     }
     load_summary(r);
+    if (!r->flow && !(r->flow = calloc((size_t)r->nflows + 1, sizeof *r->flow))) {
+        rundir_free(r);
+        return fail(err, errlen, "out of memory");
+    }
     load_analysis(r);
     return 0;
 }
 
 void rundir_free(struct rundir *r)
 {
+    if (r->flow)
+        for (int k = 0; k < r->nflows; k++)
+            free(r->flow[k].name);
+    free(r->flow);
     free(r->loss);
     free(r->w);
+    free(r->wl);
+    r->flow = NULL;
     r->loss = NULL;
     r->w = NULL;
+    r->wl = NULL;
 }

@@ -17,7 +17,7 @@ struct rundir_val {
 };
 
 struct rundir_flow {
-    char name[SC_NAME_MAX];
+    char *name;
     struct rundir_val share, loss_rate, timeouts, drops;
 };
 
@@ -29,10 +29,12 @@ struct rundir {
     char path[4096];
     char engine[32];
     int nflows;
+    int wide; /* losses.csv has every window (w1..wN), else the loser's only (cwnd) */
     long nloss;
     struct rundir_loss *loss;
-    double *w; /* nloss x nflows windows at each loss */
-    struct rundir_flow flow[SC_MAX_FLOWS];
+    double *w;                /* wide: nloss x nflows windows at each loss, else NULL */
+    double *wl;               /* the losing flow's window at each loss (both layouts) */
+    struct rundir_flow *flow; /* nflows (summary.json's names and figures) */
     struct rundir_val ana[RD_NANA], ana_err[RD_NANA];
 };
 

@@ -15,6 +15,7 @@ int scen_opts_parse(struct scen_opts *o, const char *cmd, int argc, char **argv,
                                          {"duration", required_argument, 0, 'd'},
                                          {"set", required_argument, 0, 's'},
                                          {"cwnd", required_argument, 0, 'c'},
+                                         {"windows", required_argument, 0, 'w'},
                                          {"ns2-trace", required_argument, 0, 't'},
                                          {"quiet", no_argument, 0, 'q'},
                                          {"help", no_argument, 0, 'h'},
@@ -40,6 +41,9 @@ int scen_opts_parse(struct scen_opts *o, const char *cmd, int argc, char **argv,
             break;
         case 'c':
             o->cwnd = optarg;
+            break;
+        case 'w':
+            o->windows = optarg;
             break;
         case 't':
             if (!with_ns2) {
@@ -88,6 +92,11 @@ int scen_opts_load(struct scen_opts *o, struct scenario *sc)
                     o->cmd, o->cwnd);
             return EXIT_BADINPUT;
         }
+    }
+    if (o->windows && scenario_windows_mode(o->windows, &sc->windows)) {
+        fprintf(stderr, "tcpchaos %s: --windows: expected 'auto', 'all' or 'loser', got '%s'\n",
+                o->cmd, o->windows);
+        return EXIT_BADINPUT;
     }
     if (o->ns2) snprintf(sc->ns2_trace, sizeof sc->ns2_trace, "%s", o->ns2);
     return 0;

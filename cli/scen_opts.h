@@ -1,5 +1,6 @@
 /* scen_opts.h: the command line that `tcpchaos run` and `tcpchaos model` share: SCENARIO,
- * -o DIR, --duration S, --set KEY=VALUE..., --cwnd MODE, -q (and --ns2-trace for run). */
+ * -o DIR, --duration S, --set KEY=VALUE..., --cwnd MODE, --windows MODE, -q (and --ns2-trace
+ * for run). */
 #ifndef TC_SCEN_OPTS_H
 #define TC_SCEN_OPTS_H
 
@@ -12,7 +13,7 @@
 
 struct scen_opts {
     const char *cmd; /* "run", "model": for messages */
-    const char *file, *out, *cwnd, *ns2;
+    const char *file, *out, *cwnd, *ns2, *windows;
     const char *sets[SO_MAX_SETS + 1];
     int nsets, quiet;
     char durset[64];

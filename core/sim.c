@@ -93,20 +93,34 @@ int sim_init(struct sim *s, const struct scenario *sc)
         }
     }
     /* boot_time_ unset (< 0): what ns-2.35 draws from its default RNG for each agent */
-    double ticks[SC_MAX_FLOWS], drawn[SC_MAX_FLOWS];
+    double *ticks = malloc(sizeof *ticks * ((size_t)sc->nflows + 1));
+    double *drawn = malloc(sizeof *drawn * ((size_t)sc->nflows + 1));
+    if (!ticks || !drawn) {
+        free(ticks), free(drawn);
+        goto oom;
+    }
     for (int f = 0; f < sc->nflows; f++)
         ticks[f] = sc->flows[f].tcp.tcpTick_;
-    if (rng_ns2_boot_times_seeded((uint32_t)sc->seed, sc->nflows, ticks, drawn) != 0) goto oom;
+    int brc = rng_ns2_boot_times_seeded((uint32_t)sc->seed, sc->nflows, ticks, drawn);
+    free(ticks);
+    if (brc != 0) {
+        free(drawn);
+        goto oom;
+    }
     for (int f = 0; f < sc->nflows; f++) {
         const struct sc_flow *fl = &sc->flows[f];
         double boot = fl->tcp.boot_time_ >= 0 ? fl->tcp.boot_time_ : drawn[f];
         struct tcp *t = &s->tcp[f];
         tcp_init(t, f, fl->src, fl->dst, &fl->tcp, boot);
-        if (sink_init(&s->sink[f], f, fl->dst, fl->src, fl->sink_packetSize_)) goto oom;
+        if (sink_init(&s->sink[f], f, fl->dst, fl->src, fl->sink_packetSize_)) {
+            free(drawn);
+            goto oom;
+        }
         t->ev_rtx = sched_event(&s->sched, EV_RTX, f);
         t->ev_start = sched_event(&s->sched, EV_START, f);
         t->ev_stop = sched_event(&s->sched, EV_STOP, f);
     }
+    free(drawn);
     /* Initial windows, then the FTP starts in flow order, all "scheduled" at time 0 before
      * anything else, as the $ns at ... lines of an ns-2 script are. */
     for (int f = 0; f < sc->nflows; f++)
@@ -152,15 +166,13 @@ int sim_clone(struct sim *d, const struct sim *src)
     d->pend = malloc(sizeof *d->pend * (size_t)(src->ndirs + 1));
     d->tcp = malloc(sizeof *d->tcp * (size_t)src->nflows);
     d->sink = calloc((size_t)src->nflows, sizeof *d->sink);
-    d->route.next = malloc(sizeof *d->route.next * (size_t)(src->route.n * src->route.n + 1));
     d->sched.ev = NULL;
     d->sched.heap = NULL;
     d->pool.pk = NULL;
-    int bad = !d->dirs || !d->tcp || !d->sink || !d->route.next || !d->pend;
+    int bad = route_clone(&d->route, &src->route);
+    bad = bad || !d->dirs || !d->tcp || !d->sink || !d->pend;
     if (!bad) {
         memcpy(d->pend, src->pend, sizeof *d->pend * (size_t)src->npend);
-        memcpy(d->route.next, src->route.next,
-               sizeof *d->route.next * (size_t)(src->route.n * src->route.n));
         memcpy(d->tcp, src->tcp, sizeof *d->tcp * (size_t)src->nflows);
         bad = sched_clone(&d->sched, &src->sched) || pool_clone(&d->pool, &src->pool);
         for (int i = 0; i < src->ndirs && !bad; i++)

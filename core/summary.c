@@ -13,6 +13,8 @@ int summary_from_sim(struct run_stats *st, const struct sim *s, double wall)
     memset(st, 0, sizeof *st);
     st->engine = "packet";
     st->nflows = s->nflows;
+    st->flows = calloc((size_t)s->nflows + 1, sizeof *st->flows);
+    if (!st->flows) return -1;
     double t_end = tc_to_s(s->now);
     for (int f = 0; f < s->nflows; f++) {
         const struct tcp *t = &s->tcp[f];
@@ -35,12 +37,13 @@ int summary_from_sim(struct run_stats *st, const struct sim *s, double wall)
     }
     st->nqueues = s->ndirs;
     st->queues = calloc((size_t)s->ndirs, sizeof *st->queues);
-    if (!st->queues) return -1;
+    if (!st->queues) return summary_release(st), -1;
     for (int d = 0; d < s->ndirs; d++) {
         const struct linkdir *l = &s->dirs[d];
         struct queue_stats *q = &st->queues[d];
-        snprintf(q->link, sizeof q->link, "%s-%s", s->sc->nodes[l->from].name,
-                 s->sc->nodes[l->to].name);
+        const char *a = s->sc->nodes[l->from].name, *b = s->sc->nodes[l->to].name;
+        if (!(q->link = malloc(strlen(a) + strlen(b) + 2))) return summary_release(st), -1;
+        sprintf(q->link, "%s-%s", a, b);
         q->limit = l->limit;
         q->arrivals = l->arrivals;
         q->drops = l->drops;
@@ -56,8 +59,13 @@ int summary_from_sim(struct run_stats *st, const struct sim *s, double wall)
 
 void summary_release(struct run_stats *st)
 {
+    if (st->queues)
+        for (int q = 0; q < st->nqueues; q++)
+            free(st->queues[q].link);
     free(st->queues);
+    free(st->flows);
     st->queues = NULL;
+    st->flows = NULL;
 }
 
 static double share(const struct run_stats *st, int f)
@@ -94,14 +102,17 @@ int summary_write(const char *path, const struct scenario *sc, const struct run_
         json_t *ti = json_array();
         for (int f = 0; f < sc->nflows; f++)
             json_array_append_new(ti, json_real(b.Ti_s[f]));
-        char link[2 * SC_NAME_MAX + 2];
         const struct sc_link *l = &sc->links[b.link];
-        snprintf(link, sizeof link, "%s-%s", sc->nodes[b.dir ? l->b : l->a].name,
-                 sc->nodes[b.dir ? l->a : l->b].name);
+        const char *na = sc->nodes[b.dir ? l->b : l->a].name,
+                   *nb = sc->nodes[b.dir ? l->a : l->b].name;
+        char *link = malloc(strlen(na) + strlen(nb) + 2);
+        if (link) sprintf(link, "%s-%s", na, nb);
         json_object_set_new(root, "loss_surface",
-                            json_pack("{s:s, s:f, s:i, s:i, s:f, s:o, s:f}", "link", link, "C0_bps",
-                                      b.C0_bps, "B", b.B, "P_bytes", b.P_bytes, "T0_s", b.T0_s,
-                                      "Ti_s", ti, "Q", b.Q));
+                            json_pack("{s:s, s:f, s:i, s:i, s:f, s:o, s:f}", "link",
+                                      link ? link : "?", "C0_bps", b.C0_bps, "B", b.B, "P_bytes",
+                                      b.P_bytes, "T0_s", b.T0_s, "Ti_s", ti, "Q", b.Q));
+        free(link);
+        scenario_bottleneck_free(&b);
     } else {
         json_object_set_new(root, "loss_surface", json_null());
     }

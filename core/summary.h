@@ -15,7 +15,7 @@ struct flow_stats {
 };
 
 struct queue_stats {
-    char link[2 * SC_NAME_MAX + 2];
+    char *link; /* "FROM-TO" (owned by the run_stats of summary_from_sim) */
     int limit;
     uint64_t arrivals, drops, data_drops;
     int max_occupancy; /* packets waiting (ns-2 q_ length), max over the run */
@@ -24,7 +24,7 @@ struct queue_stats {
 struct run_stats {
     const char *engine; /* "packet", "model", "ns2" */
     int nflows, nqueues;
-    struct flow_stats flows[SC_MAX_FLOWS];
+    struct flow_stats *flows; /* nflows */
     struct queue_stats *queues;
     uint64_t events, losses;
     double sim_seconds, wall_seconds;

@@ -4,6 +4,7 @@
 
 #include <inttypes.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 static void put_time(FILE *fp, tc_time t)
@@ -13,9 +14,13 @@ static void put_time(FILE *fp, tc_time t)
 
 void trace_headers(struct tracer *tr)
 {
+    tr->wide = trace_wide(tr->sc->nflows, tr->sc->windows);
     fputs("time,flow,seqno,node,link", tr->losses);
-    for (int f = 0; f < tr->sc->nflows; f++)
-        fprintf(tr->losses, ",w%d", f + 1);
+    if (tr->wide)
+        for (int f = 0; f < tr->sc->nflows; f++)
+            fprintf(tr->losses, ",w%d", f + 1);
+    else
+        fputs(",cwnd", tr->losses);
     fputc('\n', tr->losses);
     if (tr->cwnd && !tr->cwnd_grid) fputs("time,flow,cwnd,ssthresh\n", tr->cwnd);
     if (tr->cwnd && tr->cwnd_grid) {
@@ -26,16 +31,26 @@ void trace_headers(struct tracer *tr)
     }
 }
 
-void trace_loss(struct tracer *tr, tc_time t, int flow, long seqno, const char *node,
-                const char *link, const double *w)
+/* A row; w is every window (wide) or NULL, then cwnd is the loser's. */
+static void put_loss(struct tracer *tr, tc_time t, int flow, long seqno, const char *from,
+                     const char *to, const double *w, double cwnd)
 {
     FILE *fp = tr->losses;
     put_time(fp, t);
-    fprintf(fp, ",%d,%ld,%s,%s", flow + 1, seqno, node, link);
-    for (int f = 0; f < tr->sc->nflows; f++)
-        fprintf(fp, ",%.17g", w[f]);
+    fprintf(fp, ",%d,%ld,%s,%s-%s", flow + 1, seqno, from, from, to);
+    if (w)
+        for (int f = 0; f < tr->sc->nflows; f++)
+            fprintf(fp, ",%.17g", w[f]);
+    else
+        fprintf(fp, ",%.17g", cwnd);
     if (fputc('\n', fp) == EOF) tr->failed = 1;
     tr->nlosses++;
+}
+
+void trace_loss(struct tracer *tr, tc_time t, int flow, long seqno, const char *from,
+                const char *to, const double *w)
+{
+    put_loss(tr, t, flow, seqno, from, to, tr->wide ? w : NULL, w[flow]);
 }
 
 void trace_cwnd_change(struct tracer *tr, tc_time t, int flow, double cwnd, int ssthresh)
@@ -62,12 +77,10 @@ static void on_drop(void *ctx, const struct sim *s, int d, const struct packet *
 {
     struct tracer *tr = ctx;
     if (p->type != PKT_DATA) return; /* ACK drops are counted per queue, but are not loss events */
-    double w[SC_MAX_FLOWS];
-    windows(s, w);
     const struct linkdir *l = &s->dirs[d];
-    char link[2 * SC_NAME_MAX + 2];
-    snprintf(link, sizeof link, "%s-%s", tr->sc->nodes[l->from].name, tr->sc->nodes[l->to].name);
-    trace_loss(tr, s->now, p->flow, p->seqno, tr->sc->nodes[l->from].name, link, w);
+    if (tr->wide) windows(s, tr->w); /* only then: a narrow row costs the same at any size */
+    put_loss(tr, s->now, p->flow, p->seqno, tr->sc->nodes[l->from].name, tr->sc->nodes[l->to].name,
+             tr->wide ? tr->w : NULL, s->tcp[p->flow].cwnd);
 }
 
 static void on_cwnd(void *ctx, const struct sim *s, int f)
@@ -78,9 +91,9 @@ static void on_cwnd(void *ctx, const struct sim *s, int f)
 
 static void on_sample(void *ctx, const struct sim *s)
 {
-    double w[SC_MAX_FLOWS];
-    windows(s, w);
-    trace_cwnd_sample(ctx, s->now, w);
+    struct tracer *tr = ctx;
+    windows(s, tr->w);
+    trace_cwnd_sample(tr, s->now, tr->w);
 }
 
 /* ns-2 Trace::format, deliberately the same bytes: "op time from to type size flags fid
@@ -102,16 +115,36 @@ static void on_queue(void *ctx, const struct sim *s, char what, int d, const str
             p->seqno, p->uid);
 }
 
-void trace_attach(struct tracer *tr, struct sim *s)
+int trace_attach(struct tracer *tr, struct sim *s)
 {
-    int nagents[SC_MAX_NODES] = {0};
+    size_t n = (size_t)tr->sc->nflows + 1;
+    int *nagents = calloc((size_t)tr->sc->nnodes + 1, sizeof *nagents);
+    tr->sport = calloc(n, sizeof *tr->sport);
+    tr->dport = calloc(n, sizeof *tr->dport);
+    tr->w = calloc(n, sizeof *tr->w);
+    if (!nagents || !tr->sport || !tr->dport || !tr->w) {
+        free(nagents);
+        trace_release(tr);
+        return -1;
+    }
     for (int f = 0; f < tr->sc->nflows; f++) {
         tr->sport[f] = nagents[tr->sc->flows[f].src]++;
         tr->dport[f] = nagents[tr->sc->flows[f].dst]++;
     }
+    free(nagents);
     s->hooks.ctx = tr;
     s->hooks.drop = on_drop;
     s->hooks.cwnd = (tr->cwnd && !tr->cwnd_grid) ? on_cwnd : NULL;
     s->hooks.sample = (tr->cwnd && tr->cwnd_grid) ? on_sample : NULL;
     s->hooks.queue = tr->ns2 ? on_queue : NULL;
+    return 0;
+}
+
+void trace_release(struct tracer *tr)
+{
+    free(tr->sport);
+    free(tr->dport);
+    free(tr->w);
+    tr->sport = tr->dport = NULL;
+    tr->w = NULL;
 }

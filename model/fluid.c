@@ -109,8 +109,8 @@ void fluid_rhs(const struct model *m, const double *w, double *dw)
 void fluid_advance(const struct model *m, const double *w0, double h, double *w, double *dw0)
 {
     int n = m->su.n;
-    double k1[SC_MAX_FLOWS], k2[SC_MAX_FLOWS], k3[SC_MAX_FLOWS], k4[SC_MAX_FLOWS],
-        y[SC_MAX_FLOWS] = {0};
+    double k1[MODEL_MAX_FLOWS], k2[MODEL_MAX_FLOWS], k3[MODEL_MAX_FLOWS], k4[MODEL_MAX_FLOWS],
+        y[MODEL_MAX_FLOWS] = {0};
     /* Windows only grow within a step, so the backlog at w0 bounds every stage's from below:
      * Newton starts there (fewer iterations, same monotone climb, still a function of w0). */
     double b0 = rhs_from(m, w0, k1, 0);

@@ -28,7 +28,7 @@ void model_init(struct model *m, const struct model_setup *su, const struct mode
 
 static void build(struct model *m, double h)
 {
-    double w1[SC_MAX_FLOWS], d0[SC_MAX_FLOWS], d1[SC_MAX_FLOWS];
+    double w1[MODEL_MAX_FLOWS], d0[MODEL_MAX_FLOWS], d1[MODEL_MAX_FLOWS];
     fluid_advance(m, m->wn, h * m->su.tau, w1, d0); /* d0: its first stage, f(wn) */
     fluid_rhs(m, w1, d1);
     for (int i = 0; i < m->su.n; i++) {
@@ -58,7 +58,7 @@ void model_node(struct model *m)
     build(m, (double)h);
     const double levels[2] = {0.0, m->su.B};
     for (int k = 0; k < 2; k++) {
-        double w[SC_MAX_FLOWS];
+        double w[MODEL_MAX_FLOWS];
         if (fluid_at_least(m, m->wn, levels[k])) continue;
         model_windows(m, m->node + h, w);
         if (!fluid_at_least(m, w, levels[k])) continue;
@@ -126,7 +126,7 @@ void model_halve(struct model *m, int i, double *w)
 void model_finish(struct model *m)
 {
     if (m->node >= m->su.end) return;
-    double w[SC_MAX_FLOWS];
+    double w[MODEL_MAX_FLOWS];
     model_windows(m, m->su.end, w);
     model_reanchor(m, m->su.end, w, w);
 }
@@ -135,6 +135,7 @@ void model_stats(struct model *m, struct run_stats *st)
 {
     memset(st, 0, sizeof *st);
     st->engine = "model";
+    st->flows = m->fst;
     st->nflows = m->su.n;
     double dur = tc_to_s(m->su.end_ns);
     for (int i = 0; i < m->su.n; i++) {
@@ -150,7 +151,7 @@ void model_stats(struct model *m, struct run_stats *st)
     st->events = m->nodes + m->losses; /* the same with and without the fast path */
     struct queue_stats *q = &m->q;
     memset(q, 0, sizeof *q);
-    snprintf(q->link, sizeof q->link, "%s", m->su.link);
+    q->link = m->su.link; /* not owned: model stats need no summary_release */
     q->limit = m->su.bn.B;
     for (int i = 0; i < m->su.n; i++)
         q->arrivals += st->flows[i].sent;
@@ -166,7 +167,7 @@ void model_stats(struct model *m, struct run_stats *st)
 
 void model_perturb(struct model *m, const double *dw)
 {
-    double w[SC_MAX_FLOWS], wnew[SC_MAX_FLOWS];
+    double w[MODEL_MAX_FLOWS], wnew[MODEL_MAX_FLOWS];
     int any = 0;
     model_windows(m, m->n, w);
     for (int i = 0; i < m->su.n; i++) {

@@ -50,24 +50,25 @@ struct model {
     struct model_setup su;
     struct model_params p;
     struct model_hooks hooks;
-    tc_time sample_dt;                 /* 0: no samples */
-    int64_t next_sample;               /* index of the next sample */
-    int64_t n;                         /* current slot */
-    int64_t node;                      /* slot of the current integration node */
-    double wn[SC_MAX_FLOWS];           /* windows at the node */
-    enum model_mode seg[SC_MAX_FLOWS]; /* modes since the node (for the segment's accounting) */
+    tc_time sample_dt;                    /* 0: no samples */
+    int64_t next_sample;                  /* index of the next sample */
+    int64_t n;                            /* current slot */
+    int64_t node;                         /* slot of the current integration node */
+    double wn[MODEL_MAX_FLOWS];           /* windows at the node */
+    enum model_mode seg[MODEL_MAX_FLOWS]; /* modes since the node (for the segment's accounting) */
     /* w_i(node + u) = c[0] + u(c[1] + u(c[2] + u c[3])), 0 <= u <= macro: the cubic Hermite
      * through the node and one Runge-Kutta step of `macro` slots ahead (built at each node). */
-    double c[4][SC_MAX_FLOWS];
+    double c[4][MODEL_MAX_FLOWS];
     int64_t span; /* slots to the next node (macro, or less at a kink) */
     int stale;    /* windows jumped since the zone test: test again */
-    struct model_flow f[SC_MAX_FLOWS];
+    struct model_flow f[MODEL_MAX_FLOWS];
     uint64_t losses, slots_stepped, nodes;
     int qon;              /* the discrete queue of the near-full zone is running (switch queue) */
     int64_t qlen;         /* its packets waiting */
     int64_t max_q;        /* longest discrete queue */
     int64_t next_ev;      /* cache of model_next_event() */
     struct queue_stats q; /* at nodes (the same with and without the fast path) */
+    struct flow_stats fst[MODEL_MAX_FLOWS]; /* model_stats's per-flow figures */
 };
 
 void model_init(struct model *m, const struct model_setup *su, const struct model_params *p);

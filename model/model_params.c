@@ -61,7 +61,7 @@ static int parse_int(const char *v, int lo, int hi, int *out)
 static int parse_order(struct model_params *p, const struct scenario *sc, const char *v)
 {
     char buf[256];
-    int seen[SC_MAX_FLOWS] = {0}, n = 0;
+    int seen[MODEL_MAX_FLOWS] = {0}, n = 0;
     snprintf(buf, sizeof buf, "%s", v);
     for (char *save = NULL, *t = strtok_r(buf, ",", &save); t; t = strtok_r(NULL, ",", &save)) {
         int f = -1;

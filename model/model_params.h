@@ -19,12 +19,18 @@
 
 #include "net/scenario.h"
 
+/* The fluid model is for the paper's Fig. 1 class (a few flows on one bottleneck): its state is
+ * fixed-size so that a model is copied by value (chaos experiments clone it). model_setup
+ * refuses a scenario with more flows, naming the limit; the packet engine has none. */
+#define MODEL_MAX_FLOWS 64
+#define MODEL_NAME_MAX 256
+
 enum model_winner { MW_LARGEST_DELAY, MW_PHASE, MW_ORDER };
 enum model_rtt { MR_PAPER, MR_EXACT };
 
 struct model_params {
     enum model_winner winner;
-    int order[SC_MAX_FLOWS]; /* MW_ORDER: flow indices, first wins */
+    int order[MODEL_MAX_FLOWS]; /* MW_ORDER: flow indices, first wins */
     int overflow;
     int queue;
     int notify;

@@ -33,7 +33,7 @@ static int loop_delay(const struct scenario *sc, const struct route *rt, int f, 
 
 static void order_by(struct model_setup *su, const double *key, int ascending)
 {
-    int idx[SC_MAX_FLOWS];
+    int idx[MODEL_MAX_FLOWS];
     for (int i = 0; i < su->n; i++)
         idx[i] = i;
     for (int i = 1; i < su->n; i++) /* insertion sort: stable, ties keep scenario order */
@@ -57,6 +57,11 @@ int model_setup(struct model_setup *su, const struct scenario *sc, const struct 
                 char *why, int len)
 {
     memset(su, 0, sizeof *su);
+    if (sc->nflows > MODEL_MAX_FLOWS) {
+        snprintf(why, (size_t)len, "the fluid model takes at most %d flows, the scenario has %d",
+                 MODEL_MAX_FLOWS, sc->nflows);
+        return -1;
+    }
     char r[256];
     if (scenario_bottleneck(sc, &su->bn, r, sizeof r) != 0) {
         snprintf(why, (size_t)len,
@@ -70,6 +75,7 @@ int model_setup(struct model_setup *su, const struct scenario *sc, const struct 
     su->tau = tc_to_s(su->tau_ns);
     if (su->tau_ns <= 0 || bn->B < 2) {
         snprintf(why, (size_t)len, "bottleneck too fast or buffer below 2 packets");
+        scenario_bottleneck_free(&su->bn);
         return -1;
     }
     su->K = bn->Q - bn->B;
@@ -79,13 +85,15 @@ int model_setup(struct model_setup *su, const struct scenario *sc, const struct 
     struct route rt;
     if (route_compute(&rt, sc) != 0) {
         snprintf(why, (size_t)len, "out of memory");
+        scenario_bottleneck_free(&su->bn);
         return -1;
     }
-    double T[SC_MAX_FLOWS];
+    double T[MODEL_MAX_FLOWS];
     for (int i = 0; i < su->n; i++) {
         if (loop_delay(sc, &rt, i, bn->P_bytes, &su->loop_ns[i]) != 0) {
             route_free(&rt);
             snprintf(why, (size_t)len, "flow %s has no route", sc->flows[i].name);
+            scenario_bottleneck_free(&su->bn);
             return -1;
         }
         su->phase[i] = (double)(su->loop_ns[i] % su->tau_ns) / (double)su->tau_ns;
@@ -95,6 +103,8 @@ int model_setup(struct model_setup *su, const struct scenario *sc, const struct 
         su->stop[i] = sc->flows[i].stop < 0 ? -1 : slot_at(sc->flows[i].stop, su->tau_ns);
     }
     route_free(&rt);
+    /* the model is copied by value: it keeps no pointer (Ti_s is in D[] and T[] now) */
+    scenario_bottleneck_free(&su->bn);
     if (p->winner == MW_LARGEST_DELAY)
         order_by(su, T, 0);
     else if (p->winner == MW_PHASE)
@@ -113,6 +123,7 @@ int model_setup(struct model_setup *su, const struct scenario *sc, const struct 
     const struct sc_link *l = &sc->links[bn->link];
     int a = bn->dir ? l->b : l->a, b = bn->dir ? l->a : l->b;
     snprintf(su->node, sizeof su->node, "%s", sc->nodes[a].name);
+    snprintf(su->to, sizeof su->to, "%s", sc->nodes[b].name);
     snprintf(su->link, sizeof su->link, "%s-%s", sc->nodes[a].name, sc->nodes[b].name);
     return 0;
 }

@@ -8,8 +8,8 @@ int64_t model_zone_run(struct model *m, int64_t to)
 {
     int n = m->su.n;
     int64_t s = m->n, q = m->qlen, B = (int64_t)m->su.B;
-    int64_t bufa[SC_MAX_FLOWS], bufb[SC_MAX_FLOWS], *prev = bufa, *cur = bufb;
-    enum model_mode md[SC_MAX_FLOWS];
+    int64_t bufa[MODEL_MAX_FLOWS], bufb[MODEL_MAX_FLOWS], *prev = bufa, *cur = bufb;
+    enum model_mode md[MODEL_MAX_FLOWS];
     for (int i = 0; i < n; i++) {
         md[i] = m->f[i].mode;
         double u = (double)(s - m->node);

@@ -2,6 +2,7 @@
  * drop-tail queue) and derive the loss-surface parameters the analysis and the fluid model use.
  * T0 is the round-trip propagation of the links all flows share; Ti the rest of flow i's. */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "net/route.h"
@@ -23,11 +24,37 @@ static double rtt_prop(const struct scenario *sc, const int *dirs, int k, const 
     return t;
 }
 
+void scenario_bottleneck_free(struct sc_bottleneck *b)
+{
+    free(b->Ti_s);
+    b->Ti_s = NULL;
+}
+
+static int find(const struct scenario *sc, struct sc_bottleneck *b, int (*path)[MAXHOPS], int *np,
+                char *why, int len);
+
 int scenario_bottleneck(const struct scenario *sc, struct sc_bottleneck *b, char *why, int len)
 {
-    struct route rt;
-    int path[SC_MAX_FLOWS][MAXHOPS], np[SC_MAX_FLOWS];
     memset(b, 0, sizeof *b);
+    size_t n = (size_t)sc->nflows + 1;
+    int(*path)[MAXHOPS] = malloc(n * sizeof *path);
+    int *np = malloc(n * sizeof *np);
+    b->Ti_s = calloc(n, sizeof *b->Ti_s);
+    int rc = -1;
+    if (!path || !np || !b->Ti_s)
+        snprintf(why, (size_t)len, "out of memory");
+    else
+        rc = find(sc, b, path, np, why, len);
+    free(path);
+    free(np);
+    if (rc) scenario_bottleneck_free(b);
+    return rc;
+}
+
+static int find(const struct scenario *sc, struct sc_bottleneck *b, int (*path)[MAXHOPS], int *np,
+                char *why, int len)
+{
+    struct route rt;
     if (route_compute(&rt, sc) != 0) {
         snprintf(why, (size_t)len, "out of memory");
         return -1;

@@ -22,7 +22,7 @@ int link_init(struct linkdir *l, int from, int to, int64_t rate, tc_time delay, 
     l->delay = delay;
     l->delay_clk = tc_to_s(delay);
     l->limit = limit;
-    l->mask = 63;
+    l->mask = 7; /* grows by doubling; small, for networks of many idle links */
     l->ring = malloc(sizeof *l->ring * (l->mask + 1));
     return l->ring ? 0 : -1;
 }

@@ -13,14 +13,12 @@
 #include <string.h>
 
 #include "net/route.h"
+#include "net/scenario_impl.h"
 
-struct ctx {
-    const char *file;
-    char *err;
-    int errlen;
-};
+#define ctx sc_ctx
+#define fail sc_fail
 
-static int fail(struct ctx *c, const config_setting_t *s, const char *field, const char *fmt, ...)
+int sc_fail(struct sc_ctx *c, const config_setting_t *s, const char *field, const char *fmt, ...)
 {
     char msg[512];
     va_list ap;
@@ -28,6 +26,7 @@ static int fail(struct ctx *c, const config_setting_t *s, const char *field, con
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
     int line = s ? config_setting_source_line(s) : 0;
+    if (line <= 0) line = c->line_hint;
     if (line > 0)
         snprintf(c->err, (size_t)c->errlen, "%s:%d: %s: %s", c->file, line, field, msg);
     else
@@ -305,43 +304,98 @@ int scenario_node(const struct scenario *sc, const char *name)
     return -1;
 }
 
+struct name_key {
+    const struct scenario *sc;
+    const char *name;
+};
+static int same_node(const void *ctx, int i)
+{
+    const struct name_key *k = ctx;
+    return !strcmp(k->sc->nodes[i].name, k->name);
+}
+static int same_flow(const void *ctx, int i)
+{
+    const struct name_key *k = ctx;
+    return !strcmp(k->sc->flows[i].name, k->name);
+}
+static int find_node(struct ctx *c, const char *name)
+{
+    struct name_key k = {c->sc, name};
+    return sc_index_find(&c->node_ix, sc_index_hash_str(name), same_node, &k);
+}
+
+/* Grow array *a of *cap entries of size sz to hold n + 1. 0, or -1 out of memory. */
+static int fit(void **a, int *cap, int n, size_t sz)
+{
+    if (n < *cap) return 0;
+    if (n >= 0x3fffffff) return -1;
+    int nc = *cap ? 2 * *cap : 16;
+    void *p = realloc(*a, (size_t)nc * sz);
+    if (!p) return -1;
+    *a = p;
+    *cap = nc;
+    return 0;
+}
+
 static int node_ref(struct ctx *c, struct scenario *sc, const config_setting_t *s, const char *f,
                     const char *name, int create)
 {
-    int i = scenario_node(sc, name);
+    int i = find_node(c, name);
     if (i >= 0) return i;
     if (!create) {
         fail(c, s, f, "unknown node \"%s\" (nodes are the ones named by links)", name);
         return -1;
     }
-    if (!*name || strlen(name) >= SC_NAME_MAX || strpbrk(name, " ,\t\"-")) {
-        fail(c, s, f, "bad node name \"%s\" (1..%d chars, no spaces, commas or '-')", name,
-             SC_NAME_MAX - 1);
+    if (!*name || strpbrk(name, " ,\t\"-#")) {
+        fail(c, s, f, "bad node name \"%s\" (no spaces, commas, '-' or '#')", name);
         return -1;
     }
-    if (sc->nnodes == SC_MAX_NODES) {
-        fail(c, s, f, "too many nodes (max %d)", SC_MAX_NODES);
+    char *copy = strdup(name);
+    if (!copy || fit((void **)&sc->nodes, &sc->cap_nodes, sc->nnodes, sizeof *sc->nodes) ||
+        sc_index_add(&c->node_ix, sc_index_hash_str(name), sc->nnodes)) {
+        free(copy);
+        fail(c, s, f, "out of memory");
         return -1;
     }
-    snprintf(sc->nodes[sc->nnodes].name, SC_NAME_MAX, "%s", name);
+    sc->nodes[sc->nnodes].name = copy;
     return sc->nnodes++;
 }
 
-static int parse_link(struct ctx *c, struct scenario *sc, const config_setting_t *g, int idx)
+static uint64_t pair_hash(int a, int b)
+{
+    if (a > b) {
+        int t = a;
+        a = b;
+        b = t;
+    }
+    return ((uint64_t)(uint32_t)a << 32 | (uint32_t)b) * 0x9e3779b97f4a7c15ULL;
+}
+struct pair_key {
+    const struct scenario *sc;
+    int a, b;
+};
+static int same_pair(const void *ctx, int i)
+{
+    const struct pair_key *k = ctx;
+    const struct sc_link *o = &k->sc->links[i];
+    return (o->a == k->a && o->b == k->b) || (o->a == k->b && o->b == k->a);
+}
+
+static int parse_link(struct ctx *c, struct scenario *sc, const config_setting_t *g,
+                      const char *where)
 {
     static const char *const keys[] = {
         "from",          "to",           "rate",          "delay", "limit",
         "reverse_limit", "reverse_rate", "reverse_delay", "cost",  NULL};
-    char where[64], f[96];
-    snprintf(where, sizeof where, "links[%d]", idx);
+    char f[256];
     if (!config_setting_is_group(g))
         return fail(c, g, where, "must be a group { from = ...; to = ...; ... }");
     if (allowed_keys(c, g, where, keys) != 0) return -1;
-    if (sc->nlinks == SC_MAX_LINKS)
-        return fail(c, g, where, "too many links (max %d)", SC_MAX_LINKS);
+    if (fit((void **)&sc->links, &sc->cap_links, sc->nlinks, sizeof *sc->links))
+        return fail(c, g, where, "out of memory");
     struct sc_link *l = &sc->links[sc->nlinks];
     memset(l, 0, sizeof *l);
-    l->line = config_setting_source_line(g);
+    l->line = config_setting_source_line(g) > 0 ? (int)config_setting_source_line(g) : c->line_hint;
     const char *from, *to;
     if (get_str(c, g, "from", where, 1, &from) || get_str(c, g, "to", where, 1, &to)) return -1;
     snprintf(f, sizeof f, "%s.from", where);
@@ -349,11 +403,11 @@ static int parse_link(struct ctx *c, struct scenario *sc, const config_setting_t
     snprintf(f, sizeof f, "%s.to", where);
     if ((l->b = node_ref(c, sc, g, f, to, 1)) < 0) return -1;
     if (l->a == l->b) return fail(c, g, f, "a link needs two different nodes (\"%s\" twice)", to);
-    for (int i = 0; i < sc->nlinks; i++) {
-        const struct sc_link *o = &sc->links[i];
-        if ((o->a == l->a && o->b == l->b) || (o->a == l->b && o->b == l->a))
-            return fail(c, g, where, "duplicate link %s-%s (first at line %d)", from, to, o->line);
-    }
+    struct pair_key pk = {sc, l->a, l->b};
+    int dup = sc_index_find(&c->link_ix, pair_hash(l->a, l->b), same_pair, &pk);
+    if (dup >= 0)
+        return fail(c, g, where, "duplicate link %s-%s (first at line %d)", from, to,
+                    sc->links[dup].line);
     const config_setting_t *s = config_setting_get_member(g, "rate");
     snprintf(f, sizeof f, "%s.rate", where);
     if (!s) return fail(c, g, f, "missing");
@@ -379,25 +433,27 @@ static int parse_link(struct ctx *c, struct scenario *sc, const config_setting_t
         if (get_number(s, &l->cost) || config_setting_type(s) == CONFIG_TYPE_BOOL || l->cost <= 0)
             return fail(c, s, f, "must be a positive number");
     }
+    if (sc_index_add(&c->link_ix, pair_hash(l->a, l->b), sc->nlinks))
+        return fail(c, g, where, "out of memory");
     sc->nlinks++;
     return 0;
 }
 
-static int parse_flow(struct ctx *c, struct scenario *sc, const config_setting_t *g, int idx,
-                      const struct tcp_params *base)
+static int parse_flow(struct ctx *c, struct scenario *sc, const config_setting_t *g,
+                      const char *where, const struct tcp_params *base)
 {
     static const char *const keys[] = {
         "name", "from", "to", "start", "stop", "tcp", "sink_packetSize_", "type", NULL};
-    char where[64], f[96];
-    snprintf(where, sizeof where, "flows[%d]", idx);
+    char f[256];
     if (!config_setting_is_group(g))
         return fail(c, g, where, "must be a group { from = ...; to = ...; ... }");
     if (allowed_keys(c, g, where, keys) != 0) return -1;
-    if (sc->nflows == SC_MAX_FLOWS)
-        return fail(c, g, where, "too many flows (max %d)", SC_MAX_FLOWS);
+    if (fit((void **)&sc->flows, &sc->cap_flows, sc->nflows, sizeof *sc->flows))
+        return fail(c, g, where, "out of memory");
     struct sc_flow *fl = &sc->flows[sc->nflows];
     memset(fl, 0, sizeof *fl);
-    fl->line = config_setting_source_line(g);
+    fl->line =
+        config_setting_source_line(g) > 0 ? (int)config_setting_source_line(g) : c->line_hint;
     const char *name, *from, *to, *type;
     if (get_str(c, g, "name", where, 0, &name) || get_str(c, g, "from", where, 1, &from) ||
         get_str(c, g, "to", where, 1, &to) || get_str(c, g, "type", where, 0, &type))
@@ -407,17 +463,22 @@ static int parse_flow(struct ctx *c, struct scenario *sc, const config_setting_t
         return fail(c, config_setting_get_member(g, "type"), f,
                     "only \"Reno\" (Agent/TCP/Reno) is modelled, got \"%s\"", type);
     }
+    char dflt[32];
     if (name) {
         snprintf(f, sizeof f, "%s.name", where);
-        if (!*name || strlen(name) >= SC_NAME_MAX || strpbrk(name, " ,.\t\""))
-            return fail(c, g, f, "bad flow name \"%s\"", name);
-        snprintf(fl->name, SC_NAME_MAX, "%s", name);
+        if (!*name || strpbrk(name, " ,.\t\"#")) return fail(c, g, f, "bad flow name \"%s\"", name);
     } else {
-        snprintf(fl->name, SC_NAME_MAX, "tcp%d", idx + 1);
+        snprintf(dflt, sizeof dflt, "tcp%d", sc->nflows + 1);
+        name = dflt;
     }
-    for (int i = 0; i < sc->nflows; i++)
-        if (!strcmp(sc->flows[i].name, fl->name))
-            return fail(c, g, where, "duplicate flow name \"%s\"", fl->name);
+    struct name_key nk = {sc, name};
+    uint64_t nh = sc_index_hash_str(name);
+    int dup = sc_index_find(&c->flow_ix, nh, same_flow, &nk);
+    if (dup >= 0)
+        return fail(c, g, where, "duplicate flow name \"%s\" (first at line %d)", name,
+                    sc->flows[dup].line);
+    if (!(fl->name = strdup(name))) return fail(c, g, where, "out of memory");
+    sc->nflows++; /* owns fl->name from here; the checks below fail the whole load */
     snprintf(f, sizeof f, "%s.from", where);
     if ((fl->src = node_ref(c, sc, g, f, from, 0)) < 0) return -1;
     snprintf(f, sizeof f, "%s.to", where);
@@ -444,13 +505,26 @@ static int parse_flow(struct ctx *c, struct scenario *sc, const config_setting_t
     snprintf(f, sizeof f, "%s.tcp", where);
     if (t && apply_tcp_group(c, t, f, &fl->tcp)) return -1;
     if (check_tcp(c, t ? t : g, f, &fl->tcp)) return -1;
-    sc->nflows++;
+    if (sc_index_add(&c->flow_ix, nh, sc->nflows - 1)) return fail(c, g, where, "out of memory");
+    return 0;
+}
+
+int scenario_windows_mode(const char *v, enum windows_mode *m)
+{
+    if (!strcmp(v, "auto"))
+        *m = WIN_AUTO;
+    else if (!strcmp(v, "all"))
+        *m = WIN_ALL;
+    else if (!strcmp(v, "loser"))
+        *m = WIN_LOSER;
+    else
+        return -1;
     return 0;
 }
 
 static int parse_output(struct ctx *c, struct scenario *sc, const config_setting_t *g)
 {
-    static const char *const keys[] = {"cwnd", "ns2_trace", NULL};
+    static const char *const keys[] = {"cwnd", "ns2_trace", "windows", NULL};
     if (!config_setting_is_group(g)) return fail(c, g, "output", "must be a group");
     if (allowed_keys(c, g, "output", keys)) return -1;
     const config_setting_t *s = config_setting_get_member(g, "cwnd");
@@ -473,6 +547,11 @@ static int parse_output(struct ctx *c, struct scenario *sc, const config_setting
             sc->cwnd_dt = tc_from_s(v);
         }
     }
+    const char *wm;
+    if (get_str(c, g, "windows", "output", 0, &wm)) return -1;
+    if (wm && scenario_windows_mode(wm, &sc->windows))
+        return fail(c, config_setting_get_member(g, "windows"), "output.windows",
+                    "must be \"auto\", \"all\" or \"loser\", got \"%s\"", wm);
     const char *tr;
     if (get_str(c, g, "ns2_trace", "output", 0, &tr)) return -1;
     if (tr) snprintf(sc->ns2_trace, sizeof sc->ns2_trace, "%s", tr);
@@ -486,8 +565,8 @@ static int keep_model_group(struct ctx *c, struct scenario *sc, const config_set
         return fail(c, g, "model", "must be a group { key = value; ... }");
     for (int i = 0; i < config_setting_length(g); i++) {
         const config_setting_t *s = config_setting_get_elem(g, (unsigned)i);
-        if (sc->nmodel == SC_MODEL_MAX)
-            return fail(c, s, "model", "more than %d settings", SC_MODEL_MAX);
+        if (i == 0 && !(sc->model = calloc((size_t)config_setting_length(g), sizeof *sc->model)))
+            return fail(c, s, "model", "out of memory");
         struct sc_setting *k = &sc->model[sc->nmodel++];
         snprintf(k->key, sizeof k->key, "%s", config_setting_name(s));
         k->line = config_setting_source_line(s);
@@ -520,13 +599,12 @@ static config_setting_t *list_elem_by_name(config_setting_t *list, const char *s
     for (int i = 0; i < config_setting_length(list); i++) {
         config_setting_t *e = config_setting_get_elem(list, (unsigned)i);
         const char *n = NULL, *a = NULL, *b = NULL;
-        char ab[2 * SC_NAME_MAX + 2];
         if (!config_setting_is_group(e)) continue;
         if (config_setting_lookup_string(e, "name", &n) && !strcmp(n, seg)) return e;
         if (config_setting_lookup_string(e, "from", &a) &&
             config_setting_lookup_string(e, "to", &b)) {
-            snprintf(ab, sizeof ab, "%s-%s", a, b);
-            if (!strcmp(ab, seg)) return e;
+            size_t la = strlen(a);
+            if (!strncmp(seg, a, la) && seg[la] == '-' && !strcmp(seg + la + 1, b)) return e;
         }
     }
     return NULL;
@@ -571,69 +649,6 @@ static int infer_type(const char *v)
     return CONFIG_TYPE_STRING;
 }
 
-static int apply_override(struct ctx *c, config_t *cfg, const char *ov)
-{
-    char buf[1024];
-    snprintf(buf, sizeof buf, "%s", ov);
-    char *eq = strchr(buf, '=');
-    if (!eq || eq == buf) {
-        snprintf(c->err, (size_t)c->errlen, "%s: --set %s: expected key=value", c->file, ov);
-        return -1;
-    }
-    *eq = '\0';
-    const char *value = eq + 1;
-    config_setting_t *cur = config_root_setting(cfg);
-    char *save = NULL;
-    char *seg = strtok_r(buf, ".", &save);
-    while (seg) {
-        char *next = strtok_r(NULL, ".", &save);
-        config_setting_t *child = NULL;
-        if (config_setting_is_list(cur)) {
-            char *end;
-            long k = strtol(seg, &end, 10);
-            child = (*seg && !*end) ? config_setting_get_elem(cur, (unsigned)k)
-                                    : list_elem_by_name(cur, seg);
-            if (!child) {
-                snprintf(c->err, (size_t)c->errlen, "%s: --set %s: no list entry \"%s\"", c->file,
-                         ov, seg);
-                return -1;
-            }
-        } else if (config_setting_is_group(cur)) {
-            child = config_setting_get_member(cur, seg);
-            if (!child)
-                child = config_setting_add(cur, seg, next ? CONFIG_TYPE_GROUP : infer_type(value));
-            if (!child) {
-                snprintf(c->err, (size_t)c->errlen, "%s: --set %s: bad key \"%s\"", c->file, ov,
-                         seg);
-                return -1;
-            }
-        } else {
-            snprintf(c->err, (size_t)c->errlen, "%s: --set %s: \"%s\" is not a group or list",
-                     c->file, ov, seg);
-            return -1;
-        }
-        cur = child;
-        seg = next;
-    }
-    int t = config_setting_type(cur);
-    if ((t == CONFIG_TYPE_INT || t == CONFIG_TYPE_INT64) &&
-        infer_type(value) == CONFIG_TYPE_FLOAT && config_setting_parent(cur) &&
-        config_setting_is_group(config_setting_parent(cur))) {
-        /* `duration = 10;` --set duration=2.5: a number is a number */
-        config_setting_t *parent = config_setting_parent(cur);
-        char name[256];
-        snprintf(name, sizeof name, "%s", config_setting_name(cur));
-        config_setting_remove(parent, name);
-        cur = config_setting_add(parent, name, CONFIG_TYPE_FLOAT);
-    }
-    if (!cur || set_value(cur, value) != 0) {
-        snprintf(c->err, (size_t)c->errlen,
-                 "%s: --set %s: value \"%s\" does not fit the setting's type", c->file, ov, value);
-        return -1;
-    }
-    return 0;
-}
-
 /* ---- top level ---- */
 
 static uint64_t fnv1a(uint64_t h, const void *data, size_t n)
@@ -658,12 +673,287 @@ static int hash_file(const char *file, uint64_t *h)
     return 0;
 }
 
+/* Walk `path` (dot-separated, relative to cur) and set the value there. Returns 0, -1 with the
+ * error, or 1 when a list has no entry of that name (the caller may defer the override to a
+ * group's members, which do not exist yet). */
+int sc_override_at(struct sc_ctx *c, config_setting_t *cur, const char *path, const char *value,
+                   const char *ov)
+{
+    char *buf = strdup(path);
+    if (!buf) {
+        snprintf(c->err, (size_t)c->errlen, "%s: --set %s: out of memory", c->file, ov);
+        return -1;
+    }
+    int rc = 0;
+    char *save = NULL;
+    char *seg = strtok_r(buf, ".", &save);
+    while (seg && rc == 0) {
+        char *next = strtok_r(NULL, ".", &save);
+        config_setting_t *child = NULL;
+        if (config_setting_is_list(cur)) {
+            char *end;
+            long k = strtol(seg, &end, 10);
+            child = (*seg && !*end) ? config_setting_get_elem(cur, (unsigned)k)
+                                    : list_elem_by_name(cur, seg);
+            if (!child) {
+                snprintf(c->err, (size_t)c->errlen, "%s: --set %s: no list entry \"%s\"", c->file,
+                         ov, seg);
+                rc = (*seg && !*end) ? -1 : 1;
+                break;
+            }
+        } else if (config_setting_is_group(cur)) {
+            child = config_setting_get_member(cur, seg);
+            if (!child)
+                child = config_setting_add(cur, seg, next ? CONFIG_TYPE_GROUP : infer_type(value));
+            if (!child) {
+                snprintf(c->err, (size_t)c->errlen, "%s: --set %s: bad key \"%s\"", c->file, ov,
+                         seg);
+                rc = -1;
+                break;
+            }
+        } else {
+            snprintf(c->err, (size_t)c->errlen, "%s: --set %s: \"%s\" is not a group or list",
+                     c->file, ov, seg);
+            rc = -1;
+            break;
+        }
+        cur = child;
+        seg = next;
+    }
+    free(buf);
+    if (rc) return rc;
+    int t = config_setting_type(cur);
+    if ((t == CONFIG_TYPE_INT || t == CONFIG_TYPE_INT64) &&
+        infer_type(value) == CONFIG_TYPE_FLOAT && config_setting_parent(cur) &&
+        config_setting_is_group(config_setting_parent(cur))) {
+        /* `duration = 10;` --set duration=2.5: a number is a number */
+        config_setting_t *parent = config_setting_parent(cur);
+        char *name = strdup(config_setting_name(cur));
+        if (!name) return -1;
+        config_setting_remove(parent, name);
+        cur = config_setting_add(parent, name, CONFIG_TYPE_FLOAT);
+        free(name);
+    }
+    if (!cur || set_value(cur, value) != 0) {
+        snprintf(c->err, (size_t)c->errlen,
+                 "%s: --set %s: value \"%s\" does not fit the setting's type", c->file, ov, value);
+        return -1;
+    }
+    return 0;
+}
+
+/* An override of the file's tree; one naming a list entry that does not exist (yet) is kept
+ * for the group members (flows.f17.tcp.window_=30). */
+static int apply_override(struct ctx *c, config_t *cfg, const char *ov)
+{
+    const char *eq = strchr(ov, '=');
+    if (!eq || eq == ov) {
+        snprintf(c->err, (size_t)c->errlen, "%s: --set %s: expected key=value", c->file, ov);
+        return -1;
+    }
+    char *key = strndup(ov, (size_t)(eq - ov));
+    if (!key) return -1;
+    int rc = sc_override_at(c, config_root_setting(cfg), key, eq + 1, ov);
+    int member = !strncmp(key, "flows.", 6) || !strncmp(key, "links.", 6);
+    free(key);
+    if (rc == 1 && member) {
+        c->deferred[c->ndeferred++] = ov;
+        return 0;
+    }
+    return rc ? -1 : 0;
+}
+
+/* The deferred overrides that name this member (list `what`, entry `name`): apply them. */
+static int member_overrides(struct ctx *c, const char *what, const char *name, config_setting_t *m)
+{
+    size_t lw = strlen(what), ln = strlen(name);
+    for (int i = 0; i < c->ndeferred; i++) {
+        const char *ov = c->deferred[i], *eq = strchr(ov, '=');
+        if (strncmp(ov, what, lw) || ov[lw] != '.' || strncmp(ov + lw + 1, name, ln) ||
+            ov[lw + 1 + ln] != '.')
+            continue;
+        const char *rest = ov + lw + 1 + ln + 1;
+        char *key = strndup(rest, (size_t)(eq - rest));
+        if (!key) return -1;
+        int rc = sc_override_at(c, m, key, eq + 1, ov);
+        free(key);
+        if (rc) return -1;
+        c->deferred_used[i] = 1;
+    }
+    return 0;
+}
+
+/* The name a link member goes by in --set (FROM-TO), or a flow member's name. */
+static void member_name(const config_setting_t *m, int links, char *buf, size_t len)
+{
+    const char *a = "", *b = "";
+    if (links) {
+        config_setting_lookup_string(m, "from", &a);
+        config_setting_lookup_string(m, "to", &b);
+        snprintf(buf, len, "%s-%s", a, b);
+    } else {
+        if (!config_setting_lookup_string(m, "name", &a)) a = "";
+        snprintf(buf, len, "%s", a);
+    }
+}
+
+/* ---- size: counted from the tree, checked before anything is allocated ---- */
+
+static double num_or(const config_setting_t *g, const char *key, double dflt)
+{
+    const config_setting_t *s = config_setting_get_member(g, key);
+    double v;
+    if (!s) return dflt;
+    if (config_setting_is_aggregate(s) && config_setting_length(s) == 2)
+        s = config_setting_get_elem(s, 1); /* a group's range: its last value */
+    return get_number(s, &v) == 0 ? v : dflt;
+}
+
+static int count_size(struct ctx *c, const config_setting_t *root, struct sc_size *z)
+{
+    memset(z, 0, sizeof *z);
+    const config_setting_t *nodes = config_setting_get_member(root, "nodes");
+    if (nodes) z->nodes = config_setting_length(nodes);
+    double w0 = 20;
+    const config_setting_t *tcp = config_setting_get_member(root, "tcp");
+    if (tcp && config_setting_is_group(tcp)) w0 = num_or(tcp, "window_", w0);
+    static const char *const lists[] = {"links", "flows"};
+    long long best_l = 0, best_f = 0;
+    for (int li = 0; li < 2; li++) {
+        const config_setting_t *list = config_setting_get_member(root, lists[li]);
+        if (!list || !config_setting_is_list(list)) continue;
+        for (int i = 0; i < config_setting_length(list); i++) {
+            const config_setting_t *g = config_setting_get_elem(list, (unsigned)i);
+            char where[64];
+            snprintf(where, sizeof where, "%s[%d]", lists[li], i);
+            long n = 1;
+            if (config_setting_is_group(g) && sg_is_group(g) && (n = sg_count(c, g, where)) < 0)
+                return -1;
+            if (n > 1 || !(li ? z->line_flows : z->line_links)) {
+                long long *best = li ? &best_f : &best_l;
+                if (n > *best) {
+                    *best = n;
+                    int ln = (int)config_setting_source_line(g);
+                    if (li)
+                        z->line_flows = ln, snprintf(z->field_flows, sizeof z->field_flows, "%s%s",
+                                                     where, n > 1 ? ".count" : "");
+                    else
+                        z->line_links = ln, snprintf(z->field_links, sizeof z->field_links, "%s%s",
+                                                     where, n > 1 ? ".count" : "");
+                }
+            }
+            if (li == 0) {
+                z->links += n;
+                z->nodes += 2 * n;
+                if (config_setting_is_group(g))
+                    z->queue_pkts +=
+                        (double)n * (num_or(g, "limit", 50) + num_or(g, "reverse_limit", 50));
+            } else {
+                const config_setting_t *t =
+                    config_setting_is_group(g) ? config_setting_get_member(g, "tcp") : NULL;
+                double w = t && config_setting_is_group(t) ? num_or(t, "window_", w0) : w0;
+                z->flows += n;
+                z->window_pkts += (double)n * (w < 1                   ? 1
+                                               : w > SC_WORKING_WINDOW ? SC_WORKING_WINDOW
+                                                                       : w);
+            }
+        }
+    }
+    return 0;
+}
+
+static int check_size(struct ctx *c, const config_setting_t *root, const struct sc_size *z)
+{
+    const char *field;
+    double need = scenario_estimate(z, &field), have = scenario_mem_limit();
+    if (need <= have) return 0;
+    int nodes = !strcmp(field, "nodes"), links = !strcmp(field, "links");
+    long long n = nodes ? (long long)z->nodes : links ? (long long)z->links : (long long)z->flows;
+    const char *f = links ? z->field_links : z->field_flows;
+    int line = links ? z->line_links : z->line_flows;
+    if (nodes || !*f) f = field, line = 0;
+    c->line_hint = line;
+    int rc = fail(c, line ? NULL : config_setting_get_member(root, field), f,
+                  "%lld %s need about %.3g GB, more than the %.3g GB this process may use", n,
+                  field, need / 1e9, have / 1e9);
+    c->line_hint = 0;
+    return rc;
+}
+
+/* Every entry of list `what`: a plain entry, or a group expanded one member at a time into a
+ * scratch setting (its errors carry the group's line). */
+static int parse_list(struct ctx *c, struct scenario *sc, const config_setting_t *list, int links,
+                      const struct tcp_params *base)
+{
+    const char *what = links ? "links" : "flows";
+    for (int i = 0; i < config_setting_length(list); i++) {
+        const config_setting_t *g = config_setting_get_elem(list, (unsigned)i);
+        char where[300];
+        snprintf(where, sizeof where, "%s[%d]", what, i);
+        if (!config_setting_is_group(g) || !sg_is_group(g)) {
+            c->line_hint = 0;
+            if (links ? parse_link(c, sc, g, where) : parse_flow(c, sc, g, where, base)) return -1;
+            continue;
+        }
+        long n = sg_count(c, g, where);
+        if (n < 0) return -1;
+        c->line_hint = config_setting_source_line(g);
+        if (!links && (long long)sc->nflows + n > 0x3fffffff)
+            return fail(c, g, where, "too many flows");
+        for (long k = 0; k < n; k++) {
+            config_t scratch;
+            config_init(&scratch);
+            config_setting_t *m =
+                config_setting_add(config_root_setting(&scratch), "m", CONFIG_TYPE_GROUP);
+            int rc = m ? sg_member(c, g, where, k, n, m) : fail(c, g, where, "out of memory");
+            char name[256], mwhere[300];
+            if (rc == 0) {
+                member_name(m, links, name, sizeof name);
+                snprintf(mwhere, sizeof mwhere, "%s[%d](%s)", what, i, name);
+                rc = member_overrides(c, what, name, m);
+            }
+            if (rc == 0)
+                rc = links ? parse_link(c, sc, m, mwhere) : parse_flow(c, sc, m, mwhere, base);
+            config_destroy(&scratch);
+            if (rc) return -1;
+        }
+        c->line_hint = 0;
+        if (fit((void **)&sc->groups, &sc->cap_groups, sc->ngroups, sizeof *sc->groups))
+            return fail(c, g, where, "out of memory");
+        struct sc_group *gr = &sc->groups[sc->ngroups++];
+        gr->links = links;
+        gr->count = (int)n;
+        gr->first = (links ? sc->nlinks : sc->nflows) - (int)n;
+        gr->line = config_setting_source_line(g);
+    }
+    return 0;
+}
+
+/* After the links: how many nodes route (more than one link), for the routing table's size. */
+static int check_routing(struct ctx *c, const config_setting_t *root, struct sc_size *z)
+{
+    struct scenario *sc = c->sc;
+    int *deg = calloc((size_t)sc->nnodes + 1, sizeof *deg);
+    if (!deg) return fail(c, NULL, "nodes", "out of memory");
+    for (int l = 0; l < sc->nlinks; l++)
+        deg[sc->links[l].a]++, deg[sc->links[l].b]++;
+    z->routers = 0;
+    for (int i = 0; i < sc->nnodes; i++)
+        z->routers += deg[i] > 1;
+    z->nodes = sc->nnodes;
+    if (z->routers == 0) z->routers = 1;
+    free(deg);
+    return check_size(c, root, z);
+}
+
 static int interpret(struct ctx *c, struct scenario *sc, config_t *cfg)
 {
     static const char *const keys[] = {"name",  "duration", "seed",  "links", "tcp",
                                        "flows", "output",   "nodes", "model", NULL};
     const config_setting_t *root = config_root_setting(cfg);
     if (allowed_keys(c, root, "", keys)) return -1;
+    struct sc_size z;
+    if (count_size(c, root, &z) || check_size(c, root, &z)) return -1;
     const char *name;
     if (get_str(c, root, "name", "scenario", 0, &name)) return -1;
     if (name) snprintf(sc->name, sizeof sc->name, "%s", name);
@@ -683,7 +973,7 @@ static int interpret(struct ctx *c, struct scenario *sc, config_t *cfg)
             const config_setting_t *n = config_setting_get_elem(nodes, (unsigned)i);
             if (config_setting_type(n) != CONFIG_TYPE_STRING)
                 return fail(c, n, "nodes", "entries must be strings");
-            if (scenario_node(sc, config_setting_get_string(n)) >= 0)
+            if (find_node(c, config_setting_get_string(n)) >= 0)
                 return fail(c, n, "nodes", "duplicate node \"%s\"", config_setting_get_string(n));
             if (node_ref(c, sc, n, "nodes", config_setting_get_string(n), 1) < 0) return -1;
         }
@@ -692,8 +982,7 @@ static int interpret(struct ctx *c, struct scenario *sc, config_t *cfg)
     if (!links) return fail(c, root, "links", "missing (a list of links)");
     if (!config_setting_is_list(links) || config_setting_length(links) == 0)
         return fail(c, links, "links", "must be a non-empty list ( {...}, {...} )");
-    for (int i = 0; i < config_setting_length(links); i++)
-        if (parse_link(c, sc, config_setting_get_elem(links, (unsigned)i), i)) return -1;
+    if (parse_list(c, sc, links, 1, NULL) || check_routing(c, root, &z)) return -1;
 
     struct tcp_params base;
     tcp_params_ns2_defaults(&base);
@@ -705,8 +994,13 @@ static int interpret(struct ctx *c, struct scenario *sc, config_t *cfg)
     if (!flows) return fail(c, root, "flows", "missing (a list of flows)");
     if (!config_setting_is_list(flows) || config_setting_length(flows) == 0)
         return fail(c, flows, "flows", "must be a non-empty list ( {...}, {...} )");
-    for (int i = 0; i < config_setting_length(flows); i++)
-        if (parse_flow(c, sc, config_setting_get_elem(flows, (unsigned)i), i, &base)) return -1;
+    if (parse_list(c, sc, flows, 0, &base)) return -1;
+    for (int i = 0; i < c->ndeferred; i++)
+        if (!c->deferred_used[i]) {
+            snprintf(c->err, (size_t)c->errlen, "%s: --set %s: no list entry of that name", c->file,
+                     c->deferred[i]);
+            return -1;
+        }
 
     const config_setting_t *out = config_setting_get_member(root, "output");
     if (out && parse_output(c, sc, out)) return -1;
@@ -719,10 +1013,9 @@ static int interpret(struct ctx *c, struct scenario *sc, config_t *cfg)
         const struct sc_flow *fl = &sc->flows[i];
         if (route_next(&rt, fl->src, fl->dst) < 0 || route_next(&rt, fl->dst, fl->src) < 0) {
             route_free(&rt);
-            char f[64];
-            snprintf(f, sizeof f, "flows[%d]", i);
-            snprintf(c->err, (size_t)c->errlen, "%s:%d: %s: no route between \"%s\" and \"%s\"",
-                     c->file, fl->line, f, sc->nodes[fl->src].name, sc->nodes[fl->dst].name);
+            snprintf(c->err, (size_t)c->errlen,
+                     "%s:%d: flows[%d]: no route between \"%s\" and \"%s\" (flow %s)", c->file,
+                     fl->line, i, sc->nodes[fl->src].name, sc->nodes[fl->dst].name, fl->name);
             return -1;
         }
     }
@@ -733,7 +1026,7 @@ static int interpret(struct ctx *c, struct scenario *sc, config_t *cfg)
 int scenario_load(struct scenario *sc, const char *file, const char *const *overrides,
                   int noverrides, char *err, int errlen)
 {
-    struct ctx c = {file, err, errlen};
+    struct ctx c = {.file = file, .err = err, .errlen = errlen, .sc = sc};
     memset(sc, 0, sizeof *sc);
     snprintf(sc->file, sizeof sc->file, "%s", file);
     const char *base = strrchr(file, '/');
@@ -753,11 +1046,79 @@ int scenario_load(struct scenario *sc, const char *file, const char *const *over
         return -1;
     }
     int rc = 0;
+    c.deferred = calloc((size_t)noverrides + 1, sizeof *c.deferred);
+    c.deferred_used = calloc((size_t)noverrides + 1, 1);
+    if (!c.deferred || !c.deferred_used) {
+        snprintf(err, (size_t)errlen, "%s: out of memory", file);
+        rc = -1;
+    }
     for (int i = 0; i < noverrides && rc == 0; i++) {
         sc->hash = fnv1a(sc->hash, overrides[i], strlen(overrides[i]) + 1);
         rc = apply_override(&c, &cfg, overrides[i]);
     }
     if (rc == 0) rc = interpret(&c, sc, &cfg);
     config_destroy(&cfg);
+    sc_index_free(&c.node_ix);
+    sc_index_free(&c.flow_ix);
+    sc_index_free(&c.link_ix);
+    free(c.deferred);
+    free(c.deferred_used);
+    if (rc) scenario_free(sc);
     return rc;
+}
+
+void scenario_free(struct scenario *sc)
+{
+    for (int i = 0; i < sc->nnodes; i++)
+        free(sc->nodes[i].name);
+    for (int i = 0; i < sc->nflows; i++)
+        free(sc->flows[i].name);
+    free(sc->nodes);
+    free(sc->links);
+    free(sc->flows);
+    free(sc->model);
+    free(sc->groups);
+    sc->nodes = NULL;
+    sc->links = NULL;
+    sc->flows = NULL;
+    sc->model = NULL;
+    sc->groups = NULL;
+    sc->nnodes = sc->nlinks = sc->nflows = sc->nmodel = sc->ngroups = 0;
+    sc->cap_nodes = sc->cap_links = sc->cap_flows = sc->cap_groups = 0;
+}
+
+static void *dup_array(const void *a, int n, size_t sz)
+{
+    void *p = malloc((size_t)(n > 0 ? n : 1) * sz);
+    if (p && n > 0) memcpy(p, a, (size_t)n * sz);
+    return p;
+}
+
+int scenario_copy(struct scenario *d, const struct scenario *s)
+{
+    *d = *s;
+    d->nodes = dup_array(s->nodes, s->nnodes, sizeof *s->nodes);
+    d->links = dup_array(s->links, s->nlinks, sizeof *s->links);
+    d->flows = dup_array(s->flows, s->nflows, sizeof *s->flows);
+    d->model = dup_array(s->model, s->nmodel, sizeof *s->model);
+    d->groups = dup_array(s->groups, s->ngroups, sizeof *s->groups);
+    d->cap_nodes = s->nnodes, d->cap_links = s->nlinks, d->cap_flows = s->nflows;
+    d->cap_groups = s->ngroups;
+    int bad = !d->nodes || !d->links || !d->flows || !d->model || !d->groups;
+    d->nnodes = d->nodes ? s->nnodes : 0;
+    d->nflows = d->flows ? s->nflows : 0;
+    for (int i = 0; i < d->nnodes; i++)
+        bad |= !(d->nodes[i].name = strdup(s->nodes[i].name));
+    for (int i = 0; i < d->nflows; i++)
+        bad |= !(d->flows[i].name = strdup(s->flows[i].name));
+    if (bad) {
+        /* names not copied are NULL or the source's: free only ours */
+        for (int i = 0; i < d->nnodes; i++)
+            if (d->nodes[i].name == s->nodes[i].name) d->nodes[i].name = NULL;
+        for (int i = 0; i < d->nflows; i++)
+            if (d->flows[i].name == s->flows[i].name) d->flows[i].name = NULL;
+        scenario_free(d);
+        return -1;
+    }
+    return 0;
 }

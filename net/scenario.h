@@ -10,10 +10,9 @@
 
 #include "core/time.h"
 
-#define SC_NAME_MAX 32
-#define SC_MAX_NODES 256
-#define SC_MAX_LINKS 512
-#define SC_MAX_FLOWS 64
+/* Nothing here has a fixed capacity: nodes, links, flows and names are sized from the file
+ * (scenario_free releases them). A scenario too large for the memory is refused before anything
+ * is allocated, from scenario_estimate (net/scenario_size.c). */
 
 /* ns-2.35 Agent/TCP/Reno parameters we model (names as in ns-default.tcl). */
 struct tcp_params {
@@ -47,7 +46,7 @@ struct tcp_params {
 };
 
 struct sc_node {
-    char name[SC_NAME_MAX];
+    char *name;
 };
 
 /* A duplex link a<->b. Direction 0 is a->b, direction 1 is b->a. */
@@ -61,7 +60,7 @@ struct sc_link {
 };
 
 struct sc_flow {
-    char name[SC_NAME_MAX];
+    char *name;
     int src, dst;  /* node indices: sender agent and sink */
     tc_time start; /* FTP start */
     tc_time stop;  /* FTP stop, or -1: runs to the end */
@@ -70,11 +69,22 @@ struct sc_flow {
     int line;
 };
 
+/* A flow or link group of the file (docs/scenarios.md "Groups"): count members expanded in
+ * place, entries first .. first+count-1 of flows[] or links[]. Kept so that export-ns2 can
+ * write the group back as a Tcl loop. */
+struct sc_group {
+    int links; /* 1: links[], 0: flows[] */
+    int first, count;
+    int line;
+};
+
 enum cwnd_mode { CWND_OFF = 0, CWND_EVERY, CWND_GRID };
+/* losses.csv's windows (docs/formats.md): every flow's (the paper's layout), the losing flow's
+ * only, or auto: every flow's up to TRACE_WIDE_MAX flows (core/trace.h). */
+enum windows_mode { WIN_AUTO = 0, WIN_ALL, WIN_LOSER };
 
 /* The optional top-level `model` group, kept as text for the fluid model (model/model_params.c
  * interprets it; the packet engine ignores it). */
-#define SC_MODEL_MAX 32
 struct sc_setting {
     char key[32];
     char value[256];
@@ -88,26 +98,30 @@ struct scenario {
     tc_time duration;
     uint64_t seed;
     int nnodes, nlinks, nflows;
-    struct sc_node nodes[SC_MAX_NODES];
-    struct sc_link links[SC_MAX_LINKS];
-    struct sc_flow flows[SC_MAX_FLOWS];
+    struct sc_node *nodes; /* nnodes of them */
+    struct sc_link *links;
+    struct sc_flow *flows;
+    int cap_nodes, cap_links, cap_flows; /* allocated entries */
     /* output options (command-line flags override) */
     enum cwnd_mode cwnd;
     tc_time cwnd_dt;
+    enum windows_mode windows;
     char ns2_trace[1024];
     int nmodel;
-    struct sc_setting model[SC_MODEL_MAX];
+    struct sc_setting *model;
+    int ngroups, cap_groups;
+    struct sc_group *groups;
 };
 
 /* The paper's Fig. 1 class: one shared drop-tail bottleneck. Filled by scenario_bottleneck(). */
 struct sc_bottleneck {
-    int link, dir;             /* the shared queue */
-    double C0_bps;             /* its rate */
-    int B;                     /* its limit_ */
-    int P_bytes;               /* on-wire data packet size (all flows equal) */
-    double T0_s;               /* round-trip propagation common to all flows */
-    double Ti_s[SC_MAX_FLOWS]; /* each flow's own round-trip propagation part */
-    double Q;                  /* B + C0*T0/P + C0*sum(Ti)/(N*P), C0 in bytes/s */
+    int link, dir; /* the shared queue */
+    double C0_bps; /* its rate */
+    int B;         /* its limit_ */
+    int P_bytes;   /* on-wire data packet size (all flows equal) */
+    double T0_s;   /* round-trip propagation common to all flows */
+    double *Ti_s;  /* nflows: each flow's own round-trip propagation part (owned) */
+    double Q;      /* B + C0*T0/P + C0*sum(Ti)/(N*P), C0 in bytes/s */
 };
 
 void tcp_params_ns2_defaults(struct tcp_params *p);
@@ -117,8 +131,40 @@ void tcp_params_ns2_defaults(struct tcp_params *p);
 int scenario_load(struct scenario *sc, const char *file, const char *const *overrides,
                   int noverrides, char *err, int errlen);
 
+/* Release what scenario_load allocated (the struct itself is the caller's); safe on a zeroed or
+ * already released scenario. */
+void scenario_free(struct scenario *sc);
+/* Deep copy: dst is independent of src (scenario_free both). 0, or -1 out of memory. */
+int scenario_copy(struct scenario *dst, const struct scenario *src);
+
 int scenario_node(const struct scenario *sc, const char *name); /* index or -1 */
-/* 0 and fills b when the scenario has one bottleneck all flows share; -1 with a reason. */
+/* "auto", "all", "loser" -> *m; -1 for anything else. */
+int scenario_windows_mode(const char *v, enum windows_mode *m);
+/* 0 and fills b when the scenario has one bottleneck all flows share; -1 with a reason. On 0,
+ * release b->Ti_s with scenario_bottleneck_free. */
 int scenario_bottleneck(const struct scenario *sc, struct sc_bottleneck *b, char *why, int len);
+void scenario_bottleneck_free(struct sc_bottleneck *b);
+
+/* ---- size and memory (net/scenario_size.c) ---- */
+
+/* What a scenario's size is, as counted from the file before anything is allocated. */
+#define SC_WORKING_WINDOW 100
+struct sc_size {
+    int64_t nodes, links, flows;
+    int64_t routers;    /* nodes with more than one link (0: not known yet, not counted) */
+    double window_pkts; /* sum over flows of min(window_, SC_WORKING_WINDOW) */
+    double queue_pkts;  /* sum over link directions of limit_ */
+    /* where the file declares most of them (for the message): line and field, or 0 */
+    int line_links, line_flows;
+    char field_links[80], field_flows[80];
+};
+/* Bytes a scenario of this size needs at most to load and run (scenario, routing, simulation,
+ * packet pool, output buffers): an estimate made before allocating, so that a scenario beyond
+ * the memory is refused with a message rather than killed. The field that dominates is named in
+ * *field ("flows", "nodes" or "links"). */
+double scenario_estimate(const struct sc_size *z, const char **field);
+/* Bytes this process may allocate: the smallest of physical memory, RLIMIT_AS and RLIMIT_DATA
+ * (the environment variable TCPCHAOS_MEM_LIMIT, bytes, overrides it: for tests). */
+double scenario_mem_limit(void);
 
 #endif

@@ -14,6 +14,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/trace.h"
+
 static int fail(char *err, int errlen, const char *fmt, ...)
 {
     va_list ap;
@@ -84,43 +86,43 @@ static const char *tf(int v)
     return v ? "true" : "false";
 }
 
-static void write_tcp(FILE *out, int k, const struct tcp_params *p)
+static void write_tcp(FILE *out, const char *k, const struct tcp_params *p)
 {
     const char *a = "tcp";
-    fprintf(out, "$%s(%d) set packetSize_ %d\n", a, k, p->packetSize_);
-    fprintf(out, "$%s(%d) set window_ %.17g\n", a, k, p->window_);
-    fprintf(out, "$%s(%d) set windowInit_ %.17g\n", a, k, p->windowInit_);
-    fprintf(out, "$%s(%d) set windowInitOption_ %d\n", a, k, p->windowInitOption_);
-    fprintf(out, "$%s(%d) set syn_ %s\n", a, k, tf(p->syn_));
-    fprintf(out, "$%s(%d) set delay_growth_ %s\n", a, k, tf(p->delay_growth_));
-    fprintf(out, "$%s(%d) set tcpTick_ %.17g\n", a, k, p->tcpTick_);
-    fprintf(out, "$%s(%d) set minrto_ %.17g\n", a, k, p->minrto_);
-    fprintf(out, "$%s(%d) set maxrto_ %.17g\n", a, k, p->maxrto_);
-    fprintf(out, "$%s(%d) set rtxcur_init_ %.17g\n", a, k, p->rtxcur_init_);
-    fprintf(out, "$%s(%d) set srtt_init_ %d\n", a, k, p->srtt_init_);
-    fprintf(out, "$%s(%d) set rttvar_init_ %d\n", a, k, p->rttvar_init_);
-    fprintf(out, "$%s(%d) set T_SRTT_BITS %d\n", a, k, p->T_SRTT_BITS);
-    fprintf(out, "$%s(%d) set T_RTTVAR_BITS %d\n", a, k, p->T_RTTVAR_BITS);
-    fprintf(out, "$%s(%d) set rttvar_exp_ %d\n", a, k, p->rttvar_exp_);
-    fprintf(out, "$%s(%d) set numdupacks_ %d\n", a, k, p->numdupacks_);
-    fprintf(out, "$%s(%d) set bugFix_ %s\n", a, k, tf(p->bugFix_));
-    fprintf(out, "$%s(%d) set bugfix_ss_ %d\n", a, k, p->bugfix_ss_);
-    fprintf(out, "$%s(%d) set precisionReduce_ %s\n", a, k, tf(p->precisionReduce_));
-    fprintf(out, "$%s(%d) set rfc2988_ %s\n", a, k, tf(p->rfc2988_));
-    fprintf(out, "$%s(%d) set singledup_ %d\n", a, k, p->singledup_);
-    fprintf(out, "$%s(%d) set exitFastRetrans_ %s\n", a, k, tf(p->exitFastRetrans_));
-    fprintf(out, "$%s(%d) set maxburst_ %d\n", a, k, p->maxburst_);
-    fprintf(out, "$%s(%d) set maxcwnd_ %d\n", a, k, p->maxcwnd_);
-    fprintf(out, "$%s(%d) set decrease_num_ %.17g\n", a, k, p->decrease_num_);
-    fprintf(out, "$%s(%d) set increase_num_ %.17g\n", a, k, p->increase_num_);
-    fprintf(out, "$%s(%d) set windowOption_ %d\n", a, k, p->windowOption_);
-    fprintf(out, "$%s(%d) set restart_bugfix_ %s\n", a, k, tf(p->restart_bugfix_));
-    fprintf(out, "$%s(%d) set slow_start_restart_ %s\n", a, k, tf(p->slow_start_restart_));
-    fprintf(out, "$%s(%d) set tcpip_base_hdr_size_ %d\n", a, k, p->tcpip_base_hdr_size_);
-    fprintf(out, "$%s(%d) set useHeaders_ %s\n", a, k, tf(p->useHeaders_));
-    fprintf(out, "$%s(%d) set timerfix_ %s\n", a, k, tf(p->timerfix_));
-    fprintf(out, "$%s(%d) set aggressive_maxburst_ %d\n", a, k, p->aggressive_maxburst_);
-    fprintf(out, "$%s(%d) set max_ssthresh_ %d\n", a, k, p->max_ssthresh_);
+    fprintf(out, "$%s(%s) set packetSize_ %d\n", a, k, p->packetSize_);
+    fprintf(out, "$%s(%s) set window_ %.17g\n", a, k, p->window_);
+    fprintf(out, "$%s(%s) set windowInit_ %.17g\n", a, k, p->windowInit_);
+    fprintf(out, "$%s(%s) set windowInitOption_ %d\n", a, k, p->windowInitOption_);
+    fprintf(out, "$%s(%s) set syn_ %s\n", a, k, tf(p->syn_));
+    fprintf(out, "$%s(%s) set delay_growth_ %s\n", a, k, tf(p->delay_growth_));
+    fprintf(out, "$%s(%s) set tcpTick_ %.17g\n", a, k, p->tcpTick_);
+    fprintf(out, "$%s(%s) set minrto_ %.17g\n", a, k, p->minrto_);
+    fprintf(out, "$%s(%s) set maxrto_ %.17g\n", a, k, p->maxrto_);
+    fprintf(out, "$%s(%s) set rtxcur_init_ %.17g\n", a, k, p->rtxcur_init_);
+    fprintf(out, "$%s(%s) set srtt_init_ %d\n", a, k, p->srtt_init_);
+    fprintf(out, "$%s(%s) set rttvar_init_ %d\n", a, k, p->rttvar_init_);
+    fprintf(out, "$%s(%s) set T_SRTT_BITS %d\n", a, k, p->T_SRTT_BITS);
+    fprintf(out, "$%s(%s) set T_RTTVAR_BITS %d\n", a, k, p->T_RTTVAR_BITS);
+    fprintf(out, "$%s(%s) set rttvar_exp_ %d\n", a, k, p->rttvar_exp_);
+    fprintf(out, "$%s(%s) set numdupacks_ %d\n", a, k, p->numdupacks_);
+    fprintf(out, "$%s(%s) set bugFix_ %s\n", a, k, tf(p->bugFix_));
+    fprintf(out, "$%s(%s) set bugfix_ss_ %d\n", a, k, p->bugfix_ss_);
+    fprintf(out, "$%s(%s) set precisionReduce_ %s\n", a, k, tf(p->precisionReduce_));
+    fprintf(out, "$%s(%s) set rfc2988_ %s\n", a, k, tf(p->rfc2988_));
+    fprintf(out, "$%s(%s) set singledup_ %d\n", a, k, p->singledup_);
+    fprintf(out, "$%s(%s) set exitFastRetrans_ %s\n", a, k, tf(p->exitFastRetrans_));
+    fprintf(out, "$%s(%s) set maxburst_ %d\n", a, k, p->maxburst_);
+    fprintf(out, "$%s(%s) set maxcwnd_ %d\n", a, k, p->maxcwnd_);
+    fprintf(out, "$%s(%s) set decrease_num_ %.17g\n", a, k, p->decrease_num_);
+    fprintf(out, "$%s(%s) set increase_num_ %.17g\n", a, k, p->increase_num_);
+    fprintf(out, "$%s(%s) set windowOption_ %d\n", a, k, p->windowOption_);
+    fprintf(out, "$%s(%s) set restart_bugfix_ %s\n", a, k, tf(p->restart_bugfix_));
+    fprintf(out, "$%s(%s) set slow_start_restart_ %s\n", a, k, tf(p->slow_start_restart_));
+    fprintf(out, "$%s(%s) set tcpip_base_hdr_size_ %d\n", a, k, p->tcpip_base_hdr_size_);
+    fprintf(out, "$%s(%s) set useHeaders_ %s\n", a, k, tf(p->useHeaders_));
+    fprintf(out, "$%s(%s) set timerfix_ %s\n", a, k, tf(p->timerfix_));
+    fprintf(out, "$%s(%s) set aggressive_maxburst_ %d\n", a, k, p->aggressive_maxburst_);
+    fprintf(out, "$%s(%s) set max_ssthresh_ %d\n", a, k, p->max_ssthresh_);
 }
 
 static void write_header(const struct scenario *sc, const struct ns2_export_opts *o, FILE *out)
@@ -150,6 +152,26 @@ static void write_header(const struct scenario *sc, const struct ns2_export_opts
                 sc->nodes[i].name);
 }
 
+/* One group of entries first..first+n-1 is written as a Tcl loop over a table of the values
+ * that differ (docs/ns2.md); the loop body is the plain per-entry text with variables, so ns-2
+ * runs exactly the same commands in the same order. */
+static const struct sc_group *group_at(const struct scenario *sc, int links, int i)
+{
+    for (int g = 0; g < sc->ngroups; g++)
+        if (sc->groups[g].links == links && sc->groups[g].first == i && sc->groups[g].count > 1)
+            return &sc->groups[g];
+    return NULL;
+}
+
+static void link_dir(FILE *out, const char *from, const char *to, const char *rate,
+                     const char *delay, const char *limit, double cost)
+{
+    fprintf(out, "$ns simplex-link $n(%s) $n(%s) %s %s DropTail\n", from, to, rate, delay);
+    fprintf(out, "$ns queue-limit $n(%s) $n(%s) %s\n", from, to, limit);
+    if (cost != 1.0) fprintf(out, "$ns cost $n(%s) $n(%s) %.17g\n", from, to, cost);
+    fprintf(out, "tc_trace_drops %s %s\n", from, to);
+}
+
 static void write_links(const struct scenario *sc, FILE *out)
 {
     char b1[64];
@@ -161,47 +183,105 @@ static void write_links(const struct scenario *sc, FILE *out)
                  "    set dh [$l set drophead_]\n"
                  "    $t target [$dh target]\n    $dh target $t\n"
                  "    $t set callback_ 1\n"
-                 "    $t proc handle {line} { tc_windows }\n}\n");
+                 "    $t proc handle {line} { tc_windows $line }\n}\n");
     for (int i = 0; i < sc->nlinks; i++) {
+        const struct sc_group *g = group_at(sc, 1, i);
+        int same_cost = 1;
+        for (int k = 0; g && k < g->count; k++)
+            same_cost &= sc->links[i + k].cost == sc->links[i].cost;
+        if (g && same_cost) {
+            fprintf(out, "# link group (line %d): %d links\n", g->line, g->count);
+            fprintf(out, "foreach {a b ra da la rb db lb} {\n");
+            for (int k = 0; k < g->count; k++) {
+                const struct sc_link *l = &sc->links[i + k];
+                char b2[64];
+                fprintf(out, "    %d %d %" PRId64 " %s %d %" PRId64 " %s %d\n", l->a, l->b,
+                        l->rate_bps[0], secs(l->delay[0], b1, sizeof b1), l->limit[0],
+                        l->rate_bps[1], secs(l->delay[1], b2, sizeof b2), l->limit[1]);
+            }
+            fprintf(out, "} {\n");
+            link_dir(out, "$a", "$b", "$ra", "$da", "$la", sc->links[i].cost);
+            link_dir(out, "$b", "$a", "$rb", "$db", "$lb", sc->links[i].cost);
+            fprintf(out, "}\n");
+            i += g->count - 1;
+            continue;
+        }
         const struct sc_link *l = &sc->links[i];
         for (int d = 0; d < 2; d++) {
-            int from = d ? l->b : l->a, to = d ? l->a : l->b;
-            fprintf(out, "$ns simplex-link $n(%d) $n(%d) %" PRId64 " %s DropTail\n", from, to,
-                    l->rate_bps[d], secs(l->delay[d], b1, sizeof b1));
-            fprintf(out, "$ns queue-limit $n(%d) $n(%d) %d\n", from, to, l->limit[d]);
-            if (l->cost != 1.0) fprintf(out, "$ns cost $n(%d) $n(%d) %.17g\n", from, to, l->cost);
-            fprintf(out, "tc_trace_drops %d %d\n", from, to);
+            char from[16], to[16], rate[32], lim[16];
+            snprintf(from, sizeof from, "%d", d ? l->b : l->a);
+            snprintf(to, sizeof to, "%d", d ? l->a : l->b);
+            snprintf(rate, sizeof rate, "%" PRId64, l->rate_bps[d]);
+            snprintf(lim, sizeof lim, "%d", l->limit[d]);
+            link_dir(out, from, to, rate, secs(l->delay[d], b1, sizeof b1), lim, l->cost);
         }
     }
 }
 
+/* The commands of one flow; every argument is text (a number, or a loop variable). */
+static void flow_body(FILE *out, const struct ns2_export_opts *o, const struct sc_flow *f,
+                      const char *k, const char *name, const char *src, const char *dst,
+                      const char *start, const char *stop, int loop)
+{
+    fprintf(out, "set tcp(%s) [new Agent/TCP/Reno]\n$tcp(%s) set fid_ %s\n", k, k, k);
+    write_tcp(out, k, &f->tcp);
+    fprintf(out, "$ns attach-agent $n(%s) $tcp(%s)\n", src, k);
+    fprintf(out,
+            "puts $tf \"tcpchaos-flow %s %s %d [$tcp(%s) set agent_addr_]"
+            " [$tcp(%s) set agent_port_] %s %d\"\n",
+            k, name, f->tcp.packetSize_, k, k, start, f->tcp.syn_ ? 1 : 0);
+    fprintf(out, "set sink(%s) [new Agent/TCPSink]\n$sink(%s) set packetSize_ %d\n", k, k,
+            f->sink_packetSize_);
+    fprintf(out, "$ns attach-agent $n(%s) $sink(%s)\n$ns connect $tcp(%s) $sink(%s)\n", dst, k, k,
+            k);
+    if (o->trace_cwnd)
+        fprintf(out, "$tcp(%s) attach $tf\n$tcp(%s) trace cwnd_\n$tcp(%s) trace ssthresh_\n", k, k,
+                k);
+    fprintf(out, "set ftp(%s) [new Application/FTP]\n$ftp(%s) attach-agent $tcp(%s)\n", k, k, k);
+    fprintf(out, "$ns at %s \"$ftp(%s) start\"\n", start, k);
+    if (loop)
+        fprintf(out, "if {$stop >= 0} { $ns at $stop \"$ftp(%s) stop\" }\n", k);
+    else if (f->stop >= 0)
+        fprintf(out, "$ns at %s \"$ftp(%s) stop\"\n", stop, k);
+}
+
+static int same_params(const struct sc_flow *a, const struct sc_flow *b)
+{
+    return !memcmp(&a->tcp, &b->tcp, sizeof a->tcp) && a->sink_packetSize_ == b->sink_packetSize_;
+}
+
 static void write_flows(const struct scenario *sc, const struct ns2_export_opts *o, FILE *out)
 {
-    char b1[64];
-    for (int k = 1; k <= sc->nflows; k++) {
-        const struct sc_flow *f = &sc->flows[k - 1];
-        fprintf(out, "\n# flow %d: %s, %s -> %s\n", k, f->name, sc->nodes[f->src].name,
+    char b1[64], b2[64];
+    for (int i = 0; i < sc->nflows; i++) {
+        const struct sc_flow *f = &sc->flows[i];
+        const struct sc_group *g = group_at(sc, 0, i);
+        int same = 1;
+        for (int k = 0; g && k < g->count; k++)
+            same &= same_params(&sc->flows[i + k], f);
+        if (g && same) {
+            fprintf(out, "\n# flow group (line %d): flows %d..%d\n", g->line, i + 1, i + g->count);
+            fprintf(out, "foreach {k name src dst start stop} {\n");
+            for (int k = 0; k < g->count; k++) {
+                const struct sc_flow *m = &sc->flows[i + k];
+                fprintf(out, "    %d %s %d %d %s %s\n", i + k + 1, m->name, m->src, m->dst,
+                        secs(m->start, b1, sizeof b1),
+                        m->stop >= 0 ? secs(m->stop, b2, sizeof b2) : "-1");
+            }
+            fprintf(out, "} {\n");
+            flow_body(out, o, f, "$k", "$name", "$src", "$dst", "$start", "$stop", 1);
+            fprintf(out, "}\n");
+            i += g->count - 1;
+            continue;
+        }
+        char k[16], src[16], dst[16];
+        snprintf(k, sizeof k, "%d", i + 1);
+        snprintf(src, sizeof src, "%d", f->src);
+        snprintf(dst, sizeof dst, "%d", f->dst);
+        fprintf(out, "\n# flow %d: %s, %s -> %s\n", i + 1, f->name, sc->nodes[f->src].name,
                 sc->nodes[f->dst].name);
-        fprintf(out, "set tcp(%d) [new Agent/TCP/Reno]\n$tcp(%d) set fid_ %d\n", k, k, k);
-        write_tcp(out, k, &f->tcp);
-        fprintf(out, "$ns attach-agent $n(%d) $tcp(%d)\n", f->src, k);
-        fprintf(out,
-                "puts $tf \"tcpchaos-flow %d %s %d [$tcp(%d) set agent_addr_]"
-                " [$tcp(%d) set agent_port_] %s %d\"\n",
-                k, f->name, f->tcp.packetSize_, k, k, secs(f->start, b1, sizeof b1),
-                f->tcp.syn_ ? 1 : 0);
-        fprintf(out, "set sink(%d) [new Agent/TCPSink]\n$sink(%d) set packetSize_ %d\n", k, k,
-                f->sink_packetSize_);
-        fprintf(out, "$ns attach-agent $n(%d) $sink(%d)\n$ns connect $tcp(%d) $sink(%d)\n", f->dst,
-                k, k, k);
-        if (o->trace_cwnd)
-            fprintf(out, "$tcp(%d) attach $tf\n$tcp(%d) trace cwnd_\n$tcp(%d) trace ssthresh_\n", k,
-                    k, k);
-        fprintf(out, "set ftp(%d) [new Application/FTP]\n$ftp(%d) attach-agent $tcp(%d)\n", k, k,
-                k);
-        fprintf(out, "$ns at %s \"$ftp(%d) start\"\n", secs(f->start, b1, sizeof b1), k);
-        if (f->stop >= 0)
-            fprintf(out, "$ns at %s \"$ftp(%d) stop\"\n", secs(f->stop, b1, sizeof b1), k);
+        flow_body(out, o, f, k, f->name, src, dst, secs(f->start, b1, sizeof b1),
+                  f->stop >= 0 ? secs(f->stop, b2, sizeof b2) : "", 0);
     }
 }
 
@@ -212,10 +292,14 @@ int ns2_export_write(const struct scenario *sc, const struct ns2_export_opts *o,
     fprintf(
         out,
         "\n# after every drop line: exact time and every flow's cwnd_ (Tcl prints %%g)\n"
-        "proc tc_windows {} {\n    global ns tf tcp\n"
+        "proc tc_windows {line} {\n    global ns tf tcp\n"
         "    set s \"tcpchaos-w [$ns now]\"\n"
         "    foreach k [lsort -integer [array names tcp]] { append s \" [$tcp($k) set cwnd_]\" }\n"
         "    puts $tf $s\n}\n");
+    if (!trace_wide(sc->nflows, sc->windows)) /* losses.csv's narrow layout: the loser's only */
+        fprintf(out,
+                "proc tc_windows {line} {\n    global ns tf tcp\n"
+                "    puts $tf \"tcpchaos-w1 [$ns now] [$tcp([lindex $line 7]) set cwnd_]\"\n}\n");
     write_links(sc, out);
     write_flows(sc, o, out);
     fprintf(out, "\nproc finish {} {\n    global ns tf tcp\n");

@@ -5,14 +5,17 @@
 #include <jansson.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+
+#include "core/trace.h"
 
 #include "version.h"
 
 static const char *node_name(const struct ns2_trace *t, const struct scenario *sc, int id,
                              char *buf, size_t len)
 {
-    if (id < SC_MAX_NODES && t->node[id][0]) return t->node[id];
+    if (id < t->cap_nodes && t->node[id]) return t->node[id];
     if (sc && id < sc->nnodes) return sc->nodes[id].name;
     snprintf(buf, len, "%d", id);
     return buf;
@@ -20,9 +23,15 @@ static const char *node_name(const struct ns2_trace *t, const struct scenario *s
 
 static int write_losses(const struct ns2_trace *t, const struct scenario *sc, FILE *fp)
 {
+    /* the layout tcpchaos run writes for this scenario (core/trace.h); every window only if
+     * the trace has them */
+    int wide = !t->w_loser && t->wm && trace_wide(t->nflows, sc ? sc->windows : WIN_AUTO);
     fprintf(fp, "time,flow,seqno,node,link");
-    for (int k = 1; k <= t->nflows; k++)
-        fprintf(fp, ",w%d", k);
+    if (wide)
+        for (int k = 1; k <= t->nflows; k++)
+            fprintf(fp, ",w%d", k);
+    else
+        fputs(",cwnd", fp);
     fputc('\n', fp);
     for (long i = 0; i < t->ndrops; i++) {
         const struct ns2_drop *d = &t->drops[i];
@@ -32,8 +41,11 @@ static int write_losses(const struct ns2_trace *t, const struct scenario *sc, FI
         const char *from = node_name(t, sc, d->from, a, sizeof a);
         fprintf(fp, "%.9f,%d,%d,%s,%s-%s", d->time, d->flow, d->seqno, from, from,
                 node_name(t, sc, d->to, b, sizeof b));
-        for (int k = 0; k < t->nflows; k++)
-            fprintf(fp, ",%.17g", ns2_drop_w(t, i, k));
+        if (wide)
+            for (int k = 0; k < t->nflows; k++)
+                fprintf(fp, ",%.17g", ns2_drop_w(t, i, k));
+        else
+            fprintf(fp, ",%.17g", t->wl[i]);
         fputc('\n', fp);
     }
     return ferror(fp) ? -1 : 0;
@@ -41,8 +53,9 @@ static int write_losses(const struct ns2_trace *t, const struct scenario *sc, FI
 
 static int write_cwnd(const struct ns2_trace *t, FILE *fp)
 {
-    int ss[SC_MAX_FLOWS];
-    for (int k = 0; k < SC_MAX_FLOWS; k++)
+    int *ss = malloc(sizeof *ss * (size_t)(t->nflows + 1));
+    if (!ss) return -1;
+    for (int k = 0; k < t->nflows; k++)
         ss[k] = -1;
     fprintf(fp, "time,flow,cwnd,ssthresh\n");
     for (long i = 0; i < t->ncw; i++) {
@@ -51,6 +64,7 @@ static int write_cwnd(const struct ns2_trace *t, FILE *fp)
         if (!isnan(c->cwnd))
             fprintf(fp, "%.9f,%d,%.17g,%d\n", c->time, c->flow, c->cwnd, ss[c->flow - 1]);
     }
+    free(ss);
     return ferror(fp) ? -1 : 0;
 }
 
@@ -68,9 +82,15 @@ static json_t *int_or_null(int have, long v)
  * are the sender's (the sink's in-order count may be up to a window ahead). */
 static json_t *flows_json(const struct ns2_trace *t, const struct scenario *sc, double dur)
 {
-    long drops[SC_MAX_FLOWS] = {0};
-    double thr[SC_MAX_FLOWS] = {0}, tot = 0;
-    int all_fin = 1, size[SC_MAX_FLOWS];
+    size_t n1 = (size_t)t->nflows + 1;
+    long *drops = calloc(n1, sizeof *drops);
+    double *thr = calloc(n1, sizeof *thr), tot = 0;
+    int all_fin = 1, *size = calloc(n1, sizeof *size);
+    json_t *arr = json_array();
+    if (!drops || !thr || !size || !arr) {
+        free(drops), free(thr), free(size), json_decref(arr);
+        return NULL;
+    }
     for (long i = 0; i < t->ndrops; i++)
         drops[t->drops[i].flow - 1] += t->drops[i].is_data;
     for (int k = 0; k < t->nflows; k++) {
@@ -86,16 +106,16 @@ static json_t *flows_json(const struct ns2_trace *t, const struct scenario *sc, 
         all_fin &= f->have && size[k] > 0;
         tot += thr[k];
     }
-    json_t *arr = json_array();
     for (int k = 0; k < t->nflows; k++) {
         const struct ns2_final *f = &t->fin[k];
-        char nm[SC_NAME_MAX + 8];
-        if (t->flow[k][0])
-            snprintf(nm, sizeof nm, "%s", t->flow[k]);
+        char buf[32];
+        const char *nm = buf;
+        if (t->flow[k])
+            nm = t->flow[k];
         else if (sc && k < sc->nflows)
-            snprintf(nm, sizeof nm, "%s", sc->flows[k].name);
+            nm = sc->flows[k].name;
         else
-            snprintf(nm, sizeof nm, "flow%d", k + 1);
+            snprintf(buf, sizeof buf, "flow%d", k + 1);
         json_t *o = json_object();
         json_object_set_new(o, "flow", json_integer(k + 1));
         json_object_set_new(o, "name", json_string(nm));
@@ -113,6 +133,7 @@ static json_t *flows_json(const struct ns2_trace *t, const struct scenario *sc, 
             num_or_null(f->have && f->ndatapack > 0, (double)drops[k] / f->ndatapack));
         json_array_append_new(arr, o);
     }
+    free(drops), free(thr), free(size);
     return arr;
 }
 
@@ -120,28 +141,47 @@ static json_t *queues_json(const struct ns2_trace *t, const struct scenario *sc)
 {
     json_t *arr = json_array();
     /* one entry per direction that dropped, in order of first drop */
-    int seen[SC_MAX_LINKS * 2][2], nseen = 0;
-    long cnt[SC_MAX_LINKS * 2] = {0}, dcnt[SC_MAX_LINKS * 2] = {0};
+    struct qseen {
+        int from, to;
+        long cnt, dcnt;
+    } *seen = NULL;
+    int nseen = 0, cap = 0, last = -1;
     for (long i = 0; i < t->ndrops; i++) {
-        int j = 0;
-        while (j < nseen && (seen[j][0] != t->drops[i].from || seen[j][1] != t->drops[i].to))
-            j++;
-        if (j == nseen && nseen < SC_MAX_LINKS * 2)
-            seen[nseen][0] = t->drops[i].from, seen[nseen][1] = t->drops[i].to, nseen++;
-        if (j < nseen) cnt[j]++, dcnt[j] += t->drops[i].is_data;
+        int j = last; /* drops come in runs from one queue: try the last one first */
+        if (j < 0 || seen[j].from != t->drops[i].from || seen[j].to != t->drops[i].to)
+            for (j = 0;
+                 j < nseen && (seen[j].from != t->drops[i].from || seen[j].to != t->drops[i].to);
+                 j++)
+                ;
+        if (j == nseen) {
+            if (nseen == cap) {
+                cap = cap ? 2 * cap : 16;
+                struct qseen *q = realloc(seen, sizeof *seen * (size_t)cap);
+                if (!q) break;
+                seen = q;
+            }
+            seen[nseen++] = (struct qseen){t->drops[i].from, t->drops[i].to, 0, 0};
+        }
+        seen[j].cnt++, seen[j].dcnt += t->drops[i].is_data;
+        last = j;
     }
     for (int j = 0; j < nseen; j++) {
-        char a[32], b[32], name[80];
-        snprintf(name, sizeof name, "%s-%s", node_name(t, sc, seen[j][0], a, sizeof a),
-                 node_name(t, sc, seen[j][1], b, sizeof b));
+        char a[32], b[32];
+        const char *na = node_name(t, sc, seen[j].from, a, sizeof a);
+        const char *nb = node_name(t, sc, seen[j].to, b, sizeof b);
+        char *name = malloc(strlen(na) + strlen(nb) + 2);
+        if (!name) break;
+        sprintf(name, "%s-%s", na, nb);
         json_t *o = json_object();
         json_object_set_new(o, "link", json_string(name));
+        free(name);
         json_object_set_new(o, "limit", json_null());
-        json_object_set_new(o, "drops", json_integer(cnt[j]));
-        json_object_set_new(o, "data_drops", json_integer(dcnt[j]));
+        json_object_set_new(o, "drops", json_integer(seen[j].cnt));
+        json_object_set_new(o, "data_drops", json_integer(seen[j].dcnt));
         json_object_set_new(o, "max_occupancy", json_null());
         json_array_append_new(arr, o);
     }
+    free(seen);
     return arr;
 }
 

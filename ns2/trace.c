@@ -11,17 +11,76 @@ void ns2_trace_init(struct ns2_trace *t)
 {
     memset(t, 0, sizeof *t);
     t->duration = -1;
-    for (int k = 0; k < SC_MAX_FLOWS; k++)
-        t->addr[k] = t->port[k] = -1, t->syn[k] = 1;
 }
 
 void ns2_trace_free(struct ns2_trace *t)
 {
+    for (int k = 0; k < t->cap_nodes; k++)
+        free(t->node[k]);
+    for (int k = 0; k < t->cap_flows; k++)
+        free(t->flow[k]);
+    free(t->node);
+    free(t->flow);
+    free(t->pkt_size);
+    free(t->addr);
+    free(t->port);
+    free(t->start);
+    free(t->syn);
+    free(t->fin);
     free(t->drops);
     free(t->w);
     free(t->wm);
+    free(t->wl);
     free(t->cw);
     ns2_trace_init(t);
+}
+
+#define GROW_ARRAY(a, n, cap)                                                                      \
+    do {                                                                                           \
+        void *q_ = realloc((a), sizeof *(a) * (size_t)(n));                                        \
+        if (!q_) return -1;                                                                        \
+        (a) = q_;                                                                                  \
+        memset((a) + (cap), 0, sizeof *(a) * (size_t)((n) - (cap)));                               \
+    } while (0)
+
+/* Room for flows 1..k (per-flow arrays, new entries at their defaults). */
+static int fit_flows(struct ns2_trace *t, long k)
+{
+    if (k <= t->cap_flows) return 0;
+    long n = t->cap_flows ? 2L * t->cap_flows : 16;
+    while (n < k)
+        n *= 2;
+    if (n > 0x3fffffff) return -1;
+    GROW_ARRAY(t->flow, n, t->cap_flows);
+    GROW_ARRAY(t->pkt_size, n, t->cap_flows);
+    GROW_ARRAY(t->addr, n, t->cap_flows);
+    GROW_ARRAY(t->port, n, t->cap_flows);
+    GROW_ARRAY(t->start, n, t->cap_flows);
+    GROW_ARRAY(t->syn, n, t->cap_flows);
+    GROW_ARRAY(t->fin, n, t->cap_flows);
+    for (long i = t->cap_flows; i < n; i++)
+        t->addr[i] = t->port[i] = -1, t->syn[i] = 1;
+    t->cap_flows = (int)n;
+    return 0;
+}
+
+int ns2_trace_fit_flows(struct ns2_trace *t, int n)
+{
+    if (fit_flows(t, n)) return -1;
+    if (n > t->nflows) t->nflows = n;
+    return 0;
+}
+
+static int fit_nodes(struct ns2_trace *t, long k)
+{
+    if (k < t->cap_nodes) return 0;
+    long n = t->cap_nodes ? 2L * t->cap_nodes : 16;
+    while (n <= k)
+        n *= 2;
+    if (n > 0x3fffffff) return -1;
+    GROW_ARRAY(t->node, n, t->cap_nodes);
+    t->cap_nodes = (int)n;
+    return 0;
 }
 
 static int grow(void **p, long *cap, long need, size_t size)
@@ -75,6 +134,7 @@ static int inum(const char *s, long *v)
 static int addr_port(const char *s, long *node, long *port)
 {
     char buf[64];
+    if (strlen(s) >= sizeof buf) return -1;
     snprintf(buf, sizeof buf, "%s", s);
     char *dot = strchr(buf, '.');
     if (!dot) return -1;
@@ -84,7 +144,8 @@ static int addr_port(const char *s, long *node, long *port)
 
 static int flow_ok(struct ns2_trace *t, const struct rd *r, long k, const char *field)
 {
-    if (k < 1 || k > SC_MAX_FLOWS) return bad(r, field, "flow %ld out of 1..%d", k, SC_MAX_FLOWS);
+    if (k < 1 || k > 0x3fffffff) return bad(r, field, "flow %ld out of 1..2^30", k);
+    if (fit_flows(t, k)) return bad(r, field, "out of memory for flow %ld", k);
     if (k > t->nflows) t->nflows = (int)k;
     return 0;
 }
@@ -96,8 +157,8 @@ static int queue_line(struct ns2_trace *t, const struct rd *r, char **f, int n)
     double tm;
     long from, to, size, fid, sa, sp, da, dp, seq, uid;
     if (num(f[1], &tm) || tm < 0) return bad(r, "time", "'%s' is not a time", f[1]);
-    if (inum(f[2], &from) || inum(f[3], &to) || from < 0 || to < 0 || from >= SC_MAX_NODES ||
-        to >= SC_MAX_NODES)
+    if (inum(f[2], &from) || inum(f[3], &to) || from < 0 || to < 0 || from > 0x3fffffff ||
+        to > 0x3fffffff)
         return bad(r, "from/to", "'%s %s' are not node ids", f[2], f[3]);
     if (inum(f[5], &size) || size < 0) return bad(r, "size", "'%s' is not a size", f[5]);
     if (inum(f[7], &fid)) return bad(r, "fid", "'%s' is not an integer", f[7]);
@@ -155,9 +216,11 @@ static int tc_line(struct ns2_trace *t, const struct rd *r, char **f, int n)
         return flow_ok(t, r, k, "flows");
     }
     if (!strcmp(f[0], "tcpchaos-node")) {
-        if (n != 3 || inum(f[1], &k) || k < 0 || k >= SC_MAX_NODES)
+        if (n != 3 || inum(f[1], &k) || k < 0 || k > 0x3fffffff)
             return bad(r, "tcpchaos-node", "malformed");
-        snprintf(t->node[k], SC_NAME_MAX, "%s", f[2]);
+        if (fit_nodes(t, k)) return bad(r, "tcpchaos-node", "out of memory");
+        free(t->node[k]);
+        if (!(t->node[k] = strdup(f[2]))) return bad(r, "tcpchaos-node", "out of memory");
         if (k >= t->nnodes) t->nnodes = (int)k + 1;
         return 0;
     }
@@ -169,8 +232,23 @@ static int tc_line(struct ns2_trace *t, const struct rd *r, char **f, int n)
             return bad(r, "tcpchaos-flow", "malformed");
         if (flow_ok(t, r, k, "flow")) return -1;
         t->start[k - 1] = start, t->syn[k - 1] = (int)syn;
-        snprintf(t->flow[k - 1], SC_NAME_MAX, "%s", f[2]);
+        free(t->flow[k - 1]);
+        if (!(t->flow[k - 1] = strdup(f[2]))) return bad(r, "tcpchaos-flow", "out of memory");
         t->pkt_size[k - 1] = (int)size, t->addr[k - 1] = (int)a, t->port[k - 1] = (int)p;
+        return 0;
+    }
+    if (!strcmp(f[0], "tcpchaos-w1")) { /* TIME CWND: the losing flow's window only */
+        if (t->ndrops == 0 || t->drops[t->ndrops - 1].w_n)
+            return bad(r, "tcpchaos-w1", "not right after a drop line");
+        struct ns2_drop *d = &t->drops[t->ndrops - 1];
+        if (n != 3 || num(f[1], &v) || fabs(v - d->time) > 0.5e-6 + 1e-9)
+            return bad(r, "tcpchaos-w1", "time does not match the drop line's");
+        if (grow((void **)&t->w, &t->cap_w, t->nw + 1, sizeof *t->w))
+            return bad(r, "memory", "out of memory");
+        d->time = v, d->w_off = t->nw, d->w_n = -1;
+        if (num(f[2], &t->w[t->nw++]))
+            return bad(r, "tcpchaos-w1", "window '%s' is not a number", f[2]);
+        t->w_loser = 1;
         return 0;
     }
     if (!strcmp(f[0], "tcpchaos-w")) {
@@ -211,28 +289,44 @@ static int tc_line(struct ns2_trace *t, const struct rd *r, char **f, int n)
 int ns2_trace_read(struct ns2_trace *t, FILE *fp, const char *fname, char *err, int errlen)
 {
     struct rd r = {fname, 0, err, errlen};
-    char buf[4096];
+    /* lines have no fixed length: a tcpchaos-w line holds every flow's window */
+    char *buf = NULL, **f = NULL;
+    size_t cap = 0, fcap = 0;
     int rc = 0;
-    while (rc == 0 && fgets(buf, sizeof buf, fp)) {
+    while (rc == 0 && getline(&buf, &cap, fp) >= 0) {
         r.line++;
-        size_t len = strlen(buf);
-        if (len == sizeof buf - 1 && buf[len - 1] != '\n')
-            return bad(&r, "line", "longer than %zu bytes", sizeof buf - 2);
-        char *f[64], *save = NULL;
-        int n = 0;
-        for (char *tok = strtok_r(buf, " \t\r\n", &save); tok && n < 64;
-             tok = strtok_r(NULL, " \t\r\n", &save))
+        char *save = NULL;
+        size_t n = 0;
+        for (char *tok = strtok_r(buf, " \t\r\n", &save); tok;
+             tok = strtok_r(NULL, " \t\r\n", &save)) {
+            if (n == fcap) {
+                size_t nc = fcap ? 2 * fcap : 64;
+                char **q = realloc(f, nc * sizeof *f);
+                if (!q) {
+                    rc = bad(&r, "line", "out of memory");
+                    break;
+                }
+                f = q, fcap = nc;
+            }
             f[n++] = tok;
+        }
+        if (rc) break;
+        if (n > 0x3fffffff) {
+            rc = bad(&r, "line", "too many fields");
+            break;
+        }
         if (n == 0) continue;
         if (!strncmp(f[0], "tcpchaos-", 9))
-            rc = tc_line(t, &r, f, n);
+            rc = tc_line(t, &r, f, (int)n);
         else if (strlen(f[0]) == 1 && strchr("+-rdh", f[0][0]))
-            rc = queue_line(t, &r, f, n);
+            rc = queue_line(t, &r, f, (int)n);
         else if (n == 7)
-            rc = var_line(t, &r, f, n);
+            rc = var_line(t, &r, f, (int)n);
         else
             rc = bad(&r, "line", "not an ns-2 queue, variable or tcpchaos line");
     }
+    free(buf);
+    free(f);
     if (rc == 0 && ferror(fp)) rc = bad(&r, "read", "%s", strerror(errno));
     t->nfiles++;
     return rc;

@@ -40,18 +40,24 @@ struct ns2_trace {
     char scenario[64];
     double duration; /* tcpchaos-meta / tcpchaos-end, or -1 */
     int nflows, nnodes;
-    char node[SC_MAX_NODES][SC_NAME_MAX];
-    char flow[SC_MAX_FLOWS][SC_NAME_MAX];
-    int pkt_size[SC_MAX_FLOWS];
-    int addr[SC_MAX_FLOWS], port[SC_MAX_FLOWS]; /* sender agent address (-1: unknown) */
-    double start[SC_MAX_FLOWS];                 /* FTP start (tcpchaos-flow), else 0 */
-    int syn[SC_MAX_FLOWS];                      /* syn_ (tcpchaos-flow), else 1 as ns-2's default */
-    struct ns2_final fin[SC_MAX_FLOWS];
+    /* per node (cap_nodes entries): tcpchaos-node names, NULL unknown */
+    char **node;
+    int cap_nodes;
+    /* per flow (cap_flows entries, grown as flow ids appear) */
+    char **flow; /* tcpchaos-flow name, NULL unknown */
+    int *pkt_size;
+    int *addr, *port; /* sender agent address (-1: unknown) */
+    double *start;    /* FTP start (tcpchaos-flow), else 0 */
+    int *syn;         /* syn_ (tcpchaos-flow), else 1 as ns-2's default */
+    struct ns2_final *fin;
+    int cap_flows;
+    int w_loser; /* tcpchaos-w lines carry the losing flow's window only (tcpchaos-w1) */
     struct ns2_drop *drops;
     long ndrops, cap_drops;
     double *w; /* tcpchaos-w values as read */
     long nw, cap_w;
-    double *wm; /* after ns2_trace_finish: ndrops x nflows windows */
+    double *wm; /* after ns2_trace_finish: ndrops x nflows windows (NULL if w_loser) */
+    double *wl; /* after ns2_trace_finish: each drop's losing flow's window */
     struct ns2_cwnd *cw;
     long ncw, cap_cw;
     double end_time; /* last time seen */
@@ -63,11 +69,13 @@ void ns2_trace_free(struct ns2_trace *t);
 /* Read one file (the main trace, or a separate cwnd trace). On a malformed line: -1 and
  * "FILE:LINE: field: what" in err. */
 int ns2_trace_read(struct ns2_trace *t, FILE *fp, const char *fname, char *err, int errlen);
+/* At least n flows (nflows = n if larger): 0, or -1 out of memory. */
+int ns2_trace_fit_flows(struct ns2_trace *t, int n);
 /* After all files: fix nflows, fill windows of drops without a tcpchaos-w line from the cwnd_
  * traces (last value at or before the drop; in file order when in one file). -1 + err if there is
  * nothing to take windows from. */
 int ns2_trace_finish(struct ns2_trace *t, char *err, int errlen);
-/* Window of flow k (0-based) at drop i. */
+/* Window of flow k (0-based) at drop i (only when wm is set). */
 static inline double ns2_drop_w(const struct ns2_trace *t, long i, int k)
 {
     return t->wm[i * t->nflows + k];

@@ -37,10 +37,25 @@ int ns2_trace_finish(struct ns2_trace *t, char *err, int errlen)
     if (resolve_flows(t, err, errlen)) return -1;
     int n = t->nflows;
     free(t->wm);
-    t->wm =
-        calloc((size_t)(t->ndrops > 0 ? t->ndrops : 1) * (size_t)(n > 0 ? n : 1), sizeof *t->wm);
+    free(t->wl);
+    t->wm = NULL;
+    size_t nd = (size_t)(t->ndrops > 0 ? t->ndrops : 1);
+    t->wl = calloc(nd, sizeof *t->wl);
+    if (t->w_loser) { /* tcpchaos-w1 lines: the losing flow's window, at every drop */
+        for (long i = 0; i < t->ndrops; i++) {
+            if (t->drops[i].w_n != -1) {
+                snprintf(err, (size_t)errlen, "tcpchaos-w1: none after drop %ld", i + 1);
+                return -1;
+            }
+            if (t->wl) t->wl[i] = t->w[t->drops[i].w_off];
+        }
+        if (t->wl) return 0;
+        snprintf(err, (size_t)errlen, "out of memory");
+        return -1;
+    }
+    t->wm = calloc(nd * (size_t)(n > 0 ? n : 1), sizeof *t->wm);
     double *cur = malloc(sizeof *cur * (size_t)(n > 0 ? n : 1));
-    if (!t->wm || !cur) {
+    if (!t->wm || !cur || !t->wl) {
         free(cur);
         snprintf(err, (size_t)errlen, "out of memory");
         return -1;
@@ -55,13 +70,14 @@ int ns2_trace_finish(struct ns2_trace *t, char *err, int errlen)
         const struct ns2_drop *d = &t->drops[i];
         double *w = t->wm + i * n;
         if (d->w_n) {
-            if (d->w_n != n) {
+            if (d->w_n != n) { /* also a tcpchaos-w1 line among tcpchaos-w lines */
                 snprintf(err, (size_t)errlen, "tcpchaos-w: %d windows at drop %ld, %d flows",
                          d->w_n, i + 1, n);
                 free(cur);
                 return -1;
             }
             memcpy(w, t->w + d->w_off, sizeof *w * (size_t)n);
+            t->wl[i] = w[d->flow - 1];
             continue;
         }
         if (t->ncw == 0) {
@@ -78,6 +94,7 @@ int ns2_trace_finish(struct ns2_trace *t, char *err, int errlen)
              is++) /* other file: by time */
             apply(cur, &t->cw[is]);
         memcpy(w, cur, sizeof *w * (size_t)n);
+        t->wl[i] = w[d->flow - 1];
     }
     free(cur);
     return 0;

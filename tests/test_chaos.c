@@ -26,7 +26,7 @@ static struct scenario *load(const char *file, const char *dur)
     char err[1024], set[64];
     snprintf(set, sizeof set, "duration=%s", dur);
     const char *sets[] = {set};
-    int rc = scenario_load(&sc, file, sets, 1, err, sizeof err);
+    int rc = (scenario_free(&sc), scenario_load)(&sc, file, sets, 1, err, sizeof err);
     if (rc) fprintf(stderr, "%s\n", err);
     assert_int_equal(rc, 0);
     return &sc;
@@ -39,8 +39,10 @@ static char *continuation(struct sim *s, size_t *len)
     FILE *fp = open_memstream(&buf, len);
     assert_non_null(fp);
     struct tracer tr = {.sc = s->sc, .losses = fp, .cwnd = fp};
-    trace_attach(&tr, s);
+    trace_headers(&tr); /* every window on each loss row */
+    assert_int_equal(trace_attach(&tr, s), 0);
     sim_run(s, s->sc->duration);
+    trace_release(&tr);
     fclose(fp);
     return buf;
 }
@@ -81,7 +83,7 @@ static void zero_perturbation(void **st)
     assert_int_equal(sim_init(&a, sc), 0);
     sim_run(&a, 120 * TC_S);
     assert_int_equal(sim_clone(&b, &a), 0);
-    double zero[SC_MAX_FLOWS] = {0};
+    double zero[CHAOS_MAX_FLOWS] = {0};
     chaos_perturb(&b, zero);
     for (int f = 0; f < b.nflows; f++) /* also through tcp_set_cwnd itself */
         tcp_set_cwnd(&b, &b.tcp[f], b.tcp[f].cwnd + 0.0);
@@ -216,11 +218,11 @@ static int sim_task(void *ctx, size_t i, struct wp_out *out)
     const struct sim *base = ctx;
     struct sim s;
     if (sim_clone(&s, base) != 0) return -1;
-    double dw[SC_MAX_FLOWS] = {0};
+    double dw[CHAOS_MAX_FLOWS] = {0};
     dw[i % (size_t)s.nflows] = 0.01 * (double)(i + 1);
     chaos_perturb(&s, dw);
     sim_run(&s, s.now + 20 * TC_S);
-    double w[SC_MAX_FLOWS];
+    double w[CHAOS_MAX_FLOWS];
     for (int f = 0; f < s.nflows; f++)
         w[f] = s.tcp[f].cwnd;
     int rc = wp_out_put(out, w, sizeof w[0] * (size_t)s.nflows);

@@ -17,17 +17,23 @@
 #include "core/sim.h"
 
 static struct scenario sc;
+static struct sc_node sc_nodes[4];
+static struct sc_link sc_links[4];
+static struct sc_flow sc_flows[2];
 
 static void mk_scenario(int64_t rate, tc_time delay, int limit)
 {
     memset(&sc, 0, sizeof sc);
+    memset(sc_links, 0, sizeof sc_links);
+    memset(sc_flows, 0, sizeof sc_flows);
+    sc.nodes = sc_nodes, sc.links = sc_links, sc.flows = sc_flows;
     snprintf(sc.file, sizeof sc.file, "test_link");
     snprintf(sc.name, sizeof sc.name, "test_link");
     sc.duration = 1000 * TC_S;
     sc.seed = 1;
     sc.nnodes = 2;
-    snprintf(sc.nodes[0].name, SC_NAME_MAX, "a");
-    snprintf(sc.nodes[1].name, SC_NAME_MAX, "b");
+    sc.nodes[0].name = (char *)"a";
+    sc.nodes[1].name = (char *)"b";
     sc.nlinks = 1;
     struct sc_link *l = &sc.links[0];
     l->a = 0;
@@ -40,7 +46,7 @@ static void mk_scenario(int64_t rate, tc_time delay, int limit)
     l->cost = 1;
     sc.nflows = 1;
     struct sc_flow *f = &sc.flows[0];
-    snprintf(f->name, SC_NAME_MAX, "f");
+    f->name = (char *)"f";
     f->src = 0;
     f->dst = 1;
     f->start = 900 * TC_S; /* the agent stays idle during the tests */
@@ -466,7 +472,7 @@ static void test_queued_delivery_order(void **state)
     (void)state;
     mk_scenario(1000000, 0, 50);
     sc.nnodes = 3;
-    snprintf(sc.nodes[2].name, SC_NAME_MAX, "c");
+    sc.nodes[2].name = (char *)"c";
     sc.nlinks = 2;
     struct sc_link *l = &sc.links[1];
     l->a = 1;

@@ -59,7 +59,8 @@ static void run(const char *file, const char *preset, int fast, struct digest *d
     snprintf(ps, sizeof ps, "model.preset=%s", preset);
     snprintf(fs, sizeof fs, "model.fast=%s", fast ? "true" : "false");
     const char *sets[] = {ps, fs, "duration=10000"};
-    if (scenario_load(&sc, file, sets, 3, err, sizeof err)) fail_msg("%s", err);
+    if ((scenario_free(&sc), scenario_load)(&sc, file, sets, 3, err, sizeof err))
+        fail_msg("%s", err);
     struct model_params p;
     struct model_setup su;
     assert_int_equal(model_params_parse(&p, &sc, err, sizeof err), 0);

@@ -35,6 +35,7 @@ static void load(struct scenario *sc, const char *const *sets, int n)
     fputs(cfg, fp);
     fclose(fp);
     char err[512];
+    scenario_free(sc);
     int rc = scenario_load(sc, path, sets, n, err, sizeof err);
     unlink(path);
     if (rc) fail_msg("%s", err);
@@ -70,7 +71,7 @@ static void check_growth(const char *rtt)
     int checked = 0;
     for (int64_t s = 1000; s < su.end; s += 997) {
         model_run(&m, s);
-        double w[SC_MAX_FLOWS];
+        double w[MODEL_MAX_FLOWS];
         model_windows(&m, m.n, w);
         double t = (double)m.n * su.tau; /* the flow starts in slot 0 at windowInit_ = 2 */
         double want = closed_form(t, 2.0, D, K, su.tau);

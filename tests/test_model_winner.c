@@ -143,7 +143,8 @@ static void phase_order(const char *file, const char *const *names, int n)
     static struct scenario sc;
     char err[512];
     const char *set = "model.winner=phase";
-    if (scenario_load(&sc, file, &set, 1, err, sizeof err)) fail_msg("%s", err);
+    if ((scenario_free(&sc), scenario_load)(&sc, file, &set, 1, err, sizeof err))
+        fail_msg("%s", err);
     struct model_params p;
     struct model_setup su;
     assert_int_equal(model_params_parse(&p, &sc, err, sizeof err), 0);
@@ -164,7 +165,9 @@ static void test_phase_paper_scenarios(void **st)
     phase_order("scenarios/paper-2tcp.cfg", two, 2);
     static struct scenario sc;
     char err[512];
-    assert_int_equal(scenario_load(&sc, "scenarios/paper-3tcp.cfg", NULL, 0, err, sizeof err), 0);
+    assert_int_equal((scenario_free(&sc), scenario_load)(&sc, "scenarios/paper-3tcp.cfg", NULL, 0,
+                                                         err, sizeof err),
+                     0);
     struct model_params p;
     struct model_setup su;
     model_params_preset(&p, 0);

@@ -29,13 +29,17 @@ static void defaults(struct tcp_params *p)
 static struct scenario *paper3(void)
 {
     struct scenario *sc = calloc(1, sizeof *sc);
+    static struct sc_node nodes[5];
+    static struct sc_link links[4];
+    static struct sc_flow flows[3];
+    sc->nodes = nodes, sc->links = links, sc->flows = flows;
     snprintf(sc->file, sizeof sc->file, "scenarios/paper-3tcp.cfg");
     snprintf(sc->name, sizeof sc->name, "paper-3tcp");
     sc->duration = 20000 * TC_S, sc->seed = 1;
-    const char *names[] = {"r0", "r1", "d1", "d2", "d3"};
+    static char names[5][4] = {"r0", "r1", "d1", "d2", "d3"};
     sc->nnodes = 5;
     for (int i = 0; i < 5; i++)
-        snprintf(sc->nodes[i].name, SC_NAME_MAX, "%s", names[i]);
+        sc->nodes[i].name = names[i];
     sc->nlinks = 4;
     for (int i = 0; i < 4; i++) {
         struct sc_link *l = &sc->links[i];
@@ -49,7 +53,9 @@ static struct scenario *paper3(void)
     sc->nflows = 3;
     for (int k = 0; k < 3; k++) {
         struct sc_flow *f = &sc->flows[k];
-        snprintf(f->name, SC_NAME_MAX, "tcp%d", k + 1);
+        static char fnames[3][8];
+        snprintf(fnames[k], sizeof fnames[k], "tcp%d", k + 1);
+        f->name = fnames[k];
         f->src = 0, f->dst = 2 + k, f->start = k * 10 * TC_MS, f->stop = -1, f->line = 40 + k;
         defaults(&f->tcp);
         f->tcp.packetSize_ = 512, f->tcp.window_ = 100000, f->tcp.precisionReduce_ = 0;

@@ -20,6 +20,8 @@
 #include <cmocka.h>
 
 #include "core/sim.h"
+
+#define TEST_MAX_FLOWS 64 /* the test scenarios have fewer */
 #include "core/summary.h"
 
 static struct scenario sc;
@@ -29,7 +31,7 @@ static void load(const char *rel)
     char path[2048], err[1024];
     const char *src = getenv("TCPCHAOS_SRC");
     snprintf(path, sizeof path, "%s/%s", src ? src : ".", rel);
-    if (scenario_load(&sc, path, NULL, 0, err, sizeof err) != 0)
+    if ((scenario_free(&sc), scenario_load)(&sc, path, NULL, 0, err, sizeof err) != 0)
         fail_msg("cannot load %s: %s", path, err);
 }
 
@@ -45,7 +47,7 @@ struct drop {
 struct drops {
     struct drop *v;
     int n, cap;
-    uint64_t by_flow[SC_MAX_FLOWS][2]; /* [flow][type] */
+    uint64_t by_flow[TEST_MAX_FLOWS][2]; /* [flow][type] */
 };
 
 static void on_drop(void *ctx, const struct sim *s, int d, const struct packet *p)
@@ -88,7 +90,7 @@ static void same_drops(const struct drops *a, const struct drops *b, const char 
 /* ---- conservation ---- */
 static void check_conservation(const struct sim *s, const struct drops *r)
 {
-    uint64_t fly[SC_MAX_FLOWS][2];
+    uint64_t fly[TEST_MAX_FLOWS][2];
     memset(fly, 0, sizeof fly);
     int32_t held = 0;
     for (int d = 0; d < s->ndirs; d++) {
@@ -168,8 +170,8 @@ static void test_conservation(void **state)
 
 /* ---- the run statistics add up ---- */
 struct area {
-    double area[SC_MAX_FLOWS], last[SC_MAX_FLOWS];
-    tc_time since[SC_MAX_FLOWS];
+    double area[TEST_MAX_FLOWS], last[TEST_MAX_FLOWS];
+    tc_time since[TEST_MAX_FLOWS];
 };
 static void on_cwnd_area(void *ctx, const struct sim *s, int f)
 {
@@ -343,7 +345,9 @@ static void test_routes(void **state)
 {
     (void)state;
     static struct scenario d;
+    static struct sc_link dl[4];
     memset(&d, 0, sizeof d);
+    d.links = dl;
     d.nnodes = 4; /* a b c d */
     int ends[4][2] = {{0, 1}, {0, 2}, {1, 3}, {2, 3}};
     for (int l = 0; l < 4; l++) {
@@ -429,7 +433,8 @@ static void test_integer_clock_no_drift(void **state)
     const char *src = getenv("TCPCHAOS_SRC");
     snprintf(path, sizeof path, "%s/scenarios/single-loss.cfg", src ? src : ".");
     const char *ov[] = {"links.r-d.rate=1.5Mb"};
-    if (scenario_load(&sc, path, ov, 1, err, sizeof err) != 0) fail_msg("%s", err);
+    if ((scenario_free(&sc), scenario_load)(&sc, path, ov, 1, err, sizeof err) != 0)
+        fail_msg("%s", err);
     static struct sim s;
     assert_int_equal(sim_init(&s, &sc), 0);
     drift_max = 0;

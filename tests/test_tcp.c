@@ -22,6 +22,8 @@
 
 #include "core/sim.h"
 
+#define TEST_MAX_FLOWS 64 /* the test scenarios have fewer */
+
 static struct scenario sc;
 
 static void load(const char *rel, const char *const *ov, int nov)
@@ -29,7 +31,7 @@ static void load(const char *rel, const char *const *ov, int nov)
     char path[2048], err[1024];
     const char *src = getenv("TCPCHAOS_SRC");
     snprintf(path, sizeof path, "%s/%s", src ? src : ".", rel);
-    if (scenario_load(&sc, path, ov, nov, err, sizeof err) != 0)
+    if ((scenario_free(&sc), scenario_load)(&sc, path, ov, nov, err, sizeof err) != 0)
         fail_msg("cannot load %s: %s", path, err);
 }
 
@@ -165,17 +167,17 @@ static void test_ca_per_rtt(void **state)
 
 /* ---- 4. every cwnd_ assignment follows ns-2's rules ---- */
 struct rules {
-    double prev[SC_MAX_FLOWS];
-    uint64_t fastrx[SC_MAX_FLOWS], rexmit[SC_MAX_FLOWS];
+    double prev[TEST_MAX_FLOWS];
+    uint64_t fastrx[TEST_MAX_FLOWS], rexmit[TEST_MAX_FLOWS];
     /* a reduction waiting for its retransmission to be sent (ssthresh_ is final by then) */
-    int at_syn[SC_MAX_FLOWS];
+    int at_syn[TEST_MAX_FLOWS];
     /* consecutive timeouts with no new ACK between them: the RTO doubles */
-    tc_time to_time[SC_MAX_FLOWS], to_interval[SC_MAX_FLOWS];
-    int32_t to_ack[SC_MAX_FLOWS];
-    int to_chain[SC_MAX_FLOWS];
+    tc_time to_time[TEST_MAX_FLOWS], to_interval[TEST_MAX_FLOWS];
+    int32_t to_ack[TEST_MAX_FLOWS];
+    int to_chain[TEST_MAX_FLOWS];
     int n_backoff_chk, n_fr_frac;
-    int pending[SC_MAX_FLOWS]; /* 0 none, 1 fast retransmit, 2 timeout */
-    int want_ssthresh[SC_MAX_FLOWS], backoff_before[SC_MAX_FLOWS];
+    int pending[TEST_MAX_FLOWS]; /* 0 none, 1 fast retransmit, 2 timeout */
+    int want_ssthresh[TEST_MAX_FLOWS], backoff_before[TEST_MAX_FLOWS];
     int n_ss, n_ca, n_fr, n_to, n_syn, n_frsent, n_tosent;
     char err[512];
 };
@@ -539,7 +541,7 @@ static void run_timerfix(const char *setting)
     const char *src = getenv("TCPCHAOS_SRC");
     snprintf(path, sizeof path, "%s/scenarios/single-loss.cfg", src ? src : ".");
     const char *ov[] = {setting};
-    if (scenario_load(&sc, path, ov, 1, err, sizeof err) != 0) {
+    if ((scenario_free(&sc), scenario_load)(&sc, path, ov, 1, err, sizeof err) != 0) {
         /* refusing it is fine, if the message names it */
         print_message("--set %s refused: %s\n", setting, err);
         assert_non_null(strstr(err, "timerfix_"));
@@ -672,7 +674,7 @@ static void test_estimator_init_integers(void **state)
     const char *src = getenv("TCPCHAOS_SRC");
     snprintf(path, sizeof path, "%s/scenarios/paper-3tcp.cfg", src ? src : ".");
     const char *ov[] = {"tcp.srtt_init_=0.5", "tcp.rttvar_init_=2.5"};
-    if (scenario_load(&sc, path, ov, 2, err, sizeof err) != 0) {
+    if ((scenario_free(&sc), scenario_load)(&sc, path, ov, 2, err, sizeof err) != 0) {
         print_message("refused: %s\n", err);
         assert_non_null(strstr(err, "_init_"));
         return;

@@ -489,6 +489,131 @@ flows = (
 );
 CFG
 
+# flow and link groups (docs/scenarios.md "Groups")
+case_ "group count 0" 8 "flows[0].count" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { count = 0; name = "f#"; from = "a"; to = "c"; }
+);
+CFG
+
+case_ "group count negative" 5 "links[1].count" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { count = -3; from = "s#"; to = "a"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { name = "f1"; from = "a"; to = "b"; }
+);
+CFG
+
+case_ "group empty range" 9 "flows[0].start" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { count = 4; name = "f#"; from = "a"; to = "c";
+    start = ["2s", "1s"]; }
+);
+CFG
+
+case_ "group range of three values" 5 "links[1].delay" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { count = 3; from = "s#"; to = "a"; rate = "10Mb"; delay = ["1ms", "2ms", "3ms"]; }
+);
+flows = (
+  { count = 3; name = "f#"; from = "s#"; to = "b"; }
+);
+CFG
+
+case_ "group names collide (no '#')" 8 "flows[0].name" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { count = 2; name = "f"; from = "a"; to = "c"; }
+);
+CFG
+
+case_ "group member collides with a flow" 9 "flows[1]" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { name = "f2"; from = "a"; to = "c"; },
+  { count = 3; name = "f#"; from = "a"; to = "c"; }
+);
+CFG
+
+case_ "link group links one pair" 5 "links[1].from" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { count = 2; from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { name = "f1"; from = "a"; to = "c"; }
+);
+CFG
+
+case_ "group member node unknown" 8 "flows[0](f3).to" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { count = 2; from = "s#"; to = "a"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { count = 3; name = "f#"; from = "a"; to = "s#"; }
+);
+CFG
+
+# a scenario beyond the memory is refused before anything is allocated (the estimate of
+# net/scenario_size.c against a limit of 64 MB here)
+TCPCHAOS_MEM_LIMIT=64e6 case_ "beyond memory: flows" 8 "flows[0].count" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { count = 100000; name = "f#"; from = "a"; to = "c"; }
+);
+CFG
+
+TCPCHAOS_MEM_LIMIT=64e6 case_ "beyond memory: links" 4 "links[0].count" <<'CFG'
+name = "m";
+duration = 10.0;
+links = (
+  { count = 100000; from = "a#"; to = "b"; rate = "1Mb"; delay = "10ms"; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { name = "f1"; from = "a1"; to = "c"; }
+);
+CFG
+
 # a valid scenario, broken by options
 GOOD='name = "m";
 duration = 10.0;
