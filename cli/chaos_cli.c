@@ -121,6 +121,11 @@ int cc_time(const struct cc_common *o, const char *opt, const char *s, tc_time *
                 o->cmd, opt, s);
         return -1;
     }
+    if (*v > TC_TIME_INPUT_MAX) { /* core/time.h: sums of bounded times cannot overflow */
+        fprintf(stderr, "tcpchaos %s: --%s: must be at most %g s (the time limit), got '%s'\n",
+                o->cmd, opt, TC_TIME_INPUT_MAX_S, s);
+        return -1;
+    }
     return 0;
 }
 

@@ -211,12 +211,16 @@ int cmd_lyapunov(int argc, char **argv)
     static struct scenario sc;
     int rc = cc_load(&cc, argv[optind], &sc);
     if (rc) return rc;
-    tc_time last = o.skip + (tc_time)(o.bases - 1) * o.spacing;
+    /* in double first: (bases - 1) * spacing may not fit int64 ns; when it is before the end
+     * it does */
+    double last_s = tc_to_s(o.skip) + (double)(o.bases - 1) * tc_to_s(o.spacing);
+    tc_time last =
+        last_s < tc_to_s(sc.duration) ? o.skip + (tc_time)(o.bases - 1) * o.spacing : sc.duration;
     if (last >= sc.duration) {
         fprintf(stderr,
                 "tcpchaos lyapunov: the last base point (%g s = --skip + (--bases - 1) * "
                 "--spacing) is not before the end of the run (%g s)\n",
-                tc_to_s(last), tc_to_s(sc.duration));
+                last_s, tc_to_s(sc.duration));
         return EXIT_BADINPUT;
     }
     char dbuf[512];

@@ -79,13 +79,14 @@ int scen_opts_load(struct scen_opts *o, struct scenario *sc)
             sc->cwnd = CWND_EVERY;
         } else if (!strcmp(o->cwnd, "off")) {
             sc->cwnd = CWND_OFF;
-        } else if (tc_parse_time(o->cwnd, &sc->cwnd_dt) == 0 && sc->cwnd_dt >= TC_US) {
+        } else if (tc_parse_time(o->cwnd, &sc->cwnd_dt) == 0 && sc->cwnd_dt >= TC_US &&
+                   sc->cwnd_dt <= TC_TIME_INPUT_MAX) {
             sc->cwnd = CWND_GRID;
         } else {
             fprintf(stderr,
                     "tcpchaos %s: --cwnd: expected 'every', 'off' or an interval of at least "
-                    "1us, got '%s'\n",
-                    o->cmd, o->cwnd);
+                    "1us and at most %g s (the time limit), got '%s'\n",
+                    o->cmd, TC_TIME_INPUT_MAX_S, o->cwnd);
             return EXIT_BADINPUT;
         }
     }

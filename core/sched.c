@@ -66,9 +66,10 @@ static inline int tie(const struct sched *s, const struct hnode *a, const struct
 
 static inline int tie(const struct sched *s, const struct hnode *a, const struct hnode *b)
 {
+    /* equal exact times (the caller compared ticks): the rule of core/order.h */
     const struct event *x = &s->ev[a->id], *y = &s->ev[b->id];
-    if (sched_before(x, y)) return 1;
-    if (sched_before(y, x)) return 0;
+    if (ev_tie_before(x->clk, x->stamp, x->seq, y->clk, y->stamp, y->seq)) return 1;
+    if (ev_tie_before(y->clk, y->stamp, y->seq, x->clk, x->stamp, x->seq)) return 0;
     /* Equal keys: the lower id, i.e. the event created first (no two events share a seq, so
      * this only makes the order total). */
     return a->id < b->id;

@@ -15,12 +15,14 @@
  * the event time computed in double precision exactly as ns-2.35 computes it (clock_ + delay, one
  * addition per hop). It only matters when two integer times are equal: ns-2 then orders the events
  * by the ulp-level rounding of its doubles, and so do we, deliberately (docs/ns2-compatibility.md).
+ * The rule itself is written once, in core/order.h.
  */
 #ifndef TC_SCHED_H
 #define TC_SCHED_H
 
 #include <stdint.h>
 
+#include "core/order.h"
 #include "core/time.h"
 
 struct event {
@@ -91,14 +93,18 @@ static inline const struct event *sched_top(const struct sched *s)
 {
     return s->n ? &s->ev[s->heap[0].id] : 0;
 }
-/* a < b in event order */
+/* a < b in event order (core/order.h); (time, sub) is the exact time */
 static inline int sched_before(const struct event *a, const struct event *b)
 {
     if (a->time != b->time) return a->time < b->time;
     if (a->sub != b->sub) return a->sub < b->sub;
-    if (a->clk != b->clk) return a->clk < b->clk;
-    if (a->stamp != b->stamp) return a->stamp < b->stamp;
-    return a->seq < b->seq;
+    return ev_tie_before(a->clk, a->stamp, a->seq, b->clk, b->stamp, b->seq);
+}
+/* The key of event e with its exact time in ticks. */
+static inline struct ev_key sched_key(const struct sched *s, const struct event *e)
+{
+    struct ev_key k = {e->time * s->div + e->sub, e->clk, e->stamp, e->seq};
+    return k;
 }
 
 #endif

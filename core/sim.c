@@ -48,6 +48,24 @@ static int64_t gcd64(int64_t a, int64_t b)
     return a;
 }
 
+/* The latest time, s, any event of the run can be computed for: the end, plus the longest of
+ * one RTO, one full queue's drain and delay, one sample interval (each bounded at parse time by
+ * the time limit, core/time.h). Every exact time in ticks stays below horizon * div. */
+static double horizon_s(const struct scenario *sc)
+{
+    double ahead = 20; /* rtt_timeout's floor: 2 * tcpTick_ <= 20 s */
+    for (int f = 0; f < sc->nflows; f++)
+        if (sc->flows[f].tcp.maxrto_ > ahead) ahead = sc->flows[f].tcp.maxrto_;
+    for (int l = 0; l < sc->nlinks; l++)
+        for (int d = 0; d < 2; d++) {
+            double q = (sc->links[l].limit[d] + 1.0) * 8 * 131070 / sc->links[l].rate_bps[d] +
+                       tc_to_s(sc->links[l].delay[d]);
+            if (q > ahead) ahead = q;
+        }
+    if (tc_to_s(sc->cwnd_dt) > ahead) ahead = tc_to_s(sc->cwnd_dt);
+    return tc_to_s(sc->duration) + ahead;
+}
+
 /* Ticks per ns that make every packet's serialisation time a whole number of ticks: a packet of
  * b bytes takes 8e9*b/rate ns, so rate/gcd(rate, 8e9) ticks per ns suffice for every b. 1 for
  * the usual rates (1, 10, 100 Mb/s...). Time then stays exact: no rounding ever accumulates.
@@ -64,7 +82,7 @@ static int64_t ticks_per_ns(const struct scenario *sc)
             div = div / gcd64(div, need) * need;
             if (div > (1 << 20)) return 1;
         }
-    if ((double)div * (double)sc->duration > 4e18) return 1;
+    if ((double)div * horizon_s(sc) * 1e9 > 4e18) return 1;
     return div;
 }
 
@@ -89,7 +107,7 @@ int sim_init(struct sim *s, const struct scenario *sc)
             if (link_init(ld, dir ? lk->b : lk->a, dir ? lk->a : lk->b, lk->rate_bps[dir],
                           lk->delay[dir], lk->limit[dir]))
                 goto oom;
-            ld->ev = sched_event(&s->sched, EV_DELIVER, 2 * l + dir);
+            if ((ld->ev = sched_event(&s->sched, EV_DELIVER, 2 * l + dir)) < 0) goto oom;
         }
     }
     /* boot_time_ unset (< 0): what ns-2.35 draws from its default RNG for each agent */
@@ -103,9 +121,10 @@ int sim_init(struct sim *s, const struct scenario *sc)
         struct tcp *t = &s->tcp[f];
         tcp_init(t, f, fl->src, fl->dst, &fl->tcp, boot);
         if (sink_init(&s->sink[f], f, fl->dst, fl->src, fl->sink_packetSize_)) goto oom;
-        t->ev_rtx = sched_event(&s->sched, EV_RTX, f);
-        t->ev_start = sched_event(&s->sched, EV_START, f);
-        t->ev_stop = sched_event(&s->sched, EV_STOP, f);
+        if ((t->ev_rtx = sched_event(&s->sched, EV_RTX, f)) < 0 ||
+            (t->ev_start = sched_event(&s->sched, EV_START, f)) < 0 ||
+            (t->ev_stop = sched_event(&s->sched, EV_STOP, f)) < 0)
+            goto oom;
     }
     /* Initial windows, then the FTP starts in flow order, all "scheduled" at time 0 before
      * anything else, as the $ns at ... lines of an ns-2 script are. */
@@ -117,10 +136,10 @@ int sim_init(struct sim *s, const struct scenario *sc)
             sched_at(&s->sched, s->tcp[f].ev_stop, sc->flows[f].stop, tc_to_s(sc->flows[f].stop),
                      0);
     }
-    s->ev_end = sched_event(&s->sched, EV_END, 0);
-    s->ev_sample = sched_event(&s->sched, EV_SAMPLE, 0);
+    if ((s->ev_end = sched_event(&s->sched, EV_END, 0)) < 0 ||
+        (s->ev_sample = sched_event(&s->sched, EV_SAMPLE, 0)) < 0)
+        goto oom;
     sched_at(&s->sched, s->ev_end, sc->duration, tc_to_s(sc->duration), 0);
-    if (s->ev_end < 0 || s->ev_sample < 0) goto oom;
     return 0;
 oom:
     sim_free(s);
@@ -198,8 +217,10 @@ static void dispatch(struct sim *s, const struct event *e)
         break;
     case EV_SAMPLE:
         if (s->hooks.sample) s->hooks.sample(s->hooks.ctx, s);
-        sched_at(&s->sched, s->ev_sample, s->now + s->sample_dt, tc_to_s(s->now + s->sample_dt),
-                 s->now);
+        {
+            tc_time next = tc_time_add(s->now, s->sample_dt);
+            sched_at(&s->sched, s->ev_sample, next, tc_to_s(next), s->now);
+        }
         break;
     case EV_END:
         s->stopped = 1;
@@ -207,33 +228,22 @@ static void dispatch(struct sim *s, const struct event *e)
     }
 }
 
-/* a < b for a line-free key and an event; on a full tie the line-free comes second (ns-2
- * schedules it right after the same packet's delivery) */
-static int free_before_event(const struct sim *s, const struct akey *a, const struct event *b)
+/* a < b for a line-free key and an event (core/order.h); on a full tie the line-free comes
+ * second (ns-2 schedules it right after the same packet's delivery) */
+static int free_before_event(const struct sim *s, const struct ev_key *a, const struct event *b)
 {
-    int64_t bt = b->time * s->sched.div + b->sub;
-    if (a->ticks != bt) return a->ticks < bt;
-    if (a->clk != b->clk) return a->clk < b->clk;
-    if (a->stamp != b->stamp) return a->stamp < b->stamp;
-    return a->seq < b->seq;
-}
-
-static int free_less(const struct akey *a, const struct akey *b)
-{
-    if (a->ticks != b->ticks) return a->ticks < b->ticks;
-    if (a->clk != b->clk) return a->clk < b->clk;
-    if (a->stamp != b->stamp) return a->stamp < b->stamp;
-    return a->seq < b->seq;
+    struct ev_key bk = sched_key(&s->sched, b);
+    return ev_before(a, &bk);
 }
 
 /* The earliest pending line-free instant that comes before event `next` (or, with no next,
  * at or before `until`): its direction, or -1. There are rarely more than one or two. */
-static int next_free(const struct sim *s, const struct event *next, tc_time until, struct akey *k)
+static int next_free(const struct sim *s, const struct event *next, tc_time until, struct ev_key *k)
 {
     int best = -1;
     for (int i = 0; i < s->npend; i++) {
-        const struct akey *c = &s->dirs[s->pend[i]].free_key;
-        if (best < 0 || free_less(c, k)) {
+        const struct ev_key *c = &s->dirs[s->pend[i]].free_key;
+        if (best < 0 || ev_before(c, k)) {
             best = s->pend[i];
             *k = *c;
         }
@@ -246,10 +256,11 @@ static int next_free(const struct sim *s, const struct event *next, tc_time unti
 
 int sim_run(struct sim *s, tc_time until)
 {
+    if (until > s->sc->duration) until = s->sc->duration; /* nothing runs after the end */
     while (!s->stopped) {
         const struct event *top = sched_top(&s->sched);
         if (top && top->time > until) top = NULL;
-        struct akey k;
+        struct ev_key k;
         int d = next_free(s, top, until, &k);
         if (d >= 0) { /* ns-2's intr_ of direction d, in its place among the events */
             s->now = k.ticks / s->sched.div;

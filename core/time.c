@@ -42,8 +42,8 @@ int tc_parse_time(const char *s, tc_time *out)
     else
         return -1;
     double ns = v * scale;
-    if (ns > 9.2e18) return -1;
-    *out = (tc_time)llround(ns);
+    /* beyond int64: TC_NEVER, which every caller refuses as past the time limit (time.h) */
+    *out = ns > 9.2e18 ? TC_NEVER : (tc_time)llround(ns);
     return 0;
 }
 

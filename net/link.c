@@ -81,9 +81,7 @@ static void set_at(struct sim *s, int ev, int64_t ticks, double clk, tc_time sta
  * was scheduled right after the same packet's delivery). */
 static int freed_before(const struct sim *s, double clk, tc_time stamp, uint64_t seq)
 {
-    if (clk != s->now_clk) return clk < s->now_clk;
-    if (stamp != s->cur_stamp) return stamp < s->cur_stamp;
-    return seq < s->cur_seq;
+    return ev_tie_before(clk, stamp, seq, s->now_clk, s->cur_stamp, s->cur_seq);
 }
 
 /* Has entry e left the queue (begun serialisation) before the event now being processed? */

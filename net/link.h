@@ -25,6 +25,7 @@
 
 #include <stdint.h>
 
+#include "core/order.h"
 #include "core/time.h"
 
 struct lentry {
@@ -34,14 +35,6 @@ struct lentry {
     int64_t start, end; /* exact times in ticks (ns * sched.div); delivery is end + delay */
     double start_clk, end_clk, deliver_clk; /* the same instants in ns-2's double clock */
     uint64_t seq; /* scheduling order of its delivery (assigned when it is dequeued) */
-};
-
-/* An event key (core/sched.h): exact time in ticks, ns-2 clock, stamp, seq. */
-struct akey {
-    int64_t ticks;
-    double clk;
-    tc_time stamp;
-    uint64_t seq;
 };
 
 struct linkdir {
@@ -58,8 +51,8 @@ struct linkdir {
     uint32_t head, wait, tail; /* free-running indices, see the diagram */
     uint32_t next_free; /* while free_pending: the queued entry the next line-free dequeues */
     int free_pending;
-    struct akey free_key; /* its key: scheduled with the previous packet's delivery, after it */
-    int ev;               /* delivery event */
+    struct ev_key free_key; /* its key: scheduled with the previous packet's delivery, after it */
+    int ev;                 /* delivery event */
     /* statistics */
     uint64_t arrivals, drops, data_drops, departures;
     int max_waiting;

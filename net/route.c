@@ -25,6 +25,7 @@ int route_compute(struct route *rt, const struct scenario *sc)
     char *done = malloc((size_t)(n > 0 ? n : 1));
     if (!rt->next || !dist || !done) {
         free(rt->next);
+        rt->next = NULL; /* the caller's cleanup frees it again otherwise */
         free(dist);
         free(done);
         return -1;

@@ -180,13 +180,25 @@ static int check_tcp(struct ctx *c, const config_setting_t *s, const char *where
     REQ(p->windowInitOption_ == 1 || p->windowInitOption_ == 2, "windowInitOption_",
         "must be 1 or 2");
     REQ(p->tcpTick_ > 0 && p->tcpTick_ <= 10, "tcpTick_", "must be in (0, 10] seconds");
-    REQ(p->minrto_ >= 0, "minrto_", "must be >= 0");
-    REQ(p->maxrto_ > 0, "maxrto_", "must be > 0");
-    REQ(p->rtxcur_init_ > 0, "rtxcur_init_", "must be > 0");
+    /* times: at most the time limit (core/time.h), so now + RTO cannot overflow */
+    const double tmax = TC_TIME_INPUT_MAX_S;
+    REQ(p->minrto_ >= 0 && p->minrto_ <= tmax, "minrto_", "must be in [0, %g] s (the time limit)",
+        tmax);
+    REQ(p->maxrto_ > 0 && p->maxrto_ <= tmax, "maxrto_", "must be in (0, %g] s (the time limit)",
+        tmax);
+    REQ(p->rtxcur_init_ > 0 && p->rtxcur_init_ <= tmax, "rtxcur_init_",
+        "must be in (0, %g] s (the time limit)", tmax);
     REQ(p->srtt_init_ >= 0 && p->rttvar_init_ >= 0, "srtt_init_", "estimator init must be >= 0");
     REQ(p->T_SRTT_BITS >= 0 && p->T_SRTT_BITS <= 8, "T_SRTT_BITS", "must be in 0..8");
     REQ(p->T_RTTVAR_BITS >= 0 && p->T_RTTVAR_BITS <= p->T_SRTT_BITS, "T_RTTVAR_BITS",
         "must be in 0..T_SRTT_BITS");
+    /* the estimator holds srtt_init_/tcpTick_ << T_SRTT_BITS in an int (ns-2 too) */
+    REQ(p->srtt_init_ / p->tcpTick_ * (1 << p->T_SRTT_BITS) < 2147483647.0, "srtt_init_",
+        "srtt_init_/tcpTick_ << T_SRTT_BITS must fit a 32-bit int (at most %g s here)",
+        2147483647.0 / (1 << p->T_SRTT_BITS) * p->tcpTick_);
+    REQ(p->rttvar_init_ / p->tcpTick_ * (1 << p->T_RTTVAR_BITS) < 2147483647.0, "rttvar_init_",
+        "rttvar_init_/tcpTick_ << T_RTTVAR_BITS must fit a 32-bit int (at most %g s here)",
+        2147483647.0 / (1 << p->T_RTTVAR_BITS) * p->tcpTick_);
     REQ(p->rttvar_exp_ >= 0 && p->rttvar_exp_ <= 8, "rttvar_exp_", "must be in 0..8");
     REQ(p->numdupacks_ >= 1, "numdupacks_", "must be >= 1");
     REQ(p->windowOption_ == 1, "windowOption_", "only windowOption_ 1 (standard) is modelled");
@@ -194,7 +206,8 @@ static int check_tcp(struct ctx *c, const config_setting_t *s, const char *where
     REQ(p->increase_num_ > 0, "increase_num_", "must be > 0");
     REQ(p->maxburst_ >= 0 && p->maxcwnd_ >= 0 && p->max_ssthresh_ >= 0, "maxburst_",
         "maxburst_, maxcwnd_ and max_ssthresh_ must be >= 0");
-    REQ(p->tcpip_base_hdr_size_ >= 0, "tcpip_base_hdr_size_", "must be >= 0");
+    REQ(p->tcpip_base_hdr_size_ >= 0 && p->tcpip_base_hdr_size_ <= 65535, "tcpip_base_hdr_size_",
+        "must be in 0..65535 bytes");
     REQ(p->boot_time_ < 0 || p->boot_time_ < p->tcpTick_, "boot_time_",
         "must be in [0, tcpTick_) (or unset: drawn as ns-2 does)");
 #undef REQ
@@ -253,11 +266,16 @@ static int get_time(struct ctx *c, const config_setting_t *g, const char *key, c
         if (tc_parse_time(config_setting_get_string(s), out) != 0)
             return fail(c, s, f, "malformed time \"%s\" (e.g. \"200ms\", \"1.5s\", 0.2)",
                         config_setting_get_string(s));
+        if (*out > TC_TIME_INPUT_MAX)
+            return fail(c, s, f, "must be at most %g s (the time limit), got %s",
+                        TC_TIME_INPUT_MAX_S, config_setting_get_string(s));
         return 0;
     }
     if (get_number(s, &v) != 0 || config_setting_type(s) == CONFIG_TYPE_BOOL)
         return fail(c, s, f, "must be a time (seconds, or a string like \"200ms\")");
-    if (v < 0 || v > 9.2e9) return fail(c, s, f, "must be in [0, 9.2e9] seconds, got %g", v);
+    if (!(v >= 0 && v <= TC_TIME_INPUT_MAX_S))
+        return fail(c, s, f, "must be in [0, %g] seconds (the time limit), got %g",
+                    TC_TIME_INPUT_MAX_S, v);
     *out = tc_from_s(v);
     return 0;
 }
@@ -469,9 +487,13 @@ static int parse_output(struct ctx *c, struct scenario *sc, const config_setting
             double v;
             if (get_number(s, &v) || v <= 0 || config_setting_type(s) == CONFIG_TYPE_BOOL)
                 return fail(c, s, "output.cwnd", "must be \"every\", \"off\" or an interval > 0");
+            if (v > TC_TIME_INPUT_MAX_S) v = 2 * TC_TIME_INPUT_MAX_S; /* refused below */
             sc->cwnd = CWND_GRID;
             sc->cwnd_dt = tc_from_s(v);
         }
+        if (sc->cwnd == CWND_GRID && sc->cwnd_dt > TC_TIME_INPUT_MAX)
+            return fail(c, s, "output.cwnd", "an interval must be at most %g s (the time limit)",
+                        TC_TIME_INPUT_MAX_S);
     }
     const char *tr;
     if (get_str(c, g, "ns2_trace", "output", 0, &tr)) return -1;
@@ -658,6 +680,33 @@ static int hash_file(const char *file, uint64_t *h)
     return 0;
 }
 
+/* A full queue's drain time is a time the simulation computes from the input (a packet
+ * accepted now starts that much later): it must stay within the time limit (core/time.h) like
+ * every time given directly. */
+static int check_backlogs(struct ctx *c, const struct scenario *sc)
+{
+    int wire = 0; /* the largest packet any flow sends */
+    for (int i = 0; i < sc->nflows; i++) {
+        const struct tcp_params *p = &sc->flows[i].tcp;
+        int w = p->packetSize_ + p->tcpip_base_hdr_size_;
+        if (w > wire) wire = w;
+        if (sc->flows[i].sink_packetSize_ > wire) wire = sc->flows[i].sink_packetSize_;
+    }
+    for (int l = 0; l < sc->nlinks; l++)
+        for (int d = 0; d < 2; d++) {
+            const struct sc_link *lk = &sc->links[l];
+            double drain = (double)lk->limit[d] * 8.0 * wire / (double)lk->rate_bps[d];
+            if (drain <= TC_TIME_INPUT_MAX_S) continue;
+            snprintf(c->err, (size_t)c->errlen,
+                     "%s:%d: links[%d].%s: a full queue (%d packets of %d bytes at %lld b/s) takes "
+                     "%g s to drain, more than the time limit of %g s",
+                     c->file, lk->line, l, d ? "reverse_limit" : "limit", lk->limit[d], wire,
+                     (long long)lk->rate_bps[d], drain, TC_TIME_INPUT_MAX_S);
+            return -1;
+        }
+    return 0;
+}
+
 static int interpret(struct ctx *c, struct scenario *sc, config_t *cfg)
 {
     static const char *const keys[] = {"name",  "duration", "seed",  "links", "tcp",
@@ -712,6 +761,8 @@ static int interpret(struct ctx *c, struct scenario *sc, config_t *cfg)
     if (out && parse_output(c, sc, out)) return -1;
     const config_setting_t *mg = config_setting_get_member(root, "model");
     if (mg && keep_model_group(c, sc, mg)) return -1;
+
+    if (check_backlogs(c, sc)) return -1;
 
     struct route rt;
     if (route_compute(&rt, sc) != 0) return fail(c, NULL, "routing", "out of memory");

@@ -59,8 +59,8 @@ static void set_rtx_timer(struct sim *s, struct tcp *t)
         t->rto_ns = tc_from_s(rto);
     }
     t->rtx_armed = 1;
-    t->rtx_time = s->now + t->rto_ns;
-    t->rtx_sub = s->now_sub; /* the RTO is whole ns: the fraction is now's */
+    t->rtx_time = tc_time_add(s->now, t->rto_ns); /* rto_ns <= maxrto_: bounded at parse */
+    t->rtx_sub = s->now_sub;                      /* the RTO is whole ns: the fraction is now's */
     t->rtx_clk =
         s->int_clock ? sim_ticks_clk(s, t->rtx_time * s->sched.div + t->rtx_sub) : s->now_clk + rto;
     t->rtx_stamp = s->now;

@@ -63,7 +63,11 @@ void sink_recv(struct sim *s, struct sink *k, int32_t pkt)
     k->received++;
     if (seq < k->next || (seq <= k->maxseen && k->seen[(uint32_t)seq & k->mask])) {
         k->dups++;
-    } else if (fit(k, seq) == 0) {
+    } else if (fit(k, seq) != 0) {
+        s->stopped = -1; /* out of memory: end the run, reported by the caller */
+        pool_put(&s->pool, pkt);
+        return;
+    } else {
         for (int32_t i = k->maxseen + 1; i < seq; i++)
             k->seen[(uint32_t)i & k->mask] = 0;
         if (seq > k->maxseen) k->maxseen = seq;
