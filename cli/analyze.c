@@ -253,15 +253,14 @@ int cmd_analyze(int argc, char **argv)
     snprintf(out, sizeof out, "%s/analysis", dir);
     struct outdir od;
     if (outdir_begin(&od, out) != 0) {
-        fprintf(stderr, "tcpchaos analyze: %s: %s\n", out, strerror(errno));
         ana_input_free(&in);
-        return EXIT_FAIL;
+        return outdir_report(&od, "analyze");
     }
     struct ana_result *r = malloc(sizeof *r);
     rc = r ? ana_run(&o, &in, od.tmp, r, err, sizeof err) : -1;
     if (!r) snprintf(err, sizeof err, "out of memory");
     if (rc == 0 && outdir_commit(&od) != 0) {
-        snprintf(err, sizeof err, "%s: cannot rename into place: %s", out, strerror(errno));
+        snprintf(err, sizeof err, "%s", od.why);
         rc = -1;
     }
     if (rc != 0) {

@@ -297,10 +297,9 @@ int cmd_basin(int argc, char **argv)
     }
     struct outdir od;
     if (outdir_begin(&od, dir) != 0) {
-        fprintf(stderr, "tcpchaos basin: cannot create %s\n", dir);
         wp_free(&pool);
         base.ops->free(&base);
-        return EXIT_FAIL;
+        return outdir_report(&od, "basin");
     }
     char path[4200];
     int bad = 0, n = sc.nflows;
@@ -406,9 +405,10 @@ int cmd_basin(int argc, char **argv)
     wp_free(&pool);
     base.ops->free(&base);
     if (bad || outdir_commit(&od) != 0) {
-        fprintf(stderr, "tcpchaos basin: writing %s failed\n", dir);
+        int rc = bad ? EXIT_FAIL : outdir_report(&od, "basin");
+        if (bad) fprintf(stderr, "tcpchaos basin: writing %s failed\n", dir);
         outdir_abort(&od);
-        return EXIT_FAIL;
+        return rc;
     }
     if (!rendered && cc.render) fprintf(stderr, "tcpchaos basin: %s\n", notice);
     if (!cc.quiet) {

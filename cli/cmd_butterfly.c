@@ -122,7 +122,7 @@ static int experiment(const struct scenario *sc, const struct bopts *o, struct c
     ref->ops->attach(ref, &rr);
     struct outdir od;
     if (outdir_begin(&od, dir) != 0) {
-        fprintf(stderr, "tcpchaos butterfly: cannot create %s\n", dir);
+        rc = outdir_report(&od, "butterfly");
         goto out;
     }
     char path[4200];
@@ -264,7 +264,12 @@ static int experiment(const struct scenario *sc, const struct bopts *o, struct c
             rendered ? "true" : "false", rendered ? "" : notice);
     bad |= ferror(fj) != 0;
     bad |= fclose(fj) != 0;
-    if (bad || outdir_commit(&od) != 0) goto fail;
+    if (bad) goto fail;
+    if (outdir_commit(&od) != 0) {
+        rc = outdir_report(&od, "butterfly");
+        outdir_abort(&od);
+        goto out;
+    }
     if (!rendered && cc->render) fprintf(stderr, "tcpchaos butterfly: %s\n", notice);
     if (!cc->quiet) {
         printf("%s: +%g at t = %g s, followed to %g s\n", sc->name, o->delta, tc_to_s(o->at),

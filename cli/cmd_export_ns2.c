@@ -87,9 +87,9 @@ int cmd_export_ns2(int argc, char **argv)
     int rc = EXIT_OK;
     if (out) {
         struct afile f;
-        if (af_open(&f, out) != 0) {
-            fprintf(stderr, "tcpchaos export-ns2: %s: %s\n", out, strerror(errno));
-            rc = EXIT_FAIL;
+        if (af_open(&f, out, NS2_EXPORT_MARK) != 0) {
+            fprintf(stderr, "tcpchaos export-ns2: %s\n", f.why);
+            rc = f.refused ? EXIT_BADINPUT : EXIT_FAIL;
         } else if (af_close(&f, ns2_export_write(sc, &o, f.fp) == 0) != 0) {
             fprintf(stderr, "tcpchaos export-ns2: %s: write failed\n", out);
             rc = EXIT_FAIL;

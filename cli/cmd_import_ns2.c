@@ -81,13 +81,13 @@ int cmd_import_ns2(int argc, char **argv)
     if (ns2_trace_finish(t, err, sizeof err)) goto done;
     struct outdir od;
     if (outdir_begin(&od, out) != 0) {
-        snprintf(err, sizeof err, "%s: %s", out, strerror(errno));
-        rc = EXIT_FAIL;
+        snprintf(err, sizeof err, "%s", od.why);
+        rc = od.refused ? EXIT_BADINPUT : EXIT_FAIL;
         goto done;
     }
     struct ns2_import_src src = {trace, sc, bp};
     if (ns2_import_write(t, &src, od.tmp, err, sizeof err) != 0 || outdir_commit(&od) != 0) {
-        if (!err[0]) snprintf(err, sizeof err, "%s: %s", out, strerror(errno));
+        if (!err[0]) snprintf(err, sizeof err, "%s", od.why);
         outdir_abort(&od);
         rc = EXIT_FAIL;
         goto done;

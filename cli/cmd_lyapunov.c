@@ -262,13 +262,14 @@ int cmd_lyapunov(int argc, char **argv)
     long *cnt = calloc(H + 1, sizeof *cnt);
     struct base_stat *bs = calloc((size_t)o.bases, sizeof *bs);
     struct outdir od;
-    int bad = !sum || !sum2 || !cnt || !bs || outdir_begin(&od, dir) != 0;
-    if (bad) {
-        fprintf(stderr, "tcpchaos lyapunov: cannot create %s\n", dir);
+    int bad = !sum || !sum2 || !cnt || !bs;
+    if (bad || outdir_begin(&od, dir) != 0) {
+        int rc = bad ? EXIT_FAIL : outdir_report(&od, "lyapunov");
+        if (bad) fprintf(stderr, "tcpchaos lyapunov: out of memory\n");
         free(sum), free(sum2), free(cnt), free(bs);
         wp_free(&pool);
         chaos_rec_free(&rr);
-        return EXIT_FAIL;
+        return rc;
     }
     double ls = 0, ls2 = 0;
     long nl = 0, nconv = 0, nsat = 0, ndone = 0;
@@ -410,9 +411,10 @@ int cmd_lyapunov(int argc, char **argv)
     free(sum), free(sum2), free(cnt), free(bs);
     chaos_rec_free(&rr);
     if (bad || outdir_commit(&od) != 0) {
-        fprintf(stderr, "tcpchaos lyapunov: writing %s failed\n", dir);
+        int rc = bad ? EXIT_FAIL : outdir_report(&od, "lyapunov");
+        if (bad) fprintf(stderr, "tcpchaos lyapunov: writing %s failed\n", dir);
         outdir_abort(&od);
-        return EXIT_FAIL;
+        return rc;
     }
     if (!rendered && cc.render) fprintf(stderr, "tcpchaos lyapunov: %s\n", notice);
     if (!cc.quiet) {

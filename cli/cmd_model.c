@@ -85,10 +85,7 @@ static FILE *open_in(const struct outdir *o, const char *name)
 static int model_to_dir(const struct scenario *sc, struct model *m, const char *dir, int quiet)
 {
     struct outdir od;
-    if (outdir_begin(&od, dir) != 0) {
-        fprintf(stderr, "tcpchaos model: cannot create %s: %s\n", dir, strerror(errno));
-        return EXIT_FAIL;
-    }
+    if (outdir_begin(&od, dir) != 0) return outdir_report(&od, "model");
     struct tracer tr = {.sc = sc};
     struct model_out mo = {.tr = &tr, .node = m->su.node, .link = m->su.link};
     int rc = EXIT_FAIL;
@@ -133,8 +130,12 @@ static int model_to_dir(const struct scenario *sc, struct model *m, const char *
     }
     ok &= summary_write(outdir_path(&od, "summary.json", path, sizeof path), sc, &st) == 0;
     ok &= model_out_json(outdir_path(&od, "model.json", path, sizeof path), sc, m) == 0;
-    if (!ok || outdir_commit(&od) != 0) {
+    if (!ok) {
         fprintf(stderr, "tcpchaos model: writing %s failed: %s\n", dir, strerror(errno));
+        goto done;
+    }
+    if (outdir_commit(&od) != 0) {
+        rc = outdir_report(&od, "model");
         goto done;
     }
     if (!quiet) {

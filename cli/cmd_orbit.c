@@ -293,10 +293,11 @@ int cmd_orbit(int argc, char **argv)
     struct ic *ics = calloc((size_t)nics, sizeof *ics);
     struct outdir od;
     if (!ics || outdir_begin(&od, dir) != 0) {
-        fprintf(stderr, "tcpchaos orbit: cannot create %s\n", dir);
+        int rc = ics ? outdir_report(&od, "orbit") : EXIT_FAIL;
+        if (!ics) fprintf(stderr, "tcpchaos orbit: out of memory\n");
         free(ics);
         wp_free(&pool);
-        return EXIT_FAIL;
+        return rc;
     }
     int complete = prc == WP_DONE, have = 0;
     for (long k = 0; k < nics; k++) {
@@ -445,10 +446,11 @@ int cmd_orbit(int argc, char **argv)
     for (long k = 0; k < nics; k++)
         chaos_rec_free(&ics[k].rec);
     if (bad || outdir_commit(&od) != 0) {
-        fprintf(stderr, "tcpchaos orbit: writing %s failed\n", dir);
+        int rc = bad ? EXIT_FAIL : outdir_report(&od, "orbit");
+        if (bad) fprintf(stderr, "tcpchaos orbit: writing %s failed\n", dir);
         outdir_abort(&od);
         free(ics);
-        return EXIT_FAIL;
+        return rc;
     }
     if (notice[0] && cc.render) fprintf(stderr, "tcpchaos orbit: %s\n", notice);
     if (!cc.quiet) {

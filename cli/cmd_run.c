@@ -61,13 +61,7 @@ static FILE *open_in(const struct outdir *o, const char *name)
 static int run_to_dir(const struct scenario *sc, const char *dir, int quiet)
 {
     struct outdir od;
-    if (outdir_begin(&od, dir) != 0) {
-        int bad = errno == EEXIST || errno == ENOTDIR;
-        fprintf(stderr, "tcpchaos run: %s: %s\n", dir,
-                errno == EEXIST ? "exists and is not a tcpchaos output directory; not replacing it"
-                                : strerror(errno));
-        return bad ? EXIT_BADINPUT : EXIT_FAIL;
-    }
+    if (outdir_begin(&od, dir) != 0) return outdir_report(&od, "run");
     struct tracer tr = {.sc = sc};
     struct afile ns2 = {0};
     struct sim s;
@@ -82,8 +76,9 @@ static int run_to_dir(const struct scenario *sc, const char *dir, int quiet)
     if (ns2_stdout) {
         tr.ns2 = stdout;
     } else if (sc->ns2_trace[0]) {
-        if (af_open(&ns2, sc->ns2_trace) != 0) {
-            fprintf(stderr, "tcpchaos run: cannot write %s: %s\n", sc->ns2_trace, strerror(errno));
+        if (af_open(&ns2, sc->ns2_trace, NULL) != 0) {
+            fprintf(stderr, "tcpchaos run: %s\n", ns2.why);
+            if (ns2.refused) rc = EXIT_BADINPUT;
             goto done;
         }
         tr.ns2 = ns2.fp;
@@ -133,8 +128,13 @@ static int run_to_dir(const struct scenario *sc, const char *dir, int quiet)
     } else if (ns2_stdout) {
         ok &= fflush(stdout) == 0;
     }
-    if (!ok || outdir_commit(&od) != 0) {
+    if (!ok) {
         fprintf(stderr, "tcpchaos run: writing %s failed: %s\n", dir, strerror(errno));
+        summary_release(&st);
+        goto done;
+    }
+    if (outdir_commit(&od) != 0) {
+        rc = outdir_report(&od, "run");
         summary_release(&st);
         goto done;
     }

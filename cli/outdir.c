@@ -1,15 +1,35 @@
 /* outdir.c: atomic output directories and files. A reader never sees a half-written run: the
- * final name appears by rename(2) only after everything inside it was written and closed. */
+ * final name appears by rename(2) only after everything inside it was written and closed.
+ *
+ * Never lose a user's data: an existing DIR is replaced only when tcpchaos provably wrote all
+ * of it. Every directory tcpchaos commits carries a manifest, written last:
+ *
+ *   DIR/.tcpchaos       {"program": "tcpchaos", "version": "0.1.0", "format": 1,
+ *                        "entries": {"losses.csv": {"type": "file", "size": 81234},
+ *                                    "analysis":   {"type": "dir"}, ...}}
+ *   DIR/analysis/.tcpchaos   (each subdirectory has its own)
+ *
+ * DIR is ours when its manifest parses, every entry in it is listed with the same type (and,
+ * for files, the same size: a file the user edited is theirs now), there is no symlink, and
+ * every subdirectory is ours in turn. A subdirectory the manifest does not list is accepted
+ * when it is itself ours (`analyze DIR` adds DIR/analysis/ to a finished run). */
 #define _XOPEN_SOURCE 700
 #include "cli/cli.h"
 
 #include <dirent.h>
 #include <errno.h>
 #include <ftw.h>
+#include <jansson.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
+
+#include "version.h"
+
+#define MANIFEST ".tcpchaos"
+#define HOWTO "choose a new name, or remove it by hand"
 
 static int rm_entry(const char *path, const struct stat *sb, int flag, struct FTW *ftw)
 {
@@ -24,55 +44,156 @@ static void rm_tree(const char *path)
     nftw(path, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
 }
 
-/* May DIR be replaced? Only if it is absent, empty, or an earlier output of ours. */
-static int replaceable(const char *dir)
+static int say(char *why, size_t n, const char *fmt, ...)
 {
-    struct stat st;
-    if (stat(dir, &st) != 0) return errno == ENOENT ? 0 : -1;
-    if (!S_ISDIR(st.st_mode)) {
-        errno = ENOTDIR;
-        return -1;
-    }
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(why, n, fmt, ap);
+    va_end(ap);
+    return -1;
+}
+
+/* 0 when directory DIR (already lstat'ed as a directory) is provably ours; else -1 and why. */
+static int tree_ours(const char *dir, char *why, size_t n, int depth)
+{
     char path[4200];
-    static const char *const marks[] = {"summary.json",
-                                        "analysis.json",
-                                        "butterfly.json",
-                                        "basin.json",
-                                        "lyapunov.json",
-                                        "orbit.json",
-                                        NULL};
-    for (const char *const *m = marks; *m; m++) {
-        snprintf(path, sizeof path, "%s/%s", dir, *m);
-        if (access(path, F_OK) == 0) return 0;
+    if (depth > 8) return say(why, n, "%s: nested too deeply to be a tcpchaos output", dir);
+    snprintf(path, sizeof path, "%s/" MANIFEST, dir);
+    struct stat st;
+    if (lstat(path, &st) != 0 || !S_ISREG(st.st_mode))
+        return say(why, n, "%s exists and is not a tcpchaos output directory (no %s manifest)", dir,
+                   MANIFEST);
+    json_t *m = json_load_file(path, 0, NULL);
+    json_t *ents = json_object_get(m, "entries");
+    const char *prog = json_string_value(json_object_get(m, "program"));
+    if (!prog || strcmp(prog, "tcpchaos") || !json_is_object(ents)) {
+        json_decref(m);
+        return say(why, n, "%s: %s is not a tcpchaos manifest", dir, path);
     }
     DIR *d = opendir(dir);
-    if (!d) return -1;
-    int n = 0;
+    int rc = d ? 0 : say(why, n, "%s: %s", dir, strerror(errno));
+    for (struct dirent *e; rc == 0 && (e = readdir(d));) {
+        if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..") || !strcmp(e->d_name, MANIFEST))
+            continue;
+        snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+        if (lstat(path, &st) != 0) {
+            rc = say(why, n, "%s: %s", path, strerror(errno));
+            break;
+        }
+        json_t *ent = json_object_get(ents, e->d_name);
+        const char *type = json_string_value(json_object_get(ent, "type"));
+        if (S_ISDIR(st.st_mode)) {
+            if (ent && (!type || strcmp(type, "dir")))
+                rc = say(why, n, "%s is a directory where tcpchaos wrote a file", path);
+            else
+                rc = tree_ours(path, why, n, depth + 1);
+        } else if (S_ISLNK(st.st_mode)) {
+            rc = say(why, n, "%s is a symbolic link, which tcpchaos never writes", path);
+        } else if (!ent) {
+            rc = say(why, n, "%s was not written by tcpchaos", path);
+        } else if (!S_ISREG(st.st_mode) || !type || strcmp(type, "file")) {
+            rc = say(why, n, "%s is not the file tcpchaos wrote", path);
+        } else if (json_integer_value(json_object_get(ent, "size")) != (json_int_t)st.st_size) {
+            rc = say(why, n, "%s was changed after tcpchaos wrote it", path);
+        }
+    }
+    if (d) closedir(d);
+    json_decref(m);
+    return rc;
+}
+
+/* May DIR be replaced? 0 if it is absent, an empty directory, or provably ours; else -1 with
+ * why and *refused = 1 (a refusal, not a failure). */
+static int replaceable(const char *dir, char *why, size_t n, int *refused)
+{
+    struct stat st;
+    *refused = 0;
+    if (lstat(dir, &st) != 0)
+        return errno == ENOENT ? 0 : say(why, n, "%s: %s", dir, strerror(errno));
+    *refused = 1;
+    if (S_ISLNK(st.st_mode))
+        return say(why, n, "%s is a symbolic link; not replacing it (" HOWTO ")", dir);
+    if (!S_ISDIR(st.st_mode))
+        return say(why, n, "%s exists and is not a directory; not replacing it (" HOWTO ")", dir);
+    DIR *d = opendir(dir);
+    if (!d) {
+        *refused = 0;
+        return say(why, n, "%s: %s", dir, strerror(errno));
+    }
+    int entries = 0;
     for (struct dirent *e; (e = readdir(d));)
-        n += strcmp(e->d_name, ".") && strcmp(e->d_name, "..");
+        entries += strcmp(e->d_name, ".") && strcmp(e->d_name, "..");
     closedir(d);
-    if (n) {
-        errno = EEXIST; /* someone else's directory: never delete it */
+    if (!entries) {
+        *refused = 0;
+        return 0;
+    }
+    char inner[1024];
+    if (tree_ours(dir, inner, sizeof inner, 0) == 0) {
+        *refused = 0;
+        return 0;
+    }
+    return say(why, n, "%s; not replacing it (" HOWTO ")", inner);
+}
+
+/* Write DIR's manifest (and, first, its subdirectories'): the proof that tcpchaos wrote it. */
+static int mark_tree(const char *dir, int depth)
+{
+    DIR *d = opendir(dir);
+    if (!d || depth > 8) {
+        if (d) closedir(d);
         return -1;
     }
-    return 0;
+    json_t *ents = json_object();
+    char path[4200];
+    int rc = ents ? 0 : -1;
+    for (struct dirent *e; rc == 0 && (e = readdir(d));) {
+        if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..") || !strcmp(e->d_name, MANIFEST))
+            continue;
+        snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+        struct stat st;
+        if (lstat(path, &st) != 0) {
+            rc = -1;
+        } else if (S_ISDIR(st.st_mode)) {
+            rc = mark_tree(path, depth + 1);
+            if (rc == 0)
+                rc = json_object_set_new(ents, e->d_name, json_pack("{s:s}", "type", "dir"));
+        } else if (S_ISREG(st.st_mode)) {
+            rc = json_object_set_new(
+                ents, e->d_name,
+                json_pack("{s:s,s:I}", "type", "file", "size", (json_int_t)st.st_size));
+        }
+    }
+    closedir(d);
+    json_t *m = rc == 0 ? json_pack("{s:s,s:s,s:i,s:O}", "program", "tcpchaos", "version",
+                                    TCPCHAOS_VERSION, "format", 1, "entries", ents)
+                        : NULL;
+    json_decref(ents);
+    snprintf(path, sizeof path, "%s/" MANIFEST, dir);
+    rc = m && json_dump_file(m, path, JSON_INDENT(1) | JSON_SORT_KEYS) == 0 ? 0 : -1;
+    json_decref(m);
+    return rc;
 }
 
 int outdir_begin(struct outdir *o, const char *final)
 {
     size_t n = strlen(final);
+    o->why[0] = '\0';
+    o->refused = 0;
     while (n > 1 && final[n - 1] == '/')
         n--;
-    if (n + 32 >= sizeof o->final) {
-        errno = ENAMETOOLONG;
-        return -1;
-    }
+    if (n + 32 >= sizeof o->final)
+        return say(o->why, sizeof o->why, "%.64s...: name too long", final);
     memcpy(o->final, final, n);
     o->final[n] = '\0';
-    if (replaceable(o->final) != 0) return -1;
+    if (replaceable(o->final, o->why, sizeof o->why, &o->refused) != 0) return -1;
     snprintf(o->tmp, sizeof o->tmp, "%s.tmp.%ld", o->final, (long)getpid());
-    rm_tree(o->tmp);
-    return mkdir(o->tmp, 0777);
+    if (mkdir(o->tmp, 0777) != 0) {
+        o->refused = errno == EEXIST;
+        return say(o->why, sizeof o->why, "cannot create %s: %s%s", o->tmp, strerror(errno),
+                   o->refused ? " (" HOWTO ")" : "");
+    }
+    return 0;
 }
 
 const char *outdir_path(const struct outdir *o, const char *name, char *buf, size_t len)
@@ -83,14 +204,28 @@ const char *outdir_path(const struct outdir *o, const char *name, char *buf, siz
 
 int outdir_commit(struct outdir *o)
 {
+    if (mark_tree(o->tmp, 0) != 0)
+        return say(o->why, sizeof o->why, "cannot write the manifest in %s", o->tmp);
+    /* Check again: the user may have put something into DIR while we ran. */
+    if (replaceable(o->final, o->why, sizeof o->why, &o->refused) != 0) return -1;
     struct stat st;
-    if (stat(o->final, &st) == 0) {
-        char old[4200];
+    if (lstat(o->final, &st) == 0) {
+        char old[4300];
         snprintf(old, sizeof old, "%s.old.%ld", o->final, (long)getpid());
-        if (rename(o->final, old) != 0) return -1;
+        if (lstat(old, &st) == 0 || rename(o->final, old) != 0)
+            return say(o->why, sizeof o->why, "cannot move %s aside to %s", o->final, old);
         rm_tree(old);
     }
-    return rename(o->tmp, o->final);
+    if (rename(o->tmp, o->final) != 0)
+        return say(o->why, sizeof o->why, "cannot rename %s to %s: %s", o->tmp, o->final,
+                   strerror(errno));
+    return 0;
+}
+
+int outdir_report(const struct outdir *o, const char *cmd)
+{
+    fprintf(stderr, "tcpchaos %s: %s\n", cmd, o->why[0] ? o->why : "output directory failed");
+    return o->refused ? EXIT_BADINPUT : EXIT_FAIL;
 }
 
 void outdir_abort(struct outdir *o)
@@ -98,12 +233,35 @@ void outdir_abort(struct outdir *o)
     rm_tree(o->tmp);
 }
 
-int af_open(struct afile *f, const char *path)
+/* A single file: replaceable when absent, empty, or starting with `mark` (NULL: never). */
+int af_open(struct afile *f, const char *path, const char *mark)
 {
+    f->fp = NULL;
+    f->why[0] = '\0';
+    f->refused = 0;
     snprintf(f->final, sizeof f->final, "%s", path);
     snprintf(f->tmp, sizeof f->tmp, "%s.tmp.%ld", path, (long)getpid());
-    f->fp = fopen(f->tmp, "w");
-    return f->fp ? 0 : -1;
+    struct stat st;
+    if (lstat(path, &st) == 0) {
+        f->refused = 1;
+        if (!S_ISREG(st.st_mode))
+            return say(f->why, sizeof f->why,
+                       "%s exists and is not a regular file; not replacing it (" HOWTO ")", path);
+        char head[256] = "";
+        size_t len = mark ? strlen(mark) : 0;
+        FILE *in = st.st_size ? fopen(path, "r") : NULL;
+        size_t got = in ? fread(head, 1, len < sizeof head ? len : sizeof head - 1, in) : 0;
+        if (in) fclose(in);
+        if (st.st_size && !(mark && got == len && !memcmp(head, mark, len)))
+            return say(f->why, sizeof f->why,
+                       "%s exists and tcpchaos cannot prove it wrote it; not replacing it (" HOWTO
+                       ")",
+                       path);
+        f->refused = 0;
+    }
+    f->fp = fopen(f->tmp, "wx");
+    if (!f->fp) return say(f->why, sizeof f->why, "cannot write %s: %s", f->tmp, strerror(errno));
+    return 0;
 }
 
 int af_close(struct afile *f, int ok)

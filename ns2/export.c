@@ -126,9 +126,9 @@ static void write_tcp(FILE *out, int k, const struct tcp_params *p)
 static void write_header(const struct scenario *sc, const struct ns2_export_opts *o, FILE *out)
 {
     fprintf(out,
-            "# ns-2.35 script written by `tcpchaos export-ns2` from %s (scenario %s,"
-            " fnv1a64:%016" PRIx64 ").\n# Run: ns THIS.tcl   -> trace %s; then"
-            " `tcpchaos import-ns2 %s -o DIR`.\n\n",
+            NS2_EXPORT_MARK " from %s (scenario %s,"
+                            " fnv1a64:%016" PRIx64 ").\n# Run: ns THIS.tcl   -> trace %s; then"
+                            " `tcpchaos import-ns2 %s -o DIR`.\n\n",
             sc->file, sc->name, sc->hash, o->trace_path, o->trace_path);
     fprintf(out, "# Every TCP agent's boot_time_ is its draw at `$ns run`; reset them in flow"
                  " order\n# (ns-2 walks [array names Node_], an order Tcl does not promise).\n"

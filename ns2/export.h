@@ -7,6 +7,9 @@
 
 #include "net/scenario.h"
 
+/* The first bytes of every script export-ns2 writes: what lets it replace its own earlier file. */
+#define NS2_EXPORT_MARK "# ns-2.35 script written by `tcpchaos export-ns2`"
+
 struct ns2_export_opts {
     const char *trace_path; /* file the script writes (a Tcl string; no quoting done) */
     int trace_cwnd;         /* also `trace cwnd_` and `ssthresh_` of every agent (big file) */

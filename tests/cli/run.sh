@@ -162,11 +162,12 @@ check "final name never seen without summary.json" [ $seen_partial -eq 0 ]
 check "run directory complete" [ -s "$T/w/final/losses.csv" ] && [ -s "$T/w/final/summary.json" ]
 check "only the final directory remains" [ "$(ls "$T/w")" = "final" ]
 [ $seen_tmp -eq 1 ] && ok "(the temporary directory was observed while running)"
-# re-running into an existing directory replaces it, leaving nothing behind
-touch "$T/a/marker"
+# re-running into an earlier output replaces it, leaving nothing behind (a foreign file in it
+# makes it the user's: tests/cli/outdir.sh)
+ino=$(stat -c %i "$T/a/losses.csv")
 "$BIN" run "$SC" -o "$T/a" --duration 200 --cwnd every -q; rc=$?
 check "re-run into an existing directory exits 0" [ $rc -eq 0 ]
-check "re-run replaced the directory" [ ! -e "$T/a/marker" ]
+check "re-run replaced the directory" [ "$(stat -c %i "$T/a/losses.csv")" != "$ino" ]
 check "re-run: same losses" cmp -s "$T/a/losses.csv" "$T/b/losses.csv"
 check "re-run: no temporaries left" no_temps
 # -o naming something that is not a run directory must not destroy it (a typo such as
