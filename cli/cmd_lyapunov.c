@@ -211,12 +211,16 @@ int cmd_lyapunov(int argc, char **argv)
     static struct scenario sc;
     int rc = cc_load(&cc, argv[optind], &sc);
     if (rc) return rc;
-    tc_time last = o.skip + (tc_time)(o.bases - 1) * o.spacing;
+    /* in double first: (bases - 1) * spacing may not fit int64 ns; when it is before the end
+     * it does */
+    double last_s = tc_to_s(o.skip) + (double)(o.bases - 1) * tc_to_s(o.spacing);
+    tc_time last =
+        last_s < tc_to_s(sc.duration) ? o.skip + (tc_time)(o.bases - 1) * o.spacing : sc.duration;
     if (last >= sc.duration) {
         fprintf(stderr,
                 "tcpchaos lyapunov: the last base point (%g s = --skip + (--bases - 1) * "
                 "--spacing) is not before the end of the run (%g s)\n",
-                tc_to_s(last), tc_to_s(sc.duration));
+                last_s, tc_to_s(sc.duration));
         return EXIT_BADINPUT;
     }
     char dbuf[512];
@@ -262,13 +266,14 @@ int cmd_lyapunov(int argc, char **argv)
     long *cnt = calloc(H + 1, sizeof *cnt);
     struct base_stat *bs = calloc((size_t)o.bases, sizeof *bs);
     struct outdir od;
-    int bad = !sum || !sum2 || !cnt || !bs || outdir_begin(&od, dir) != 0;
-    if (bad) {
-        fprintf(stderr, "tcpchaos lyapunov: cannot create %s\n", dir);
+    int bad = !sum || !sum2 || !cnt || !bs;
+    if (bad || outdir_begin(&od, dir) != 0) {
+        int rc = bad ? EXIT_FAIL : outdir_report(&od, "lyapunov");
+        if (bad) fprintf(stderr, "tcpchaos lyapunov: out of memory\n");
         free(sum), free(sum2), free(cnt), free(bs);
         wp_free(&pool);
         chaos_rec_free(&rr);
-        return EXIT_FAIL;
+        return rc;
     }
     double ls = 0, ls2 = 0;
     long nl = 0, nconv = 0, nsat = 0, ndone = 0;
@@ -410,9 +415,10 @@ int cmd_lyapunov(int argc, char **argv)
     free(sum), free(sum2), free(cnt), free(bs);
     chaos_rec_free(&rr);
     if (bad || outdir_commit(&od) != 0) {
-        fprintf(stderr, "tcpchaos lyapunov: writing %s failed\n", dir);
+        int rc = bad ? EXIT_FAIL : outdir_report(&od, "lyapunov");
+        if (bad) fprintf(stderr, "tcpchaos lyapunov: writing %s failed\n", dir);
         outdir_abort(&od);
-        return EXIT_FAIL;
+        return rc;
     }
     if (!rendered && cc.render) fprintf(stderr, "tcpchaos lyapunov: %s\n", notice);
     if (!cc.quiet) {
