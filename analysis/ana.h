@@ -20,7 +20,7 @@ struct ana_input {
     size_t n;     /* rows */
     double *time; /* n */
     uint8_t *sym; /* n, flow - 1 */
-    double *w;    /* n * nflows */
+    double *w;    /* n * nflows; NULL for a narrow losses.csv (the loser's window only) */
     int has_Q;    /* loss_surface.Q present */
     double Q;
     char engine[32], scenario[64];

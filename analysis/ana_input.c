@@ -67,6 +67,10 @@ static int parse_header(char *line, const char *path, int *nflows, char *err, si
                      i + 1, fixed_cols[i]);
             return -1;
         }
+    if (k == NFIXED + 1 && !strcmp(f[NFIXED], "cwnd")) { /* narrow layout (docs/formats.md) */
+        *nflows = 0;                                     /* the largest flow the rows name */
+        return 0;
+    }
     if (k > NFIXED + SYM_MAX_L) {
         snprintf(err, errlen, "%s:1: header: more than %d window columns", path, SYM_MAX_L);
         return -1;
@@ -98,9 +102,10 @@ static int num(const char *s, double *v)
 static int parse_row(char **f, int k, struct ana_input *in, size_t row, const char *path,
                      size_t line, char *err, size_t errlen)
 {
-    int N = in->nflows;
-    if (k != NFIXED + N) {
-        snprintf(err, errlen, "%s:%zu: expected %d fields, found %d", path, line, NFIXED + N, k);
+    int narrow = !in->w, N = narrow ? SYM_MAX_L : in->nflows;
+    if (k != NFIXED + (narrow ? 1 : N)) {
+        snprintf(err, errlen, "%s:%zu: expected %d fields, found %d", path, line,
+                 NFIXED + (narrow ? 1 : N), k);
         return -1;
     }
     double t, fl, seq;
@@ -125,7 +130,8 @@ static int parse_row(char **f, int k, struct ana_input *in, size_t row, const ch
     }
     in->time[row] = t;
     in->sym[row] = (uint8_t)(fl - 1);
-    for (int i = 0; i < N; i++) {
+    if (narrow && fl > in->nflows) in->nflows = (int)fl;
+    for (int i = 0; !narrow && i < N; i++) {
         double w;
         if (num(f[NFIXED + i], &w) != 0 || w < 0) {
             snprintf(err, errlen, "%s:%zu: field 'w%d': not a non-negative number ('%s')", path,
@@ -160,8 +166,8 @@ int ana_read_losses(const char *path, struct ana_input *in, char *err, size_t er
             if (parse_header(line, path, &in->nflows, err, errlen) != 0) goto out;
             in->time = malloc((lines + 1) * sizeof *in->time);
             in->sym = malloc(lines + 1);
-            in->w = malloc((lines + 1) * (size_t)in->nflows * sizeof *in->w);
-            if (!in->time || !in->sym || !in->w) {
+            in->w = in->nflows ? malloc((lines + 1) * (size_t)in->nflows * sizeof *in->w) : NULL;
+            if (!in->time || !in->sym || (in->nflows && !in->w)) {
                 snprintf(err, errlen, "%s: out of memory", path);
                 goto out;
             }

@@ -220,7 +220,10 @@ static int section(const char *dir, const struct ana_input *in, const struct ana
     if (!fp) return -1;
     int every = (int)(r->m / 50000) + 1; /* keep the SVG a sane size */
     int rc = 0;
-    if (in->nflows == 2)
+    if (!in->w)
+        fprintf(fp, "set label 1 \"losses.csv has the losers' windows only (--windows all)\" at "
+                    "graph 0.5,0.5 center\n" PLACEHOLDER "notitle\n");
+    else if (in->nflows == 2)
         rc = section2(fp, in, r, every);
     else if (in->nflows >= 3)
         rc = section3(fp, r, every);

@@ -197,6 +197,7 @@ static void fit_dims(const struct ana_opts *o, struct ana_result *r)
 static int section(const struct ana_opts *o, const struct ana_input *in, size_t first,
                    const char *dir, struct ana_result *r, char *err, size_t errlen)
 {
+    if (!in->w) return 0; /* a narrow losses.csv: no section (docs/formats.md) */
     const double *w = in->w + first * (size_t)in->nflows;
     psec_sum_stats(w, r->m, in->nflows, &r->sums);
     r->pdim = in->nflows - 1;

@@ -160,6 +160,8 @@ long sg_count(struct sc_ctx *c, const config_setting_t *g, const char *where)
     return n;
 }
 
+/* "#" is the member number k; "#%N" cycles through 1..N (((k - 1) mod N) + 1), for many flows
+ * sharing a few hosts. */
 static int put_string(const char *v, long num, config_setting_t *out)
 {
     size_t n = strlen(v), k = 0;
@@ -167,8 +169,20 @@ static int put_string(const char *v, long num, config_setting_t *out)
         k += *p == '#';
     char *buf = malloc(n + 24 * k + 1), *q = buf;
     if (!buf) return -1;
-    for (const char *p = v; *p; p++)
-        q += *p == '#' ? sprintf(q, "%ld", num) : (*q = *p, 1);
+    for (const char *p = v; *p; p++) {
+        if (*p != '#') {
+            *q++ = *p;
+            continue;
+        }
+        long m = num;
+        if (p[1] == '%' && p[2] >= '1' && p[2] <= '9') {
+            char *end;
+            long mod = strtol(p + 2, &end, 10);
+            m = (num - 1) % mod + 1;
+            p = end - 1;
+        }
+        q += sprintf(q, "%ld", m);
+    }
     *q = '\0';
     int rc = config_setting_set_string(out, buf) ? 0 : -1;
     free(buf);
