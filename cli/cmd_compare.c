@@ -32,10 +32,7 @@ static int winner(const struct rundir *r)
 
 static long drops(const struct rundir *r, int k)
 {
-    long n = 0;
-    for (long i = 0; i < r->nloss; i++)
-        n += r->loss[i].flow == k;
-    return n;
+    return k >= 1 && k <= r->nflows ? r->ndrop[k - 1] : 0;
 }
 
 static json_t *jnum(double v)

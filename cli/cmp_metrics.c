@@ -18,14 +18,9 @@ long cmp_first_diff(const struct rundir *a, const struct rundir *b)
 
 double cmp_mean_w_at_loss(const struct rundir *r, int k)
 {
-    double s = 0;
-    long n = 0;
-    for (long i = 0; i < r->nloss; i++)
-        if (r->loss[i].flow == k) {
-            s += r->wl[i]; /* the loser's window: in both layouts */
-            n++;
-        }
-    return n ? s / (double)n : NAN;
+    if (k < 1 || k > r->nflows) return NAN;
+    long n = r->ndrop[k - 1]; /* the loser's window: in both layouts (rundir.c) */
+    return n ? r->wsum[k - 1] / (double)n : NAN;
 }
 
 static int cmp_u64(const void *x, const void *y)
@@ -34,17 +29,17 @@ static int cmp_u64(const void *x, const void *y)
     return a < b ? -1 : a > b;
 }
 
-/* sorted codes of all overlapping words of length n (7 bits per symbol) */
-static uint64_t *words(const struct rundir *r, int n, long *count)
+/* sorted codes of all overlapping words of length n (`bits` per symbol) */
+static uint64_t *words(const struct rundir *r, int n, int bits, long *count)
 {
     *count = r->nloss - n + 1;
-    if (*count <= 0) return NULL;
+    if (*count <= 0 || n * bits > 64) return NULL; /* too long a word for so many flows */
     uint64_t *w = malloc(sizeof *w * (size_t)*count);
     if (!w) return NULL;
     for (long i = 0; i < *count; i++) {
         uint64_t c = 0;
         for (int j = 0; j < n; j++)
-            c = (c << 7) | (uint64_t)r->loss[i + j].flow;
+            c = (c << bits) | (uint64_t)r->loss[i + j].flow;
         w[i] = c;
     }
     qsort(w, (size_t)*count, sizeof *w, cmp_u64);
@@ -59,7 +54,10 @@ static double h_term(double p, double m)
 double cmp_word_jsd(const struct rundir *a, const struct rundir *b, int n)
 {
     long na, nb;
-    uint64_t *wa = words(a, n, &na), *wb = words(b, n, &nb);
+    int bits = 7, nf = a->nflows > b->nflows ? a->nflows : b->nflows; /* 7: up to 127 flows */
+    while (nf >> bits)
+        bits++;
+    uint64_t *wa = words(a, n, bits, &na), *wb = words(b, n, bits, &nb);
     double jsd = NAN;
     if (wa && wb) {
         jsd = 0;

@@ -199,6 +199,15 @@ int rundir_load(struct rundir *r, const char *dir, char *err, int errlen)
         rundir_free(r);
         return fail(err, errlen, "out of memory");
     }
+    r->ndrop = calloc((size_t)r->nflows + 1, sizeof *r->ndrop);
+    r->wsum = calloc((size_t)r->nflows + 1, sizeof *r->wsum);
+    if (!r->ndrop || !r->wsum) {
+        rundir_free(r);
+        return fail(err, errlen, "out of memory");
+    }
+    for (long i = 0; i < r->nloss; i++) /* one pass, not one per flow */
+        if (r->loss[i].flow <= r->nflows)
+            r->ndrop[r->loss[i].flow - 1]++, r->wsum[r->loss[i].flow - 1] += r->wl[i];
     load_analysis(r);
     return 0;
 }
@@ -209,6 +218,10 @@ void rundir_free(struct rundir *r)
         for (int k = 0; k < r->nflows; k++)
             free(r->flow[k].name);
     free(r->flow);
+    free(r->ndrop);
+    free(r->wsum);
+    r->ndrop = NULL;
+    r->wsum = NULL;
     free(r->loss);
     free(r->w);
     free(r->wl);

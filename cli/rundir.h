@@ -35,6 +35,8 @@ struct rundir {
     double *w;                /* wide: nloss x nflows windows at each loss, else NULL */
     double *wl;               /* the losing flow's window at each loss (both layouts) */
     struct rundir_flow *flow; /* nflows (summary.json's names and figures) */
+    long *ndrop;              /* nflows: losses of each flow in losses.csv */
+    double *wsum;             /* nflows: the sum of its window at its losses */
     struct rundir_val ana[RD_NANA], ana_err[RD_NANA];
 };
 

@@ -166,7 +166,15 @@ void summary_print(FILE *fp, const struct scenario *sc, const struct run_stats *
 {
     fprintf(fp, "%-8s %10s %8s %8s %8s %8s %10s %12s %7s\n", "flow", "sent", "rexmit", "drops",
             "timeouts", "fastrx", "mean_cwnd", "thru_kbps", "share");
+    /* a table of 3,000 rows helps nobody on a terminal: the first ones, the winner, and where
+     * the rest is */
+    enum { SHOW = 32 };
+    int w = winner(st);
     for (int f = 0; f < st->nflows; f++) {
+        if (st->nflows > SHOW + 8 && f >= SHOW && f != w) {
+            if (f == SHOW) fprintf(fp, "... (%d more flows in summary.json)\n", st->nflows - SHOW);
+            continue;
+        }
         const struct flow_stats *fs = &st->flows[f];
         fprintf(fp, "%-8s %10llu %8llu %8llu %8llu %8llu %10.2f %12.2f %6.1f%%\n",
                 sc->flows[f].name, (unsigned long long)fs->sent,
