@@ -1,5 +1,6 @@
 /* ana_json.c: analysis.json: every number with its error and the window it was fitted over.
  * Keys keep insertion order and reals a fixed precision, so equal inputs give equal bytes. */
+#include "core/jstr.h"
 #include "analysis/ana.h"
 #include "version.h"
 
@@ -188,8 +189,8 @@ int ana_write_json(const char *path, const struct ana_opts *o, const struct ana_
     json_t *j = json_object();
     json_object_set_new(j, "program", json_string("tcpchaos analyze"));
     json_object_set_new(j, "version", json_string(TCPCHAOS_VERSION));
-    json_object_set_new(j, "engine", json_string(in->engine));
-    json_object_set_new(j, "scenario", json_string(in->scenario));
+    json_object_set_new(j, "engine", tc_jstr(in->engine));
+    json_object_set_new(j, "scenario", tc_jstr(in->scenario));
     json_object_set_new(j, "events",
                         json_pack("{s:I,s:I,s:I,s:o}", "total", (json_int_t)r->events, "skipped",
                                   (json_int_t)r->skipped, "used", (json_int_t)r->m, "skip_s",

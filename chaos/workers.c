@@ -33,6 +33,7 @@ struct wrun {
     int nw, live, stopping, failed, interrupted;
     size_t next;
     ev_signal sigint, sigterm;
+    ev_timer poll;
     double t0, last;
 };
 
@@ -112,8 +113,19 @@ static void child_main(int cmd, int res, wp_task_fn fn, void *ctx)
     }
 }
 
+static void stop_all(struct wrun *r);
+
+static void check_cancel(struct wrun *r)
+{
+    if (!r->stopping && r->o->cancel && r->o->cancel(r->o->cb_ctx)) {
+        r->interrupted = 1;
+        stop_all(r);
+    }
+}
+
 static void progress(struct wrun *r, int final)
 {
+    if (!final && r->o->on_progress) r->o->on_progress(r->o->cb_ctx, r->p->ndone, r->p->ntasks);
     if (!r->o->progress) return;
     double now = wall();
     if (!final && now - r->last < 0.2) return;
@@ -202,6 +214,7 @@ static void take_frames(struct wrun *r, struct worker *w)
             assign(r, w);
         }
         progress(r, 0);
+        check_cancel(r);
     }
 }
 
@@ -263,6 +276,13 @@ static void on_signal(struct ev_loop *loop, ev_signal *sw, int revents)
         r->interrupted = 1;
         stop_all(r);
     }
+}
+
+static void on_poll(struct ev_loop *loop, ev_timer *t, int revents)
+{
+    (void)loop;
+    (void)revents;
+    check_cancel(t->data);
 }
 
 static int spawn(struct wrun *r, int i, wp_task_fn fn, void *ctx)
@@ -346,8 +366,16 @@ int wp_run(struct wp *p, size_t ntasks, wp_task_fn fn, void *ctx, const struct w
     ev_signal_init(&r.sigint, on_signal, SIGINT);
     ev_signal_init(&r.sigterm, on_signal, SIGTERM);
     r.sigint.data = r.sigterm.data = &r;
-    ev_signal_start(r.loop, &r.sigint);
-    ev_signal_start(r.loop, &r.sigterm);
+    struct sigaction oldint, oldterm;
+    if (o->signals) {
+        sigaction(SIGINT, NULL, &oldint);
+        sigaction(SIGTERM, NULL, &oldterm);
+        ev_signal_start(r.loop, &r.sigint);
+        ev_signal_start(r.loop, &r.sigterm);
+    }
+    ev_timer_init(&r.poll, on_poll, 0.05, 0.05);
+    r.poll.data = &r;
+    if (o->cancel) ev_timer_start(r.loop, &r.poll);
     for (int i = 0; i < r.nw; i++) {
         struct worker *w = &r.w[i];
         w->run = &r;
@@ -362,8 +390,13 @@ int wp_run(struct wp *p, size_t ntasks, wp_task_fn fn, void *ctx, const struct w
     }
     ev_run(r.loop, 0);
     progress(&r, 1);
-    ev_signal_stop(r.loop, &r.sigint);
-    ev_signal_stop(r.loop, &r.sigterm);
+    if (o->signals) {
+        ev_signal_stop(r.loop, &r.sigint);
+        ev_signal_stop(r.loop, &r.sigterm);
+        sigaction(SIGINT, &oldint, NULL); /* libev leaves SIG_DFL behind */
+        sigaction(SIGTERM, &oldterm, NULL);
+    }
+    if (ev_is_active(&r.poll)) ev_timer_stop(r.loop, &r.poll);
     for (int i = 0; i < r.nw; i++) {
         struct worker *w = &r.w[i];
         if (ev_is_active(&w->io)) ev_io_stop(r.loop, &w->io);

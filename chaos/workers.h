@@ -8,8 +8,10 @@
  *     res pipe  <--- {task, status, len, bytes} --   ... next task id, or EOF: _exit(0)
  *     ev_io on every res pipe, ev_child on every worker, ev_signal on SIGINT/SIGTERM
  *
- * Ctrl-C (SIGINT) or SIGTERM stops cleanly: no new tasks, workers are terminated, results that
- * had arrived are kept and wp_run returns WP_INTERRUPTED so the caller marks its summary. */
+ * Ctrl-C (SIGINT) or SIGTERM (with o->signals), or the cancel callback, stops cleanly: no new
+ * tasks, workers are terminated, results that had arrived are kept and wp_run returns
+ * WP_INTERRUPTED so the caller marks its summary. Uses libev's default loop (child watchers
+ * need it): one wp_run at a time per process. */
 #ifndef TC_WORKERS_H
 #define TC_WORKERS_H
 
@@ -36,6 +38,12 @@ struct wp_opts {
     int workers;       /* 0: one per online CPU */
     int progress;      /* progress bar on stderr */
     const char *label; /* shown in the progress bar */
+    int signals;       /* stop cleanly on SIGINT/SIGTERM (handlers restored afterwards) */
+    /* In the parent: each result that arrives; and polled (every result, and every 50 ms):
+     * nonzero stops the run as SIGINT does. Either may be NULL. */
+    void (*on_progress)(void *ctx, size_t done, size_t total);
+    int (*cancel)(void *ctx);
+    void *cb_ctx;
 };
 
 enum { WP_DONE = 0, WP_INTERRUPTED = 1, WP_FAILED = -1 };

@@ -6,9 +6,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "cli/cli.h"
-#include "core/trace.h"
 
 void cc_init(struct cc_common *o, const char *cmd)
 {
@@ -65,13 +65,20 @@ int cc_load(struct cc_common *o, const char *file, struct scenario *sc)
     return 0;
 }
 
-int cc_engine(const struct cc_common *o, const struct scenario *sc, struct chaos_engine *e)
+void cc_ctl(const struct cc_common *o, struct exp_ctl *ctl)
 {
-    char err[1200];
-    int rc = chaos_eng_open(e, sc, o->model, err, sizeof err);
-    if (rc == 0) return 0;
-    fprintf(stderr, "tcpchaos %s: %s: %s\n", o->cmd, sc->name, err);
-    return rc == -1 ? EXIT_BADINPUT : EXIT_FAIL;
+    memset(ctl, 0, sizeof *ctl);
+    ctl->model = o->model;
+    ctl->workers = o->workers;
+    ctl->bar = isatty(2) && !o->quiet;
+    ctl->signals = 1;
+}
+
+int cc_status(const struct cc_common *o, int rc, const char *err)
+{
+    if (rc == EXP_OK) return 0;
+    fprintf(stderr, "tcpchaos %s: %s\n", o->cmd, err);
+    return rc == EXP_BADINPUT ? EXIT_BADINPUT : EXIT_FAIL;
 }
 
 const char *cc_outdir(struct cc_common *o, const struct scenario *sc, char *buf, size_t len)
@@ -124,30 +131,21 @@ int cc_time(const struct cc_common *o, const char *opt, const char *s, tc_time *
     return 0;
 }
 
-int cc_write_losses(const char *path, const struct scenario *sc, const struct chaos_rec *r,
-                    size_t from, size_t to)
+int cc_out_begin(const struct cc_common *o, const char *dir, struct outdir *od)
 {
-    FILE *fp = fopen(path, "w");
-    if (!fp) return -1;
-    struct tracer tr = {.sc = sc, .losses = fp};
-    trace_headers(&tr);
-    for (size_t i = from; i < to && i < r->n; i++) {
-        int d = r->dir[i];
-        const struct sc_link *l = &sc->links[d / 2];
-        int a = d % 2 ? l->b : l->a, b = d % 2 ? l->a : l->b;
-        char link[2 * SC_NAME_MAX + 2];
-        snprintf(link, sizeof link, "%s-%s", sc->nodes[a].name, sc->nodes[b].name);
-        trace_loss(&tr, r->t[i], r->flow[i], r->seqno[i], sc->nodes[a].name, link,
-                   r->w + i * (size_t)r->nflows);
-    }
-    int bad = tr.failed || ferror(fp);
-    return fclose(fp) != 0 || bad ? -1 : 0;
+    if (outdir_begin(od, dir) == 0) return 0;
+    fprintf(stderr, "tcpchaos %s: cannot create %s\n", o->cmd, dir);
+    return EXIT_FAIL;
 }
 
-void cc_json_num(FILE *fp, double v)
+int cc_out_end(const struct cc_common *o, struct outdir *od, int bad, const char *dir,
+               const char *notice)
 {
-    if (isfinite(v))
-        fprintf(fp, "%.10g", v);
-    else
-        fputs("null", fp);
+    if (bad || outdir_commit(od) != 0) {
+        fprintf(stderr, "tcpchaos %s: writing %s failed\n", o->cmd, dir);
+        outdir_abort(od);
+        return EXIT_FAIL;
+    }
+    if (notice[0] && o->render) fprintf(stderr, "tcpchaos %s: %s\n", o->cmd, notice);
+    return 0;
 }

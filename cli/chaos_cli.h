@@ -8,6 +8,8 @@
 
 #include "chaos/chaos.h"
 #include "chaos/chaos_engine.h"
+#include "chaos/exp.h"
+#include "cli/cli.h"
 #include "net/scenario.h"
 
 #define CC_MAX_SETS 128
@@ -54,9 +56,11 @@ void cc_init(struct cc_common *o, const char *cmd);
 int cc_option(struct cc_common *o, int c, const char *arg);
 /* Load the scenario with the overrides; 0 or EXIT_BADINPUT (message printed). */
 int cc_load(struct cc_common *o, const char *file, struct scenario *sc);
-/* A fresh engine for sc (packet, or the model with --model): 0, or EXIT_BADINPUT /
- * EXIT_FAIL with the message printed. */
-int cc_engine(const struct cc_common *o, const struct scenario *sc, struct chaos_engine *e);
+/* How the experiments run for this command line (engine, workers, progress bar on a
+ * terminal, Ctrl-C handling). */
+void cc_ctl(const struct cc_common *o, struct exp_ctl *ctl);
+/* An experiment's xxx_run result: 0, or the exit status after printing err. */
+int cc_status(const struct cc_common *o, int rc, const char *err);
 /* The output directory: -o, or runs/NAME-CMD (runs/ created). NULL on failure (printed). */
 const char *cc_outdir(struct cc_common *o, const struct scenario *sc, char *buf, size_t len);
 /* A number option within [lo, hi]: 0, or -1 with "tcpchaos CMD: --OPT: ..." printed. */
@@ -64,10 +68,10 @@ int cc_double(const struct cc_common *o, const char *opt, const char *s, double 
               double *v);
 int cc_long(const struct cc_common *o, const char *opt, const char *s, long lo, long hi, long *v);
 int cc_time(const struct cc_common *o, const char *opt, const char *s, tc_time *v);
-/* Loss events [from, to) of r as losses.csv (header included). 0, or -1 on a write error. */
-int cc_write_losses(const char *path, const struct scenario *sc, const struct chaos_rec *r,
-                    size_t from, size_t to);
-/* JSON helpers: a finite double as %.10g, else null. */
-void cc_json_num(FILE *fp, double v);
+/* The output directory's temporary copy, begun (0) or not (EXIT_FAIL, printed). */
+int cc_out_begin(const struct cc_common *o, const char *dir, struct outdir *od);
+/* Commit it (bad == 0) or remove it; the figures notice on stderr. 0 or EXIT_FAIL (printed). */
+int cc_out_end(const struct cc_common *o, struct outdir *od, int bad, const char *dir,
+               const char *notice);
 
 #endif

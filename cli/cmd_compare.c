@@ -1,6 +1,7 @@
 /* cmd_compare.c: `tcpchaos compare DIR_A DIR_B [--json]`: two runs side by side (per-flow share,
  * drops, loss rate, timeouts, mean cwnd at loss, winner, first differing loss event, invariants,
  * loss-word divergences, Poincare-cloud distance). Same input -> byte-identical output. */
+#include "core/jstr.h"
 #include "cli/cli.h"
 #include "cli/cmp_metrics.h"
 #include "cli/rundir.h"
@@ -168,8 +169,8 @@ static int report(const struct rundir *a, const struct rundir *b, int as_json)
     }
     json_t *o = json_object(), *fl = json_array(), *w = json_object(), *an = json_object(),
            *jw = json_array();
-    json_object_set_new(o, "a", json_string(a->path));
-    json_object_set_new(o, "b", json_string(b->path));
+    json_object_set_new(o, "a", tc_jstr(a->path));
+    json_object_set_new(o, "b", tc_jstr(b->path));
     json_object_set_new(o, "losses_a", json_integer(a->nloss));
     json_object_set_new(o, "losses_b", json_integer(b->nloss));
     for (int k = 1; k <= nf; k++) {

@@ -1,4 +1,5 @@
 /* summary.c: summary.json (jansson) and the human-readable per-flow table. */
+#include "core/jstr.h"
 #include "core/summary.h"
 
 #include <jansson.h>
@@ -85,8 +86,8 @@ int summary_write(const char *path, const struct scenario *sc, const struct run_
     json_object_set_new(root, "version", json_string(TCPCHAOS_VERSION));
     json_object_set_new(root, "engine", json_string(st->engine));
     json_object_set_new(root, "scenario",
-                        json_pack("{s:s, s:s, s:s, s:I}", "file", sc->file, "name", sc->name,
-                                  "hash", hash, "seed", (json_int_t)sc->seed));
+                        json_pack("{s:o, s:o, s:s, s:I}", "file", tc_jstr(sc->file), "name",
+                                  tc_jstr(sc->name), "hash", hash, "seed", (json_int_t)sc->seed));
     json_object_set_new(root, "duration_s", json_real(tc_to_s(sc->duration)));
     struct sc_bottleneck b;
     char why[256];
@@ -99,9 +100,9 @@ int summary_write(const char *path, const struct scenario *sc, const struct run_
         snprintf(link, sizeof link, "%s-%s", sc->nodes[b.dir ? l->b : l->a].name,
                  sc->nodes[b.dir ? l->a : l->b].name);
         json_object_set_new(root, "loss_surface",
-                            json_pack("{s:s, s:f, s:i, s:i, s:f, s:o, s:f}", "link", link, "C0_bps",
-                                      b.C0_bps, "B", b.B, "P_bytes", b.P_bytes, "T0_s", b.T0_s,
-                                      "Ti_s", ti, "Q", b.Q));
+                            json_pack("{s:o, s:f, s:i, s:i, s:f, s:o, s:f}", "link", tc_jstr(link),
+                                      "C0_bps", b.C0_bps, "B", b.B, "P_bytes", b.P_bytes, "T0_s",
+                                      b.T0_s, "Ti_s", ti, "Q", b.Q));
     } else {
         json_object_set_new(root, "loss_surface", json_null());
     }
@@ -110,7 +111,7 @@ int summary_write(const char *path, const struct scenario *sc, const struct run_
         const struct flow_stats *fs = &st->flows[f];
         json_t *o = json_object();
         json_object_set_new(o, "flow", json_integer(f + 1));
-        json_object_set_new(o, "name", json_string(sc->flows[f].name));
+        json_object_set_new(o, "name", tc_jstr(sc->flows[f].name));
         json_object_set_new(o, "packets_sent", json_integer((json_int_t)fs->sent));
         json_object_set_new(o, "retransmits", json_integer((json_int_t)fs->retransmits));
         json_object_set_new(o, "acked", json_integer((json_int_t)fs->acked));
@@ -130,7 +131,7 @@ int summary_write(const char *path, const struct scenario *sc, const struct run_
     for (int q = 0; q < st->nqueues; q++) {
         const struct queue_stats *qs = &st->queues[q];
         json_array_append_new(
-            queues, json_pack("{s:s, s:i, s:I, s:I, s:I, s:i}", "link", qs->link, "limit",
+            queues, json_pack("{s:o, s:i, s:I, s:I, s:I, s:i}", "link", tc_jstr(qs->link), "limit",
                               qs->limit, "arrivals", (json_int_t)qs->arrivals, "drops",
                               (json_int_t)qs->drops, "data_drops", (json_int_t)qs->data_drops,
                               "max_occupancy", qs->max_occupancy));

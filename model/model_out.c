@@ -1,5 +1,6 @@
 /* model_out.c: model.json. Deterministic (no wall-clock fields), so it is byte-identical for
  * identical inputs like the rest of the run directory. */
+#include "core/jstr.h"
 #include "model/model_out.h"
 
 #include <jansson.h>
@@ -11,10 +12,10 @@ int model_out_json(const char *path, const struct scenario *sc, const struct mod
     char wn[256];
     json_t *flows = json_array();
     for (int i = 0; i < su->n; i++)
-        json_array_append_new(flows,
-                              json_pack("{s:s, s:f, s:f, s:f, s:i}", "name", sc->flows[i].name,
-                                        "D_s", su->D[i], "loop_s", tc_to_s(su->loop_ns[i]), "phase",
-                                        su->phase[i], "rank", su->rank[i] + 1));
+        json_array_append_new(flows, json_pack("{s:o, s:f, s:f, s:f, s:i}", "name",
+                                               tc_jstr(sc->flows[i].name), "D_s", su->D[i],
+                                               "loop_s", tc_to_s(su->loop_ns[i]), "phase",
+                                               su->phase[i], "rank", su->rank[i] + 1));
     json_t *par =
         json_pack("{s:s, s:i, s:b, s:b, s:s, s:b, s:b, s:b, s:b, s:f, s:b, s:i}", "winner",
                   model_winner_name(p, sc, wn, sizeof wn), "overflow", p->overflow, "queue",

@@ -1,5 +1,6 @@
 /* import.c: run-directory files from an ns-2 trace. Fields ns-2 does not give (events, wall
  * time, fast retransmits, mean cwnd, queue occupancy) are null in summary.json. */
+#include "core/jstr.h"
 #include "ns2/import.h"
 
 #include <jansson.h>
@@ -98,7 +99,7 @@ static json_t *flows_json(const struct ns2_trace *t, const struct scenario *sc, 
             snprintf(nm, sizeof nm, "flow%d", k + 1);
         json_t *o = json_object();
         json_object_set_new(o, "flow", json_integer(k + 1));
-        json_object_set_new(o, "name", json_string(nm));
+        json_object_set_new(o, "name", tc_jstr(nm));
         json_object_set_new(o, "packets_sent", int_or_null(f->have, f->ndatapack));
         json_object_set_new(o, "retransmits", int_or_null(f->have, f->nrexmitpack));
         json_object_set_new(o, "acked", int_or_null(f->have, f->ack + 1));
@@ -135,7 +136,7 @@ static json_t *queues_json(const struct ns2_trace *t, const struct scenario *sc)
         snprintf(name, sizeof name, "%s-%s", node_name(t, sc, seen[j][0], a, sizeof a),
                  node_name(t, sc, seen[j][1], b, sizeof b));
         json_t *o = json_object();
-        json_object_set_new(o, "link", json_string(name));
+        json_object_set_new(o, "link", tc_jstr(name));
         json_object_set_new(o, "limit", json_null());
         json_object_set_new(o, "drops", json_integer(cnt[j]));
         json_object_set_new(o, "data_drops", json_integer(dcnt[j]));
@@ -168,9 +169,9 @@ static json_t *summary_json(const struct ns2_trace *t, const struct ns2_import_s
     json_object_set_new(o, "program", json_string("tcpchaos"));
     json_object_set_new(o, "version", json_string(TCPCHAOS_VERSION));
     json_object_set_new(o, "engine", json_string("ns2"));
-    json_object_set_new(o, "ns2_trace", json_string(src->trace_path));
-    json_object_set_new(s, "file", sc ? json_string(sc->file) : json_null());
-    json_object_set_new(s, "name", json_string(t->scenario[0] ? t->scenario : sc ? sc->name : ""));
+    json_object_set_new(o, "ns2_trace", tc_jstr(src->trace_path));
+    json_object_set_new(s, "file", sc ? tc_jstr(sc->file) : json_null());
+    json_object_set_new(s, "name", tc_jstr(t->scenario[0] ? t->scenario : sc ? sc->name : ""));
     if (sc) {
         char h[40];
         snprintf(h, sizeof h, "fnv1a64:%016llx", (unsigned long long)sc->hash);

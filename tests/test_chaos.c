@@ -236,7 +236,7 @@ static void pool_workers(void **st)
     assert_int_equal(sim_init(&base, sc), 0);
     sim_run(&base, 100 * TC_S);
     struct wp p1, p2;
-    struct wp_opts o1 = {1, 0, "t"}, o2 = {2, 0, "t"};
+    struct wp_opts o1 = {.workers = 1, .label = "t"}, o2 = {.workers = 2, .label = "t"};
     assert_int_equal(wp_run(&p1, 13, sim_task, &base, &o1), WP_DONE);
     assert_int_equal(wp_run(&p2, 13, sim_task, &base, &o2), WP_DONE);
     assert_int_equal(p1.workers, 1);
@@ -268,7 +268,7 @@ static void pool_worker_dies(void **st)
 {
     (void)st;
     struct wp p;
-    struct wp_opts o = {2, 0, "t"};
+    struct wp_opts o = {.workers = 2, .label = "t"};
     assert_int_equal(wp_run(&p, 8, failing_task, NULL, &o), WP_FAILED);
     assert_non_null(strstr(p.err, "task 3"));
     wp_free(&p);

@@ -40,7 +40,7 @@ cp -r "$work/bf" "$work/bf1"
 check "butterfly byte-identical rerun" diff -r "$work/bf" "$work/bf2"
 "$TCPCHAOS" butterfly "$S3" --at 120 --delta 0 --until 200 -o "$work/bf0" --no-render >/dev/null 2>&1
 check "delta 0: no differing loss" has "$work/bf0/butterfly.json" '"first_differing_loss":null'
-check "delta 0: distance 0" has "$work/bf0/butterfly.json" '"max_distance":0,'
+check "delta 0: distance 0" has "$work/bf0/butterfly.json" '"max_distance":0.0,'
 check "delta 0: identical loss streams" cmp "$work/bf0/losses_ref.csv" "$work/bf0/losses_twin.csv"
 
 # basin: identical results for 1 and 2 workers
@@ -63,7 +63,7 @@ check "lyapunov K1 analysis" test -s "$work/ly/analysis/analysis.json"
 # orbit: single-loss, integer clock: transient 48, period 3125 loss events
 "$TCPCHAOS" orbit "$S1" --ics 2 -o "$work/orb" --no-render >/dev/null 2>&1
 check "orbit exits 0" test $? -eq 0
-check "orbit period 3125" has "$work/orb/orbit.json" '"period":{"losses":3125,"instants":3125,"seconds":12372.180000000}'
+check "orbit period 3125" has "$work/orb/orbit.json" '"period":{"losses":3125,"instants":3125,"seconds":12372.18}'
 check "orbit confirmed" has "$work/orb/orbit.json" '"found":true,"confirmed":true'
 check "orbit independent of ic" has "$work/orb/orbit.json" '"period_independent_of_ic":true'
 "$TCPCHAOS" orbit "$S1" --ics 1 --hash-bits 10 --keep-states -o "$work/orb10" --no-render >/dev/null 2>&1
