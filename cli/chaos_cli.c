@@ -128,23 +128,27 @@ int cc_time(const struct cc_common *o, const char *opt, const char *s, tc_time *
                 o->cmd, opt, s);
         return -1;
     }
+    if (*v > TC_TIME_INPUT_MAX) { /* core/time.h: sums of bounded times cannot overflow */
+        fprintf(stderr, "tcpchaos %s: --%s: must be at most %g s (the time limit), got '%s'\n",
+                o->cmd, opt, TC_TIME_INPUT_MAX_S, s);
+        return -1;
+    }
     return 0;
 }
 
 int cc_out_begin(const struct cc_common *o, const char *dir, struct outdir *od)
 {
-    if (outdir_begin(od, dir) == 0) return 0;
-    fprintf(stderr, "tcpchaos %s: cannot create %s\n", o->cmd, dir);
-    return EXIT_FAIL;
+    return outdir_begin(od, dir) == 0 ? 0 : outdir_report(od, o->cmd);
 }
 
 int cc_out_end(const struct cc_common *o, struct outdir *od, int bad, const char *dir,
                const char *notice)
 {
     if (bad || outdir_commit(od) != 0) {
-        fprintf(stderr, "tcpchaos %s: writing %s failed\n", o->cmd, dir);
+        int rc = bad ? EXIT_FAIL : outdir_report(od, o->cmd);
+        if (bad) fprintf(stderr, "tcpchaos %s: writing %s failed\n", o->cmd, dir);
         outdir_abort(od);
-        return EXIT_FAIL;
+        return rc;
     }
     if (notice[0] && o->render) fprintf(stderr, "tcpchaos %s: %s\n", o->cmd, notice);
     return 0;

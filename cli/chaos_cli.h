@@ -68,9 +68,11 @@ int cc_double(const struct cc_common *o, const char *opt, const char *s, double 
               double *v);
 int cc_long(const struct cc_common *o, const char *opt, const char *s, long lo, long hi, long *v);
 int cc_time(const struct cc_common *o, const char *opt, const char *s, tc_time *v);
-/* The output directory's temporary copy, begun (0) or not (EXIT_FAIL, printed). */
+/* The output directory's temporary copy, begun (0) or not (the exit status, printed: 2 when
+ * DIR is not ours to replace). */
 int cc_out_begin(const struct cc_common *o, const char *dir, struct outdir *od);
-/* Commit it (bad == 0) or remove it; the figures notice on stderr. 0 or EXIT_FAIL (printed). */
+/* Commit it (bad == 0) or remove it; the figures notice on stderr. 0 or the exit status
+ * (printed). */
 int cc_out_end(const struct cc_common *o, struct outdir *od, int bad, const char *dir,
                const char *notice);
 

@@ -2,7 +2,7 @@
 # chaos_golden.sh: the chaos commands' outputs are those of the code before the experiments
 # moved from cli/ to chaos/ (issue 13). tests/cli/chaos-golden/ holds, for each case of
 # `cases`, the SHA-256 of every file it writes except JSON (SHA256SUMS, stdout included), and
-# the JSON files themselves (json/), which were hand-written then and are written by jansson
+# the JSON files themselves (json/; not the manifests .tcpchaos, which came later), which were hand-written then and are written by jansson
 # now: they must hold the same values (jsoncmp.py: keys in order, reals to 10 digits).
 # All of it was produced by the old code (commit 277e7cf) with
 #   TCPCHAOS=/path/to/old/tcpchaos tests/cli/chaos_golden.sh --generate
@@ -26,7 +26,7 @@ while IFS='|' read -r name args; do
     sed -i "s|$work/out/||g" "$work/out/$name.stdout"
     echo "$rc" >"$work/out/$name.rc"
 done <"$G/cases"
-sums() { find . -type f ! -name '*.json' | LC_ALL=C sort | xargs sha256sum; }
+sums() { find . -type f ! -name '*.json' ! -name .tcpchaos | LC_ALL=C sort | xargs sha256sum; }
 if [ $gen = 1 ]; then
     sums >"$G/SHA256SUMS"
     rm -rf "$G/json"
