@@ -73,7 +73,10 @@ check "orbit collisions counted" has "$work/orb10/orbit.json" '"hash_collisions"
 # Ctrl-C: a long basin run interrupted keeps what finished and says it is incomplete
 "$TCPCHAOS" basin "$S3" --at 120 --radius 0.01 --grid 9 --workers 2 -o "$work/bi" --no-render >/dev/null 2>&1 &
 pid=$!
-sleep 1.5
+# wait for the pool (the base run to 120 s comes first; slow under sanitizers and load), then
+# give the workers time to finish some cells
+for _ in $(seq 300); do pgrep -P $pid >/dev/null && break; sleep 0.1; done
+sleep 2
 kill -INT $pid
 wait $pid
 st=$?
