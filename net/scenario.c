@@ -712,7 +712,7 @@ int sc_override_at(struct sc_ctx *c, config_setting_t *cur, const char *path, co
     while (seg && rc == 0) {
         char *next = strtok_r(NULL, ".", &save);
         config_setting_t *child = NULL;
-        if (config_setting_is_list(cur)) {
+        if (config_setting_is_list(cur) || config_setting_is_array(cur)) { /* arrays: ranges */
             char *end;
             long k = strtol(seg, &end, 10);
             child = (*seg && !*end) ? config_setting_get_elem(cur, (unsigned)k)

@@ -51,6 +51,11 @@ check "members are named f1..f4" grep -q '"name": "f4"' "$T/g/summary.json"
 check "--set flows.f2.start on a member" cmp -s "$T/g2/losses.csv" "$T/p2/losses.csv"
 check "... which changes the run" bash -c "! cmp -s '$T/g/losses.csv' '$T/g2/losses.csv'"
 
+# --set reaches a group's count and one end of a range
+"$BIN" export-ns2 "$T/group.cfg" --set flows.0.count=3 --set flows.0.start.1=4s -o "$T/g3.tcl" --trace "$T/g3.tr"
+check "--set flows.0.count=3: three flows" grep -q 'tcpchaos-meta scenario g duration 60 flows 3' "$T/g3.tcl"
+check "--set flows.0.start.1=4s: the last starts at 4 s" grep -q '^\$ns at 4 "\$ftp(3) start"' "$T/g3.tcl"
+
 # export-ns2 writes the groups as loops
 "$BIN" export-ns2 "$T/group.cfg" -o "$T/g.tcl" --trace "$T/g.tr"
 check "export-ns2: a link group is a foreach loop" grep -q '^foreach {a b ra da la rb db lb}' "$T/g.tcl"
