@@ -45,7 +45,7 @@ pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 # (core -> net -> tcp -> model/analysis -> cli). Sources are globbed so that adding a
 # file to a layer needs no edit here.
 file(GLOB LIB_SOURCES CONFIGURE_DEPENDS
-  core/*.c net/*.c tcp/*.c model/*.c analysis/*.c ns2/*.c chaos/*.c cli/*.c)
+  core/*.c net/*.c tcp/*.c engine/*.c model/*.c analysis/*.c ns2/*.c chaos/*.c cli/*.c)
 list(FILTER LIB_SOURCES EXCLUDE REGEX ".*/cli/main\\.c$")
 add_library(tcpchaos_lib STATIC ${LIB_SOURCES})
 target_include_directories(tcpchaos_lib PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})

@@ -8,7 +8,7 @@
 #include <string.h>
 #include <time.h>
 
-#include "core/sim.h"
+#include "engine/sim.h"
 #include "model/model.h"
 
 static double now(void)

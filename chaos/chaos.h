@@ -8,7 +8,7 @@
 #include <stdint.h>
 #include <stdio.h>
 
-#include "core/sim.h"
+#include "engine/sim.h"
 
 /* Every data-packet drop of one simulation: time, losing flow, seqno, all windows. */
 struct chaos_rec {

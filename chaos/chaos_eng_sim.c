@@ -62,7 +62,7 @@ static tc_time es_now(const struct chaos_engine *e)
 static void es_windows(const struct chaos_engine *e, double *w)
 {
     for (int f = 0; f < e->nflows; f++)
-        w[f] = S(e)->tcp[f].cwnd;
+        w[f] = sim_cwnd(S(e), f);
 }
 
 static int es_same(const struct chaos_engine *a, const struct chaos_engine *b)

@@ -63,7 +63,7 @@ static void on_drop(void *ctx, const struct sim *s, int d, const struct packet *
     if (p->type != PKT_DATA) return;
     double w[SC_MAX_FLOWS];
     for (int f = 0; f < r->nflows; f++)
-        w[f] = s->tcp[f].cwnd;
+        w[f] = sim_cwnd(s, f);
     chaos_rec_push(r, s->now, p->flow, d, p->seqno, w);
 }
 
@@ -109,14 +109,14 @@ int chaos_next_loss(struct sim *s, const struct chaos_rec *r, tc_time until)
 void chaos_perturb(struct sim *s, const double *dw)
 {
     for (int f = 0; f < s->nflows; f++)
-        if (dw[f] != 0) tcp_set_cwnd(s, &s->tcp[f], s->tcp[f].cwnd + dw[f]);
+        if (dw[f] != 0) sim_set_cwnd(s, f, sim_cwnd(s, f) + dw[f]);
 }
 
 double chaos_distance(const struct sim *a, const struct sim *b, double *d)
 {
     double sum = 0;
     for (int f = 0; f < a->nflows; f++) {
-        double x = b->tcp[f].cwnd - a->tcp[f].cwnd;
+        double x = sim_cwnd(b, f) - sim_cwnd(a, f);
         if (d) d[f] = x;
         sum += x * x;
     }
@@ -125,5 +125,7 @@ double chaos_distance(const struct sim *a, const struct sim *b, double *d)
 
 uint64_t chaos_halvings(const struct sim *s, int f)
 {
-    return s->tcp[f].nfastrx + s->tcp[f].nrexmit;
+    struct agent_stats st;
+    sim_flow_stats(s, f, &st);
+    return st.fast_retransmits + st.timeouts;
 }

@@ -8,7 +8,7 @@
 #include <sys/stat.h>
 
 #include "cli/cli.h"
-#include "core/trace.h"
+#include "engine/trace.h"
 
 void cc_init(struct cc_common *o, const char *cmd)
 {

@@ -11,8 +11,8 @@
 
 #include "cli/cli.h"
 #include "cli/scen_opts.h"
-#include "core/summary.h"
-#include "core/trace.h"
+#include "engine/summary.h"
+#include "engine/trace.h"
 #include "model/model.h"
 #include "model/model_out.h"
 

@@ -10,9 +10,9 @@
 
 #include "cli/cli.h"
 #include "cli/scen_opts.h"
-#include "core/sim.h"
-#include "core/summary.h"
-#include "core/trace.h"
+#include "engine/sim.h"
+#include "engine/summary.h"
+#include "engine/trace.h"
 
 static void run_usage(FILE *fp)
 {

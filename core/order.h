@@ -1,5 +1,5 @@
 /* order.h: the one rule for the order of events, used by the scheduler's heap (core/sched.c),
- * the event loop's line-free instants (core/sim.c) and the links (net/link.c).
+ * the event loop's line-free instants (engine/sim.c) and the links (net/link.c).
  *
  * ns-2.35's Scheduler runs events by their double-precision time and, at an equal double time,
  * in the order they were scheduled (FIFO by its event uid). tcpchaos keeps exact integer time,

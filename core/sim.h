@@ -1,6 +1,11 @@
-/* sim.h: a simulation. `struct sim` owns every piece of state (scheduler, packet pool, links,
- * agents), with no global mutable state anywhere, so a running simulation can be deep-copied
- * with sim_clone() and the copies continue identically unless changed.
+/* sim.h: the runtime every layer of a running simulation shares: the clock, the scheduler, the
+ * packet pool, the agents (behind core/agent.h's table) and the observers. `struct sim` owns
+ * every piece of state, with no global mutable state anywhere, so a running simulation can be
+ * deep-copied (engine/sim.h: sim_clone) and the copies continue identically unless changed.
+ *
+ * Layers: core/ (this) <- net/ (links, queues, routing: net/link.h) <- tcp/ (agents) <-
+ * engine/ (building a simulation from a scenario, the event loop, state, summary, traces).
+ * The network objects struct sim holds are opaque here; core/ includes nothing above it.
  *
  * Observers (the loss/cwnd writers, the ns-2 trace writer) are plain callbacks: data flows one
  * way, from the simulation out to the event streams. */
@@ -9,15 +14,17 @@
 
 #include <stdint.h>
 
+#include "core/agent.h"
 #include "core/pool.h"
 #include "core/sched.h"
-#include "net/link.h"
-#include "net/route.h"
-#include "net/scenario.h"
-#include "tcp/sink.h"
-#include "tcp/tcp.h"
 
-enum ev_kind { EV_DELIVER, EV_RTX, EV_START, EV_STOP, EV_SAMPLE, EV_END };
+/* Scheduler event kinds: EV_DELIVER (owner: a link direction), EV_TIMER (owner: an agent; its
+ * ops->timer gets the event id), EV_START/EV_STOP (owner: an agent), EV_SAMPLE, EV_END. */
+enum ev_kind { EV_DELIVER, EV_TIMER, EV_START, EV_STOP, EV_SAMPLE, EV_END };
+
+struct scenario; /* net/scenario.h */
+struct route;    /* net/route.h */
+struct linkdir;  /* net/link.h */
 
 struct sim;
 struct sim_hooks {
@@ -39,19 +46,20 @@ struct sim {
     double now_clk;    /* now as ns-2's double clock holds it */
     tc_time cur_stamp; /* key of the event being processed, for equal-time order */
     uint64_t cur_seq;
+    tc_time end; /* the scenario's duration */
     struct sched sched;
     struct pool pool;
-    struct route route;
+    struct route *route;
     int ndirs, nflows;
     struct linkdir *dirs; /* 2 * nlinks: direction 2l is link l's from->to */
-    struct tcp *tcp;      /* one sender per flow */
-    struct sink *sink;    /* one sink per flow */
+    struct agent *agents; /* 2 * nflows: agent_of(flow, role) */
+    uint64_t *flow_drops; /* data packets of each flow dropped by a queue */
     int ev_end, ev_sample;
     int *pend, npend; /* directions with a pending line-free instant (net/link.h) */
     tc_time sample_dt;
     int64_t uid; /* ns-2 packet uid counter */
     uint64_t events;
-    int stopped;
+    int stopped; /* 1: the end was reached; -1: out of memory */
     /* 1: every ns-2 clock value is the exact image of its integer time (no double-clock
      * rounding drift; equal times tie-break by stamp and seq only). For exact recurrence
      * (tcpchaos orbit --clock integer); 0, ns-2.35's clock, is the default. */
@@ -65,17 +73,13 @@ static inline double sim_ticks_clk(const struct sim *s, int64_t ticks)
     return (double)ticks / (double)s->sched.div / 1e9;
 }
 
-int sim_init(struct sim *s, const struct scenario *sc);
-void sim_free(struct sim *s);
-int sim_clone(struct sim *dst, const struct sim *src); /* hooks are copied as they are */
-/* Run until the end of the scenario or time `until` (whichever first); 1 when ended. */
-int sim_run(struct sim *s, tc_time until);
-/* Enable the sampling grid: hooks.sample fires every dt from 0. */
-void sim_sample_every(struct sim *s, tc_time dt);
-/* Inject a packet at node n (an agent's send): route and enqueue it. */
-void sim_send(struct sim *s, int node, int32_t pkt);
-/* A packet arrived at node n over direction d (-1: from a local agent). */
-void sim_node_recv(struct sim *s, int n, int32_t pkt);
-int32_t sim_new_packet(struct sim *s); /* fresh packet with a uid; -1 on OOM */
+int32_t sim_new_packet(struct sim *s); /* fresh packet with a uid; -1 (and stopped) on OOM */
+
+/* Hand packet pkt to agent i (it owns pkt from then on). */
+static inline void sim_agent_recv(struct sim *s, int i, int32_t pkt)
+{
+    const struct agent *a = &s->agents[i];
+    a->ops->recv(s, a->st, pkt);
+}
 
 #endif

@@ -16,7 +16,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
-struct sim;
+#include "core/time.h"
 
 struct state_buf {
     uint64_t *v; /* the serialisation, one field per word */
@@ -32,10 +32,29 @@ struct state_buf {
     int oom;
 };
 
+/* A walk in progress. The walker (the engine, engine/state.c: state_serialize) calls walk twice
+ * through state_run; the fields go out through the state_put_* and state_key_* calls, which
+ * agents and queues use for their own state (core/agent.h, net/queue.h). */
+struct state_walk {
+    struct state_buf *b;
+    int mode;
+    tc_time now;     /* ns: every event with time <= now has run */
+    int64_t div;     /* ticks per ns (struct sched) */
+    int64_t horizon; /* (now + 1) * div: the first tick still ahead */
+};
+
 void state_buf_init(struct state_buf *b);
 void state_buf_free(struct state_buf *b);
-/* Serialise s into b (replacing its contents). 0, or -1 on ENOMEM. */
-int state_serialize(const struct sim *s, struct state_buf *b);
+/* Serialise into b (replacing its contents) what walk(w, ctx) emits at time now. 0, or -1 on
+ * ENOMEM. */
+int state_run(struct state_buf *b, tc_time now, int64_t div,
+              void (*walk)(struct state_walk *w, const void *ctx), const void *ctx);
+void state_put_i(struct state_walk *w, int64_t v);
+void state_put_d(struct state_walk *w, double d);
+void state_put_rel(struct state_walk *w, tc_time t);    /* t - now */
+void state_key_seq(struct state_walk *w, uint64_t seq); /* a scheduler seq: its rank */
+/* An exact instant in ticks and its ns-2 clock: t - now (ticks) and the rank of (t, clk). */
+void state_key_tc(struct state_walk *w, int64_t t, double clk);
 uint64_t state_hash(const struct state_buf *b); /* FNV-1a 64 of the words */
 int state_equal(const struct state_buf *a, const struct state_buf *b);
 int state_copy(struct state_buf *dst, const struct state_buf *src); /* words only */

@@ -7,7 +7,7 @@
 
 #include <stdint.h>
 
-#include "core/summary.h"
+#include "engine/summary.h"
 #include "model/model_params.h"
 #include "model/model_setup.h"
 #include "net/scenario.h"

@@ -3,7 +3,7 @@
 #ifndef TC_MODEL_OUT_H
 #define TC_MODEL_OUT_H
 
-#include "core/trace.h"
+#include "engine/trace.h"
 #include "model/model.h"
 
 struct model_out {

@@ -1,4 +1,5 @@
-/* link.c: drop-tail queue + line, as one ring of accepted packets (diagram in link.h).
+/* link.c: a FIFO queue + line, as one ring of accepted packets (diagram in link.h); the queue's
+ * enqueue decision is its discipline's (net/queue.h).
  *
  * Matches ns-2.35's SimpleLink = Queue/DropTail -> LinkDelay: the queue drops an arrival when
  * (packets waiting + 1) >= limit_ (DropTail::enque; the packet on the wire is held by LinkDelay
@@ -12,10 +13,15 @@
 #include <string.h>
 
 #include "core/sim.h"
+#include "net/node.h"
 
-int link_init(struct linkdir *l, int from, int to, int64_t rate, tc_time delay, int limit)
+int link_init(struct linkdir *l, int from, int to, int64_t rate, tc_time delay, int limit,
+              const struct queue_ops *q)
 {
     memset(l, 0, sizeof *l);
+    if (!q->fifo) return -1; /* the ring holds FIFO disciplines only (net/queue.h) */
+    l->q = q;
+    if (q->size && !(l->qst = calloc(1, q->size))) return -1;
     l->from = from;
     l->to = to;
     l->rate_bps = rate;
@@ -29,6 +35,9 @@ int link_init(struct linkdir *l, int from, int to, int64_t rate, tc_time delay, 
 
 void link_free(struct linkdir *l)
 {
+    if (l->qst && l->q->free) l->q->free(l->qst);
+    free(l->qst);
+    l->qst = NULL;
     free(l->ring);
     l->ring = NULL;
 }
@@ -36,9 +45,19 @@ void link_free(struct linkdir *l)
 int link_clone(struct linkdir *d, const struct linkdir *s)
 {
     *d = *s;
+    d->qst = NULL;
     d->ring = malloc(sizeof *d->ring * (s->mask + 1));
     if (!d->ring) return -1;
     memcpy(d->ring, s->ring, sizeof *d->ring * (s->mask + 1));
+    if (s->qst) {
+        if (!(d->qst = malloc(s->q->size))) return -1;
+        memcpy(d->qst, s->qst, s->q->size);
+        if (s->q->clone && s->q->clone(d->qst, s->qst) != 0) {
+            free(d->qst);
+            d->qst = NULL;
+            return -1;
+        }
+    }
     return 0;
 }
 
@@ -129,11 +148,14 @@ int link_accept(struct sim *s, int d, int32_t pkt)
     while (l->wait != l->tail && dequeued(entry(l, l->wait), now))
         l->wait++;
     int waiting = (int)(l->tail - l->wait);
-    if (waiting + 1 >= l->limit) {
+    /* the enqueue decision (net/queue.h); DropTail's is called directly, the fast path */
+    int admit = l->q == &droptail_ops ? droptail_admits(waiting, l->limit)
+                                      : l->q->admit(s, l, l->qst, p, waiting);
+    if (!admit) {
         l->drops++;
         if (p->type == PKT_DATA) {
             l->data_drops++;
-            s->tcp[p->flow].drops++;
+            s->flow_drops[p->flow]++;
         }
         if (s->hooks.queue) s->hooks.queue(s->hooks.ctx, s, 'd', d, p);
         if (s->hooks.drop) s->hooks.drop(s->hooks.ctx, s, d, p);
@@ -164,7 +186,7 @@ int link_accept(struct sim *s, int d, int32_t pkt)
     if (p->size != l->tx_size) {
         l->tx_size = p->size;
         l->tx_clk = 8. * p->size / (double)l->rate_bps;
-        /* exact when div makes it whole (core/sim.c), else the nearest tick */
+        /* exact when div makes it whole (engine/sim.c), else the nearest tick */
         __int128 num = (__int128)p->size * 8 * 1000000000 * s->sched.div;
         l->tx_ticks = (int64_t)((num + l->rate_bps / 2) / l->rate_bps);
     }
@@ -181,7 +203,10 @@ int link_accept(struct sim *s, int d, int32_t pkt)
     l->tail++;
     if (was_empty) arm_delivery(s, l, &e);
     if (e.queued && !l->free_pending) pend_free(s, d, l->tail - 1);
-    if (!e.queued && s->hooks.queue) s->hooks.queue(s->hooks.ctx, s, '-', d, p);
+    if (!e.queued) {
+        if (l->q->dequeued) l->q->dequeued(s, l, l->qst, p);
+        if (s->hooks.queue) s->hooks.queue(s->hooks.ctx, s, '-', d, p);
+    }
     return 1;
 }
 
@@ -204,6 +229,7 @@ void link_free_line(struct sim *s, int d)
                 break;
             }
     }
+    if (l->q->dequeued) l->q->dequeued(s, l, l->qst, &s->pool.pk[e->pkt]);
     if (s->hooks.queue) s->hooks.queue(s->hooks.ctx, s, '-', d, &s->pool.pk[e->pkt]);
 }
 
@@ -217,5 +243,5 @@ void link_deliver(struct sim *s, int d)
         l->wait = l->head;
     if (l->head != l->tail && entry(l, l->head)->ready) arm_delivery(s, l, entry(l, l->head));
     if (s->hooks.queue) s->hooks.queue(s->hooks.ctx, s, 'r', d, &s->pool.pk[pkt]);
-    sim_node_recv(s, l->to, pkt);
+    node_recv(s, l->to, pkt);
 }

@@ -1,6 +1,7 @@
-/* link.h: one direction of a link: a drop-tail queue in front of a rate+delay line.
+/* link.h: one direction of a link: a queue (net/queue.h: DropTail, ...) in front of a
+ * rate+delay line.
  *
- * A drop-tail FIFO fixes every packet's departure the moment it is accepted, so a direction is
+ * A FIFO queue fixes every packet's departure the moment it is accepted, so a direction is
  * a single ring of accepted packets, each with its times computed at acceptance:
  *
  *   head                    wait                                tail
@@ -17,7 +18,7 @@
  * "line free" instant matters only while packets wait: it is the moment ns-2 dequeues the next
  * one and schedules its delivery, and that moment fixes the delivery's place among equal-time
  * events (its seq). A direction has at most one pending; the event loop runs it in its key
- * order among the heap's events (core/sim.c), without a heap entry. An idle line needs nothing,
+ * order among the heap's events (engine/sim.c), without a heap entry. An idle line needs nothing,
  * and the queue length an arrival sees is tail - wait. So equal-time events run in ns-2's
  * order (docs/ns2-compatibility.md). */
 #ifndef TC_LINK_H
@@ -27,6 +28,7 @@
 
 #include "core/order.h"
 #include "core/time.h"
+#include "net/queue.h"
 
 struct lentry {
     int32_t pkt;
@@ -41,9 +43,11 @@ struct linkdir {
     int from, to; /* node indices */
     int64_t rate_bps;
     tc_time delay;
-    int limit;        /* ns-2 Queue limit_ */
-    double tx_clk;    /* ns-2: txt = 8. * size / bandwidth_, cached for tx_size */
-    int64_t tx_ticks; /* the exact serialisation time of tx_size, in ticks */
+    int limit;                 /* ns-2 Queue limit_ */
+    const struct queue_ops *q; /* its discipline (net/queue.h) */
+    void *qst;                 /* and the discipline's state (NULL if it has none) */
+    double tx_clk;             /* ns-2: txt = 8. * size / bandwidth_, cached for tx_size */
+    int64_t tx_ticks;          /* the exact serialisation time of tx_size, in ticks */
     int tx_size;
     double delay_clk; /* ns-2's delay_ */
     struct lentry *ring;
@@ -60,7 +64,9 @@ struct linkdir {
 
 struct sim;
 
-int link_init(struct linkdir *l, int from, int to, int64_t rate, tc_time delay, int limit);
+/* -1 on OOM or a discipline the ring cannot hold (queue_ops.fifo 0). */
+int link_init(struct linkdir *l, int from, int to, int64_t rate, tc_time delay, int limit,
+              const struct queue_ops *q);
 void link_free(struct linkdir *l);
 int link_clone(struct linkdir *dst, const struct linkdir *src);
 /* Offer packet pkt to direction d at the current time: 1 accepted, 0 dropped (pkt freed). */

@@ -63,7 +63,7 @@ static json_t *int_or_null(int have, long v)
     return have ? json_integer(v) : json_null();
 }
 
-/* As `tcpchaos run` (core/summary.c): acked = ack_ + 1; throughput = data packets acked (less the
+/* As `tcpchaos run` (engine/summary.c): acked = ack_ + 1; throughput = data packets acked (less the
  * SYN) x payload over the time since the flow's start; share = throughput / total. ns-2's counts
  * are the sender's (the sink's in-order count may be up to a window ahead). */
 static json_t *flows_json(const struct ns2_trace *t, const struct scenario *sc, double dur)
@@ -185,7 +185,7 @@ static json_t *summary_json(const struct ns2_trace *t, const struct ns2_import_s
     json_object_set_new(o, "loss_surface", bneck_json(src->bneck, t->nflows));
     json_t *flows = flows_json(t, sc, dur);
     json_object_set_new(o, "flows", flows);
-    /* the same keys as tcpchaos run's summary.json (core/summary.c) */
+    /* the same keys as tcpchaos run's summary.json (engine/summary.c) */
     size_t i, best = 0;
     double bt = -1;
     json_t *f;

@@ -7,6 +7,9 @@
 #include <string.h>
 
 #include "core/sim.h"
+#include "core/state.h"
+#include "net/node.h"
+#include "net/scenario.h"
 
 int sink_init(struct sink *k, int flow, int node, int peer, int ack_size)
 {
@@ -88,5 +91,57 @@ void sink_recv(struct sim *s, struct sink *k, int32_t pkt)
     p->ts = s->now;
     (void)ts;
     p->uid = s->uid++;
-    sim_send(s, k->node, pkt);
+    node_recv(s, k->node, pkt);
 }
+
+/* ---- the agent table (core/agent.h) ---- */
+
+int sink_agent_init(struct sim *s, void *a, int f, const struct sc_flow *fl, double boot,
+                    const void *arg)
+{
+    (void)s, (void)boot, (void)arg;
+    return sink_init(a, f, fl->dst, fl->src, fl->sink_packetSize_);
+}
+
+static void a_recv(struct sim *s, void *a, int32_t pkt)
+{
+    sink_recv(s, a, pkt);
+}
+
+static int a_clone(void *dst, const void *src)
+{
+    return sink_clone(dst, src);
+}
+
+static void a_free(void *a)
+{
+    sink_free(a);
+}
+
+/* Its window of arrivals, relative to the sender's highest ACK. */
+static void a_walk(const struct sim *s, const void *a, struct state_walk *w)
+{
+    const struct sink *k = a;
+    const struct agent *snd = &s->agents[agent_of(k->flow, AGENT_SENDER)];
+    int32_t base = snd->ops->seq_base(snd->st);
+    state_put_i(w, k->next - base);
+    state_put_i(w, k->maxseen - base);
+    for (int32_t i = k->next; i <= k->maxseen; i++)
+        state_put_i(w, k->seen[(uint32_t)i & k->mask]);
+}
+
+static void a_stats(const struct sim *s, const void *a, struct agent_stats *st)
+{
+    (void)s;
+    st->in_order = ((const struct sink *)a)->next;
+}
+
+const struct agent_ops tcp_sink_agent = {
+    .name = "Agent/TCPSink",
+    .size = sizeof(struct sink),
+    .recv = a_recv,
+    .clone = a_clone,
+    .free = a_free,
+    .walk = a_walk,
+    .stats = a_stats,
+};

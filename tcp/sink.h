@@ -1,10 +1,11 @@
-/* sink.h: ns-2's Agent/TCPSink: one cumulative ACK per arriving data packet, immediately. */
+/* sink.h: ns-2's Agent/TCPSink: one cumulative ACK per arriving data packet, immediately. The
+ * receiver is an agent of its own (core/agent.h), apart from the sender. */
 #ifndef TC_SINK_H
 #define TC_SINK_H
 
 #include <stdint.h>
 
-struct sim;
+#include "core/sim.h"
 
 struct sink {
     int flow, node, peer; /* its node and the sender's node */
@@ -21,5 +22,16 @@ int sink_init(struct sink *k, int flow, int node, int peer, int ack_size);
 void sink_free(struct sink *k);
 int sink_clone(struct sink *dst, const struct sink *src);
 void sink_recv(struct sim *s, struct sink *k, int32_t pkt);
+
+/* The receiver as an agent (core/agent.h); sink_agent_init for flow f's receiver. */
+struct sc_flow;
+extern const struct agent_ops tcp_sink_agent;
+int sink_agent_init(struct sim *s, void *a, int f, const struct sc_flow *fl, double boot,
+                    const void *arg);
+/* The receiver of flow f (every receiver agent is a struct sink). */
+static inline struct sink *sink_of(const struct sim *s, int f)
+{
+    return (struct sink *)s->agents[agent_of(f, AGENT_RECEIVER)].st;
+}
 
 #endif

@@ -1,22 +1,31 @@
-/* tcp.h: ns-2.35's Agent/TCP/Reno sender (one-way TCP, packet-counted sequence numbers).
+/* tcp.h: ns-2.35's one-way TCP senders (packet-counted sequence numbers), in three pieces the
+ * way Linux separates struct tcp_congestion_ops from loss recovery and ns-3 has TcpCongestionOps
+ * and TcpRecoveryOps:
  *
- * The window rules (how cwnd_ and ssthresh_ move on a new ACK, a fast retransmit, a timeout)
- * are one small table of operations, `struct tcp_cc_ops`, in tcp/reno_cc.c. The loss-recovery
- * machinery (dupack counting, fast recovery with window inflation, the retransmission timer
- * and RTT estimator, send_much) is in tcp/reno.c and tcp/rtt.c and calls the table. Variable
- * names follow ns-2 (t_seqno_ -> t_seqno, ...) so the code can be read side by side with it. */
+ *   window rules    struct tcp_cc_ops: how cwnd_/ssthresh_ move on a new ACK, a fast
+ *                   retransmit, a timeout (Reno's: tcp/reno_cc.c)
+ *   loss recovery   the variant's ACK processing and timeout (ns-2's recv()/timeout()
+ *                   overrides): dupack counting, fast retransmit/recovery (Reno's: tcp/reno.c)
+ *   the base        ns-2's TcpAgent machinery every variant shares: sending (send_much/output),
+ *                   new-ACK bookkeeping, the retransmission timer and RTT estimator
+ * (tcp/tcp_base.c, tcp/rtt.c), and the agent table glue (core/agent.h)
+ *
+ * A new sender variant is one file (its recovery, a struct tcp_variant and its struct
+ * agent_ops) and one line in tcp/agents.c. Variable names follow ns-2 (t_seqno_ -> t_seqno,
+ * ...) so the code can be read side by side with it. */
 #ifndef TC_TCP_H
 #define TC_TCP_H
 
 #include <stdint.h>
 
+#include "core/sim.h"
 #include "core/time.h"
 #include "net/scenario.h"
 
-struct sim;
 struct tcp;
+struct state_walk;
 
-/* Congestion-window rules: what Reno does to cwnd_/ssthresh_, and nothing else. */
+/* Congestion-window rules: what a variant does to cwnd_/ssthresh_, and nothing else. */
 struct tcp_cc_ops {
     const char *name;
     void (*init)(struct sim *s, struct tcp *t);            /* initial cwnd_ and ssthresh_ */
@@ -27,6 +36,14 @@ struct tcp_cc_ops {
     void (*on_idle_timeout)(struct sim *s, struct tcp *t); /* RTO with nothing outstanding */
 };
 extern const struct tcp_cc_ops reno_cc;
+
+/* A sender variant: its window rules and its loss recovery. */
+struct tcp_variant {
+    const char *name; /* ns-2 class, e.g. "Agent/TCP/Reno" */
+    const struct tcp_cc_ops *cc;
+    void (*ack)(struct sim *s, struct tcp *t, const struct packet *ack); /* ns-2 recv() */
+    void (*timeout)(struct sim *s, struct tcp *t);                       /* ns-2 timeout() */
+};
 
 enum {
     CWND_ACTION_NONE = 0,
@@ -41,7 +58,8 @@ enum {
 struct tcp {
     int flow, node, peer;
     struct tcp_params p;
-    const struct tcp_cc_ops *cc;
+    const struct tcp_variant *v;
+    const struct tcp_cc_ops *cc; /* v->cc */
     /* sequence state */
     int32_t t_seqno, curseq, highest_ack, last_ack, maxseq, recover;
     int dupacks, dupwnd;
@@ -58,7 +76,7 @@ struct tcp {
     int t_rtt, t_srtt, t_rttvar, t_backoff;
     double t_rtxcur;
     double boot_time;
-    int ev_rtx, ev_start, ev_stop;
+    int ev_rtx; /* its retransmission timer's event (EV_TIMER) */
     /* The retransmission timer is re-armed on nearly every ACK. Its heap entry is moved only
      * when the expiry gets earlier; otherwise the true key is kept here and the entry, when it
      * fires early, re-arms itself with it: same event order, one heap move per RTO instead of
@@ -72,21 +90,56 @@ struct tcp {
     uint64_t rtx_seq;
     int started;
     /* statistics */
-    uint64_t ndatapack, nrexmitpack, nackpack, nrexmit, nfastrx, drops;
+    uint64_t ndatapack, nrexmitpack, nackpack, nrexmit, nfastrx;
     double cwnd_area; /* integral of cwnd_ dt (packet-ns), for the time-average */
     tc_time cwnd_since, active_since;
 };
 
+/* tcp_base.c: the base machinery (ns-2 TcpAgent) for the variants */
 void tcp_init(struct tcp *t, int flow, int node, int peer, const struct tcp_params *p,
-              double boot_time);
+              double boot_time, const struct tcp_variant *v);
+/* A sender agent: init for flow f (agent agent_of(f, AGENT_SENDER)) of variant v. */
+int tcp_agent_init(struct sim *s, void *t, int f, const struct sc_flow *fl, double boot,
+                   const void *variant);
 void tcp_start(struct sim *s, struct tcp *t);              /* FTP start: infinite backlog */
 void tcp_stop(struct sim *s, struct tcp *t);               /* FTP stop: no new data */
 void tcp_recv(struct sim *s, struct tcp *t, int32_t pkt);  /* an ACK arrived */
 void tcp_rtx_fired(struct sim *s, struct tcp *t);          /* the timer's heap entry fired */
-void tcp_timeout(struct sim *s, struct tcp *t);            /* the retransmission timeout proper */
+void tcp_timeout(struct sim *s, struct tcp *t);            /* the variant's timeout */
 void tcp_set_cwnd(struct sim *s, struct tcp *t, double v); /* every cwnd_ assignment */
-int tcp_window(const struct tcp *t); /* Reno window(): int(cwnd_) + dupwnd_, <= wnd_ */
+int tcp_window(const struct tcp *t); /* window(): int(cwnd_) + dupwnd_, <= wnd_ */
 double tcp_windowd(const struct tcp *t);
+/* pieces of TcpAgent a variant's recovery calls */
+void tcp_output(struct sim *s, struct tcp *t, int32_t seqno);
+void tcp_send_much(struct sim *s, struct tcp *t, int maxburst);
+void tcp_send_one(struct sim *s, struct tcp *t); /* limited transmit */
+void tcp_newack(struct sim *s, struct tcp *t, const struct packet *ack);
+void tcp_reset_rtx_timer(struct sim *s, struct tcp *t, int mild, int backoff);
+void tcp_base_timeout(struct sim *s, struct tcp *t); /* TcpAgent::timeout */
+
+/* The agent table entries every sender shares (tcp_base.c); a variant's struct agent_ops
+ * names them beside its own recv. */
+void tcp_agent_timer(struct sim *s, void *a, int ev);
+void tcp_agent_start(struct sim *s, void *a);
+void tcp_agent_stop(struct sim *s, void *a);
+int tcp_agent_clone(void *dst, const void *src);
+void tcp_agent_free(void *a);
+void tcp_agent_walk(const struct sim *s, const void *a, struct state_walk *w);
+int32_t tcp_agent_seq_base(const void *a);
+double tcp_agent_cwnd(const void *a);
+int tcp_agent_ssthresh(const void *a);
+void tcp_agent_set_cwnd(struct sim *s, void *a, double w);
+void tcp_agent_stats(const struct sim *s, const void *a, struct agent_stats *st);
+
+/* The sender of flow f (every sender agent is a struct tcp). */
+static inline struct tcp *tcp_of(const struct sim *s, int f)
+{
+    return (struct tcp *)s->agents[agent_of(f, AGENT_SENDER)].st;
+}
+
+/* reno.c */
+extern const struct tcp_variant tcp_reno;
+extern const struct agent_ops tcp_reno_agent;
 
 /* rtt.c: the RFC 2988 estimator in ns-2's fixed-point ticks */
 void rtt_init(struct tcp *t);

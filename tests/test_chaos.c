@@ -18,7 +18,8 @@
 #include "chaos/chaos_orbit.h"
 #include "chaos/workers.h"
 #include "core/state.h"
-#include "core/trace.h"
+#include "engine/trace.h"
+#include "tcp/tcp.h"
 
 static struct scenario *load(const char *file, const char *dur)
 {
@@ -84,7 +85,7 @@ static void zero_perturbation(void **st)
     double zero[SC_MAX_FLOWS] = {0};
     chaos_perturb(&b, zero);
     for (int f = 0; f < b.nflows; f++) /* also through tcp_set_cwnd itself */
-        tcp_set_cwnd(&b, &b.tcp[f], b.tcp[f].cwnd + 0.0);
+        sim_set_cwnd(&b, f, sim_cwnd(&b, f) + 0.0);
     size_t la, lb;
     char *ca = continuation(&a, &la), *cb = continuation(&b, &lb);
     assert_int_equal(la, lb);
@@ -113,15 +114,16 @@ static void lossless_constant(void **st)
     chaos_rec_attach(&rb, &b);
     const double delta = 0.01;
     double dw[1] = {delta};
-    assert_true(a.tcp[0].cwnd < a.tcp[0].ssthresh); /* still in slow start */
+    assert_true(tcp_of(&a, 0)->cwnd < tcp_of(&a, 0)->ssthresh); /* still in slow start */
     chaos_perturb(&b, dw);
     double prev = delta;
     int slow_start_samples = 0;
     for (tc_time t = TC_S / 2; t <= 60 * TC_S; t += TC_MS * 10) {
         sim_run(&a, t);
         sim_run(&b, t);
-        double d = b.tcp[0].cwnd - a.tcp[0].cwnd;
-        if (a.tcp[0].cwnd + 1 < a.tcp[0].ssthresh && b.tcp[0].cwnd + 1 < b.tcp[0].ssthresh) {
+        double d = tcp_of(&b, 0)->cwnd - tcp_of(&a, 0)->cwnd;
+        if (tcp_of(&a, 0)->cwnd + 1 < tcp_of(&a, 0)->ssthresh &&
+            tcp_of(&b, 0)->cwnd + 1 < tcp_of(&b, 0)->ssthresh) {
             assert_true(fabs(d - delta) < 1e-9); /* up to rounding of w + 1 */
             slow_start_samples++;
         }
@@ -222,7 +224,7 @@ static int sim_task(void *ctx, size_t i, struct wp_out *out)
     sim_run(&s, s.now + 20 * TC_S);
     double w[SC_MAX_FLOWS];
     for (int f = 0; f < s.nflows; f++)
-        w[f] = s.tcp[f].cwnd;
+        w[f] = tcp_of(&s, f)->cwnd;
     int rc = wp_out_put(out, w, sizeof w[0] * (size_t)s.nflows);
     sim_free(&s);
     return rc;

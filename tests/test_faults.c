@@ -20,7 +20,7 @@
 
 #include <cmocka.h>
 
-#include "core/sim.h"
+#include "engine/sim.h"
 #include "core/state.h"
 
 void *__real_malloc(size_t n);

@@ -14,7 +14,9 @@
 
 #include <cmocka.h>
 
-#include "core/sim.h"
+#include "engine/sim.h"
+#include "tcp/sink.h"
+#include "tcp/tcp.h"
 
 static struct scenario sc;
 
@@ -133,8 +135,8 @@ static void finish(void)
 {
     sim_run(&S, S.now + 100 * TC_S);
     assert_int_equal(S.pool.used, 0); /* every packet became an ACK, dropped and freed */
-    assert_int_equal(S.tcp[0].nackpack, 0);
-    assert_int_equal(S.tcp[0].ndatapack, 0);
+    assert_int_equal(tcp_of(&S, 0)->nackpack, 0);
+    assert_int_equal(tcp_of(&S, 0)->ndatapack, 0);
     sim_free(&S);
 }
 
@@ -216,7 +218,7 @@ static void test_droptail_burst(void **state)
     assert_int_equal(l->arrivals, 12);
     assert_int_equal(l->drops, 7);
     assert_int_equal(l->data_drops, 7);
-    assert_int_equal(S.tcp[0].drops, 7);
+    assert_int_equal(S.flow_drops[0], 7);
     assert_int_equal(link_waiting(l), 4);
     assert_int_equal(l->max_waiting, 4);
     struct rec r[64];
@@ -370,8 +372,8 @@ static void test_directions(void **state)
     assert_int_equal(S.dirs[1].to, 0);
     assert_int_equal(S.dirs[1].limit, 1);
     assert_int_equal(S.dirs[1].delay, 7 * TC_MS);
-    assert_int_equal(route_next(&S.route, 0, 1), 0);
-    assert_int_equal(route_next(&S.route, 1, 0), 1);
+    assert_int_equal(route_next(S.route, 0, 1), 0);
+    assert_int_equal(route_next(S.route, 1, 0), 1);
     finish();
 }
 
@@ -424,7 +426,7 @@ static void test_sink_acks(void **state)
     assert_int_equal(nacks, n);
     for (int i = 0; i < n; i++)
         if (acks[i] != want[i]) fail_msg("ACK %d: %d, want %d", i, acks[i], want[i]);
-    const struct sink *k = &S.sink[0];
+    const struct sink *k = sink_of(&S, 0);
     assert_int_equal(k->received, (uint64_t)n);
     assert_int_equal(k->dups, 1);
     assert_int_equal(k->next, 10);
@@ -432,15 +434,15 @@ static void test_sink_acks(void **state)
     for (int32_t q = 699; q >= 10; q--)
         assert_int_equal(offer(q, 552), 1);
     sim_run(&S, S.now + TC_S);
-    assert_int_equal(S.sink[0].next, 701);
+    assert_int_equal(sink_of(&S, 0)->next, 701);
     assert_int_equal(acks[nacks - 1], 700);
     assert_int_equal(acks[nacks - 2], 9);
-    assert_int_equal(S.sink[0].dups, 1);
+    assert_int_equal(sink_of(&S, 0)->dups, 1);
     /* an old duplicate after all that */
     assert_int_equal(offer(3, 552), 1);
     sim_run(&S, S.now + TC_S);
     assert_int_equal(acks[nacks - 1], 700);
-    assert_int_equal(S.sink[0].dups, 2);
+    assert_int_equal(sink_of(&S, 0)->dups, 2);
     finish();
 }
 

@@ -1,4 +1,4 @@
-/* test_sim.c: whole simulations (core/sim.c) on the paper's 3-flow network, 200 s.
+/* test_sim.c: whole simulations (engine/sim.c) on the paper's 3-flow network, 200 s.
  *
  *  - conservation: for every flow, data packets sent = received by the sink + dropped + in
  *    flight (walking every direction's ring from head to tail), and the same for ACKs; every
@@ -19,8 +19,10 @@
 
 #include <cmocka.h>
 
-#include "core/sim.h"
-#include "core/summary.h"
+#include "engine/sim.h"
+#include "tcp/sink.h"
+#include "tcp/tcp.h"
+#include "engine/summary.h"
 
 static struct scenario sc;
 
@@ -116,10 +118,10 @@ static void check_conservation(const struct sim *s, const struct drops *r)
         link_drops += s->dirs[d].drops;
     }
     for (int f = 0; f < s->nflows; f++) {
-        const struct tcp *t = &s->tcp[f];
-        const struct sink *k = &s->sink[f];
-        flow_drops += t->drops;
-        assert_int_equal(t->drops, r->by_flow[f][PKT_DATA]);
+        const struct tcp *t = tcp_of(s, f);
+        const struct sink *k = sink_of(s, f);
+        flow_drops += s->flow_drops[f];
+        assert_int_equal(s->flow_drops[f], r->by_flow[f][PKT_DATA]);
         uint64_t rhs = k->received + r->by_flow[f][PKT_DATA] + fly[f][PKT_DATA];
         if (t->ndatapack != rhs)
             fail_msg("t=%.3f flow %d: data sent %llu != received %llu + dropped %llu + in flight "
@@ -174,11 +176,11 @@ struct area {
 static void on_cwnd_area(void *ctx, const struct sim *s, int f)
 {
     struct area *a = ctx;
-    if (s->tcp[f].started) {
+    if (tcp_of(s, f)->started) {
         a->area[f] += a->last[f] * tc_to_s(s->now - a->since[f]);
     }
     a->since[f] = s->now;
-    a->last[f] = s->tcp[f].cwnd;
+    a->last[f] = tcp_of(s, f)->cwnd;
 }
 
 static void test_summary_stats(void **state)
@@ -190,7 +192,7 @@ static void test_summary_stats(void **state)
     memset(&a, 0, sizeof a);
     assert_int_equal(sim_init(&s, &sc), 0);
     for (int f = 0; f < s.nflows; f++) {
-        a.last[f] = s.tcp[f].cwnd;
+        a.last[f] = tcp_of(&s, f)->cwnd;
         a.since[f] = sc.flows[f].start;
     }
     s.hooks.ctx = &a;
@@ -204,10 +206,10 @@ static void test_summary_stats(void **state)
     uint64_t fdrops = 0, qdata = 0, qdrops = 0;
     for (int f = 0; f < s.nflows; f++) {
         const struct flow_stats *fs = &st.flows[f];
-        const struct tcp *t = &s.tcp[f];
+        const struct tcp *t = tcp_of(&s, f);
         assert_int_equal(fs->sent, t->ndatapack);
         assert_int_equal(fs->retransmits, t->nrexmitpack);
-        assert_int_equal(fs->drops, t->drops);
+        assert_int_equal(fs->drops, s.flow_drops[f]);
         assert_int_equal(fs->timeouts, t->nrexmit);
         assert_int_equal(fs->fast_retransmits, t->nfastrx);
         assert_true(fs->acked <= fs->sent - fs->retransmits);
@@ -220,7 +222,7 @@ static void test_summary_stats(void **state)
             fail_msg("flow %d: mean_cwnd %.17g, the trace integrates to %.17g", f + 1,
                      fs->mean_cwnd, mean);
         /* throughput: in-order payload at the sink over the active time */
-        double thr = 8.0 * 512 * (double)(s.sink[f].next - 1) / active;
+        double thr = 8.0 * 512 * (double)(sink_of(&s, f)->next - 1) / active;
         if (fabs(fs->throughput_bps / thr - 1) > 1e-9)
             fail_msg("flow %d: throughput %.17g, want %.17g", f + 1, fs->throughput_bps, thr);
         tot += fs->throughput_bps;
@@ -285,6 +287,64 @@ static void test_two_runs_identical(void **state)
     drops_reset(&a);
     drops_reset(&b);
     drops_reset(&c);
+}
+
+/* ---- the queue table (net/queue.h): the general path is the fast path ----
+ * A discipline that decides exactly as DropTail, but is not &droptail_ops, goes through the
+ * table's admit and dequeued calls instead of the link's inlined DropTail decision: the loss
+ * streams must be identical, and dequeued must hear every packet that began serialisation. */
+static uint64_t nadmit, ndequeued;
+static int test_admit(struct sim *s, struct linkdir *l, void *q, const struct packet *p,
+                      int waiting)
+{
+    (void)s, (void)q, (void)p;
+    nadmit++;
+    return droptail_admits(waiting, l->limit);
+}
+static void test_dequeued(struct sim *s, struct linkdir *l, void *q, const struct packet *p)
+{
+    (void)s, (void)l, (void)q, (void)p;
+    ndequeued++;
+}
+static const struct queue_ops test_queue = {
+    .name = "Queue/Test", .fifo = 1, .admit = test_admit, .dequeued = test_dequeued};
+
+static void test_queue_table(void **state)
+{
+    (void)state;
+    load("scenarios/paper-3tcp.cfg");
+    sc.duration = 200 * TC_S;
+    static struct drops a, b;
+    uint64_t ea;
+    run_recording(&a, 0, &ea);
+    static struct sim s;
+    drops_reset(&b);
+    assert_int_equal(sim_init(&s, &sc), 0);
+    for (int d = 0; d < s.ndirs; d++)
+        s.dirs[d].q = &test_queue;
+    s.hooks.ctx = &b;
+    s.hooks.drop = on_drop;
+    nadmit = ndequeued = 0;
+    assert_int_equal(sim_run(&s, TC_NEVER), 1);
+    same_drops(&a, &b, "DropTail inlined vs through the queue table");
+    assert_int_equal(s.events, ea);
+    uint64_t arrivals = 0, drops = 0, held = 0;
+    for (int d = 0; d < s.ndirs; d++) {
+        const struct linkdir *l = &s.dirs[d];
+        arrivals += l->arrivals;
+        drops += l->drops;
+        for (uint32_t i = l->head; i != l->tail; i++) /* accepted, not yet dequeued */
+            held += !l->ring[i & l->mask].ready;
+    }
+    assert_int_equal(nadmit, arrivals);
+    assert_int_equal(ndequeued, arrivals - drops - held);
+    assert_true(a.n > 50);
+    assert_ptr_equal(queue_find("DropTail"), &droptail_ops);
+    assert_ptr_equal(queue_find("Queue/DropTail"), &droptail_ops);
+    assert_null(queue_find("RED"));
+    sim_free(&s);
+    drops_reset(&a);
+    drops_reset(&b);
 }
 
 static void test_clone_continues_identically(void **state)
@@ -449,6 +509,7 @@ int main(void)
         cmocka_unit_test(test_conservation),
         cmocka_unit_test(test_summary_stats),
         cmocka_unit_test(test_two_runs_identical),
+        cmocka_unit_test(test_queue_table),
         cmocka_unit_test(test_clone_continues_identically),
         cmocka_unit_test(test_routes),
         cmocka_unit_test(test_seed),

@@ -20,7 +20,9 @@
 
 #include <cmocka.h>
 
-#include "core/sim.h"
+#include "engine/sim.h"
+#include "tcp/sink.h"
+#include "tcp/tcp.h"
 
 static struct scenario sc;
 
@@ -51,7 +53,7 @@ static void on_cwnd_record(void *ctx, const struct sim *s, int f)
         trace = realloc(trace, sizeof *trace * (size_t)captrace);
         assert_non_null(trace);
     }
-    trace[ntrace++] = (struct cw){s->now, f, s->tcp[f].cwnd, s->tcp[f].ssthresh};
+    trace[ntrace++] = (struct cw){s->now, f, tcp_of(s, f)->cwnd, tcp_of(s, f)->ssthresh};
 }
 
 /* cwnd_ of flow 0 at time t (last assignment at or before t) */
@@ -71,11 +73,11 @@ static void test_noloss_throughput(void **state)
     static struct sim s;
     assert_int_equal(sim_init(&s, &sc), 0);
     sim_run(&s, 10 * TC_S);
-    int32_t n1 = s.sink[0].next;
-    uint64_t b1 = s.sink[0].bytes;
+    int32_t n1 = sink_of(&s, 0)->next;
+    uint64_t b1 = sink_of(&s, 0)->bytes;
     sim_run(&s, 60 * TC_S);
-    int32_t n2 = s.sink[0].next;
-    uint64_t b2 = s.sink[0].bytes;
+    int32_t n2 = sink_of(&s, 0)->next;
+    uint64_t b2 = sink_of(&s, 0)->bytes;
     double payload_bps = 8.0 * 512 * (double)(n2 - n1) / 50.0;
     double want = 1e6 * 512.0 / 552.0;
     print_message("single-noloss: %.1f b/s of payload in [10,60] s (bottleneck %.1f)\n",
@@ -84,8 +86,8 @@ static void test_noloss_throughput(void **state)
     /* the wire carries 552-byte packets at 1 Mb/s */
     double wire_bps = 8.0 * (double)(b2 - b1) / 50.0;
     assert_true(fabs(wire_bps / 1e6 - 1) < 0.01);
-    assert_int_equal(s.tcp[0].drops, 0);
-    assert_int_equal(s.tcp[0].nrexmitpack, 0);
+    assert_int_equal(s.flow_drops[0], 0);
+    assert_int_equal(tcp_of(&s, 0)->nrexmitpack, 0);
     for (int d = 0; d < s.ndirs; d++)
         assert_int_equal(s.dirs[d].drops, 0);
     sim_free(&s);
@@ -101,7 +103,7 @@ static void test_slowstart_doubling(void **state)
     ntrace = 0;
     s.hooks.cwnd = on_cwnd_record;
     sim_run(&s, sc.duration);
-    assert_int_equal(s.tcp[0].drops, 0);
+    assert_int_equal(s.flow_drops[0], 0);
     /* RTT = 100 ms of propagation + ~0.1 ms of serialisation. The SYN is acked at ~0.1 s
      * (cwnd_ 2); sample each round in its middle, when its ACK burst is over. */
     double prev = 0;
@@ -135,7 +137,7 @@ static void test_ca_per_rtt(void **state)
     for (int i = 1; i < ntrace; i++)
         if (trace[i].cwnd < trace[i - 1].cwnd) last = i;
     assert_true(last > 0);
-    int ssth = s.tcp[0].ssthresh;
+    int ssth = tcp_of(&s, 0)->ssthresh;
     print_message("CA epoch from t=%.3f s, ssthresh_ %d\n", tc_to_s(trace[last].t), ssth);
     assert_true(ssth >= 5 && ssth <= 20);
     /* first time cwnd_ >= k, for integer k */
@@ -158,7 +160,7 @@ static void test_ca_per_rtt(void **state)
         checked++;
     }
     assert_true(checked >= 20);
-    assert_int_equal(s.tcp[0].drops, 17); /* all in the first window */
+    assert_int_equal(s.flow_drops[0], 17); /* all in the first window */
     sim_free(&s);
     (void)cross;
 }
@@ -205,7 +207,7 @@ static double halfwin_prec(const struct tcp *t, double w)
  * TracedDouble writes a line only on a change), e.g. a timeout at cwnd_ 1. */
 static int reduction(struct rules *r, const struct sim *s, int f)
 {
-    const struct tcp *t = &s->tcp[f];
+    const struct tcp *t = tcp_of(s, f);
     double w = r->prev[f], now = tc_to_s(s->now);
     if (t->nfastrx != r->fastrx[f]) { /* RenoTcpAgent::dupack_action -> slowdown */
         r->fastrx[f] = t->nfastrx;
@@ -262,7 +264,7 @@ static int reduction(struct rules *r, const struct sim *s, int f)
 static void on_cwnd_rules(void *ctx, const struct sim *s, int f)
 {
     struct rules *r = ctx;
-    const struct tcp *t = &s->tcp[f];
+    const struct tcp *t = tcp_of(s, f);
     double w = r->prev[f], now = tc_to_s(s->now);
     if (reduction(r, s, f)) {
         /* checked */
@@ -293,7 +295,7 @@ static void on_queue_rules(void *ctx, const struct sim *s, char what, int d, con
     struct rules *r = ctx;
     if (what != '+' || p->type != PKT_DATA) return;
     int f = p->flow;
-    const struct tcp *t = &s->tcp[f];
+    const struct tcp *t = tcp_of(s, f);
     if (p->src != t->node) return;
     if (reduction(r, s, f) == 2) /* a timeout that left cwnd_ at 1: already backed off */
         r->backoff_before[f] = t->t_backoff < 64 ? t->t_backoff / 2 : -1;
@@ -342,7 +344,7 @@ static void run_rules(const char *file, const char *const *ov, int nov, tc_time 
     assert_int_equal(sim_init(&s, &sc), 0);
     memset(r, 0, sizeof *r);
     for (int f = 0; f < s.nflows; f++)
-        r->prev[f] = s.tcp[f].cwnd;
+        r->prev[f] = tcp_of(&s, f)->cwnd;
     s.hooks.ctx = r;
     s.hooks.cwnd = on_cwnd_rules;
     s.hooks.queue = on_queue_rules;
@@ -408,8 +410,8 @@ static void on_queue_timeouts(void *ctx, const struct sim *s, char what, int d,
                               const struct packet *p)
 {
     on_queue_rules(ctx, s, what, d, p);
-    if (s->tcp[0].nrexmit != nrexmit_seen && nto < 64) {
-        nrexmit_seen = s->tcp[0].nrexmit;
+    if (tcp_of(s, 0)->nrexmit != nrexmit_seen && nto < 64) {
+        nrexmit_seen = tcp_of(s, 0)->nrexmit;
         to_times[nto++] = s->now;
     }
 }
@@ -422,7 +424,7 @@ static void test_timeout_backoff_noack(void **state)
     static struct rules r;
     assert_int_equal(sim_init(&s, &sc), 0);
     memset(&r, 0, sizeof r);
-    r.prev[0] = s.tcp[0].cwnd;
+    r.prev[0] = tcp_of(&s, 0)->cwnd;
     nto = 0;
     nrexmit_seen = 0;
     s.hooks.ctx = &r;
@@ -434,18 +436,18 @@ static void test_timeout_backoff_noack(void **state)
                             93 * TC_S, 153 * TC_S, 213 * TC_S, 273 * TC_S};
     for (int i = 0; i < nto; i++)
         print_message("timeout %d at %.9f s, t_backoff_ now %d\n", i + 1, tc_to_s(to_times[i]),
-                      i == nto - 1 ? s.tcp[0].t_backoff : 0);
+                      i == nto - 1 ? tcp_of(&s, 0)->t_backoff : 0);
     assert_int_equal(nto, 8);
     for (int i = 0; i < 8; i++)
         assert_int_equal(to_times[i], want[i]);
-    assert_int_equal(s.tcp[0].t_backoff, 64);
-    assert_int_equal(s.tcp[0].nrexmit, 8);
-    assert_int_equal(s.tcp[0].nackpack, 0);
-    assert_int_equal(s.tcp[0].highest_ack, -1);
-    assert_true(s.tcp[0].cwnd == 1.0);
-    assert_int_equal(s.tcp[0].ssthresh, 2);
-    assert_int_equal(s.tcp[0].ndatapack, 9); /* the SYN and 8 retransmissions of it */
-    assert_int_equal(s.sink[0].received, 9);
+    assert_int_equal(tcp_of(&s, 0)->t_backoff, 64);
+    assert_int_equal(tcp_of(&s, 0)->nrexmit, 8);
+    assert_int_equal(tcp_of(&s, 0)->nackpack, 0);
+    assert_int_equal(tcp_of(&s, 0)->highest_ack, -1);
+    assert_true(tcp_of(&s, 0)->cwnd == 1.0);
+    assert_int_equal(tcp_of(&s, 0)->ssthresh, 2);
+    assert_int_equal(tcp_of(&s, 0)->ndatapack, 9); /* the SYN and 8 retransmissions of it */
+    assert_int_equal(sink_of(&s, 0)->received, 9);
     assert_int_equal(s.dirs[1].drops, 9); /* every ACK, at r->s */
     assert_true(r.n_backoff_chk >= 3);
     sim_free(&s);
@@ -463,21 +465,21 @@ static void test_boot_time_default_drawn(void **state)
     load("scenarios/paper-3tcp.cfg", ov, 1); /* an explicit value is used as given */
     assert_int_equal(sim_init(&s, &sc), 0);
     for (int f = 0; f < s.nflows; f++)
-        assert_true(s.tcp[f].boot_time == 0.004);
+        assert_true(tcp_of(&s, f)->boot_time == 0.004);
     sim_free(&s);
     load("scenarios/paper-3tcp.cfg", NULL, 0);
     for (int f = 0; f < sc.nflows; f++)
         assert_true(sc.flows[f].tcp.boot_time_ < 0); /* unset in the file */
     assert_int_equal(sim_init(&s, &sc), 0);
     for (int f = 0; f < s.nflows; f++) {
-        double b = s.tcp[f].boot_time;
+        double b = tcp_of(&s, f)->boot_time;
         print_message("flow %d: boot_time_ %.17g\n", f + 1, b);
         assert_true(b >= 0 && b < sc.flows[f].tcp.tcpTick_);
     }
-    int distinct = s.tcp[0].boot_time != s.tcp[1].boot_time &&
-                   s.tcp[1].boot_time != s.tcp[2].boot_time &&
-                   s.tcp[0].boot_time != s.tcp[2].boot_time;
-    double b0 = s.tcp[0].boot_time;
+    int distinct = tcp_of(&s, 0)->boot_time != tcp_of(&s, 1)->boot_time &&
+                   tcp_of(&s, 1)->boot_time != tcp_of(&s, 2)->boot_time &&
+                   tcp_of(&s, 0)->boot_time != tcp_of(&s, 2)->boot_time;
+    double b0 = tcp_of(&s, 0)->boot_time;
     sim_free(&s);
     if (!distinct)
         fail_msg("boot_time_ unset is not drawn: the flows share the tick-clock offset %g", b0);
@@ -501,7 +503,7 @@ static void on_queue_timerfix(void *ctx, const struct sim *s, char what, int d,
                               const struct packet *p)
 {
     (void)ctx;
-    const struct tcp *t = &s->tcp[p->flow];
+    const struct tcp *t = tcp_of(s, p->flow);
     if (what == 'r' && p->type == PKT_ACK && s->dirs[d].to == t->node) {
         tfx.have = 1;
         tfx.rtxcur = t->t_rtxcur;
@@ -511,7 +513,7 @@ static void on_queue_timerfix(void *ctx, const struct sim *s, char what, int d,
 static void on_cwnd_timerfix(void *ctx, const struct sim *s, int f)
 {
     (void)ctx;
-    const struct tcp *t = &s->tcp[f];
+    const struct tcp *t = tcp_of(s, f);
     if (!tfx.have || t->last_ack <= 0 || t->t_rtxcur == tfx.rtxcur || !t->rtx_armed) {
         tfx.have = 0;
         return;
@@ -584,11 +586,11 @@ static void test_ftp_stop(void **state)
     static struct sim s;
     assert_int_equal(sim_init(&s, &sc), 0);
     sim_run(&s, 2500 * TC_MS - 1);
-    int32_t maxseq = s.tcp[0].maxseq;
+    int32_t maxseq = tcp_of(&s, 0)->maxseq;
     sim_run(&s, 2500 * TC_MS);
-    int32_t maxseq2 = s.tcp[0].maxseq, curseq = s.tcp[0].curseq;
+    int32_t maxseq2 = tcp_of(&s, 0)->maxseq, curseq = tcp_of(&s, 0)->curseq;
     sim_run(&s, 30 * TC_S);
-    int32_t maxseq_end = s.tcp[0].maxseq, curseq_end = s.tcp[0].curseq;
+    int32_t maxseq_end = tcp_of(&s, 0)->maxseq, curseq_end = tcp_of(&s, 0)->curseq;
     sim_free(&s);
     /* nothing else happens at exactly 2.5 s in this run: the stop is the last event */
     assert_int_equal(maxseq2, maxseq);
@@ -609,7 +611,7 @@ static void test_ftp_stop_noack(void **state)
     static struct sim s;
     assert_int_equal(sim_init(&s, &sc), 0);
     sim_run(&s, sc.duration);
-    uint64_t sent = s.tcp[0].ndatapack;
+    uint64_t sent = tcp_of(&s, 0)->ndatapack;
     sim_free(&s);
     assert_int_equal(sent, 1);
 }
@@ -679,7 +681,7 @@ static void test_estimator_init_integers(void **state)
     }
     static struct sim s;
     assert_int_equal(sim_init(&s, &sc), 0);
-    int srtt = s.tcp[0].t_srtt, rttvar = s.tcp[0].t_rttvar;
+    int srtt = tcp_of(&s, 0)->t_srtt, rttvar = tcp_of(&s, 0)->t_rttvar;
     sim_free(&s);
     print_message("srtt_init_ 0.5, rttvar_init_ 2.5: t_srtt_ %d, t_rttvar_ %d\n", srtt, rttvar);
     assert_int_equal(rttvar, 200 << 2); /* int(2)/0.01 << 2 */
@@ -691,7 +693,7 @@ static void mk_tcp(struct tcp *t, double boot)
 {
     struct tcp_params p;
     tcp_params_ns2_defaults(&p);
-    tcp_init(t, 0, 0, 1, &p, boot);
+    tcp_init(t, 0, 0, 1, &p, boot, &tcp_reno);
 }
 
 static void test_rtt_init(void **state)

@@ -2,7 +2,7 @@
 # tests/cli/import_ns2.sh: `tcpchaos import-ns2` keeps the loss-event stream of the packet-level
 # simulator's definition: losses.csv has one row per dropped *data* packet. ACK drops ("d ... ack"
 # lines, which an ns-2 trace has whenever a reverse queue overflows) are queue statistics, not
-# loss events (core/trace.c: "ACK drops are counted per queue, but are not loss events"), so a
+# loss events (engine/trace.c: "ACK drops are counted per queue, but are not loss events"), so a
 # run and the same run re-imported from ns-2 compare equal.
 set -u
 BIN=${TCPCHAOS:?TCPCHAOS must point to the tcpchaos binary}

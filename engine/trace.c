@@ -1,6 +1,6 @@
 /* trace.c: CSV and ns-2-format writers. Numbers are printed so that they read back exactly:
  * times from integer ns with 9 decimals, windows with %.17g. */
-#include "core/trace.h"
+#include "engine/trace.h"
 
 #include <inttypes.h>
 #include <math.h>
@@ -55,7 +55,7 @@ void trace_cwnd_sample(struct tracer *tr, tc_time t, const double *w)
 static void windows(const struct sim *s, double *w)
 {
     for (int f = 0; f < s->nflows; f++)
-        w[f] = s->tcp[f].cwnd;
+        w[f] = sim_cwnd(s, f);
 }
 
 static void on_drop(void *ctx, const struct sim *s, int d, const struct packet *p)
@@ -73,7 +73,7 @@ static void on_drop(void *ctx, const struct sim *s, int d, const struct packet *
 static void on_cwnd(void *ctx, const struct sim *s, int f)
 {
     struct tracer *tr = ctx;
-    trace_cwnd_change(tr, s->now, f, s->tcp[f].cwnd, s->tcp[f].ssthresh);
+    trace_cwnd_change(tr, s->now, f, sim_cwnd(s, f), sim_ssthresh(s, f));
 }
 
 static void on_sample(void *ctx, const struct sim *s)

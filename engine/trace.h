@@ -6,7 +6,7 @@
 
 #include <stdio.h>
 
-#include "core/sim.h"
+#include "engine/sim.h"
 
 struct tracer {
     const struct scenario *sc;

@@ -1,11 +1,11 @@
 /* summary.c: summary.json (jansson) and the human-readable per-flow table. */
-#include "core/summary.h"
+#include "engine/summary.h"
 
 #include <jansson.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/sim.h"
+#include "engine/sim.h"
 #include "version.h"
 
 int summary_from_sim(struct run_stats *st, const struct sim *s, double wall)
@@ -15,23 +15,20 @@ int summary_from_sim(struct run_stats *st, const struct sim *s, double wall)
     st->nflows = s->nflows;
     double t_end = tc_to_s(s->now);
     for (int f = 0; f < s->nflows; f++) {
-        const struct tcp *t = &s->tcp[f];
-        const struct sink *k = &s->sink[f];
+        struct agent_stats a;
+        sim_flow_stats(s, f, &a);
         struct flow_stats *fs = &st->flows[f];
-        fs->sent = t->ndatapack;
-        fs->retransmits = t->nrexmitpack;
-        fs->acked = (uint64_t)(t->highest_ack + 1);
-        fs->timeouts = t->nrexmit;
-        fs->fast_retransmits = t->nfastrx;
-        fs->drops = t->drops;
-        double active = t->started ? t_end - tc_to_s(t->active_since) : 0;
-        double area =
-            (t->cwnd_area + (t->started ? t->cwnd * (double)(s->now - t->cwnd_since) : 0)) / 1e9;
-        fs->mean_cwnd = active > 0 ? area / active : 0;
+        fs->sent = a.sent;
+        fs->retransmits = a.retransmits;
+        fs->acked = a.acked;
+        fs->timeouts = a.timeouts;
+        fs->fast_retransmits = a.fast_retransmits;
+        fs->drops = s->flow_drops[f];
+        fs->mean_cwnd = a.mean_cwnd;
         /* in-order data packets at the sink, minus the SYN, times the payload */
-        int64_t data = (int64_t)k->next - (t->p.syn_ ? 1 : 0);
+        int64_t data = a.in_order - (a.syn ? 1 : 0);
         fs->throughput_bps =
-            active > 0 && data > 0 ? 8.0 * (double)data * t->p.packetSize_ / active : 0;
+            a.active_s > 0 && data > 0 ? 8.0 * (double)data * a.payload / a.active_s : 0;
     }
     st->nqueues = s->ndirs;
     st->queues = calloc((size_t)s->ndirs, sizeof *st->queues);

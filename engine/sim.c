@@ -1,0 +1,323 @@
+/* sim.c (engine): building a simulation from a scenario, the event loop, cloning. */
+#include "engine/sim.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/rng.h"
+#include "net/queue.h"
+#include "tcp/agents.h"
+
+static int64_t gcd64(int64_t a, int64_t b)
+{
+    while (b) {
+        int64_t t = a % b;
+        a = b;
+        b = t;
+    }
+    return a;
+}
+
+/* The latest time, s, any event of the run can be computed for: the end, plus the longest of
+ * one RTO, one full queue's drain and delay, one sample interval (each bounded at parse time by
+ * the time limit, core/time.h). Every exact time in ticks stays below horizon * div. */
+static double horizon_s(const struct scenario *sc)
+{
+    double ahead = 20; /* rtt_timeout's floor: 2 * tcpTick_ <= 20 s */
+    for (int f = 0; f < sc->nflows; f++)
+        if (sc->flows[f].tcp.maxrto_ > ahead) ahead = sc->flows[f].tcp.maxrto_;
+    for (int l = 0; l < sc->nlinks; l++)
+        for (int d = 0; d < 2; d++) {
+            double q = (sc->links[l].limit[d] + 1.0) * 8 * 131070 / sc->links[l].rate_bps[d] +
+                       tc_to_s(sc->links[l].delay[d]);
+            if (q > ahead) ahead = q;
+        }
+    if (tc_to_s(sc->cwnd_dt) > ahead) ahead = tc_to_s(sc->cwnd_dt);
+    return tc_to_s(sc->duration) + ahead;
+}
+
+/* Ticks per ns that make every packet's serialisation time a whole number of ticks: a packet of
+ * b bytes takes 8e9*b/rate ns, so rate/gcd(rate, 8e9) ticks per ns suffice for every b. 1 for
+ * the usual rates (1, 10, 100 Mb/s...). Time then stays exact: no rounding ever accumulates.
+ * If the scenario's rates need more than 2^20 ticks per ns, or the run would not fit in int64
+ * ticks, fall back to 1 (serialisation times rounded to the nearest ns; docs/ns2-compatibility.md).
+ */
+static int64_t ticks_per_ns(const struct scenario *sc)
+{
+    int64_t div = 1;
+    for (int l = 0; l < sc->nlinks; l++)
+        for (int d = 0; d < 2; d++) {
+            int64_t r = sc->links[l].rate_bps[d];
+            int64_t need = r / gcd64(r, 8000000000LL);
+            div = div / gcd64(div, need) * need;
+            if (div > (1 << 20)) return 1;
+        }
+    if ((double)div * horizon_s(sc) * 1e9 > 4e18) return 1;
+    return div;
+}
+
+/* The agent types of a flow: for now every flow is Reno with a TCPSink (tcp/agents.c). */
+static const struct agent_type *flow_agent(const struct sc_flow *fl, int role)
+{
+    (void)fl;
+    return agent_type_find(role == AGENT_SENDER ? "Agent/TCP/Reno" : "Agent/TCPSink", role);
+}
+
+static int agent_new(struct sim *s, int f, int role, double boot)
+{
+    const struct agent_type *ty = flow_agent(&s->sc->flows[f], role);
+    struct agent *a = &s->agents[agent_of(f, role)];
+    if (!ty) return -1;
+    a->ops = ty->ops;
+    if (!(a->st = calloc(1, ty->ops->size))) return -1;
+    return ty->init(s, a->st, f, &s->sc->flows[f], boot, ty->arg);
+}
+
+int sim_init(struct sim *s, const struct scenario *sc)
+{
+    memset(s, 0, sizeof *s);
+    s->sc = sc;
+    s->end = sc->duration;
+    s->ndirs = 2 * sc->nlinks;
+    s->nflows = sc->nflows;
+    if (sched_init(&s->sched) || pool_init(&s->pool, 1024)) goto oom;
+    if (!(s->route = calloc(1, sizeof *s->route)) || route_compute(s->route, sc)) goto oom;
+    s->sched.div = ticks_per_ns(sc);
+    s->dirs = calloc((size_t)s->ndirs, sizeof *s->dirs);
+    s->pend = calloc((size_t)s->ndirs + 1, sizeof *s->pend);
+    s->agents = calloc((size_t)s->nflows * 2, sizeof *s->agents);
+    s->flow_drops = calloc((size_t)s->nflows, sizeof *s->flow_drops);
+    if (!s->dirs || !s->agents || !s->flow_drops || !s->pend) goto oom;
+    for (int l = 0; l < sc->nlinks; l++) {
+        const struct sc_link *lk = &sc->links[l];
+        for (int dir = 0; dir < 2; dir++) {
+            struct linkdir *ld = &s->dirs[2 * l + dir];
+            if (link_init(ld, dir ? lk->b : lk->a, dir ? lk->a : lk->b, lk->rate_bps[dir],
+                          lk->delay[dir], lk->limit[dir], &droptail_ops))
+                goto oom;
+            if ((ld->ev = sched_event(&s->sched, EV_DELIVER, 2 * l + dir)) < 0) goto oom;
+        }
+    }
+    /* boot_time_ unset (< 0): what ns-2.35 draws from its default RNG for each agent */
+    double *ticks = malloc(sizeof *ticks * (size_t)(2 * sc->nflows));
+    if (!ticks) goto oom;
+    double *drawn = ticks + sc->nflows;
+    for (int f = 0; f < sc->nflows; f++)
+        ticks[f] = sc->flows[f].tcp.tcpTick_;
+    int rc = rng_ns2_boot_times_seeded((uint32_t)sc->seed, sc->nflows, ticks, drawn);
+    for (int f = 0; f < sc->nflows && rc == 0; f++) {
+        const struct sc_flow *fl = &sc->flows[f];
+        double boot = fl->tcp.boot_time_ >= 0 ? fl->tcp.boot_time_ : drawn[f];
+        int ev_start, ev_stop;
+        if (agent_new(s, f, AGENT_SENDER, boot) || agent_new(s, f, AGENT_RECEIVER, 0) ||
+            (ev_start = sched_event(&s->sched, EV_START, agent_of(f, AGENT_SENDER))) < 0 ||
+            (ev_stop = sched_event(&s->sched, EV_STOP, agent_of(f, AGENT_SENDER))) < 0) {
+            rc = -1;
+            break;
+        }
+        /* The FTP starts and stops, all "scheduled" at time 0 before anything else, as the
+         * $ns at ... lines of an ns-2 script are. */
+        sched_at(&s->sched, ev_start, fl->start, tc_to_s(fl->start), 0);
+        if (fl->stop >= 0) sched_at(&s->sched, ev_stop, fl->stop, tc_to_s(fl->stop), 0);
+    }
+    free(ticks);
+    if (rc != 0) goto oom;
+    if ((s->ev_end = sched_event(&s->sched, EV_END, 0)) < 0 ||
+        (s->ev_sample = sched_event(&s->sched, EV_SAMPLE, 0)) < 0)
+        goto oom;
+    sched_at(&s->sched, s->ev_end, sc->duration, tc_to_s(sc->duration), 0);
+    return 0;
+oom:
+    sim_free(s);
+    return -1;
+}
+
+static void agents_free(struct agent *ag, int n)
+{
+    if (!ag) return;
+    for (int i = 0; i < n; i++)
+        if (ag[i].st) {
+            ag[i].ops->free(ag[i].st);
+            free(ag[i].st);
+        }
+    free(ag);
+}
+
+void sim_free(struct sim *s)
+{
+    if (s->dirs)
+        for (int d = 0; d < s->ndirs; d++)
+            link_free(&s->dirs[d]);
+    agents_free(s->agents, 2 * s->nflows);
+    free(s->dirs);
+    free(s->pend);
+    free(s->flow_drops);
+    if (s->route) route_free(s->route);
+    free(s->route);
+    pool_free(&s->pool);
+    sched_free(&s->sched);
+    memset(s, 0, sizeof *s);
+}
+
+static int agents_clone(struct sim *d, const struct sim *src)
+{
+    int n = 2 * src->nflows;
+    if (!(d->agents = calloc((size_t)n, sizeof *d->agents))) return -1;
+    for (int i = 0; i < n; i++) {
+        const struct agent *a = &src->agents[i];
+        d->agents[i].ops = a->ops;
+        if (!(d->agents[i].st = malloc(a->ops->size))) return -1;
+        if (a->ops->clone(d->agents[i].st, a->st) != 0) {
+            free(d->agents[i].st);
+            d->agents[i].st = NULL;
+            return -1;
+        }
+    }
+    return 0;
+}
+
+int sim_clone(struct sim *d, const struct sim *src)
+{
+    *d = *src;
+    d->dirs = calloc((size_t)src->ndirs, sizeof *d->dirs);
+    d->pend = malloc(sizeof *d->pend * (size_t)(src->ndirs + 1));
+    d->flow_drops = malloc(sizeof *d->flow_drops * (size_t)(src->nflows + 1));
+    d->route = calloc(1, sizeof *d->route);
+    d->agents = NULL;
+    d->sched.ev = NULL;
+    d->sched.heap = NULL;
+    d->pool.pk = NULL;
+    int bad = !d->dirs || !d->route || !d->pend || !d->flow_drops;
+    if (!bad) {
+        d->route->n = src->route->n;
+        size_t nn = (size_t)(src->route->n * src->route->n);
+        bad = !(d->route->next = malloc(sizeof *d->route->next * (nn + 1)));
+        if (!bad) memcpy(d->route->next, src->route->next, sizeof *d->route->next * nn);
+    }
+    if (!bad) {
+        memcpy(d->pend, src->pend, sizeof *d->pend * (size_t)src->npend);
+        memcpy(d->flow_drops, src->flow_drops, sizeof *d->flow_drops * (size_t)src->nflows);
+        bad = sched_clone(&d->sched, &src->sched) || pool_clone(&d->pool, &src->pool);
+        for (int i = 0; i < src->ndirs && !bad; i++)
+            bad = link_clone(&d->dirs[i], &src->dirs[i]);
+        if (!bad) bad = agents_clone(d, src);
+    }
+    if (bad) {
+        sim_free(d);
+        return -1;
+    }
+    return 0;
+}
+
+void sim_flow_stats(const struct sim *s, int f, struct agent_stats *st)
+{
+    memset(st, 0, sizeof *st);
+    for (int role = 0; role < 2; role++) {
+        const struct agent *a = &s->agents[agent_of(f, role)];
+        if (a->ops->stats) a->ops->stats(s, a->st, st);
+    }
+}
+
+void sim_sample_every(struct sim *s, tc_time dt)
+{
+    s->sample_dt = dt;
+    sched_at(&s->sched, s->ev_sample, s->now, tc_to_s(s->now), s->now);
+}
+
+static void dispatch(struct sim *s, const struct event *e, int id)
+{
+    switch (e->kind) {
+    case EV_DELIVER:
+        link_deliver(s, e->owner);
+        break;
+    case EV_TIMER: {
+        const struct agent *a = &s->agents[e->owner];
+        a->ops->timer(s, a->st, id);
+        break;
+    }
+    case EV_START: {
+        const struct agent *a = &s->agents[e->owner];
+        if (a->ops->start) a->ops->start(s, a->st);
+        break;
+    }
+    case EV_STOP: {
+        const struct agent *a = &s->agents[e->owner];
+        if (a->ops->stop) a->ops->stop(s, a->st);
+        break;
+    }
+    case EV_SAMPLE: {
+        if (s->hooks.sample) s->hooks.sample(s->hooks.ctx, s);
+        tc_time next = tc_time_add(s->now, s->sample_dt);
+        sched_at(&s->sched, s->ev_sample, next, tc_to_s(next), s->now);
+        break;
+    }
+    case EV_END:
+        s->stopped = 1;
+        break;
+    }
+}
+
+/* a < b for a line-free key and an event (core/order.h); on a full tie the line-free comes
+ * second (ns-2 schedules it right after the same packet's delivery) */
+static int free_before_event(const struct sim *s, const struct ev_key *a, const struct event *b)
+{
+    struct ev_key bk = sched_key(&s->sched, b);
+    return ev_before(a, &bk);
+}
+
+/* The earliest pending line-free instant that comes before event `next` (or, with no next,
+ * at or before `until`): its direction, or -1. There are rarely more than one or two. */
+static int next_free(const struct sim *s, const struct event *next, tc_time until, struct ev_key *k)
+{
+    int best = -1;
+    for (int i = 0; i < s->npend; i++) {
+        const struct ev_key *c = &s->dirs[s->pend[i]].free_key;
+        if (best < 0 || ev_before(c, k)) {
+            best = s->pend[i];
+            *k = *c;
+        }
+    }
+    if (best < 0) return -1;
+    if (next ? !free_before_event(s, k, next) : k->ticks > (until + 1) * s->sched.div - 1)
+        return -1;
+    return best;
+}
+
+int sim_run(struct sim *s, tc_time until)
+{
+    if (until > s->end) until = s->end; /* nothing runs after the end */
+    while (!s->stopped) {
+        const struct event *top = sched_top(&s->sched);
+        if (top && top->time > until) top = NULL;
+        struct ev_key k;
+        int d = next_free(s, top, until, &k);
+        if (d >= 0) { /* ns-2's intr_ of direction d, in its place among the events */
+            s->now = k.ticks / s->sched.div;
+            s->now_sub = (int32_t)(k.ticks - s->now * s->sched.div);
+            s->now_clk = k.clk;
+            s->cur_stamp = k.stamp;
+            s->cur_seq = k.seq;
+            s->events++;
+            link_free_line(s, d);
+            continue;
+        }
+        if (!top) break;
+        int id = sched_next(&s->sched);
+        struct event e = s->sched.ev[id]; /* a copy: the handler may re-arm it */
+        s->now = e.time;
+        s->now_sub = e.sub;
+        s->now_clk = s->int_clock ? sim_ticks_clk(s, e.time * s->sched.div + e.sub) : e.clk;
+        s->cur_stamp = e.stamp;
+        s->cur_seq = e.seq;
+        s->events++;
+        dispatch(s, &e, id);
+        sched_done(&s->sched);
+    }
+    /* (a line-free instant at the end time itself was run above: until is inclusive) */
+    if (!s->stopped && until > s->now) {
+        s->now = until < s->end ? until : s->end;
+        s->now_sub = 0;
+        s->now_clk = tc_to_s(s->now);
+    }
+    return s->stopped != 0;
+}

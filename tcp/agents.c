@@ -1,0 +1,20 @@
+/* agents.c: the agent types, one line each (tcp/agents.h). A new variant is its file in tcp/
+ * and a line here. */
+#include "tcp/agents.h"
+
+#include <string.h>
+
+#include "tcp/sink.h"
+#include "tcp/tcp.h"
+
+static const struct agent_type types[] = {
+    {"Agent/TCP/Reno", AGENT_SENDER, &tcp_reno_agent, tcp_agent_init, &tcp_reno},
+    {"Agent/TCPSink", AGENT_RECEIVER, &tcp_sink_agent, sink_agent_init, NULL},
+};
+
+const struct agent_type *agent_type_find(const char *name, int role)
+{
+    for (size_t i = 0; i < sizeof types / sizeof *types; i++)
+        if (types[i].role == role && !strcmp(types[i].name, name)) return &types[i];
+    return NULL;
+}
