@@ -56,11 +56,11 @@ static int64_t ticks_per_ns(const struct scenario *sc)
     return div;
 }
 
-/* The agent types of a flow: for now every flow is Reno with a TCPSink (tcp/agents.c). */
+/* The agent types of a flow (tcp/agents.c): its sender's ns-2 class, and a TCPSink. */
 static const struct agent_type *flow_agent(const struct sc_flow *fl, int role)
 {
-    (void)fl;
-    return agent_type_find(role == AGENT_SENDER ? "Agent/TCP/Reno" : "Agent/TCPSink", role);
+    return agent_type_find(role == AGENT_SENDER ? tcp_type_class(fl->tcp.type) : "Agent/TCPSink",
+                           role);
 }
 
 static int agent_new(struct sim *s, int f, int role, double boot)

@@ -58,6 +58,12 @@ int model_setup(struct model_setup *su, const struct scenario *sc, const struct 
 {
     memset(su, 0, sizeof *su);
     char r[256];
+    for (int f = 0; f < sc->nflows; f++)
+        if (sc->flows[f].tcp.type != TCP_RENO) { /* the model's window dynamics are Reno's */
+            snprintf(why, (size_t)len, "outside the model's class (Reno senders): flow %s is %s",
+                     sc->flows[f].name, tcp_type_class(sc->flows[f].tcp.type));
+            return -1;
+        }
     if (scenario_bottleneck(sc, &su->bn, r, sizeof r) != 0) {
         snprintf(why, (size_t)len,
                  "outside the model's class (one drop-tail buffer shared by every flow): %s", r);

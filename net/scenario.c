@@ -42,11 +42,14 @@ struct tp_desc {
     const char *name;
     enum tp_type type;
     size_t off;
+    int owner; /* -1: every Agent/TCP class; else the one enum tcp_type that has it */
 };
 /* clang-format off */
-#define TPI(n) {#n, TP_INT, offsetof(struct tcp_params, n)}
-#define TPD(n) {#n, TP_DBL, offsetof(struct tcp_params, n)}
-#define TPB(n) {#n, TP_BOOL, offsetof(struct tcp_params, n)}
+#define TPI(n) {#n, TP_INT, offsetof(struct tcp_params, n), -1}
+#define TPD(n) {#n, TP_DBL, offsetof(struct tcp_params, n), -1}
+#define TPB(n) {#n, TP_BOOL, offsetof(struct tcp_params, n), -1}
+#define TPI_OF(n, t) {#n, TP_INT, offsetof(struct tcp_params, n), t}
+#define TPB_OF(n, t) {#n, TP_BOOL, offsetof(struct tcp_params, n), t}
 static const struct tp_desc tp_table[] = {
     TPI(packetSize_),  TPD(window_),        TPD(windowInit_),     TPI(windowInitOption_),
     TPB(syn_),         TPB(delay_growth_),  TPD(tcpTick_),        TPD(minrto_),
@@ -57,6 +60,13 @@ static const struct tp_desc tp_table[] = {
     TPD(decrease_num_), TPD(increase_num_), TPI(windowOption_),   TPB(restart_bugfix_),
     TPB(slow_start_restart_), TPI(tcpip_base_hdr_size_), TPB(useHeaders_), TPB(timerfix_),
     TPB(aggressive_maxburst_), TPI(max_ssthresh_), TPD(boot_time_),
+    TPI_OF(newreno_changes_, TCP_NEWRENO), TPB_OF(newreno_changes1_, TCP_NEWRENO),
+    TPB_OF(partial_window_deflation_, TCP_NEWRENO), TPB_OF(exit_recovery_fix_, TCP_NEWRENO),
+};
+_Static_assert(sizeof tp_table / sizeof tp_table[0] <= 64, "tcp_params.typed_set has 64 bits");
+/* The sender classes (enum tcp_type order), with the short names a scenario may use. */
+static const char *const tcp_classes[TCP_NTYPES][2] = {
+    {"Agent/TCP/Reno", "Reno"}, {"Agent/TCP", "Tahoe"}, {"Agent/TCP/Newreno", "Newreno"},
 };
 static const char *const tp_refused[] = {
     "timestamps_", "ecn_", "old_ecn_", "overhead_", "frto_enabled_", "sfrto_enabled_",
@@ -65,6 +75,21 @@ static const char *const tp_refused[] = {
     "bugFix_ack_", "bugFix_ts_", "lessCareful_", "oldCode_", "SetCWRonRetransmit_",
 };
 /* clang-format on */
+
+const char *tcp_type_class(enum tcp_type t)
+{
+    return tcp_classes[t][0];
+}
+
+static int tcp_type_parse(const char *name, enum tcp_type *t)
+{
+    for (int i = 0; i < TCP_NTYPES; i++)
+        if (!strcmp(name, tcp_classes[i][0]) || !strcmp(name, tcp_classes[i][1])) {
+            *t = (enum tcp_type)i;
+            return 0;
+        }
+    return -1;
+}
 
 void tcp_params_ns2_defaults(struct tcp_params *p)
 {
@@ -105,6 +130,11 @@ void tcp_params_ns2_defaults(struct tcp_params *p)
     p->aggressive_maxburst_ = 1;
     p->max_ssthresh_ = 0;
     p->boot_time_ = -1;
+    /* Agent/TCP/Newreno (ns-2.35 prints these for `new Agent/TCP/Newreno`) */
+    p->newreno_changes_ = 0;
+    p->newreno_changes1_ = 1;
+    p->partial_window_deflation_ = 1;
+    p->exit_recovery_fix_ = 0;
 }
 
 static int get_number(const config_setting_t *s, double *v)
@@ -127,19 +157,45 @@ static int get_number(const config_setting_t *s, double *v)
     }
 }
 
+/* A sender class named at setting s (field f) into *t. */
+static int get_type(struct ctx *c, const config_setting_t *s, const char *f, enum tcp_type *t)
+{
+    if (config_setting_type(s) != CONFIG_TYPE_STRING ||
+        tcp_type_parse(config_setting_get_string(s), t) != 0)
+        return fail(c, s, f,
+                    "unknown sender type (Reno, Tahoe, Newreno, or their ns-2 classes "
+                    "Agent/TCP/Reno, Agent/TCP, Agent/TCP/Newreno)");
+    return 0;
+}
+
+/* The parameters of group g into p. The defaults group (allow_type) may name the sender class
+ * with `type`; a parameter of one class only is accepted only where that class is in force. */
 static int apply_tcp_group(struct ctx *c, const config_setting_t *g, const char *where,
-                           struct tcp_params *p)
+                           struct tcp_params *p, int allow_type)
 {
     char field[128];
     if (!config_setting_is_group(g))
         return fail(c, g, where, "must be a group { name = value; ... }");
+    const config_setting_t *ts = config_setting_get_member(g, "type");
+    if (ts) {
+        snprintf(field, sizeof field, "%s.type", where);
+        if (!allow_type)
+            return fail(c, ts, field, "a flow's sender class is its own key: flows[i].type");
+        if (get_type(c, ts, field, &p->type)) return -1;
+    }
     for (int i = 0; i < config_setting_length(g); i++) {
         const config_setting_t *s = config_setting_get_elem(g, (unsigned)i);
         const char *name = config_setting_name(s);
+        if (s == ts) continue;
         snprintf(field, sizeof field, "%s.%s", where, name);
         const struct tp_desc *d = NULL;
+        size_t row = 0;
         for (size_t k = 0; k < sizeof tp_table / sizeof tp_table[0]; k++)
-            if (!strcmp(tp_table[k].name, name)) d = &tp_table[k];
+            if (!strcmp(tp_table[k].name, name)) d = &tp_table[row = k];
+        if (d && d->owner >= 0 && d->owner != (int)p->type)
+            return fail(c, s, field, "a parameter of %s, not of %s (the type in force here)",
+                        tcp_classes[d->owner][0], tcp_classes[p->type][0]);
+        if (d && d->owner >= 0) p->typed_set |= (uint64_t)1 << row;
         if (!d) {
             for (size_t k = 0; k < sizeof tp_refused / sizeof tp_refused[0]; k++)
                 if (!strcmp(tp_refused[k], name))
@@ -202,6 +258,8 @@ static int check_tcp(struct ctx *c, const config_setting_t *s, const char *where
     REQ(p->rttvar_exp_ >= 0 && p->rttvar_exp_ <= 8, "rttvar_exp_", "must be in 0..8");
     REQ(p->numdupacks_ >= 1, "numdupacks_", "must be >= 1");
     REQ(p->windowOption_ == 1, "windowOption_", "only windowOption_ 1 (standard) is modelled");
+    REQ(p->newreno_changes_ == 0, "newreno_changes_",
+        "only newreno_changes_ 0 (ns-2's default) is modelled");
     REQ(p->decrease_num_ > 0 && p->decrease_num_ <= 1, "decrease_num_", "must be in (0, 1]");
     REQ(p->increase_num_ > 0, "increase_num_", "must be > 0");
     REQ(p->maxburst_ >= 0 && p->maxcwnd_ >= 0 && p->max_ssthresh_ >= 0, "maxburst_",
@@ -420,10 +478,17 @@ static int parse_flow(struct ctx *c, struct scenario *sc, const config_setting_t
     if (get_str(c, g, "name", where, 0, &name) || get_str(c, g, "from", where, 1, &from) ||
         get_str(c, g, "to", where, 1, &to) || get_str(c, g, "type", where, 0, &type))
         return -1;
-    if (type && strcmp(type, "Reno")) {
+    fl->tcp = *base;
+    if (type) {
+        const config_setting_t *ts = config_setting_get_member(g, "type");
         snprintf(f, sizeof f, "%s.type", where);
-        return fail(c, config_setting_get_member(g, "type"), f,
-                    "only \"Reno\" (Agent/TCP/Reno) is modelled, got \"%s\"", type);
+        if (get_type(c, ts, f, &fl->tcp.type)) return -1;
+        /* a class-specific parameter of the defaults must belong to this flow's class too */
+        for (size_t k = 0; k < sizeof tp_table / sizeof tp_table[0]; k++)
+            if ((base->typed_set >> k & 1) && tp_table[k].owner != (int)fl->tcp.type)
+                return fail(c, ts, f, "%s, but tcp.%s (a parameter of %s) is set for every flow",
+                            tcp_classes[fl->tcp.type][0], tp_table[k].name,
+                            tcp_classes[tp_table[k].owner][0]);
     }
     if (name) {
         snprintf(f, sizeof f, "%s.name", where);
@@ -457,10 +522,9 @@ static int parse_flow(struct ctx *c, struct scenario *sc, const config_setting_t
     long ack;
     if (get_int(c, g, "sink_packetSize_", where, 1, 65535, 40, &ack)) return -1;
     fl->sink_packetSize_ = (int)ack;
-    fl->tcp = *base;
     const config_setting_t *t = config_setting_get_member(g, "tcp");
     snprintf(f, sizeof f, "%s.tcp", where);
-    if (t && apply_tcp_group(c, t, f, &fl->tcp)) return -1;
+    if (t && apply_tcp_group(c, t, f, &fl->tcp, 0)) return -1;
     if (check_tcp(c, t ? t : g, f, &fl->tcp)) return -1;
     sc->nflows++;
     return 0;
@@ -747,7 +811,7 @@ static int interpret(struct ctx *c, struct scenario *sc, config_t *cfg)
     struct tcp_params base;
     tcp_params_ns2_defaults(&base);
     const config_setting_t *tcp = config_setting_get_member(root, "tcp");
-    if (tcp && (apply_tcp_group(c, tcp, "tcp", &base) || check_tcp(c, tcp, "tcp", &base)))
+    if (tcp && (apply_tcp_group(c, tcp, "tcp", &base, 1) || check_tcp(c, tcp, "tcp", &base)))
         return -1;
 
     const config_setting_t *flows = config_setting_get_member(root, "flows");

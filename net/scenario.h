@@ -15,8 +15,16 @@
 #define SC_MAX_LINKS 512
 #define SC_MAX_FLOWS 64
 
-/* ns-2.35 Agent/TCP/Reno parameters we model (names as in ns-default.tcl). */
+/* The sender classes a scenario can name (`type`): ns-2.35's Agent/TCP (Tahoe),
+ * Agent/TCP/Reno and Agent/TCP/Newreno. The engine makes each flow's sender the agent type of
+ * that ns-2 class name (tcp/agents.c). */
+enum tcp_type { TCP_RENO = 0, TCP_TAHOE, TCP_NEWRENO, TCP_NTYPES };
+const char *tcp_type_class(enum tcp_type t); /* "Agent/TCP/Reno", ... */
+
+/* ns-2.35 Agent/TCP parameters we model (names as in ns-default.tcl); the ones of one class
+ * only (Agent/TCP/Newreno's) are marked. */
 struct tcp_params {
+    enum tcp_type type;
     int packetSize_;       /* payload bytes; wire size adds tcpip_base_hdr_size_ */
     double window_;        /* receiver (advertised) window wnd_, packets */
     double windowInit_;    /* initial window, packets */
@@ -44,6 +52,12 @@ struct tcp_params {
     int aggressive_maxburst_;
     int max_ssthresh_;
     double boot_time_; /* RTT-sampling clock offset in [0, tcpTick_); <0: draw as ns-2 does */
+    /* Agent/TCP/Newreno only */
+    int newreno_changes_;          /* only 0 (ns-2's default) is modelled */
+    int newreno_changes1_;         /* reset the timer on the first partial ACK only */
+    int partial_window_deflation_; /* deflate dupwnd_/cwnd_ by the partial ACK's amount */
+    int exit_recovery_fix_;        /* on leaving recovery cwnd_ = min(ssthresh_, outstanding) */
+    uint64_t typed_set; /* which class-specific parameters were given (bit per tp_table row) */
 };
 
 struct sc_node {

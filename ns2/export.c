@@ -1,7 +1,8 @@
 /* export.c: write an ns-2.35 script for a scenario.
  *
  * The script: one node per scenario node (index order), two simplex links with DropTail per
- * scenario link (so asymmetric directions export as they are), one Agent/TCP/Reno + TCPSink + FTP
+ * scenario link (so asymmetric directions export as they are), one sender (Agent/TCP/Reno,
+ * Agent/TCP or Agent/TCP/Newreno) + TCPSink + FTP
  * per flow with fid_ = K (1-based) and every struct tcp_params field set by its ns-2 name. It
  * traces drops only (a Trace/Drop on each queue's drop head) into one file; a callback writes,
  * after every drop line, the full-precision time and every flow's cwnd_ (tcpchaos-w line). At the
@@ -121,6 +122,13 @@ static void write_tcp(FILE *out, int k, const struct tcp_params *p)
     fprintf(out, "$%s(%d) set timerfix_ %s\n", a, k, tf(p->timerfix_));
     fprintf(out, "$%s(%d) set aggressive_maxburst_ %d\n", a, k, p->aggressive_maxburst_);
     fprintf(out, "$%s(%d) set max_ssthresh_ %d\n", a, k, p->max_ssthresh_);
+    if (p->type == TCP_NEWRENO) { /* Agent/TCP/Newreno's own */
+        fprintf(out, "$%s(%d) set newreno_changes_ %d\n", a, k, p->newreno_changes_);
+        fprintf(out, "$%s(%d) set newreno_changes1_ %d\n", a, k, p->newreno_changes1_);
+        fprintf(out, "$%s(%d) set partial_window_deflation_ %d\n", a, k,
+                p->partial_window_deflation_);
+        fprintf(out, "$%s(%d) set exit_recovery_fix_ %d\n", a, k, p->exit_recovery_fix_);
+    }
 }
 
 static void write_header(const struct scenario *sc, const struct ns2_export_opts *o, FILE *out)
@@ -132,12 +140,22 @@ static void write_header(const struct scenario *sc, const struct ns2_export_opts
             sc->file, sc->name, sc->hash, o->trace_path, o->trace_path);
     fprintf(out, "# Every TCP agent's boot_time_ is its draw at `$ns run`; reset them in flow"
                  " order\n# (ns-2 walks [array names Node_], an order Tcl does not promise).\n"
-                 "set tc_reset_done 0\n"
-                 "Agent/TCP/Reno instproc reset {} {\n"
-                 "    global tc_reset_done tcp\n"
-                 "    if {!$tc_reset_done} {\n        set tc_reset_done 1\n"
-                 "        foreach k [lsort -integer [array names tcp]] { $tcp($k) cmd reset }\n"
-                 "    }\n}\n\n");
+                 "set tc_reset_done 0\n");
+    /* on every sender class in use (OTcl: Agent/TCP/Newreno's superclass is Agent/TCP) */
+    for (int ty = 0; ty < TCP_NTYPES; ty++) {
+        int used = 0;
+        for (int f = 0; f < sc->nflows; f++)
+            used |= sc->flows[f].tcp.type == (enum tcp_type)ty;
+        if (!used) continue;
+        fprintf(out,
+                "%s instproc reset {} {\n"
+                "    global tc_reset_done tcp\n"
+                "    if {!$tc_reset_done} {\n        set tc_reset_done 1\n"
+                "        foreach k [lsort -integer [array names tcp]] { $tcp($k) cmd reset }\n"
+                "    }\n}\n",
+                tcp_type_class((enum tcp_type)ty));
+    }
+    fputc('\n', out);
     fprintf(out, "set ns [new Simulator]\n");
     if (sc->seed != 1) fprintf(out, "$defaultRNG seed %" PRIu64 "\n", sc->seed);
     fprintf(out, "set tf [open {%s} w]\n", o->trace_path);
@@ -182,7 +200,8 @@ static void write_flows(const struct scenario *sc, const struct ns2_export_opts 
         const struct sc_flow *f = &sc->flows[k - 1];
         fprintf(out, "\n# flow %d: %s, %s -> %s\n", k, f->name, sc->nodes[f->src].name,
                 sc->nodes[f->dst].name);
-        fprintf(out, "set tcp(%d) [new Agent/TCP/Reno]\n$tcp(%d) set fid_ %d\n", k, k, k);
+        fprintf(out, "set tcp(%d) [new %s]\n$tcp(%d) set fid_ %d\n", k, tcp_type_class(f->tcp.type),
+                k, k);
         write_tcp(out, k, &f->tcp);
         fprintf(out, "$ns attach-agent $n(%d) $tcp(%d)\n", f->src, k);
         fprintf(out,

@@ -12,14 +12,6 @@
 #include "core/sim.h"
 #include "tcp/tcp.h"
 
-enum {
-    CLOSE_SSTHRESH_HALF = 1,
-    CLOSE_CWND_HALF = 2,
-    CLOSE_CWND_RESTART = 4,
-    CLOSE_CWND_ONE = 8,
-    NO_OUTSTANDING_DATA = 16,
-};
-
 static double initial_window(const struct tcp *t)
 {
     if (t->p.windowInitOption_ == 2) { /* RFC 3390 by segment size, as ns-2 */
@@ -29,7 +21,7 @@ static double initial_window(const struct tcp *t)
     return t->wnd_init;
 }
 
-static void cc_init(struct sim *s, struct tcp *t)
+void tcp_cc_init(struct sim *s, struct tcp *t)
 {
     /* TcpAgent::reset + set_initial_window: with a SYN exchange and delayed growth the first
      * window is one packet; ssthresh_ starts at the receiver window. */
@@ -39,7 +31,7 @@ static void cc_init(struct sim *s, struct tcp *t)
         t->ssthresh = t->p.max_ssthresh_;
 }
 
-static void cc_syn_acked(struct sim *s, struct tcp *t)
+void tcp_cc_syn_acked(struct sim *s, struct tcp *t)
 {
     tcp_set_cwnd(s, t, initial_window(t));
 }
@@ -51,7 +43,7 @@ static double limited_slow_start(double cwnd, int max_ssthresh, double increment
     return increment < inc1 ? inc1 : increment;
 }
 
-static void cc_on_newack(struct sim *s, struct tcp *t)
+void tcp_cc_on_newack(struct sim *s, struct tcp *t)
 {
     double w = t->cwnd;
     if (w < t->ssthresh) {
@@ -68,8 +60,8 @@ static void cc_on_newack(struct sim *s, struct tcp *t)
     tcp_set_cwnd(s, t, w);
 }
 
-/* ns-2 TcpAgent::slowdown for the flag combinations Reno uses. */
-static void slowdown(struct sim *s, struct tcp *t, int how)
+/* ns-2 TcpAgent::slowdown for the flag combinations the variants use. */
+void tcp_slowdown(struct sim *s, struct tcp *t, int how)
 {
     int slowstart = t->cwnd < t->ssthresh;
     double halfwin, decreasewin;
@@ -103,25 +95,25 @@ static void slowdown(struct sim *s, struct tcp *t, int how)
 
 static void cc_on_dupack_loss(struct sim *s, struct tcp *t)
 {
-    slowdown(s, t, CLOSE_SSTHRESH_HALF | CLOSE_CWND_HALF);
+    tcp_slowdown(s, t, CLOSE_SSTHRESH_HALF | CLOSE_CWND_HALF);
 }
 
-static void cc_on_timeout(struct sim *s, struct tcp *t)
+void tcp_cc_on_timeout(struct sim *s, struct tcp *t)
 {
-    slowdown(s, t, CLOSE_SSTHRESH_HALF | CLOSE_CWND_RESTART);
+    tcp_slowdown(s, t, CLOSE_SSTHRESH_HALF | CLOSE_CWND_RESTART);
 }
 
-static void cc_on_idle_timeout(struct sim *s, struct tcp *t)
+void tcp_cc_on_idle_timeout(struct sim *s, struct tcp *t)
 {
-    slowdown(s, t, CLOSE_CWND_ONE | NO_OUTSTANDING_DATA);
+    tcp_slowdown(s, t, CLOSE_CWND_ONE | NO_OUTSTANDING_DATA);
 }
 
 const struct tcp_cc_ops reno_cc = {
     .name = "Reno",
-    .init = cc_init,
-    .syn_acked = cc_syn_acked,
-    .on_newack = cc_on_newack,
+    .init = tcp_cc_init,
+    .syn_acked = tcp_cc_syn_acked,
+    .on_newack = tcp_cc_on_newack,
     .on_dupack_loss = cc_on_dupack_loss,
-    .on_timeout = cc_on_timeout,
-    .on_idle_timeout = cc_on_idle_timeout,
+    .on_timeout = tcp_cc_on_timeout,
+    .on_idle_timeout = tcp_cc_on_idle_timeout,
 };

@@ -36,6 +36,20 @@ struct tcp_cc_ops {
     void (*on_idle_timeout)(struct sim *s, struct tcp *t); /* RTO with nothing outstanding */
 };
 extern const struct tcp_cc_ops reno_cc;
+/* reno_cc.c: ns-2 TcpAgent::slowdown and the rules every variant shares, for other tables */
+enum {
+    CLOSE_SSTHRESH_HALF = 1,
+    CLOSE_CWND_HALF = 2,
+    CLOSE_CWND_RESTART = 4,
+    CLOSE_CWND_ONE = 8,
+    NO_OUTSTANDING_DATA = 16,
+};
+void tcp_slowdown(struct sim *s, struct tcp *t, int how);
+void tcp_cc_init(struct sim *s, struct tcp *t);
+void tcp_cc_syn_acked(struct sim *s, struct tcp *t);
+void tcp_cc_on_newack(struct sim *s, struct tcp *t);
+void tcp_cc_on_timeout(struct sim *s, struct tcp *t);
+void tcp_cc_on_idle_timeout(struct sim *s, struct tcp *t);
 
 /* A sender variant: its window rules and its loss recovery. */
 struct tcp_variant {
@@ -89,6 +103,7 @@ struct tcp {
     tc_time rto_ns;
     uint64_t rtx_seq;
     int started;
+    int firstpartial; /* NewReno: a partial ACK was seen in this recovery (firstpartial_) */
     /* statistics */
     uint64_t ndatapack, nrexmitpack, nackpack, nrexmit, nfastrx;
     double cwnd_area; /* integral of cwnd_ dt (packet-ns), for the time-average */
@@ -114,6 +129,7 @@ void tcp_output(struct sim *s, struct tcp *t, int32_t seqno);
 void tcp_send_much(struct sim *s, struct tcp *t, int maxburst);
 void tcp_send_one(struct sim *s, struct tcp *t); /* limited transmit */
 void tcp_newack(struct sim *s, struct tcp *t, const struct packet *ack);
+void tcp_newtimer(struct sim *s, struct tcp *t, int32_t ackno);
 void tcp_reset_rtx_timer(struct sim *s, struct tcp *t, int mild, int backoff);
 void tcp_base_timeout(struct sim *s, struct tcp *t); /* TcpAgent::timeout */
 
@@ -137,9 +153,9 @@ static inline struct tcp *tcp_of(const struct sim *s, int f)
     return (struct tcp *)s->agents[agent_of(f, AGENT_SENDER)].st;
 }
 
-/* reno.c */
-extern const struct tcp_variant tcp_reno;
-extern const struct agent_ops tcp_reno_agent;
+/* the variants: reno.c, tahoe.c, newreno.c */
+extern const struct tcp_variant tcp_reno, tcp_tahoe, tcp_newreno;
+extern const struct agent_ops tcp_reno_agent, tcp_tahoe_agent, tcp_newreno_agent;
 
 /* rtt.c: the RFC 2988 estimator in ns-2's fixed-point ticks */
 void rtt_init(struct tcp *t);

@@ -181,7 +181,7 @@ void tcp_reset_rtx_timer(struct sim *s, struct tcp *t, int mild, int backoff)
     t->rtt_active = 0;
 }
 
-static void newtimer(struct sim *s, struct tcp *t, int32_t ackno)
+void tcp_newtimer(struct sim *s, struct tcp *t, int32_t ackno)
 {
     if (t->t_seqno > ackno || ackno < t->maxseq || t->cwnd < 1)
         set_rtx_timer(s, t);
@@ -192,7 +192,7 @@ static void newtimer(struct sim *s, struct tcp *t, int32_t ackno)
 void tcp_newack(struct sim *s, struct tcp *t, const struct packet *ack)
 {
     if (!t->p.timerfix_)
-        newtimer(s, t, ack->seqno); /* ns-2's old order: the timer before the RTT sample */
+        tcp_newtimer(s, t, ack->seqno); /* ns-2's old order: the timer before the RTT sample */
     t->dupacks = 0;
     t->last_ack = ack->seqno;
     t->highest_ack = t->last_ack;
@@ -202,7 +202,7 @@ void tcp_newack(struct sim *s, struct tcp *t, const struct packet *ack)
         t->rtt_active = 0;
         rtt_update(t, s->now_clk, s->now_clk - t->rtt_ts);
     }
-    if (t->p.timerfix_) newtimer(s, t, ack->seqno); /* after the RTT update */
+    if (t->p.timerfix_) tcp_newtimer(s, t, ack->seqno); /* after the RTT update */
 }
 
 void tcp_recv(struct sim *s, struct tcp *t, int32_t pkt)

@@ -347,11 +347,13 @@ static void test_queue_table(void **state)
     drops_reset(&b);
 }
 
-static void test_clone_continues_identically(void **state)
+/* types[f]: flow f's sender class (every class clones, and serialises, through its table) */
+static void clone_check(const enum tcp_type *types)
 {
-    (void)state;
     load("scenarios/paper-3tcp.cfg");
     sc.duration = 200 * TC_S;
+    for (int f = 0; f < sc.nflows; f++)
+        sc.flows[f].tcp.type = types[f];
     static struct sim s0, s1, s2;
     static struct drops ref, r1, r2;
     uint64_t ev;
@@ -378,6 +380,14 @@ static void test_clone_continues_identically(void **state)
     assert_int_equal(sim_clone(&s0, &s1), 0);
     struct drops r0 = {0};
     s0.hooks.ctx = &r0;
+    struct state_buf b1, b2;
+    state_buf_init(&b1);
+    state_buf_init(&b2);
+    assert_int_equal(state_serialize(&s1, &b1), 0);
+    assert_int_equal(state_serialize(&s2, &b2), 0);
+    assert_true(state_equal(&b1, &b2) && b1.n > 100);
+    state_buf_free(&b1);
+    state_buf_free(&b2);
 
     sim_run(&s1, TC_NEVER);
     assert_int_equal(s2.now, 100 * TC_S + 123456789); /* running s1 did not move s2 */
@@ -396,6 +406,24 @@ static void test_clone_continues_identically(void **state)
     drops_reset(&r1);
     drops_reset(&r2);
     drops_reset(&ref);
+}
+
+static void test_clone_continues_identically(void **state)
+{
+    (void)state;
+    static const enum tcp_type reno[] = {TCP_RENO, TCP_RENO, TCP_RENO};
+    clone_check(reno);
+}
+
+static void test_clone_other_senders(void **state)
+{
+    (void)state;
+    static const enum tcp_type tahoe[] = {TCP_TAHOE, TCP_TAHOE, TCP_TAHOE};
+    static const enum tcp_type newreno[] = {TCP_NEWRENO, TCP_NEWRENO, TCP_NEWRENO};
+    static const enum tcp_type mixed[] = {TCP_TAHOE, TCP_NEWRENO, TCP_RENO};
+    clone_check(tahoe);
+    clone_check(newreno);
+    clone_check(mixed);
 }
 
 /* Static shortest-path routing with link costs: a diamond a-b-d / a-c-d. */
@@ -511,6 +539,7 @@ int main(void)
         cmocka_unit_test(test_two_runs_identical),
         cmocka_unit_test(test_queue_table),
         cmocka_unit_test(test_clone_continues_identically),
+        cmocka_unit_test(test_clone_other_senders),
         cmocka_unit_test(test_routes),
         cmocka_unit_test(test_seed),
         cmocka_unit_test(test_integer_clock_no_drift),

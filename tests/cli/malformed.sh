@@ -504,6 +504,38 @@ case_ "--set flows.nosuch.start=1" - "flows.nosuch" --set flows.nosuch.start=1 <
 case_ "--set duration=abc (type mismatch)" - "duration" --set duration=abc <<<"$GOOD"
 case_ "--set links.a-b.limit=0" 4 "links[0].limit" --set links.a-b.limit=0 <<<"$GOOD"
 case_ "--duration -5" 2 "duration" --duration -5 <<<"$GOOD"
+# sender classes and their own parameters (issue 11)
+case_ "unknown sender type in tcp" - "tcp.type" --set tcp.type=Vegas <<<"$GOOD"
+case_ "a Newreno parameter on Reno" - "tcp.partial_window_deflation_" --set tcp.partial_window_deflation_=0 <<<"$GOOD"
+case_ "a Newreno parameter, flow Reno" 8 "flows[1].type" <<'CFG'
+name = "m";
+duration = 10.0;
+links = ( { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; },
+          { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; } );
+tcp = { type = "Newreno"; exit_recovery_fix_ = true; };
+flows = (
+  { name = "f0"; from = "a"; to = "c"; type = "Newreno"; },
+  { name = "f1"; from = "a"; to = "c"; type = "Reno"; }
+);
+CFG
+case_ "type inside a flow's tcp group" 7 "flows[0].tcp.type" <<'CFG'
+name = "m";
+duration = 10.0;
+links = ( { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; },
+          { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; } );
+flows = (
+  { name = "f0"; from = "a"; to = "c";
+    tcp = { type = "Tahoe"; }; }
+);
+CFG
+case_ "newreno_changes_ 1 (not modelled)" 5 "tcp.newreno_changes_" <<'CFG'
+name = "m";
+duration = 10.0;
+links = ( { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; },
+          { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; } );
+tcp = { type = "Agent/TCP/Newreno"; newreno_changes_ = 1; };
+flows = ( { name = "f0"; from = "a"; to = "c"; } );
+CFG
 
 # the valid scenario itself runs (the table is not failing for an unrelated reason)
 printf '%s\n' "$GOOD" > "$T/good.cfg"

@@ -59,6 +59,10 @@ CFG
 "$TCPCHAOS" model "$work/apart.cfg" -o "$work/y" 2>"$work/err"
 check "outside the class: exit 2" test $? -eq 2
 check "outside the class: says why" grep -q "outside the model's class.*share no link" "$work/err"
+"$TCPCHAOS" model scenarios/paper-3tcp.cfg --set flows.tcp2.type=Newreno -o "$work/z" 2>"$work/err"
+check "non-Reno sender: exit 2" test $? -eq 2
+check "non-Reno sender: says why" grep -q "outside the model's class.*tcp2 is Agent/TCP/Newreno" "$work/err"
+check "non-Reno sender: no output" test ! -e "$work/z"
 
 echo "model.sh: $pass passed, $fails failed"
 test "$fails" -eq 0

@@ -117,6 +117,20 @@ done
 case_ "test-w219 (non-integral ns packet times)" scenarios/test-w219.cfg
 case_ "test-noack (only ACK drops)"       scenarios/test-noack.cfg
 case_ "test-noack, FTP stopped at 1 s"    scenarios/test-noack.cfg flows.tcp1.stop=1
+# other senders (issue 11): Agent/TCP (Tahoe) and Agent/TCP/Newreno, alone, mixed, with their
+# parameters away from ns-2's defaults
+case_ "paper-3tcp all Newreno 1000 s"     $P duration=1000 tcp.type=Newreno
+case_ "paper-3tcp all Tahoe 1000 s"       $P duration=1000 tcp.type=Tahoe
+case_ "paper-3tcp Tahoe+Newreno+Reno"     $P duration=1000 flows.tcp1.type=Tahoe flows.tcp2.type=Newreno
+case_ "single-loss Newreno"               scenarios/single-loss.cfg tcp.type=Newreno
+case_ "single-loss Tahoe"                 scenarios/single-loss.cfg tcp.type=Tahoe
+case_ "paper-3tcp Newreno no deflation"   $P duration=500 tcp.type=Newreno tcp.partial_window_deflation_=false
+case_ "paper-3tcp Newreno newreno_changes1_ 0" $P duration=500 tcp.type=Newreno tcp.newreno_changes1_=false
+case_ "paper-3tcp Newreno exitFastRetrans_ false" $P duration=500 tcp.type=Newreno tcp.exitFastRetrans_=false
+case_ "paper-3tcp Newreno exit_recovery_fix_" $P duration=500 tcp.type=Newreno tcp.exit_recovery_fix_=true links.r0-r1.limit=10
+case_ "paper-3tcp Tahoe bugFix_ false"    $P duration=500 tcp.type=Tahoe tcp.bugFix_=false
+case_ "test-many Newreno (10 flows)"      scenarios/test-many.cfg tcp.type=Newreno
+case_ "test-rnd33 Tahoe (random topology)" scenarios/test-rnd33.cfg tcp.type=Tahoe
 
 # Full queue traces: `tcpchaos run --ns2-trace` against ns-2's own `$ns trace-all` of the same
 # script (`export-ns2 --trace-all`), byte for byte: every + - r d event, in order, with ns-2's
@@ -149,6 +163,8 @@ trace_case_ "full trace: test-line3 (queued vs fresh delivery)" scenarios/test-l
 trace_case_ "full trace: test-rnd6 (queued vs fresh delivery)" scenarios/test-rnd6.cfg duration=5
 trace_case_ "full trace: test-rnd33 (no zero delay)" scenarios/test-rnd33.cfg duration=5
 trace_case_ "full trace: test-w219 (1-ns rounding order)" scenarios/test-w219.cfg duration=0.6
+trace_case_ "full trace: paper-3tcp Newreno 60 s" $P duration=60 tcp.type=Newreno links.r0-r1.limit=10
+trace_case_ "full trace: paper-3tcp Tahoe 60 s" $P duration=60 tcp.type=Tahoe links.r0-r1.limit=10
 
 # The two engines' summary.json must mean the same thing by the same field: on the first case
 # (identical loss streams) every per-flow statistic both engines report must agree.
