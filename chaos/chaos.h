@@ -8,7 +8,7 @@
 #include <stdint.h>
 #include <stdio.h>
 
-#include "core/sim.h"
+#include "engine/sim.h"
 
 /* The chaos experiments perturb and compare every window of a few flows; like the fluid model
  * they keep them in fixed arrays (chaos_cli refuses more flows). The packet engine has no limit. */

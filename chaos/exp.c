@@ -13,7 +13,7 @@
 
 #include "chaos/workers.h"
 #include "core/jstr.h"
-#include "core/trace.h"
+#include "engine/trace.h"
 #include "version.h"
 
 int exp_cancelled(const struct exp_ctl *ctl)

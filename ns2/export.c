@@ -1,7 +1,8 @@
 /* export.c: write an ns-2.35 script for a scenario.
  *
  * The script: one node per scenario node (index order), two simplex links with DropTail per
- * scenario link (so asymmetric directions export as they are), one Agent/TCP/Reno + TCPSink + FTP
+ * scenario link (so asymmetric directions export as they are), one sender (Agent/TCP/Reno,
+ * Agent/TCP or Agent/TCP/Newreno) + TCPSink + FTP
  * per flow with fid_ = K (1-based) and every struct tcp_params field set by its ns-2 name. It
  * traces drops only (a Trace/Drop on each queue's drop head) into one file; a callback writes,
  * after every drop line, the full-precision time and every flow's cwnd_ (tcpchaos-w line). At the
@@ -14,7 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/trace.h"
+#include "engine/trace.h"
 
 static int fail(char *err, int errlen, const char *fmt, ...)
 {
@@ -123,6 +124,13 @@ static void write_tcp(FILE *out, const char *k, const struct tcp_params *p)
     fprintf(out, "$%s(%s) set timerfix_ %s\n", a, k, tf(p->timerfix_));
     fprintf(out, "$%s(%s) set aggressive_maxburst_ %d\n", a, k, p->aggressive_maxburst_);
     fprintf(out, "$%s(%s) set max_ssthresh_ %d\n", a, k, p->max_ssthresh_);
+    if (p->type == TCP_NEWRENO) { /* Agent/TCP/Newreno's own */
+        fprintf(out, "$%s(%s) set newreno_changes_ %d\n", a, k, p->newreno_changes_);
+        fprintf(out, "$%s(%s) set newreno_changes1_ %d\n", a, k, p->newreno_changes1_);
+        fprintf(out, "$%s(%s) set partial_window_deflation_ %d\n", a, k,
+                p->partial_window_deflation_);
+        fprintf(out, "$%s(%s) set exit_recovery_fix_ %d\n", a, k, p->exit_recovery_fix_);
+    }
 }
 
 static void write_header(const struct scenario *sc, const struct ns2_export_opts *o, FILE *out)
@@ -134,12 +142,22 @@ static void write_header(const struct scenario *sc, const struct ns2_export_opts
             sc->file, sc->name, sc->hash, o->trace_path, o->trace_path);
     fprintf(out, "# Every TCP agent's boot_time_ is its draw at `$ns run`; reset them in flow"
                  " order\n# (ns-2 walks [array names Node_], an order Tcl does not promise).\n"
-                 "set tc_reset_done 0\n"
-                 "Agent/TCP/Reno instproc reset {} {\n"
-                 "    global tc_reset_done tcp\n"
-                 "    if {!$tc_reset_done} {\n        set tc_reset_done 1\n"
-                 "        foreach k [lsort -integer [array names tcp]] { $tcp($k) cmd reset }\n"
-                 "    }\n}\n\n");
+                 "set tc_reset_done 0\n");
+    /* on every sender class in use (OTcl: Agent/TCP/Newreno's superclass is Agent/TCP) */
+    for (int ty = 0; ty < TCP_NTYPES; ty++) {
+        int used = 0;
+        for (int f = 0; f < sc->nflows; f++)
+            used |= sc->flows[f].tcp.type == (enum tcp_type)ty;
+        if (!used) continue;
+        fprintf(out,
+                "%s instproc reset {} {\n"
+                "    global tc_reset_done tcp\n"
+                "    if {!$tc_reset_done} {\n        set tc_reset_done 1\n"
+                "        foreach k [lsort -integer [array names tcp]] { $tcp($k) cmd reset }\n"
+                "    }\n}\n",
+                tcp_type_class((enum tcp_type)ty));
+    }
+    fputc('\n', out);
     fprintf(out, "set ns [new Simulator]\n");
     if (sc->seed != 1) fprintf(out, "$defaultRNG seed %" PRIu64 "\n", sc->seed);
     fprintf(out, "set tf [open {%s} w]\n", o->trace_path);
@@ -223,7 +241,8 @@ static void flow_body(FILE *out, const struct ns2_export_opts *o, const struct s
                       const char *k, const char *name, const char *src, const char *dst,
                       const char *start, const char *stop, int loop)
 {
-    fprintf(out, "set tcp(%s) [new Agent/TCP/Reno]\n$tcp(%s) set fid_ %s\n", k, k, k);
+    fprintf(out, "set tcp(%s) [new %s]\n$tcp(%s) set fid_ %s\n", k, tcp_type_class(f->tcp.type), k,
+            k);
     write_tcp(out, k, &f->tcp);
     fprintf(out, "$ns attach-agent $n(%s) $tcp(%s)\n", src, k);
     fprintf(out,

@@ -11,7 +11,7 @@
 
 #include <stdio.h>
 
-#include "core/sim.h"
+#include "engine/sim.h"
 
 #define TRACE_WIDE_MAX 64
 
