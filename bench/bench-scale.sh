@@ -5,7 +5,8 @@
 # `tcpchaos export-ns2` writes). Per size it prints both wall times, the ratio, tcpchaos's
 # events/s, the wall time per data packet sent, both peak RSS (/usr/bin/time -f %M) and
 # whether the loss streams are identical (every loss: time within 1 us, flow, seqno).
-# It writes the table to bench/scale.txt and the figure docs/figures/speed-scaling.svg.
+# It writes the table to bench/scale.txt and the figure docs/figures/speed-scaling.svg (wall
+# time per data packet sent, and the ratio, against flows; log axes).
 #   bench/bench-scale.sh [REPEATS]     (REPEATS runs of tcpchaos, best kept; ns-2 runs once)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -33,8 +34,11 @@ same_losses() { # A B: every loss event identical (flow, seqno; time within 1 us
         FNR > n || $2 != f[FNR] || $3 != s[FNR] || ($1 - t[FNR]) > 1e-6 || (t[FNR] - $1) > 1e-6 { bad = 1; exit }
         END { exit bad || FNR != n }' "$1" "$2"
 }
-printf '%-14s %8s %9s %9s %7s %10s %9s %9s %9s %9s %s\n' network sim_s "ns-2 s" "tc s" ratio "tc ev/s" \
-    "ns us/pk" "tc us/pk" "ns MB" "tc MB" "losses"
+{
+    echo "# bench/bench-scale.sh $(date -u +%Y-%m-%dT%H:%MZ), $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
+    printf '%-14s %8s %9s %9s %7s %10s %9s %9s %9s %9s %s\n' network sim_s "ns-2 s" "tc s" ratio "tc ev/s" \
+        "ns us/pk" "tc us/pk" "ns MB" "tc MB" "losses"
+} | tee "$work/printed"
 : >"$work/table"
 while read -r name scen dur; do
     $tc export-ns2 "$scen" --set duration="$dur" -o "$work/$name.tcl" --trace "$work/$name.tr"
@@ -56,11 +60,11 @@ while read -r name scen dur; do
     awk -v n="$name" -v d="$dur" -v a="$nsw" -v b="$best" -v e="$ev" -v p="$pk" -v ra="$nsr" -v rb="$rss" \
         -v s="$same" -v f="$flows" 'BEGIN {
         printf "%-14s %8g %9.2f %9.3f %6.1fx %9.1fM %9.3f %9.3f %9.1f %9.1f %s\n", n, d, a, b, a / b,
-               e / b / 1e6, a / p * 1e6, b / p * 1e6, ra / 1024, rb / 1024, s
+               e / b / 1e6, a / p * 1e6, b / p * 1e6, ra / 1024, rb / 1024, s | "tee -a '"$work/printed"'"
         printf "%s %d %g %g %g %g %g %g\n", n, f, a, b, a / b, a / p * 1e6, b / p * 1e6, e / b >> "'"$work/table"'" }'
 done <<<"$cases"
 grep dumbbell "$work/table" >"$work/dumbbells"
-cp "$work/table" bench/scale.txt
+cp "$work/printed" bench/scale.txt
 gnuplot <<GP
 set terminal svg size 900,420 font "sans,12" background "white"
 set output "docs/figures/speed-scaling.svg"
@@ -69,14 +73,15 @@ set logscale xy
 set xlabel "flows"
 set grid
 set key top left
-set title "wall time (dumbbells; bench/bench-scale.sh)"
-set ylabel "seconds"
-plot "$work/dumbbells" using 2:3 with linespoints pt 7 title "ns-2.35", \
-     "" using 2:4 with linespoints pt 5 title "tcpchaos"
+set title "wall time per data packet sent (dumbbells)"
+set ylabel "microseconds"
+plot "$work/dumbbells" using 2:6 with linespoints pt 7 ps 0.8 title "ns-2.35", \
+     "" using 2:7 with linespoints pt 5 ps 0.8 title "tcpchaos"
 set title "tcpchaos speed-up over ns-2.35"
 set ylabel "ns-2 wall / tcpchaos wall"
 set key off
-plot "$work/dumbbells" using 2:5 with linespoints pt 7 lc rgb "#008000"
+set yrange [1:100]
+plot "$work/dumbbells" using 2:5 with linespoints pt 7 ps 0.8 lc rgb "#008000"
 unset multiplot
 GP
 echo "figure: docs/figures/speed-scaling.svg; table: bench/scale.txt"

@@ -55,7 +55,7 @@ struct sim {
     struct agent *agents; /* 2 * nflows: agent_of(flow, role) */
     uint64_t *flow_drops; /* data packets of each flow dropped by a queue */
     int ev_end, ev_sample;
-    int *pend, npend; /* directions with a pending line-free instant (net/link.h) */
+    int *pend, npend; /* directions with a pending line-free instant: a heap (net/link.c) */
     tc_time sample_dt;
     int64_t uid; /* ns-2 packet uid counter */
     uint64_t events;

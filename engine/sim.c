@@ -261,18 +261,12 @@ static int free_before_event(const struct sim *s, const struct ev_key *a, const 
 }
 
 /* The earliest pending line-free instant that comes before event `next` (or, with no next,
- * at or before `until`): its direction, or -1. There are rarely more than one or two. */
+ * at or before `until`): its direction, or -1. s->pend is a heap by key (net/link.c). */
 static int next_free(const struct sim *s, const struct event *next, tc_time until, struct ev_key *k)
 {
-    int best = -1;
-    for (int i = 0; i < s->npend; i++) {
-        const struct ev_key *c = &s->dirs[s->pend[i]].free_key;
-        if (best < 0 || ev_before(c, k)) {
-            best = s->pend[i];
-            *k = *c;
-        }
-    }
-    if (best < 0) return -1;
+    if (s->npend == 0) return -1;
+    int best = s->pend[0];
+    *k = s->dirs[best].free_key;
     if (next ? !free_before_event(s, k, next) : k->ticks > (until + 1) * s->sched.div - 1)
         return -1;
     return best;

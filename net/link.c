@@ -128,13 +128,50 @@ static void set_free(struct sim *s, struct linkdir *l, uint32_t i)
     l->free_key.seq = prev->seq;
 }
 
+/* The pending line-free instants are a binary min-heap of directions by free_key (s->pend[0]
+ * is the earliest; keys are distinct, their seqs are): the event loop finds the next one in
+ * O(1) and a change costs O(log n), however many links have packets waiting (a dumbbell of
+ * 3,000 flows has hundreds). */
+static int pend_less(const struct sim *s, int a, int b)
+{
+    return ev_before(&s->dirs[a].free_key, &s->dirs[b].free_key);
+}
+static void pend_place(struct sim *s, int i, int d)
+{
+    s->pend[i] = d;
+    s->dirs[d].pend_pos = i;
+}
+static void pend_up(struct sim *s, int i)
+{
+    int d = s->pend[i];
+    while (i > 0 && pend_less(s, d, s->pend[(i - 1) / 2])) {
+        pend_place(s, i, s->pend[(i - 1) / 2]);
+        i = (i - 1) / 2;
+    }
+    pend_place(s, i, d);
+}
+static void pend_down(struct sim *s, int i)
+{
+    int d = s->pend[i];
+    for (;;) {
+        int c = 2 * i + 1;
+        if (c >= s->npend) break;
+        if (c + 1 < s->npend && pend_less(s, s->pend[c + 1], s->pend[c])) c++;
+        if (!pend_less(s, s->pend[c], d)) break;
+        pend_place(s, i, s->pend[c]);
+        i = c;
+    }
+    pend_place(s, i, d);
+}
+
 static void pend_free(struct sim *s, int d, uint32_t i)
 {
     struct linkdir *l = &s->dirs[d];
     set_free(s, l, i);
     if (!l->free_pending) {
         l->free_pending = 1;
-        s->pend[s->npend++] = d;
+        pend_place(s, s->npend++, d);
+        pend_up(s, s->npend - 1);
     }
 }
 
@@ -220,14 +257,16 @@ void link_free_line(struct sim *s, int d)
     if (i == l->head)        /* a zero-delay line: the previous packet is already delivered */
         arm_delivery(s, l, e);
     if (i + 1 != l->tail && entry(l, i + 1)->queued) {
-        set_free(s, l, i + 1);
+        set_free(s, l, i + 1); /* a later key: it moves down the heap */
+        pend_down(s, l->pend_pos);
     } else {
         l->free_pending = 0;
-        for (int k = 0; k < s->npend; k++)
-            if (s->pend[k] == d) {
-                s->pend[k] = s->pend[--s->npend];
-                break;
-            }
+        int pos = l->pend_pos, last = s->pend[--s->npend];
+        if (pos < s->npend) {
+            pend_place(s, pos, last);
+            pend_up(s, pos);
+            pend_down(s, s->dirs[last].pend_pos);
+        }
     }
     if (l->q->dequeued) l->q->dequeued(s, l, l->qst, &s->pool.pk[e->pkt]);
     if (s->hooks.queue) s->hooks.queue(s->hooks.ctx, s, '-', d, &s->pool.pk[e->pkt]);

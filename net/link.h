@@ -55,6 +55,7 @@ struct linkdir {
     uint32_t head, wait, tail; /* free-running indices, see the diagram */
     uint32_t next_free; /* while free_pending: the queued entry the next line-free dequeues */
     int free_pending;
+    int pend_pos;           /* while free_pending: its slot in the simulation's pend heap */
     struct ev_key free_key; /* its key: scheduled with the previous packet's delivery, after it */
     int ev;                 /* delivery event */
     /* statistics */
