@@ -14,7 +14,7 @@
  * every subdirectory is ours in turn. A subdirectory the manifest does not list is accepted
  * when it is itself ours (`analyze DIR` adds DIR/analysis/ to a finished run). */
 #define _XOPEN_SOURCE 700
-#include "cli/cli.h"
+#include "core/outdir.h"
 
 #include <dirent.h>
 #include <errno.h>
@@ -222,12 +222,6 @@ int outdir_commit(struct outdir *o)
     return 0;
 }
 
-int outdir_report(const struct outdir *o, const char *cmd)
-{
-    fprintf(stderr, "tcpchaos %s: %s\n", cmd, o->why[0] ? o->why : "output directory failed");
-    return o->refused ? EXIT_BADINPUT : EXIT_FAIL;
-}
-
 void outdir_abort(struct outdir *o)
 {
     rm_tree(o->tmp);
@@ -275,4 +269,39 @@ int af_close(struct afile *f, int ok)
         return -1;
     }
     return rename(f->tmp, f->final);
+}
+
+int outdir_ours(const char *dir, char *why, size_t n)
+{
+    return tree_ours(dir, why, n, 0);
+}
+
+int outdir_manifest(const char *dir, const char *const *names, int n)
+{
+    json_t *ents = json_object();
+    char path[4200];
+    int rc = ents ? 0 : -1;
+    for (int i = 0; i < n && rc == 0; i++) {
+        struct stat st;
+        snprintf(path, sizeof path, "%s/%s", dir, names[i]);
+        if (lstat(path, &st) != 0) continue;
+        if (S_ISDIR(st.st_mode))
+            rc = json_object_set_new(ents, names[i], json_pack("{s:s}", "type", "dir"));
+        else if (S_ISREG(st.st_mode))
+            rc = json_object_set_new(
+                ents, names[i],
+                json_pack("{s:s,s:I}", "type", "file", "size", (json_int_t)st.st_size));
+    }
+    json_t *m = rc == 0 ? json_pack("{s:s,s:s,s:i,s:O}", "program", "tcpchaos", "version",
+                                    TCPCHAOS_VERSION, "format", 1, "entries", ents)
+                        : NULL;
+    json_decref(ents);
+    snprintf(path, sizeof path, "%s/" MANIFEST, dir);
+    char tmp[4300];
+    snprintf(tmp, sizeof tmp, "%s.tmp.%ld", path, (long)getpid());
+    rc = m && json_dump_file(m, tmp, JSON_INDENT(1) | JSON_SORT_KEYS) == 0 ? 0 : -1;
+    json_decref(m);
+    if (rc == 0 && rename(tmp, path) != 0) rc = -1;
+    if (rc) remove(tmp);
+    return rc;
 }
