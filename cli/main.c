@@ -22,6 +22,7 @@ static const struct command commands[] = {
     {"basin", cmd_basin, "cellular chaos: which perturbations converge back (Fig. 8)"},
     {"orbit", cmd_orbit, "exact periodic orbits: transient, period, GOY cell count"},
     {"model", cmd_model, "run a scenario in the fluid+phase model (docs/model.md)"},
+    {"sweep", cmd_sweep, "parameter study: axes x ensemble x engines, one table (docs/sweeps.md)"},
 };
 
 static void usage(FILE *fp)

@@ -1,0 +1,154 @@
+/* sweep_exec.c: run what a sweep directory lacks, over the worker pool (sweep.h). A run is done
+ * when DIR/runs/ID/run.json says "ok"; a missing run, or one recorded as failed, is run (again).
+ * Runs sharing an address are run once. Workers end cleanly on SIGINT/SIGTERM (sigstop.h):
+ * the run in progress leaves nothing behind, every committed run stays. */
+#include <errno.h>
+#include <jansson.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "chaos/sigstop.h"
+#include "chaos/sweep.h"
+#include "chaos/workers.h"
+#include "core/outdir.h"
+
+/* 1 when DIR/runs/ID holds a finished, successful run. */
+static int run_done(const char *dir, const char *id)
+{
+    char path[4300];
+    snprintf(path, sizeof path, "%s/runs/%s/run.json", dir, id);
+    json_t *o = json_load_file(path, 0, NULL);
+    const char *st = json_string_value(json_object_get(o, "status"));
+    int ok = st && !strcmp(st, "ok");
+    json_decref(o);
+    return ok;
+}
+
+struct exec_ctx {
+    const struct sw_plan *p;
+    const char *dir;
+    size_t *todo; /* indices into p->runs */
+};
+
+static int task(void *vctx, size_t t, struct wp_out *out)
+{
+    struct exec_ctx *c = vctx;
+    volatile sig_atomic_t *stop = sigstop_install();
+    char err[2048] = "";
+    int rc = sw_run_one(c->p, &c->p->runs[c->todo[t]], c->dir, stop, err, sizeof err);
+    wp_out_put(out, err, strlen(err) + 1);
+    return rc == 0 ? 0 : rc == -1 ? 1 : 2;
+}
+
+static double wall(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + ts.tv_nsec / 1e9;
+}
+
+/* DIR/runs/, with its manifest (it lists nothing: each run directory carries its own). */
+static int runs_dir(const char *dir, char *err, size_t len)
+{
+    char path[4300];
+    snprintf(path, sizeof path, "%s/runs", dir);
+    if (mkdir(path, 0777) != 0 && errno != EEXIST) {
+        snprintf(err, len, "cannot create %s: %s", path, strerror(errno));
+        return -1;
+    }
+    snprintf(path, sizeof path, "%s/runs/.tcpchaos", dir);
+    if (access(path, F_OK) == 0) return 0;
+    snprintf(path, sizeof path, "%s/runs", dir);
+    if (outdir_manifest(path, NULL, 0) != 0) {
+        snprintf(err, len, "cannot write %s/.tcpchaos", path);
+        return -1;
+    }
+    return 0;
+}
+
+struct by_hash {
+    uint64_t hash;
+    size_t index;
+};
+
+static int cmp_hash(const void *a, const void *b)
+{
+    const struct by_hash *x = a, *y = b;
+    if (x->hash != y->hash) return x->hash < y->hash ? -1 : 1;
+    return x->index < y->index ? -1 : x->index > y->index;
+}
+
+static int cmp_index(const void *a, const void *b)
+{
+    const struct by_hash *x = a, *y = b;
+    return x->index < y->index ? -1 : x->index > y->index;
+}
+
+int sw_execute(const struct sw_plan *p, const char *dir, const struct sw_exec_opts *o,
+               struct sw_exec_stats *st, char *err, size_t len)
+{
+    memset(st, 0, sizeof *st);
+    err[0] = '\0';
+    double t0 = wall();
+    if (runs_dir(dir, err, len)) return -1;
+    struct exec_ctx c = {p, dir, malloc((p->nruns ? p->nruns : 1) * sizeof(size_t))};
+    if (!c.todo) {
+        snprintf(err, len, "out of memory");
+        return -1;
+    }
+    size_t ntodo = 0, nmine = 0;
+    for (size_t k = 0; k < p->nruns; k++) /* the shard's runs, in plan order */
+        if (sw_in_shard(&o->shard, p->runs[k].point)) c.todo[nmine++] = k;
+    struct by_hash *u = malloc((nmine ? nmine : 1) * sizeof *u);
+    if (!u) {
+        free(c.todo);
+        snprintf(err, len, "out of memory");
+        return -1;
+    }
+    for (size_t i = 0; i < nmine; i++)
+        u[i] = (struct by_hash){p->runs[c.todo[i]].hash, c.todo[i]};
+    qsort(u, nmine, sizeof *u, cmp_hash);
+    size_t nu = 0; /* one per address: the first in plan order */
+    for (size_t i = 0; i < nmine; i++)
+        if (!i || u[i].hash != u[i - 1].hash) u[nu++] = u[i];
+    qsort(u, nu, sizeof *u, cmp_index);
+    for (size_t i = 0; i < nu; i++) {
+        size_t k = u[i].index;
+        const struct sw_run *r = &p->runs[k];
+        st->runs++;
+        if (run_done(dir, r->id))
+            st->done_before++;
+        else
+            c.todo[ntodo++] = k;
+    }
+    free(u);
+    struct wp pool;
+    struct wp_opts wo = {.workers = o->workers, .progress = o->progress, .label = "sweep"};
+    int rc = wp_run(&pool, ntodo, task, &c, &wo);
+    for (size_t t = 0; t < ntodo; t++) {
+        const struct wp_result *res = &pool.res[t];
+        if (!res->done) {
+            st->missing++;
+        } else if (res->status == 0) {
+            st->ran++;
+        } else if (res->status == 1) {
+            st->ran++;
+            st->failed++;
+        } else {
+            st->missing++;
+            if (res->status == 2 && rc == WP_DONE && res->n && !err[0])
+                snprintf(err, len, "%.*s", (int)res->n, (const char *)res->data);
+        }
+    }
+    if (rc == WP_FAILED) snprintf(err, len, "%s", pool.err);
+    st->interrupted = rc == WP_INTERRUPTED || (rc == WP_DONE && st->missing && !err[0]);
+    wp_free(&pool);
+    free(c.todo);
+    st->wall = wall() - t0;
+    if (rc == WP_FAILED || (err[0] && !st->interrupted)) return -1;
+    return st->interrupted ? 1 : 0;
+}

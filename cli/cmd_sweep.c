@@ -1,0 +1,180 @@
+/* cmd_sweep.c: `tcpchaos sweep SPEC -o DIR [-j N] [--shard I/N]` and
+ * `tcpchaos sweep merge -o OUT DIR...`: parse, call chaos/sweep.h, print. */
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "chaos/sweep.h"
+#include "cli/cli.h"
+
+enum { EXIT_SOME_FAILED = 3 };
+
+static void usage(FILE *fp)
+{
+    fputs(
+        "usage: tcpchaos sweep SPEC -o DIR [-j N] [--shard I/N] [--no-render] [-q]\n"
+        "       tcpchaos sweep merge -o OUT DIR...\n"
+        "Run a parameter study (docs/sweeps.md): every point of the spec's axes, times its\n"
+        "ensemble, on its engines; analyse each run; write DIR/results.csv, DIR/results.json\n"
+        "and DIR/figures/. Rerunning the same command resumes: only missing or failed runs run.\n\n"
+        "  -o, --output DIR   the sweep directory (created, or an earlier one resumed)\n"
+        "  -j, --jobs N       worker processes (default: one per CPU)\n"
+        "      --shard I/N    only the points with index % N == I (0 <= I < N)\n"
+        "      --no-render    write the figures' scripts and data but do not run gnuplot\n"
+        "  -q, --quiet        no summary on stdout\n"
+        "  -h, --help         this help\n\n"
+        "merge: the table of shard directories DIR... of one spec into OUT, byte-identical to\n"
+        "a single run of the whole spec; refuses shards of different specs or missing shards.\n"
+        "Exit status: 0 done, 1 runtime failure or interrupted (rerun to finish), 2 bad spec\n"
+        "or options (before anything runs) or DIR not ours, 3 finished but some runs failed.\n",
+        fp);
+}
+
+static int parse_int(const char *s, int lo, int hi, int *v)
+{
+    char *end;
+    long x = strtol(s, &end, 10);
+    if (end == s || *end || x < lo || x > hi) return -1;
+    *v = (int)x;
+    return 0;
+}
+
+static int status(int rc, const char *err, const struct sw_report *r, const char *out, int quiet)
+{
+    if (rc == SW_FAIL || rc == SW_REFUSED) {
+        fprintf(stderr, "tcpchaos sweep: %s\n", err);
+        return rc == SW_REFUSED ? EXIT_BADINPUT : EXIT_FAIL;
+    }
+    if (!quiet) {
+        if (r->ex.runs)
+            printf("%zu runs: %zu done before, %zu ran (%zu failed), %zu not run; %.1f s\n",
+                   r->ex.runs, r->ex.done_before, r->ex.ran, r->ex.failed, r->ex.missing,
+                   r->ex.wall);
+        printf("%zu points: %zu runs ok, %zu failed, %zu missing\nwritten %s/results.csv, "
+               "%s/results.json\n",
+               r->tot.points, r->tot.ok, r->tot.failed, r->tot.missing, out, out);
+    }
+    if (r->notice[0]) fprintf(stderr, "tcpchaos sweep: note: %s\n", r->notice);
+    if (rc == SW_INTERRUPTED) {
+        fprintf(stderr,
+                "tcpchaos sweep: interrupted; finished runs are kept in %s/runs: run the "
+                "same command again to finish\n",
+                out);
+        return EXIT_FAIL;
+    }
+    if (rc == SW_SOME_FAILED) {
+        fprintf(stderr, "tcpchaos sweep: %zu runs failed, %zu missing (errors in %s/results.csv)\n",
+                r->tot.failed, r->tot.missing, out);
+        return EXIT_SOME_FAILED;
+    }
+    return EXIT_OK;
+}
+
+static int merge(int argc, char **argv)
+{
+    static const struct option lo[] = {{"output", 1, 0, 'o'},
+                                       {"no-render", 0, 0, 'R'},
+                                       {"quiet", 0, 0, 'q'},
+                                       {"help", 0, 0, 'h'},
+                                       {0, 0, 0, 0}};
+    const char *out = NULL;
+    int render = 1, quiet = 0;
+    optind = 1;
+    for (int c; (c = getopt_long(argc, argv, "o:qh", lo, NULL)) != -1;) {
+        if (c == 'o')
+            out = optarg;
+        else if (c == 'R')
+            render = 0;
+        else if (c == 'q')
+            quiet = 1;
+        else if (c == 'h') {
+            usage(stdout);
+            return EXIT_OK;
+        } else {
+            usage(stderr);
+            return EXIT_BADINPUT;
+        }
+    }
+    if (!out || optind >= argc) {
+        fprintf(stderr, "tcpchaos sweep merge: expected -o OUT and at least one DIR\n");
+        return EXIT_BADINPUT;
+    }
+    char err[2048] = "";
+    struct sw_report rep;
+    int rc = sw_merge(out, (const char *const *)argv + optind, argc - optind, render, &rep, err,
+                      sizeof err);
+    return status(rc, err, &rep, out, quiet);
+}
+
+int cmd_sweep(int argc, char **argv)
+{
+    if (argc >= 2 && !strcmp(argv[1], "merge")) return merge(argc - 1, argv + 1);
+    static const struct option lo[] = {
+        {"output", 1, 0, 'o'}, {"jobs", 1, 0, 'j'}, {"shard", 1, 0, 'S'}, {"no-render", 0, 0, 'R'},
+        {"quiet", 0, 0, 'q'},  {"help", 0, 0, 'h'}, {0, 0, 0, 0}};
+    const char *out = NULL;
+    struct sw_opts o = {.figures = 1, .exec = {.shard = {0, 1}, .progress = isatty(2)}};
+    int quiet = 0;
+    optind = 1;
+    for (int c; (c = getopt_long(argc, argv, "o:j:qh", lo, NULL)) != -1;) {
+        switch (c) {
+        case 'o':
+            out = optarg;
+            break;
+        case 'j':
+            if (parse_int(optarg, 1, 4096, &o.exec.workers)) {
+                fprintf(stderr, "tcpchaos sweep: -j '%s': expected a number of workers 1..4096\n",
+                        optarg);
+                return EXIT_BADINPUT;
+            }
+            break;
+        case 'S': {
+            char a[32] = "", b[32] = "";
+            const char *slash = strchr(optarg, '/');
+            if (slash && slash - optarg < 31 && strlen(slash + 1) < 31) {
+                snprintf(a, sizeof a, "%.*s", (int)(slash - optarg), optarg);
+                snprintf(b, sizeof b, "%s", slash + 1);
+            }
+            if (!slash || parse_int(b, 1, 1 << 20, &o.exec.shard.n) ||
+                parse_int(a, 0, o.exec.shard.n - 1, &o.exec.shard.i)) {
+                fprintf(stderr, "tcpchaos sweep: --shard '%s': expected I/N with 0 <= I < N\n",
+                        optarg);
+                return EXIT_BADINPUT;
+            }
+            break;
+        }
+        case 'R':
+            o.figures = 0;
+            break;
+        case 'q':
+            quiet = 1;
+            break;
+        case 'h':
+            usage(stdout);
+            return EXIT_OK;
+        default:
+            usage(stderr);
+            return EXIT_BADINPUT;
+        }
+    }
+    if (optind != argc - 1 || !out) {
+        fprintf(stderr, "tcpchaos sweep: expected SPEC and -o DIR\n");
+        usage(stderr);
+        return EXIT_BADINPUT;
+    }
+    char err[2048] = "";
+    static struct sw_spec s;
+    static struct sw_plan p;
+    if (sw_spec_load(&s, argv[optind], err, sizeof err) || sw_plan_build(&p, &s, err, sizeof err)) {
+        fprintf(stderr, "tcpchaos sweep: %s\n", err);
+        return EXIT_BADINPUT;
+    }
+    struct sw_report rep;
+    int rc = sw_sweep(&p, out, &o, &rep, err, sizeof err);
+    rc = status(rc, err, &rep, out, quiet);
+    sw_plan_free(&p);
+    sw_spec_free(&s);
+    return rc;
+}

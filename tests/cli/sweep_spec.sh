@@ -1,0 +1,145 @@
+#!/usr/bin/env bash
+# tests/cli/sweep_spec.sh: a table of malformed sweep specs (docs/sweeps.md). Each case must exit
+# with status exactly 2 before anything runs, name SPEC:LINE: FIELD on stderr (SPEC and FIELD
+# when the error has no line), and leave no sweep directory behind.
+set -u
+BIN=${TCPCHAOS:?TCPCHAOS must point to the tcpchaos binary}
+SRC=${TCPCHAOS_SRC:-$(pwd)}
+cd "$SRC" || exit 1
+T=$(mktemp -d "${TMPDIR:-/tmp}/tcpchaos-sweepspec.XXXXXX")
+trap 'rm -rf "$T"' EXIT
+N=0 FAILS=0
+SC="$SRC/scenarios/paper-3tcp.cfg"
+
+# case NAME LINE FIELD < spec     (LINE: - when the message has no line)
+case_() {
+    local name=$1 line=$2 field=$3
+    N=$((N + 1))
+    local f="$T/c$N.cfg" out="$T/out$N"
+    sed "s|@SC@|$SC|" >"$f"
+    "$BIN" sweep "$f" -o "$out" -q >"$T/stdout" 2>"$T/stderr"
+    local rc=$? why=""
+    [ $rc -eq 2 ] || why="$why exit=$rc;"
+    if [ "$line" = "-" ]; then
+        grep -qF -- "$f" "$T/stderr" || why="$why spec not named;"
+    else
+        grep -qF -- "$f:$line:" "$T/stderr" || why="$why no '$f:$line:';"
+    fi
+    grep -qF -- "$field" "$T/stderr" || why="$why field '$field' not named;"
+    [ ! -e "$out" ] || why="$why sweep directory created;"
+    [ ! -s "$T/stdout" ] || why="$why stdout not empty;"
+    if [ -n "$why" ]; then
+        FAILS=$((FAILS + 1))
+        echo "FAIL $N $name:$why stderr: $(head -c 300 "$T/stderr")"
+    else
+        printf 'ok   %-2s %-28s %s\n' "$N" "$name" "$(head -c 160 "$T/stderr")"
+    fi
+}
+
+case_ "syntax" 2 "syntax" <<'S'
+scenario = "@SC@";
+axes = ( { key = "x"; values = [1; } );
+S
+case_ "unknown key" 2 "bogus" <<'S'
+scenario = "@SC@";
+bogus = 1;
+S
+case_ "no scenario" - "scenario" <<'S'
+duration = 10.0;
+S
+case_ "scenario unreadable" - "scenario" <<'S'
+scenario = "/nonexistent/x.cfg";
+S
+case_ "engines" 2 "engines" <<'S'
+scenario = "@SC@";
+engines = "fluid";
+S
+case_ "axis without key" 2 "axes[0].key" <<'S'
+scenario = "@SC@";
+axes = ( { values = [ 1, 2 ]; } );
+S
+case_ "axis values and range" 3 "axes[1]" <<'S'
+scenario = "@SC@";
+axes = ( { key = "seed"; values = [ 1, 2 ]; },
+         { key = "links.r0-r1.limit"; values = [ 1 ]; range = [ 1, 2 ]; steps = 2; } );
+S
+case_ "axis unknown field" 2 "axes[0].step" <<'S'
+scenario = "@SC@";
+axes = ( { key = "seed"; range = [ 1, 4 ]; step = 2; } );
+S
+case_ "range steps" 2 "axes[0].steps" <<'S'
+scenario = "@SC@";
+axes = ( { key = "seed"; range = [ 1, 4 ]; steps = 1; } );
+S
+case_ "log range through 0" 2 "axes[0].scale" <<'S'
+scenario = "@SC@";
+axes = ( { key = "links.r0-r1.limit"; range = [ 0, 400 ]; steps = 5; scale = "log"; } );
+S
+case_ "duplicate value" 2 "axes[0].values" <<'S'
+scenario = "@SC@";
+axes = ( { key = "seed"; values = [ 1, 2, 1 ]; } );
+S
+case_ "same key twice" 3 "axes[1].key" <<'S'
+scenario = "@SC@";
+axes = ( { key = "seed"; values = [ 1, 2 ]; },
+         { key = "seed"; values = [ 3 ]; } );
+S
+case_ "value the scenario refuses" 2 "axes[0] (links.r0-r1.limit)" <<'S'
+scenario = "@SC@";
+axes = ( { key = "links.r0-r1.limit"; values = ( 100, "lots" ); } );
+S
+case_ "key the scenario lacks" 2 "axes[0] (links.r9-r1.limit)" <<'S'
+scenario = "@SC@";
+axes = ( { key = "links.r9-r1.limit"; values = [ 10 ]; } );
+S
+case_ "bad model switch" 3 "axes[0] (model.winner)" <<'S'
+scenario = "@SC@";
+engines = "model";
+axes = ( { key = "model.winner"; values = [ "phase", "sideways" ]; } );
+S
+case_ "ensemble size" 2 "ensemble.size" <<'S'
+scenario = "@SC@";
+ensemble = { size = 0; seed = true; };
+S
+case_ "ensemble start count" 2 "ensemble.start" <<'S'
+scenario = "@SC@";
+ensemble = { size = 3; flows = [ "tcp2" ]; start = [ 0.1, 0.2 ]; };
+S
+case_ "ensemble unknown flow" 2 "ensemble.flows" <<'S'
+scenario = "@SC@";
+ensemble = { size = 2; flows = [ "tcp9" ]; start_range = [ 0.1, 0.2 ]; };
+S
+case_ "ensemble of clones" 2 "ensemble" <<'S'
+scenario = "@SC@";
+ensemble = { size = 4; };
+S
+case_ "ensemble start on an axis" 3 "ensemble.flows" <<'S'
+scenario = "@SC@";
+axes = ( { key = "flows.tcp2.start"; values = [ 0.1, 0.2 ]; } );
+ensemble = { size = 2; flows = [ "tcp2" ]; start_range = [ 0.1, 0.2 ]; };
+S
+case_ "analysis nmax" 2 "analysis.nmax" <<'S'
+scenario = "@SC@";
+analysis = { nmax = 0; };
+S
+case_ "analysis fit_n" 2 "analysis.fit_n" <<'S'
+scenario = "@SC@";
+analysis = { fit_n = [ 5, 2 ]; };
+S
+case_ "skip negative" 2 "skip" <<'S'
+scenario = "@SC@";
+skip = -1.0;
+S
+case_ "set entry" 2 "set" <<'S'
+scenario = "@SC@";
+set = [ "noequals" ];
+S
+
+# options
+"$BIN" sweep /dev/null -o "$T/x" --shard 2/2 2>"$T/stderr"
+[ $? -eq 2 ] && grep -q -- "--shard '2/2'" "$T/stderr" || { FAILS=$((FAILS + 1)); echo "FAIL --shard 2/2"; }
+"$BIN" sweep /dev/null -o "$T/x" -j 0 2>"$T/stderr"
+[ $? -eq 2 ] && grep -q -- "-j '0'" "$T/stderr" || { FAILS=$((FAILS + 1)); echo "FAIL -j 0"; }
+
+echo "$N spec cases, $FAILS failures"
+[ $FAILS -eq 0 ]
