@@ -38,6 +38,8 @@ struct sw_axis {
 struct sw_spec {
     char file[1024];         /* the spec */
     char scenario[1024];     /* base scenario, relative to the spec's directory when not absolute */
+    char dir[1024];          /* the spec's directory ("" for the current one), for relative paths */
+    int scenario_axis;       /* index of the axis over scenario files ("scenario"), or -1 */
     char *sets[SW_MAX_SETS]; /* fixed overrides, applied first */
     int nsets;
     double duration; /* 0: the scenario's */
@@ -55,6 +57,8 @@ struct sw_spec {
 /* 0, or -1 with "FILE:LINE: field: why" in err (bad input: exit status 2). */
 int sw_spec_load(struct sw_spec *s, const char *file, char *err, size_t len);
 void sw_spec_free(struct sw_spec *s);
+/* A file named in the spec, relative to the spec's directory unless absolute. */
+void sw_resolve(const struct sw_spec *s, const char *name, char *buf, size_t len);
 
 struct sw_run {
     uint64_t hash;
@@ -76,6 +80,8 @@ struct sw_plan {
     char (*flow)[64]; /* names of flows 1..maxflows (of the first point that has them) */
 };
 
+/* The scenario file of run r: the spec's, or the value of the "scenario" axis. */
+const char *sw_run_scenario(const struct sw_plan *p, const struct sw_run *r, char *buf, size_t len);
 /* Axis index of point p on axis a. */
 int sw_point_index(const struct sw_plan *p, size_t point, int axis);
 /* The overrides of run r ("key=value", in order: fixed sets, axes, ensemble, duration) into

@@ -35,6 +35,15 @@ static uint64_t fnv_str(uint64_t h, const char *s)
     return fnv(h, s, strlen(s) + 1);
 }
 
+const char *sw_run_scenario(const struct sw_plan *p, const struct sw_run *r, char *buf, size_t len)
+{
+    const struct sw_spec *s = p->spec;
+    if (s->scenario_axis < 0) return s->scenario;
+    sw_resolve(s, s->axes[s->scenario_axis].text[sw_point_index(p, r->point, s->scenario_axis)],
+               buf, len);
+    return buf;
+}
+
 int sw_point_index(const struct sw_plan *p, size_t point, int axis)
 {
     const struct sw_spec *s = p->spec;
@@ -70,8 +79,8 @@ int sw_run_sets(const struct sw_plan *p, const struct sw_run *r, const char **ou
     for (int i = 0; i < s->nsets; i++)
         if (put(out, &n, max, &buf, &len, "%s%s", s->sets[i], "")) return -1;
     for (int a = 0; a < s->naxes; a++)
-        if (put(out, &n, max, &buf, &len, "%s=%s", s->axes[a].key,
-                s->axes[a].text[sw_point_index(p, r->point, a)]))
+        if (a != s->scenario_axis && put(out, &n, max, &buf, &len, "%s=%s", s->axes[a].key,
+                                         s->axes[a].text[sw_point_index(p, r->point, a)]))
             return -1;
     if (s->ens_size > 1 || s->ens_nflows) {
         for (int f = 0; f < s->ens_nflows; f++) {
@@ -223,7 +232,8 @@ int sw_plan_build(struct sw_plan *p, const struct sw_spec *s, char *err, size_t 
             rc = -1;
             break;
         }
-        if (scenario_load(sc, s->scenario, sets, n, why, sizeof why)) {
+        char file[1100];
+        if (scenario_load(sc, sw_run_scenario(p, r, file, sizeof file), sets, n, why, sizeof why)) {
             blame(p, r, why, err, len);
             rc = -1;
             break;

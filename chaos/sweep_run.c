@@ -162,7 +162,7 @@ out:
     return rc;
 }
 
-static int write_run_json(const struct outdir *od, const struct sw_plan *p, const struct sw_run *r,
+static int write_run_json(const struct outdir *od, const char *scenario, const struct sw_run *r,
                           const char *const *sets, int nsets, const char *error)
 {
     json_t *o = json_object(), *a = json_array();
@@ -170,7 +170,7 @@ static int write_run_json(const struct outdir *od, const struct sw_plan *p, cons
     json_object_set_new(o, "version", json_string(TCPCHAOS_VERSION));
     json_object_set_new(o, "run", json_string(r->id));
     json_object_set_new(o, "engine", json_string(sw_engine_names[r->engine]));
-    json_object_set_new(o, "scenario", json_string(p->spec->scenario));
+    json_object_set_new(o, "scenario", json_string(scenario));
     for (int i = 0; i < nsets; i++)
         json_array_append_new(a, json_string(sets[i]));
     json_object_set_new(o, "set", a);
@@ -190,7 +190,7 @@ int sw_run_one(const struct sw_plan *p, const struct sw_run *r, const char *dir,
     static struct scenario sc;
     const char *sets[SW_MAX_SETS + SW_MAX_AXES + 24];
     int n = sw_run_sets(p, r, sets, (int)(sizeof sets / sizeof *sets), buf, sizeof buf);
-    char final[4300], why[2048] = "";
+    char final[4300], why[2048] = "", file[1100];
     snprintf(final, sizeof final, "%s/runs/%s", dir, r->id);
     struct outdir od;
     if (outdir_begin(&od, final) != 0) {
@@ -200,7 +200,8 @@ int sw_run_one(const struct sw_plan *p, const struct sw_run *r, const char *dir,
     int rc = -1;
     if (n < 0) {
         snprintf(why, sizeof why, "too many overrides");
-    } else if (scenario_load(&sc, p->spec->scenario, sets, n, why, sizeof why) == 0) {
+    } else if (scenario_load(&sc, sw_run_scenario(p, r, file, sizeof file), sets, n, why,
+                             sizeof why) == 0) {
         rc = r->engine == SW_MODEL ? run_model(&sc, &od, stop, why, sizeof why)
                                    : run_packet(&sc, &od, stop, why, sizeof why);
         if (rc == 0) rc = analyse(&p->spec->ana, &od, why, sizeof why);
@@ -217,7 +218,8 @@ int sw_run_one(const struct sw_plan *p, const struct sw_run *r, const char *dir,
             return -2;
         }
     }
-    if (write_run_json(&od, p, r, sets, n < 0 ? 0 : n, rc ? why : NULL) != 0 ||
+    if (write_run_json(&od, sw_run_scenario(p, r, file, sizeof file), r, sets, n < 0 ? 0 : n,
+                       rc ? why : NULL) != 0 ||
         outdir_commit(&od) != 0) {
         snprintf(err, len, "%s: %s", final, od.why[0] ? od.why : "cannot write run.json");
         outdir_abort(&od);

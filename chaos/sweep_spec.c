@@ -379,17 +379,12 @@ static int parse(struct sctx *c, config_t *cfg, struct sw_spec *s)
                                        "axes",     "ensemble", "analysis", NULL};
     const config_setting_t *root = config_root_setting(cfg), *x;
     if (only_keys(c, root, "", keys)) return -1;
+    const char *slash = strrchr(c->file, '/');
+    if (slash) snprintf(s->dir, sizeof s->dir, "%.*s", (int)(slash - c->file), c->file);
     x = config_setting_get_member(root, "scenario");
     const char *sc = x ? config_setting_get_string(x) : NULL;
-    if (!sc || !*sc)
-        return fail(c, x ? x : root, "scenario",
-                    x ? "expected a file name" : "missing (the base scenario file)");
-    if (sc[0] == '/' || !strchr(c->file, '/')) {
-        snprintf(s->scenario, sizeof s->scenario, "%s", sc);
-    } else {
-        int dl = (int)(strrchr(c->file, '/') - c->file);
-        snprintf(s->scenario, sizeof s->scenario, "%.*s/%s", dl, c->file, sc);
-    }
+    if (x && (!sc || !*sc)) return fail(c, x, "scenario", "expected a file name");
+    if (sc) sw_resolve(s, sc, s->scenario, sizeof s->scenario);
     double v;
     if (get_num(c, root, "duration", "duration", 1e-6, 1e9, &v) < 0) return -1;
     if (config_setting_get_member(root, "duration")) s->duration = v;
@@ -419,6 +414,15 @@ static int parse(struct sctx *c, config_t *cfg, struct sw_spec *s)
         }
     }
     if ((x = config_setting_get_member(root, "axes")) && parse_axes(c, x, s)) return -1;
+    s->scenario_axis = -1;
+    for (int i = 0; i < s->naxes; i++)
+        if (!strcmp(s->axes[i].key, "scenario")) s->scenario_axis = i;
+    if (s->scenario_axis >= 0 && sc)
+        return fail(c, x, "scenario", "give the scenario either here or as an axis, not both");
+    if (s->scenario_axis >= 0)
+        sw_resolve(s, s->axes[s->scenario_axis].text[0], s->scenario, sizeof s->scenario);
+    else if (!sc)
+        return fail(c, root, "scenario", "missing (the base scenario file, or an axis over them)");
     if ((x = config_setting_get_member(root, "ensemble")) && parse_ensemble(c, x, s)) return -1;
     if ((x = config_setting_get_member(root, "analysis")) && parse_analysis(c, x, s)) return -1;
     for (int i = 0; i < s->naxes; i++) {
@@ -438,6 +442,13 @@ static int parse(struct sctx *c, config_t *cfg, struct sw_spec *s)
         }
     }
     return 0;
+}
+
+void sw_resolve(const struct sw_spec *s, const char *name, char *buf, size_t len)
+{
+    int n = name[0] == '/' || !s->dir[0] ? snprintf(buf, len, "%s", name)
+                                         : snprintf(buf, len, "%s/%s", s->dir, name);
+    if (n < 0 || (size_t)n >= len) buf[0] = '\0'; /* too long: reads as a missing file */
 }
 
 int sw_spec_load(struct sw_spec *s, const char *file, char *err, size_t len)

@@ -51,6 +51,15 @@ sw "$work/a.cfg" -o "$work/a" -j 2 >"$work/out" 2>&1
 check "rerun runs nothing" grep -q '^12 runs: 12 done before, 0 ran' "$work/out"
 check "rerun: same bytes" same "$work/a" "$work/a0"
 
+# figures: a 2-D sweep gets K1 heat maps and the validity map, rendered by gnuplot
+"$TCPCHAOS" sweep "$work/a.cfg" -o "$work/a" -q 2>"$work/err"
+for f in k1_packet k1_model validity; do
+    check "figure $f.gp" test -s "$work/a/figures/$f.gp"
+    if command -v gnuplot >/dev/null; then check "figure $f.png rendered" test -s "$work/a/figures/$f.png"; fi
+done
+check "figure data: 4 points" test "$(grep -c '^[0-9]' "$work/a/figures/data.csv")" -eq 4
+check "figures: table unchanged" same "$work/a" "$work/a0"
+
 # Ctrl-C in the middle, then resume: the same table as the uninterrupted sweep
 sed 's/duration = 1000.0;/duration = 3000.0;/' "$work/a.cfg" >"$work/b.cfg"
 sw "$work/b.cfg" -o "$work/full" -j 2 -q 2>/dev/null
@@ -80,6 +89,7 @@ sw "$work/f.cfg" -o "$work/f" -q 2>"$work/err"
 check "some failed: exit 3" test $? -eq 3
 check "failure recorded with its error" grep -q '^0,"10",model,1,0,1,0,.*"analysis: 0 loss events after the 20 s transient: need at least 2"$' "$work/f/results.csv"
 check "the other point ran" grep -q '^1,"600",model,1,1,0,0,"tcp3"' "$work/f/results.csv"
+check "1-D figure: invariants.gp" grep -q 'yerrorlines' "$work/f/figures/invariants.gp"
 cp -r "$work/f" "$work/f0"
 sw "$work/f.cfg" -o "$work/f" -q 2>/dev/null
 check "rerun with failures: same bytes" same "$work/f" "$work/f0"
