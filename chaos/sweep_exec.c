@@ -32,6 +32,11 @@ struct exec_ctx {
     const struct sw_plan *p;
     const char *dir;
     size_t *todo; /* indices into p->runs */
+    /* the parent's progress line */
+    const struct wp *pool;
+    size_t failed, before;
+    double t0, last;
+    int line;
 };
 
 static int task(void *vctx, size_t t, struct wp_out *out)
@@ -49,6 +54,29 @@ static double wall(void)
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec + ts.tv_nsec / 1e9;
+}
+
+/* "sweep: runs 120/400 (3 failed), 12 s, ETA 28 s" on stderr, at most 5 times a second */
+static void line(struct exec_ctx *c, size_t done, size_t total, int final)
+{
+    double now = wall();
+    if (!final && now - c->last < 0.2) return;
+    c->last = now;
+    double el = now - c->t0, eta = done ? el * (double)(total - done) / (double)done : 0;
+    fprintf(stderr, "\rsweep: runs %zu/%zu (%zu failed), %.0f s, ETA %.0f s   %s", c->before + done,
+            c->before + total, c->failed, el, eta, final ? "\n" : "");
+    fflush(stderr);
+    c->line = 1;
+}
+
+static void on_progress(void *vctx, size_t done, size_t total)
+{
+    struct exec_ctx *c = vctx;
+    if (wall() - c->last < 0.2) return;
+    c->failed = 0; /* recounted when shown: results arrive in any order */
+    for (size_t t = 0; t < c->pool->ntasks; t++)
+        c->failed += c->pool->res[t].done && c->pool->res[t].status == 1;
+    line(c, done, total, 0);
 }
 
 /* DIR/runs/, with its manifest (it lists nothing: each run directory carries its own). */
@@ -95,7 +123,8 @@ int sw_execute(const struct sw_plan *p, const char *dir, const struct sw_exec_op
     err[0] = '\0';
     double t0 = wall();
     if (runs_dir(dir, err, len)) return -1;
-    struct exec_ctx c = {p, dir, malloc((p->nruns ? p->nruns : 1) * sizeof(size_t))};
+    struct exec_ctx c = {
+        .p = p, .dir = dir, .todo = malloc((p->nruns ? p->nruns : 1) * sizeof(size_t))};
     if (!c.todo) {
         snprintf(err, len, "out of memory");
         return -1;
@@ -127,8 +156,20 @@ int sw_execute(const struct sw_plan *p, const char *dir, const struct sw_exec_op
     }
     free(u);
     struct wp pool;
-    struct wp_opts wo = {.workers = o->workers, .progress = o->progress, .label = "sweep"};
+    struct wp_opts wo = {.workers = o->workers,
+                         .signals = 1,
+                         .on_progress = o->progress ? on_progress : NULL,
+                         .cb_ctx = &c};
+    c.pool = &pool;
+    c.before = st->done_before;
+    c.t0 = c.last = wall();
     int rc = wp_run(&pool, ntodo, task, &c, &wo);
+    if (c.line) {
+        c.failed = 0;
+        for (size_t t = 0; t < ntodo; t++)
+            c.failed += pool.res[t].done && pool.res[t].status == 1;
+        line(&c, pool.ndone, ntodo, 1);
+    }
     for (size_t t = 0; t < ntodo; t++) {
         const struct wp_result *res = &pool.res[t];
         if (!res->done) {

@@ -61,7 +61,7 @@ check "figure data: 4 points" test "$(grep -c '^[0-9]' "$work/a/figures/data.csv
 check "figures: table unchanged" same "$work/a" "$work/a0"
 
 # Ctrl-C in the middle, then resume: the same table as the uninterrupted sweep
-sed 's/duration = 1000.0;/duration = 3000.0;/' "$work/a.cfg" >"$work/b.cfg"
+sed 's/duration = 1000.0;/duration = 2000.0;/' "$work/a.cfg" >"$work/b.cfg"
 sw "$work/b.cfg" -o "$work/full" -j 2 -q 2>/dev/null
 sw "$work/b.cfg" -o "$work/cut" -j 1 -q 2>"$work/err" &
 pid=$!
