@@ -10,9 +10,9 @@
 
 #include "chaos/sweep.h"
 #include "core/outdir.h"
-#include "core/sim.h"
-#include "core/summary.h"
-#include "core/trace.h"
+#include "engine/sim.h"
+#include "engine/summary.h"
+#include "engine/trace.h"
 #include "model/model.h"
 #include "model/model_out.h"
 #include "model/model_params.h"
