@@ -205,7 +205,7 @@ int sw_plan_build(struct sw_plan *p, const struct sw_spec *s, char *err, size_t 
     p->members = s->ens_size;
     p->nruns = p->npoints * (size_t)p->nengines * (size_t)p->members;
     p->runs = calloc(p->nruns, sizeof *p->runs);
-    struct scenario *sc = malloc(sizeof *sc);
+    struct scenario *sc = calloc(1, sizeof *sc);
     if (!p->runs || !sc) {
         free(sc);
         snprintf(err, len, "out of memory planning %zu runs", p->nruns);
@@ -233,6 +233,7 @@ int sw_plan_build(struct sw_plan *p, const struct sw_spec *s, char *err, size_t 
             break;
         }
         char file[1100];
+        scenario_free(sc); /* the previous run's */
         if (scenario_load(sc, sw_run_scenario(p, r, file, sizeof file), sets, n, why, sizeof why)) {
             blame(p, r, why, err, len);
             rc = -1;
@@ -268,6 +269,7 @@ int sw_plan_build(struct sw_plan *p, const struct sw_spec *s, char *err, size_t 
         snprintf(r->id, sizeof r->id, "%016" PRIx64, r->hash);
         ph = fnv_str(ph, r->id);
     }
+    scenario_free(sc);
     free(sc);
     p->hash = ph;
     snprintf(p->id, sizeof p->id, "%016" PRIx64, ph);

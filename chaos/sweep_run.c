@@ -200,8 +200,9 @@ int sw_run_one(const struct sw_plan *p, const struct sw_run *r, const char *dir,
     int rc = -1;
     if (n < 0) {
         snprintf(why, sizeof why, "too many overrides");
-    } else if (scenario_load(&sc, sw_run_scenario(p, r, file, sizeof file), sets, n, why,
-                             sizeof why) == 0) {
+    } else if ((scenario_free(&sc), /* the previous run's */
+                scenario_load(&sc, sw_run_scenario(p, r, file, sizeof file), sets, n, why,
+                              sizeof why)) == 0) {
         rc = r->engine == SW_MODEL ? run_model(&sc, &od, stop, why, sizeof why)
                                    : run_packet(&sc, &od, stop, why, sizeof why);
         if (rc == 0) rc = analyse(&p->spec->ana, &od, why, sizeof why);
