@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "core/rng.h"
+#include "core/rng_lcg.h"
 
 int32_t sim_new_packet(struct sim *s)
 {
@@ -96,13 +97,18 @@ int sim_init(struct sim *s, const struct scenario *sc)
     double ticks[SC_MAX_FLOWS], drawn[SC_MAX_FLOWS];
     for (int f = 0; f < sc->nflows; f++)
         ticks[f] = sc->flows[f].tcp.tcpTick_;
-    if (rng_ns2_boot_times_seeded((uint32_t)sc->seed, sc->nflows, ticks, drawn) != 0) goto oom;
+    /* (ns-2.1b5 drew them from its LCG16807 generator instead: core/rng_lcg.h) */
+    if ((sc->rng == RNG_LCG16807
+             ? rng_lcg_boot_times_seeded((uint32_t)sc->seed, sc->nflows, ticks, drawn)
+             : rng_ns2_boot_times_seeded((uint32_t)sc->seed, sc->nflows, ticks, drawn)) != 0)
+        goto oom;
     for (int f = 0; f < sc->nflows; f++) {
         const struct sc_flow *fl = &sc->flows[f];
         double boot = fl->tcp.boot_time_ >= 0 ? fl->tcp.boot_time_ : drawn[f];
         struct tcp *t = &s->tcp[f];
         tcp_init(t, f, fl->src, fl->dst, &fl->tcp, boot);
         if (sink_init(&s->sink[f], f, fl->dst, fl->src, fl->sink_packetSize_)) goto oom;
+        s->sink[f].mws = fl->sink_MWS_;
         t->ev_rtx = sched_event(&s->sched, EV_RTX, f);
         t->ev_start = sched_event(&s->sched, EV_START, f);
         t->ev_stop = sched_event(&s->sched, EV_STOP, f);

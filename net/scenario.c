@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "net/compat.h"
 #include "net/route.h"
 
 struct ctx {
@@ -56,7 +57,8 @@ static const struct tp_desc tp_table[] = {
     TPI(singledup_),   TPB(exitFastRetrans_), TPI(maxburst_),     TPI(maxcwnd_),
     TPD(decrease_num_), TPD(increase_num_), TPI(windowOption_),   TPB(restart_bugfix_),
     TPB(slow_start_restart_), TPI(tcpip_base_hdr_size_), TPB(useHeaders_), TPB(timerfix_),
-    TPB(aggressive_maxburst_), TPI(max_ssthresh_), TPD(boot_time_),
+    TPB(aggressive_maxburst_), TPI(max_ssthresh_), TPD(boot_time_), TPB(exitedState_),
+    TPB(newtimerMaxseq_),
 };
 static const char *const tp_refused[] = {
     "timestamps_", "ecn_", "old_ecn_", "overhead_", "frto_enabled_", "sfrto_enabled_",
@@ -105,6 +107,8 @@ void tcp_params_ns2_defaults(struct tcp_params *p)
     p->aggressive_maxburst_ = 1;
     p->max_ssthresh_ = 0;
     p->boot_time_ = -1;
+    p->exitedState_ = 1;
+    p->newtimerMaxseq_ = 1;
 }
 
 static int get_number(const config_setting_t *s, double *v)
@@ -387,7 +391,8 @@ static int parse_flow(struct ctx *c, struct scenario *sc, const config_setting_t
                       const struct tcp_params *base)
 {
     static const char *const keys[] = {
-        "name", "from", "to", "start", "stop", "tcp", "sink_packetSize_", "type", NULL};
+        "name",      "from", "to", "start", "stop", "tcp", "sink_packetSize_",
+        "sink_MWS_", "type", NULL};
     char where[64], f[96];
     snprintf(where, sizeof where, "flows[%d]", idx);
     if (!config_setting_is_group(g))
@@ -439,6 +444,9 @@ static int parse_flow(struct ctx *c, struct scenario *sc, const config_setting_t
     long ack;
     if (get_int(c, g, "sink_packetSize_", where, 1, 65535, 40, &ack)) return -1;
     fl->sink_packetSize_ = (int)ack;
+    long mws;
+    if (get_int(c, g, "sink_MWS_", where, 0, 1 << 30, sc->sink_MWS_, &mws)) return -1;
+    fl->sink_MWS_ = (int)mws;
     fl->tcp = *base;
     const config_setting_t *t = config_setting_get_member(g, "tcp");
     snprintf(f, sizeof f, "%s.tcp", where);
@@ -660,8 +668,9 @@ static int hash_file(const char *file, uint64_t *h)
 
 static int interpret(struct ctx *c, struct scenario *sc, config_t *cfg)
 {
-    static const char *const keys[] = {"name",  "duration", "seed",  "links", "tcp",
-                                       "flows", "output",   "nodes", "model", NULL};
+    static const char *const keys[] = {"name",  "duration",  "seed",  "links", "tcp",
+                                       "flows", "output",    "nodes", "model", "compat",
+                                       "rng",   "sink_MWS_", NULL};
     const config_setting_t *root = config_root_setting(cfg);
     if (allowed_keys(c, root, "", keys)) return -1;
     const char *name;
@@ -674,6 +683,17 @@ static int interpret(struct ctx *c, struct scenario *sc, config_t *cfg)
     /* ns-2's RNG accepts seeds 1 .. 2^31-2 (0 would mean "from the clock") */
     if (get_int(c, root, "seed", "scenario", 1, 2147483646L, 1, &seed)) return -1;
     sc->seed = (uint64_t)seed;
+    const char *compat, *rng;
+    if (get_str(c, root, "compat", "scenario", 0, &compat)) return -1;
+    sc->compat = COMPAT_NS235;
+    if (compat && (sc->compat = compat_lookup(compat)) < 0)
+        return fail(c, config_setting_get_member(root, "compat"), "compat",
+                    "unknown profile \"%s\" (\"ns-2.35\" or \"ns-2.1b5\")", compat);
+    if (get_str(c, root, "rng", "scenario", 0, &rng)) return -1;
+    sc->rng = compat_rng(sc->compat);
+    if (rng && (sc->rng = compat_rng_lookup(rng)) < 0)
+        return fail(c, config_setting_get_member(root, "rng"), "rng",
+                    "unknown generator \"%s\" (\"MRG32k3a\" or \"LCG16807\")", rng);
 
     const config_setting_t *nodes = config_setting_get_member(root, "nodes");
     if (nodes) {
@@ -695,8 +715,13 @@ static int interpret(struct ctx *c, struct scenario *sc, config_t *cfg)
     for (int i = 0; i < config_setting_length(links); i++)
         if (parse_link(c, sc, config_setting_get_elem(links, (unsigned)i), i)) return -1;
 
+    long mws;
+    /* the flows' default; each flow may set its own */
+    if (get_int(c, root, "sink_MWS_", "scenario", 0, 1 << 30, compat_sink_mws(sc->compat), &mws))
+        return -1;
+    sc->sink_MWS_ = (int)mws;
     struct tcp_params base;
-    tcp_params_ns2_defaults(&base);
+    compat_tcp_defaults(sc->compat, &base);
     const config_setting_t *tcp = config_setting_get_member(root, "tcp");
     if (tcp && (apply_tcp_group(c, tcp, "tcp", &base) || check_tcp(c, tcp, "tcp", &base)))
         return -1;

@@ -44,6 +44,9 @@ struct tcp_params {
     int aggressive_maxburst_;
     int max_ssthresh_;
     double boot_time_; /* RTT-sampling clock offset in [0, tcpTick_); <0: draw as ns-2 does */
+    /* logic switches with no ns-2 parameter (tcpchaos names; 1 = ns-2.35, 0 = ns-2.1b5) */
+    int exitedState_;    /* a new ACK after fast retransmit ends the dupack state (EXITED) */
+    int newtimerMaxseq_; /* newtimer() also re-arms when ackno < maxseq_ or cwnd_ < 1 */
 };
 
 struct sc_node {
@@ -67,6 +70,7 @@ struct sc_flow {
     tc_time stop;  /* FTP stop, or -1: runs to the end */
     struct tcp_params tcp;
     int sink_packetSize_; /* ACK size, bytes (ns-2: 40) */
+    int sink_MWS_;        /* sink receive ring (ns-2 MWS): 0 = grows (2.35), N = fixed (2.1b5) */
     int line;
 };
 
@@ -87,6 +91,9 @@ struct scenario {
     uint64_t hash; /* FNV-1a of the file bytes and every --set override */
     tc_time duration;
     uint64_t seed;
+    int compat;    /* enum compat_profile (net/compat.h): whose defaults */
+    int rng;       /* enum rng_kind: the generator boot_time_ is drawn from */
+    int sink_MWS_; /* default of the flows' sink_MWS_ */
     int nnodes, nlinks, nflows;
     struct sc_node nodes[SC_MAX_NODES];
     struct sc_link links[SC_MAX_LINKS];

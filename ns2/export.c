@@ -9,6 +9,8 @@
  * cwnd_ and ssthresh_ into the same file (same channel, so line order = event order). */
 #include "ns2/export.h"
 
+#include "core/rng_lcg.h"
+
 #include <inttypes.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -31,6 +33,11 @@ int ns2_export_check(const struct scenario *sc, char *err, int errlen)
                     " 1 .. 2147483646)",
                     sc->seed);
     if (sc->duration <= 0) return fail(err, errlen, "duration: must be positive");
+    /* ns-2.1b5 behaviour that ns-2.35 has no parameter for (docs/ns2-2.1b5.md) */
+    if (sc->rng != RNG_MRG32K3A)
+        return fail(err, errlen,
+                    "rng: LCG16807 (ns-2.1b5's generator) cannot be exported: ns-2.35 draws"
+                    " boot_time_ from MRG32k3a (--set rng=MRG32k3a)");
     for (int i = 0; i < sc->nlinks; i++) {
         const struct sc_link *l = &sc->links[i];
         for (int j = 0; j < i; j++) {
@@ -56,6 +63,16 @@ int ns2_export_check(const struct scenario *sc, char *err, int errlen)
                         " draws it from its RNG and no script can set it (remove boot_time_ to"
                         " use the value ns-2 draws)",
                         f->line, f->name);
+        if (!f->tcp.exitedState_ || !f->tcp.newtimerMaxseq_)
+            return fail(err, errlen,
+                        "line %d: flow %s: %s 0 is ns-2.1b5 logic that ns-2.35 cannot be set to"
+                        " (--set tcp.exitedState_=1 --set tcp.newtimerMaxseq_=1)",
+                        f->line, f->name, f->tcp.exitedState_ ? "newtimerMaxseq_" : "exitedState_");
+        if (f->sink_MWS_)
+            return fail(err, errlen,
+                        "line %d: flow %s: sink_MWS_ %d (ns-2.1b5's fixed sink ring) cannot be"
+                        " exported: ns-2.35's sink grows its ring (--set sink_MWS_=0)",
+                        f->line, f->name, f->sink_MWS_);
         if (f->tcp.windowOption_ != 1)
             return fail(err, errlen, "line %d: flow %s: windowOption_ %d is not modelled", f->line,
                         f->name, f->tcp.windowOption_);

@@ -168,7 +168,10 @@ static void reset_rtx_timer(struct sim *s, struct tcp *t, int mild, int backoff)
 
 static void newtimer(struct sim *s, struct tcp *t, int32_t ackno)
 {
-    if (t->t_seqno > ackno || ackno < t->maxseq || t->cwnd < 1)
+    /* ns-2.35 also re-arms when a timeout pulled t_seqno_ back (ackno < maxseq_) or cwnd_ < 1;
+     * ns-2.1b5 (tcp.cc:537-544) re-arms only if t_seqno_ > ackno, else cancels (newtimerMaxseq_ 0)
+     */
+    if (t->t_seqno > ackno || (t->p.newtimerMaxseq_ && (ackno < t->maxseq || t->cwnd < 1)))
         set_rtx_timer(s, t);
     else
         cancel_rtx_timer(s, t);
@@ -211,7 +214,11 @@ void tcp_recv(struct sim *s, struct tcp *t, int32_t pkt)
     pool_put(&s->pool, pkt);
     t->nackpack++;
     if (ack.seqno > t->last_ack) {
-        if (t->last_cwnd_action == CWND_ACTION_DUPACK) t->last_cwnd_action = CWND_ACTION_EXITED;
+        /* ns-2.35 (since 2005) leaves the dupack state here, so bugFix_ forbids another fast
+         * retransmit until recover_ is passed; ns-2.1b5 (tcp-reno.cc:75-80) stays in it and
+         * allow_fast_retransmit() lets a later triple dupack halve again (exitedState_ 0). */
+        if (t->last_cwnd_action == CWND_ACTION_DUPACK && t->p.exitedState_)
+            t->last_cwnd_action = CWND_ACTION_EXITED;
         t->dupwnd = 0;
         newack(s, t, &ack);
         t->cc->on_newack(s, t);

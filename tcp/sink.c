@@ -61,7 +61,11 @@ void sink_recv(struct sim *s, struct sink *k, int32_t pkt)
     int size = p->size;
     tc_time ts = p->ts;
     k->received++;
-    if (seq < k->next || (seq <= k->maxseen && k->seen[(uint32_t)seq & k->mask])) {
+    if (k->mws && seq - k->next >= k->mws - 1) {
+        /* ns-2.1b5 Acker::update (tcp-sink.cc): a seqno MWM = MWS - 1 or more past next_ is
+         * not recorded at all ("the missing ACK will ultimately cause sender timeout"); the
+         * packet is still ACKed */
+    } else if (seq < k->next || (seq <= k->maxseen && k->seen[(uint32_t)seq & k->mask])) {
         k->dups++;
     } else if (fit(k, seq) == 0) {
         for (int32_t i = k->maxseen + 1; i < seq; i++)

@@ -13,6 +13,7 @@ struct sink {
     int32_t maxseen;
     uint8_t *seen; /* out-of-order arrivals, indexed seqno & mask */
     uint32_t mask;
+    int mws; /* ns-2 MWS: 0 = unbounded (2.35 grows its ring); N = ns-2.1b5's fixed ring */
     uint64_t received, dups;
     uint64_t bytes; /* wire bytes of every distinct data packet received */
 };

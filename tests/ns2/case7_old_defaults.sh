@@ -26,4 +26,16 @@ agree o3
 both paper-2tcp.cfg o2 "${OLD[@]}"
 same_losses o2
 agree o2
+# The ns-2.1b5 profile with its three non-ns-2.35 switches (Reno logic, RNG, sink ring) set back
+# to ns-2.35's behaviour is exactly these old defaults: same losses as ns-2.35 again.
+both paper-2tcp.cfg c2 --set compat=ns-2.1b5 --set rng=MRG32k3a --set tcp.exitedState_=1 \
+    --set tcp.newtimerMaxseq_=1 --set sink_MWS_=0
+same_losses c2
+cmp -s "$WORK/c2.tc/losses.csv" "$WORK/o2.tc/losses.csv" || fail "profile with 2.35 logic != old defaults"
+# and the full profile refuses to export what ns-2.35 cannot do
+if "$TCPCHAOS" export-ns2 "$TCPCHAOS_SRC/scenarios/paper-2tcp.cfg" -o "$WORK/x.tcl" \
+    --set compat=ns-2.1b5 2>"$WORK/x.err"; then
+    fail "export-ns2 accepted the ns-2.1b5 RNG"
+fi
+grep -q "rng: LCG16807" "$WORK/x.err" || fail "export-ns2 message: $(cat "$WORK/x.err")"
 finish
