@@ -67,7 +67,7 @@ foreach(src ${TEST_SOURCES})
     "TCPCHAOS=$<TARGET_FILE:tcpchaos>;TCPCHAOS_SRC=${CMAKE_SOURCE_DIR}")
 endforeach()
 # tests/cli/*.sh and tests/ns2/*.sh: end-to-end checks of the command as a user runs it.
-file(GLOB SH_TESTS CONFIGURE_DEPENDS tests/cli/*.sh tests/ns2/*.sh)
+file(GLOB SH_TESTS CONFIGURE_DEPENDS tests/cli/*.sh tests/ns2/*.sh tests/ns2-1b5/*.sh)
 foreach(sh ${SH_TESTS})
   get_filename_component(dir ${sh} DIRECTORY)
   get_filename_component(dir ${dir} NAME)

@@ -197,7 +197,10 @@ static void dispatch(struct sim *s, const struct event *e)
         tcp_rtx_fired(s, &s->tcp[e->owner]);
         break;
     case EV_START:
-        tcp_start(s, &s->tcp[e->owner]);
+        if (s->sc->flows[e->owner].produce > 0)
+            tcp_produce(s, &s->tcp[e->owner], s->sc->flows[e->owner].produce);
+        else
+            tcp_start(s, &s->tcp[e->owner]);
         break;
     case EV_STOP:
         tcp_stop(s, &s->tcp[e->owner]);

@@ -391,8 +391,8 @@ static int parse_flow(struct ctx *c, struct scenario *sc, const config_setting_t
                       const struct tcp_params *base)
 {
     static const char *const keys[] = {
-        "name",      "from", "to", "start", "stop", "tcp", "sink_packetSize_",
-        "sink_MWS_", "type", NULL};
+        "name",      "from", "to",      "start", "stop", "tcp", "sink_packetSize_",
+        "sink_MWS_", "type", "produce", NULL};
     char where[64], f[96];
     snprintf(where, sizeof where, "flows[%d]", idx);
     if (!config_setting_is_group(g))
@@ -444,6 +444,9 @@ static int parse_flow(struct ctx *c, struct scenario *sc, const config_setting_t
     long ack;
     if (get_int(c, g, "sink_packetSize_", where, 1, 65535, 40, &ack)) return -1;
     fl->sink_packetSize_ = (int)ack;
+    long produce;
+    if (get_int(c, g, "produce", where, 1, TCP_PRODUCE_MAX, 0, &produce)) return -1;
+    fl->produce = (int32_t)produce;
     long mws;
     if (get_int(c, g, "sink_MWS_", where, 0, 1 << 30, sc->sink_MWS_, &mws)) return -1;
     fl->sink_MWS_ = (int)mws;

@@ -14,6 +14,7 @@
 #define SC_MAX_NODES 256
 #define SC_MAX_LINKS 512
 #define SC_MAX_FLOWS 64
+#define TCP_PRODUCE_MAX 1073741824 /* ns-2's TCP_MAXSEQ: an FTP `produce` count up to it */
 
 /* ns-2.35 Agent/TCP/Reno parameters we model (names as in ns-default.tcl). */
 struct tcp_params {
@@ -70,6 +71,7 @@ struct sc_flow {
     tc_time stop;  /* FTP stop, or -1: runs to the end */
     struct tcp_params tcp;
     int sink_packetSize_; /* ACK size, bytes (ns-2: 40) */
+    int32_t produce;      /* FTP `produce N` at start (N packets, seqnos 0..N-1); 0: `start` */
     int sink_MWS_;        /* sink receive ring (ns-2 MWS): 0 = grows (2.35), N = fixed (2.1b5) */
     int line;
 };

@@ -216,7 +216,11 @@ static void write_flows(const struct scenario *sc, const struct ns2_export_opts 
                     k, k);
         fprintf(out, "set ftp(%d) [new Application/FTP]\n$ftp(%d) attach-agent $tcp(%d)\n", k, k,
                 k);
-        fprintf(out, "$ns at %s \"$ftp(%d) start\"\n", secs(f->start, b1, sizeof b1), k);
+        if (f->produce > 0)
+            fprintf(out, "$ns at %s \"$ftp(%d) produce %d\"\n", secs(f->start, b1, sizeof b1), k,
+                    (int)f->produce);
+        else
+            fprintf(out, "$ns at %s \"$ftp(%d) start\"\n", secs(f->start, b1, sizeof b1), k);
         if (f->stop >= 0)
             fprintf(out, "$ns at %s \"$ftp(%d) stop\"\n", secs(f->stop, b1, sizeof b1), k);
     }

@@ -280,6 +280,19 @@ void tcp_start(struct sim *s, struct tcp *t)
     send_much(s, t, t->p.maxburst_);
 }
 
+void tcp_produce(struct sim *s, struct tcp *t, int32_t n)
+{
+    if (!t->started) {
+        t->started = 1;
+        t->active_since = s->now;
+        t->cwnd_since = s->now;
+    }
+    /* ns-2 Application/FTP produce n is `advance n`: curseq_ = n, or maxseq_ if n is not past
+     * what was sent already (same in ns-2.1b5 tcp.cc:414-420 and ns-2.35) */
+    t->curseq = n > t->maxseq ? n : t->maxseq;
+    send_much(s, t, t->p.maxburst_);
+}
+
 void tcp_stop(struct sim *s, struct tcp *t)
 {
     /* ns-2's Application/FTP stop is `advance 0`: curseq_ = maxseq_, then send_much(). So the

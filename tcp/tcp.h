@@ -81,6 +81,7 @@ void tcp_init(struct tcp *t, int flow, int node, int peer, const struct tcp_para
               double boot_time);
 void tcp_start(struct sim *s, struct tcp *t);              /* FTP start: infinite backlog */
 void tcp_stop(struct sim *s, struct tcp *t);               /* FTP stop: no new data */
+void tcp_produce(struct sim *s, struct tcp *t, int32_t n); /* FTP produce n: n packets */
 void tcp_recv(struct sim *s, struct tcp *t, int32_t pkt);  /* an ACK arrived */
 void tcp_rtx_fired(struct sim *s, struct tcp *t);          /* the timer's heap entry fired */
 void tcp_timeout(struct sim *s, struct tcp *t);            /* the retransmission timeout proper */

@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/rng_lcg.h"
 #include "ns2/export.h"
 
 /* ns-2.35 Agent/TCP defaults, as `Agent/TCP set X` prints them (tcp_params_ns2_defaults lives
@@ -24,6 +25,7 @@ static void defaults(struct tcp_params *p)
     p->windowOption_ = 1, p->restart_bugfix_ = 1, p->slow_start_restart_ = 1;
     p->tcpip_base_hdr_size_ = 40, p->useHeaders_ = 1, p->timerfix_ = 1;
     p->aggressive_maxburst_ = 1, p->boot_time_ = -1;
+    p->exitedState_ = 1, p->newtimerMaxseq_ = 1;
 }
 
 static struct scenario *paper3(void)
@@ -110,6 +112,18 @@ static void test_refusals(void **st)
     assert_non_null(strstr(err, "boot_time_"));
     assert_non_null(strstr(err, "tcp2"));
     sc->flows[1].tcp.boot_time_ = -1;
+    sc->flows[2].tcp.exitedState_ = 0; /* ns-2.1b5 logic: no ns-2.35 parameter */
+    assert_int_equal(ns2_export_check(sc, err, sizeof err), -1);
+    assert_non_null(strstr(err, "exitedState_"));
+    sc->flows[2].tcp.exitedState_ = 1;
+    sc->flows[2].sink_MWS_ = 1024;
+    assert_int_equal(ns2_export_check(sc, err, sizeof err), -1);
+    assert_non_null(strstr(err, "sink_MWS_"));
+    sc->flows[2].sink_MWS_ = 0;
+    sc->rng = RNG_LCG16807;
+    assert_int_equal(ns2_export_check(sc, err, sizeof err), -1);
+    assert_non_null(strstr(err, "LCG16807"));
+    sc->rng = RNG_MRG32K3A;
     sc->seed = 0;
     assert_int_equal(ns2_export_check(sc, err, sizeof err), -1);
     assert_non_null(strstr(err, "seed"));
