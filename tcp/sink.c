@@ -62,7 +62,7 @@ void sink_recv(struct sim *s, struct sink *k, int32_t pkt)
     tc_time ts = p->ts;
     k->received++;
     if (k->mws && seq - k->next >= k->mws - 1) {
-        /* ns-2.1b5 Acker::update (tcp-sink.cc): a seqno MWM = MWS - 1 or more past next_ is
+        /* ns-2.1b5 Acker::update (tcp-sink.cc:76): a seqno MWM = MWS - 1 or more past next_ is
          * not recorded at all ("the missing ACK will ultimately cause sender timeout"); the
          * packet is still ACKed */
     } else if (seq < k->next || (seq <= k->maxseen && k->seen[(uint32_t)seq & k->mask])) {
