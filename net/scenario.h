@@ -16,8 +16,16 @@
 #define SC_MAX_FLOWS 64
 #define TCP_PRODUCE_MAX 1073741824 /* ns-2's TCP_MAXSEQ: an FTP `produce` count up to it */
 
-/* ns-2.35 Agent/TCP/Reno parameters we model (names as in ns-default.tcl). */
+/* The sender classes a scenario can name (`type`): ns-2.35's Agent/TCP (Tahoe),
+ * Agent/TCP/Reno and Agent/TCP/Newreno. The engine makes each flow's sender the agent type of
+ * that ns-2 class name (tcp/agents.c). */
+enum tcp_type { TCP_RENO = 0, TCP_TAHOE, TCP_NEWRENO, TCP_NTYPES };
+const char *tcp_type_class(enum tcp_type t); /* "Agent/TCP/Reno", ... */
+
+/* ns-2.35 Agent/TCP parameters we model (names as in ns-default.tcl); the ones of one class
+ * only (Agent/TCP/Newreno's) are marked. */
 struct tcp_params {
+    enum tcp_type type;
     int packetSize_;       /* payload bytes; wire size adds tcpip_base_hdr_size_ */
     double window_;        /* receiver (advertised) window wnd_, packets */
     double windowInit_;    /* initial window, packets */
@@ -46,8 +54,14 @@ struct tcp_params {
     int max_ssthresh_;
     double boot_time_; /* RTT-sampling clock offset in [0, tcpTick_); <0: draw as ns-2 does */
     /* logic switches with no ns-2 parameter (tcpchaos names; 1 = ns-2.35, 0 = ns-2.1b5) */
-    int exitedState_;    /* a new ACK after fast retransmit ends the dupack state (EXITED) */
+    int exitedState_;    /* Reno: a new ACK after fast retransmit ends the dupack state */
     int newtimerMaxseq_; /* newtimer() also re-arms when ackno < maxseq_ or cwnd_ < 1 */
+    /* Agent/TCP/Newreno only */
+    int newreno_changes_;          /* only 0 (ns-2's default) is modelled */
+    int newreno_changes1_;         /* reset the timer on the first partial ACK only */
+    int partial_window_deflation_; /* deflate dupwnd_/cwnd_ by the partial ACK's amount */
+    int exit_recovery_fix_;        /* on leaving recovery cwnd_ = min(ssthresh_, outstanding) */
+    uint64_t typed_set; /* which class-specific parameters were given (bit per tp_table row) */
 };
 
 struct sc_node {
@@ -70,8 +84,8 @@ struct sc_flow {
     tc_time start; /* FTP start */
     tc_time stop;  /* FTP stop, or -1: runs to the end */
     struct tcp_params tcp;
-    int sink_packetSize_; /* ACK size, bytes (ns-2: 40) */
     int32_t produce;      /* FTP `produce N` at start (N packets, seqnos 0..N-1); 0: `start` */
+    int sink_packetSize_; /* ACK size, bytes (ns-2: 40) */
     int sink_MWS_;        /* sink receive ring (ns-2 MWS): 0 = grows (2.35), N = fixed (2.1b5) */
     int line;
 };
@@ -94,7 +108,7 @@ struct scenario {
     tc_time duration;
     uint64_t seed;
     int compat;    /* enum compat_profile (net/compat.h): whose defaults */
-    int rng;       /* enum rng_kind: the generator boot_time_ is drawn from */
+    int rng;       /* enum rng_kind (core/rng_lcg.h): the generator boot_time_ is drawn from */
     int sink_MWS_; /* default of the flows' sink_MWS_ */
     int nnodes, nlinks, nflows;
     struct sc_node nodes[SC_MAX_NODES];
