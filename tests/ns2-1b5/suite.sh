@@ -21,11 +21,14 @@ rands() {
     "$TCPCHAOS" run "$D/$name.cfg" -q -o "$WORK/$name.run" --ns2-trace "$WORK/$name.tr" "$@" \
         >/dev/null
     # node 2 is r1 (nodes = s1, s2, r1, k1): the suite traces the queues out of r1
-    awk -v name="$name" -v node=2 -v stop="$stop" -f "$D/rands.awk" "$WORK/$name.tr" >"$out"
+    local title=$name
+    [ "$name" = tahoe1 ] && title=tahoe # Test/tahoe1 sets test_ tahoe
+    awk -v name="$title" -v node=2 -v stop="$stop" -f "$D/rands.awk" "$WORK/$name.tr" >"$out"
     rm -rf "$WORK/$name.run" "$WORK/$name.tr"
 }
 
-for t in reno1 reno reno2 reno3 reno5 renoA; do
+for t in reno1 reno renoA reno2 reno3 reno5 tahoe1 tahoe2 tahoe3 tahoe4 no_bug bug phase phase1 \
+    stats; do
     rands "$t" "$WORK/$t.rands"
     if cmp -s "$WORK/$t.rands" "$D/ref/$t"; then
         echo "$t: identical to ns-2.1b5's reference output ($(wc -l <"$D/ref/$t") lines)"
@@ -40,7 +43,8 @@ done
 # these, alone, changes the named case.
 for c in "reno2 --set tcp.exitedState_=1" "reno5 --set rng=MRG32k3a" \
     "reno2 --set tcp.exitFastRetrans_=true" "reno1 --set tcp.precisionReduce_=true" \
-    "reno1 --set tcp.singledup_=1" "reno1 --set compat=ns-2.35"; do
+    "reno1 --set tcp.singledup_=1" "reno1 --set compat=ns-2.35" \
+    "phase1 --set tcp.tcpTick_=0.01" "tahoe3 --set compat=ns-2.35"; do
     set -- $c
     t=$1
     shift
