@@ -10,6 +10,8 @@
  * cwnd_ and ssthresh_ into the same file (same channel, so line order = event order). */
 #include "ns2/export.h"
 
+#include "core/rng_lcg.h"
+
 #include <inttypes.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -34,6 +36,11 @@ int ns2_export_check(const struct scenario *sc, char *err, int errlen)
                     " 1 .. 2147483646)",
                     sc->seed);
     if (sc->duration <= 0) return fail(err, errlen, "duration: must be positive");
+    /* ns-2.1b5 behaviour that ns-2.35 has no parameter for (docs/ns2-2.1b5.md) */
+    if (sc->rng != RNG_MRG32K3A)
+        return fail(err, errlen,
+                    "rng: LCG16807 (ns-2.1b5's generator) cannot be exported: ns-2.35 draws"
+                    " boot_time_ from MRG32k3a (--set rng=MRG32k3a)");
     for (int i = 0; i < sc->nlinks; i++) {
         const struct sc_link *l = &sc->links[i];
         for (int j = 0; j < i; j++) {
@@ -59,6 +66,17 @@ int ns2_export_check(const struct scenario *sc, char *err, int errlen)
                         " draws it from its RNG and no script can set it (remove boot_time_ to"
                         " use the value ns-2 draws)",
                         f->line, f->name);
+        if ((f->tcp.type == TCP_RENO && !f->tcp.exitedState_) || !f->tcp.newtimerMaxseq_)
+            return fail(err, errlen,
+                        "line %d: flow %s: %s 0 is ns-2.1b5 logic that ns-2.35 cannot be set to"
+                        " (--set tcp.exitedState_=1 --set tcp.newtimerMaxseq_=1)",
+                        f->line, f->name,
+                        f->tcp.newtimerMaxseq_ ? "exitedState_" : "newtimerMaxseq_");
+        if (f->sink_MWS_)
+            return fail(err, errlen,
+                        "line %d: flow %s: sink_MWS_ %d (ns-2.1b5's fixed sink ring) cannot be"
+                        " exported: ns-2.35's sink grows its ring (--set sink_MWS_=0)",
+                        f->line, f->name, f->sink_MWS_);
         if (f->tcp.windowOption_ != 1)
             return fail(err, errlen, "line %d: flow %s: windowOption_ %d is not modelled", f->line,
                         f->name, f->tcp.windowOption_);
@@ -257,7 +275,10 @@ static void flow_body(FILE *out, const struct ns2_export_opts *o, const struct s
         fprintf(out, "$tcp(%s) attach $tf\n$tcp(%s) trace cwnd_\n$tcp(%s) trace ssthresh_\n", k, k,
                 k);
     fprintf(out, "set ftp(%s) [new Application/FTP]\n$ftp(%s) attach-agent $tcp(%s)\n", k, k, k);
-    fprintf(out, "$ns at %s \"$ftp(%s) start\"\n", start, k);
+    if (f->produce > 0) /* FTP produce N: that many packets, then idle (as ns-2) */
+        fprintf(out, "$ns at %s \"$ftp(%s) produce %d\"\n", start, k, (int)f->produce);
+    else
+        fprintf(out, "$ns at %s \"$ftp(%s) start\"\n", start, k);
     if (loop)
         fprintf(out, "if {$stop >= 0} { $ns at $stop \"$ftp(%s) stop\" }\n", k);
     else if (f->stop >= 0)
@@ -266,7 +287,8 @@ static void flow_body(FILE *out, const struct ns2_export_opts *o, const struct s
 
 static int same_params(const struct sc_flow *a, const struct sc_flow *b)
 {
-    return !memcmp(&a->tcp, &b->tcp, sizeof a->tcp) && a->sink_packetSize_ == b->sink_packetSize_;
+    return !memcmp(&a->tcp, &b->tcp, sizeof a->tcp) && a->sink_packetSize_ == b->sink_packetSize_ &&
+           a->produce == b->produce && a->sink_MWS_ == b->sink_MWS_;
 }
 
 static void write_flows(const struct scenario *sc, const struct ns2_export_opts *o, FILE *out)

@@ -37,6 +37,7 @@ int tcp_agent_init(struct sim *s, void *a, int f, const struct sc_flow *fl, doub
 {
     struct tcp *t = a;
     tcp_init(t, f, fl->src, fl->dst, &fl->tcp, boot, variant);
+    t->produce = fl->produce;
     t->ev_rtx = sched_event(&s->sched, EV_TIMER, agent_of(f, AGENT_SENDER));
     if (t->ev_rtx < 0) return -1;
     t->cc->init(s, t); /* the initial window */
@@ -183,7 +184,10 @@ void tcp_reset_rtx_timer(struct sim *s, struct tcp *t, int mild, int backoff)
 
 void tcp_newtimer(struct sim *s, struct tcp *t, int32_t ackno)
 {
-    if (t->t_seqno > ackno || ackno < t->maxseq || t->cwnd < 1)
+    /* ns-2.35 also re-arms when a timeout pulled t_seqno_ back (ackno < maxseq_) or cwnd_ < 1;
+     * ns-2.1b5 (tcp.cc:537-544) re-arms only if t_seqno_ > ackno, else cancels (newtimerMaxseq_ 0)
+     */
+    if (t->t_seqno > ackno || (t->p.newtimerMaxseq_ && (ackno < t->maxseq || t->cwnd < 1)))
         set_rtx_timer(s, t);
     else
         cancel_rtx_timer(s, t);
@@ -253,6 +257,19 @@ void tcp_start(struct sim *s, struct tcp *t)
     tcp_send_much(s, t, t->p.maxburst_);
 }
 
+void tcp_produce(struct sim *s, struct tcp *t, int32_t n)
+{
+    if (!t->started) {
+        t->started = 1;
+        t->active_since = s->now;
+        t->cwnd_since = s->now;
+    }
+    /* ns-2 Application/FTP produce n is `advance n`: curseq_ = n, or maxseq_ if n is not past
+     * what was sent already (same in ns-2.1b5 tcp.cc:414-420 and ns-2.35) */
+    t->curseq = n > t->maxseq ? n : t->maxseq;
+    tcp_send_much(s, t, t->p.maxburst_);
+}
+
 void tcp_stop(struct sim *s, struct tcp *t)
 {
     /* ns-2's Application/FTP stop is `advance 0`: curseq_ = maxseq_, then send_much(). So the
@@ -271,7 +288,11 @@ void tcp_agent_timer(struct sim *s, void *a, int ev)
 
 void tcp_agent_start(struct sim *s, void *a)
 {
-    tcp_start(s, a);
+    struct tcp *t = a;
+    if (t->produce > 0)
+        tcp_produce(s, t, t->produce); /* the flow's `produce N` */
+    else
+        tcp_start(s, t);
 }
 
 void tcp_agent_stop(struct sim *s, void *a)

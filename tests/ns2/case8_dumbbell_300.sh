@@ -1,4 +1,4 @@
-# Case 7: 300 flows (scenarios/dumbbell-300.cfg: one flow group, round-trip propagation spread
+# Case 8: 300 flows (scenarios/dumbbell-300.cfg: one flow group, round-trip propagation spread
 # over 100 host pairs from 24 to 122 ms, starts staggered over 2 s) through one bottleneck,
 # 2.5 simulated s: every loss event identical to ns-2.35's. export-ns2 writes the groups as Tcl
 # loops and, above 64 flows, traces the losing flow's window only (losses.csv's narrow layout).
