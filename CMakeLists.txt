@@ -40,16 +40,31 @@ else()
   set(LIBEV_TARGET libev_imported)
 endif()
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+find_package(Threads REQUIRED)
 
 # One library holds every subsystem; each directory is one layer of the data flow
 # (core -> net -> tcp -> model/analysis -> cli). Sources are globbed so that adding a
 # file to a layer needs no edit here.
-file(GLOB LIB_SOURCES CONFIGURE_DEPENDS
-  core/*.c net/*.c tcp/*.c model/*.c analysis/*.c ns2/*.c chaos/*.c cli/*.c)
-list(FILTER LIB_SOURCES EXCLUDE REGEX ".*/cli/main\\.c$")
-add_library(tcpchaos_lib STATIC ${LIB_SOURCES})
+# The layers below cli/ are compiled once, position-independent with hidden symbols, and go
+# into both the static library (CLI, tests) and the shared libtcpchaos.so, which exports only
+# the public API of include/tcpchaos.h (TC_API). Hidden symbols keep calls inside the
+# library direct, so the CLI is as fast as with position-dependent code (bench/bench-ns2.sh).
+file(GLOB CORE_SOURCES CONFIGURE_DEPENDS
+  core/*.c net/*.c tcp/*.c model/*.c analysis/*.c ns2/*.c chaos/*.c api/*.c)
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.c)
+list(FILTER CLI_SOURCES EXCLUDE REGEX ".*/cli/main\\.c$")
+add_library(tcpchaos_obj OBJECT ${CORE_SOURCES})
+set_target_properties(tcpchaos_obj PROPERTIES POSITION_INDEPENDENT_CODE ON
+  C_VISIBILITY_PRESET hidden)
+target_include_directories(tcpchaos_obj PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+target_link_libraries(tcpchaos_obj PUBLIC PkgConfig::DEPS ${LIBEV_TARGET} m)
+add_library(tcpchaos_lib STATIC $<TARGET_OBJECTS:tcpchaos_obj> ${CLI_SOURCES})
 target_include_directories(tcpchaos_lib PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 target_link_libraries(tcpchaos_lib PUBLIC PkgConfig::DEPS ${LIBEV_TARGET} m)
+add_library(tcpchaos_shared SHARED $<TARGET_OBJECTS:tcpchaos_obj>)
+set_target_properties(tcpchaos_shared PROPERTIES OUTPUT_NAME tcpchaos
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_link_libraries(tcpchaos_shared PRIVATE PkgConfig::DEPS ${LIBEV_TARGET} m)
 configure_file(core/version.h.in ${CMAKE_BINARY_DIR}/version.h @ONLY)
 
 add_executable(tcpchaos cli/main.c)
@@ -86,3 +101,33 @@ foreach(src ${BENCH_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE tcpchaos_lib)
 endforeach()
+
+# Installation: the CLI, libtcpchaos.so (soname libtcpchaos.so.0), include/tcpchaos.h and
+# tcpchaos.pc. tests/api/install.sh installs into a prefix inside the build directory and
+# builds examples/ against it with pkg-config.
+include(GNUInstallDirs)
+install(TARGETS tcpchaos RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS tcpchaos_shared LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES include/tcpchaos.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# relocatable: the prefix is found from the .pc file's own place (cmake --install --prefix P)
+file(RELATIVE_PATH TCPCHAOS_PC_UP "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/p")
+configure_file(tcpchaos.pc.in ${CMAKE_BINARY_DIR}/tcpchaos.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/tcpchaos.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+# tests/api/*.c: programs on the public API, linked with the shared library as a user does.
+file(GLOB API_TESTS CONFIGURE_DEPENDS tests/api/*.c)
+foreach(src ${API_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(api_${name} ${src})
+  target_include_directories(api_${name} PRIVATE ${CMAKE_SOURCE_DIR}/include)
+  target_link_libraries(api_${name} PRIVATE tcpchaos_shared Threads::Threads)
+  add_test(NAME api_${name} COMMAND api_${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(api_${name} PROPERTIES ENVIRONMENT
+    "TCPCHAOS=$<TARGET_FILE:tcpchaos>;TCPCHAOS_SRC=${CMAKE_SOURCE_DIR}")
+endforeach()
+set(TCPCHAOS_SAN_FLAGS "")
+if(TCPCHAOS_SANITIZE)
+  set(TCPCHAOS_SAN_FLAGS "-fsanitize=address,undefined")
+endif()
+add_test(NAME api_install COMMAND bash ${CMAKE_SOURCE_DIR}/tests/api/install.sh
+  ${CMAKE_BINARY_DIR} "${CMAKE_C_COMPILER}" "${TCPCHAOS_SAN_FLAGS}"
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
