@@ -131,3 +131,12 @@ endif()
 add_test(NAME api_install COMMAND bash ${CMAKE_SOURCE_DIR}/tests/api/install.sh
   ${CMAKE_BINARY_DIR} "${CMAKE_C_COMPILER}" "${TCPCHAOS_SAN_FLAGS}"
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+# python/: the cffi package's tests against this build's libtcpchaos.so and CLI.
+set(TCPCHAOS_PY_MODE "")
+if(TCPCHAOS_SANITIZE)
+  set(TCPCHAOS_PY_MODE sanitized)
+endif()
+add_test(NAME python_pytest COMMAND bash ${CMAKE_SOURCE_DIR}/tests/python.sh ${TCPCHAOS_PY_MODE}
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(python_pytest PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT
+  "TCPCHAOS=$<TARGET_FILE:tcpchaos>;TCPCHAOS_SRC=${CMAKE_SOURCE_DIR};TCPCHAOS_LIB=$<TARGET_FILE:tcpchaos_shared>")

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Install the Debian packages tcpchaos needs, if any are missing (sourced by ./paper and
 # ./run-tests). Build: cmake, gcc, pkg-config and the -dev libraries. Run: gnuplot for figures,
-# ns2 as the differential-testing oracle, python3 for the differential tests' JSON checks.
+# ns2 as the differential-testing oracle, python3 for the differential tests' JSON checks,
+# python3-cffi/-numpy/-pytest for the Python package (python/) and its tests.
 tc_deps() {
     local pkgs=(cmake gcc make pkg-config libev-dev libcmocka-dev libconfig-dev libjansson-dev
-                libgsl-dev gnuplot-nox ns2 python3)
+                libgsl-dev gnuplot-nox ns2 python3 python3-cffi python3-numpy python3-pytest)
     local need=() p
     for p in "${pkgs[@]}"; do
         dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need+=("$p")

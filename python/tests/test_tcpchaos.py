@@ -1,0 +1,166 @@
+"""The Python package against the command line: the same scenario gives the same numbers.
+Run by ctest (python_pytest) with TCPCHAOS (the CLI) and TCPCHAOS_LIB (libtcpchaos.so)."""
+import json
+import os
+import re
+import subprocess
+
+import numpy as np
+import pytest
+
+import tcpchaos
+
+SRC = os.environ.get("TCPCHAOS_SRC", os.path.join(os.path.dirname(__file__), "..", ".."))
+CLI = os.environ.get("TCPCHAOS", "tcpchaos")
+S3 = os.path.join(SRC, "scenarios", "paper-3tcp.cfg")
+S1 = os.path.join(SRC, "scenarios", "single-loss.cfg")
+
+
+def cli(*args):
+    subprocess.run([CLI, *args], check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
+
+def read_losses(path):
+    with open(path) as f:
+        header = f.readline().strip().split(",")
+    nw = sum(1 for h in header if re.fullmatch(r"w\d+", h))
+    cols = [0, 1, 2] + list(range(5, 5 + nw))
+    d = np.loadtxt(path, delimiter=",", skiprows=1, usecols=cols, ndmin=2)
+    return d[:, 0], d[:, 1].astype(int), d[:, 2].astype(int), d[:, 3:]
+
+
+def same_losses(losses, csv):
+    t, f, q, w = read_losses(csv)
+    return (len(losses) == len(t) and np.array_equal(losses["time"], t)
+            and np.array_equal(losses["flow"], f) and np.array_equal(losses["seqno"], q)
+            and np.array_equal(losses["windows"], w))
+
+
+def test_run_is_the_cli_run(tmp_path):
+    losses = tcpchaos.Simulation(S3, duration=1000).run()
+    cli("run", S3, "--duration", "1000", "-o", str(tmp_path / "r"), "-q")
+    assert len(losses) > 300
+    assert losses.dtype.names == ("time", "flow", "seqno", "windows")
+    assert same_losses(losses, tmp_path / "r" / "losses.csv")
+
+
+def test_model_is_the_cli_model(tmp_path):
+    losses = tcpchaos.model(S3, duration=1000).run()
+    cli("model", S3, "--duration", "1000", "-o", str(tmp_path / "m"), "-q")
+    assert len(losses) > 100
+    assert same_losses(losses, tmp_path / "m" / "losses.csv")
+
+
+def test_step_by_step_equals_one_run():
+    a = tcpchaos.Simulation(S3, duration=60)
+    b = tcpchaos.Simulation(S3, duration=60)
+    seen = []
+    b.on_loss(lambda t, f, q, w: seen.append((t, f, q, tuple(w))))
+    while not b.step():
+        pass
+    la, lb = a.run(), b.losses()
+    assert np.array_equal(la, lb)
+    assert seen == [(r["time"], r["flow"], r["seqno"], tuple(r["windows"])) for r in lb]
+    assert b.now == pytest.approx(60)
+
+
+def test_clone_perturb_is_the_cli_butterfly(tmp_path):
+    ref = tcpchaos.Simulation(S3, duration=200)
+    ref.run(120)
+    same, twin = ref.clone(), ref.clone()
+    twin.perturb(dw=0.01)  # every flow, as `tcpchaos butterfly --delta 0.01`
+    a, b, c = ref.run(), twin.run(), same.run()
+    assert np.array_equal(a, c)
+    n = min(len(a), len(b))
+    first = next(i for i in range(n) if a[i]["time"] != b[i]["time"] or a[i]["flow"] != b[i]["flow"]
+                 or a[i]["seqno"] != b[i]["seqno"])
+    cli("butterfly", S3, "--at", "120", "--until", "200", "-o", str(tmp_path / "bf"), "--no-render", "-q")
+    j = json.load(open(tmp_path / "bf" / "butterfly.json"))
+    assert first == j["first_differing_loss"]["index"]
+    assert b[first]["time"] == j["first_differing_loss"]["twin"]["time_s"]
+
+
+def test_analyze_is_the_cli_analyze(tmp_path):
+    sim = tcpchaos.Simulation(S3, duration=2000)
+    losses = sim.run()
+    cli("run", S3, "--duration", "2000", "-o", str(tmp_path / "r"), "-q")
+    cli("analyze", str(tmp_path / "r"), "--no-render")
+    j = json.load(open(tmp_path / "r" / "analysis" / "analysis.json"))
+    mine = sim.analyze()
+    for k in ("program", "version", "figures"):
+        j.pop(k), mine.pop(k)
+    assert mine == j  # engine and scenario included
+    bare = tcpchaos.analyze(losses, Q=json.load(open(tmp_path / "r" / "summary.json"))["loss_surface"]["Q"])
+    for k in ("engine", "scenario"):
+        j.pop(k), bare.pop(k)
+    bare.pop("program"), bare.pop("version"), bare.pop("figures")
+    assert bare == j
+    assert 0.3 < j["topological_entropy"]["K0"] <= np.log(3) + 1e-9  # three flows: at most ln 3
+
+
+def test_experiments_are_the_cli_experiments(tmp_path):
+    cases = [
+        ("butterfly", ["--at", "20", "--until", "60"], dict(at=20, until=60)),
+        ("butterfly", ["--at", "20", "--until", "60", "--model"], dict(at=20, until=60, engine="model")),
+        ("lyapunov", ["--duration", "600", "--bases", "3", "--skip", "100", "--spacing", "100"],
+         dict(duration=600, bases=3, skip=100, spacing=100)),
+        ("basin", ["--at", "20", "--grid", "2", "--duration", "40"], dict(at=20, grid=2, duration=40)),
+    ]
+    for i, (name, args, kw) in enumerate(cases):
+        out = tmp_path / f"{name}{i}"
+        cli(name, S3, *args, "-o", str(out), "--no-render", "-q", "--workers", "2")
+        want = json.load(open(out / f"{name}.json"))
+        got = tcpchaos.experiment(name, S3, workers=2, **kw)
+        want["figures"] = got["figures"] = None
+        assert got == want, name
+    cli("orbit", S1, "--ics", "1", "--max-events", "500", "-o", str(tmp_path / "o"), "--no-render", "-q")
+    want = json.load(open(tmp_path / "o" / "orbit.json"))
+    got = tcpchaos.orbit(S1, ics=1, max_events=500)
+    want["figures"] = got["figures"] = None
+    assert got == want
+
+
+def test_progress_and_cancel():
+    seen = []
+    tcpchaos.basin(S3, at=20, grid=2, duration=40, workers=2, progress=lambda d, t: seen.append((d, t)))
+    assert seen and seen[-1] == (8, 8)
+    with pytest.raises(tcpchaos.TcpChaosError) as e:
+        tcpchaos.basin(S3, at=20, grid=3, duration=40, workers=2, cancel=lambda: True)
+    assert e.value.code == 5
+
+
+def test_errors_carry_the_c_message(tmp_path):
+    with pytest.raises(tcpchaos.TcpChaosError, match=r"paper-3tcp.cfg.*nosuch_"):
+        tcpchaos.Simulation(S3, sets={"tcp.nosuch_": 1})
+    bad = tmp_path / "bad.cfg"
+    bad.write_text('name = "x";\nduration = 10;\nlinks = ( { from = "a"; to = "b"; rate = "fast"; delay = "1ms"; } );\n')
+    with pytest.raises(tcpchaos.TcpChaosError, match=r"bad.cfg:3"):
+        tcpchaos.Scenario(str(bad))
+    with pytest.raises(tcpchaos.TcpChaosError, match="at"):
+        tcpchaos.butterfly(S3, at="soon")
+    with pytest.raises(tcpchaos.TcpChaosError) as e:
+        tcpchaos.model(os.path.join(SRC, "scenarios", "test-twoway.cfg"))
+    assert e.value.code == 2
+
+
+def test_queue_windows_scenario():
+    sc = tcpchaos.Scenario(S3, duration=50)
+    assert (sc.name, sc.nflows, sc.flow_names, sc.duration) == ("paper-3tcp", 3, ["tcp1", "tcp2", "tcp3"], 50)
+    s = tcpchaos.Simulation(sc)
+    s.run(30)
+    waiting, limit = s.queue(0)
+    assert limit == 100 and 0 <= waiting <= 100
+    assert s.windows.shape == (3,) and (s.windows >= 1).all()
+    cw = []
+    s.on_cwnd(lambda t, f, c: cw.append((t, f, c)))
+    s.run(31)
+    assert cw and all(30 <= t <= 31 for t, _, _ in cw)
+    assert cw[-1][2] == s.windows[cw[-1][1] - 1]
+
+
+def test_cdef_covers_the_header():
+    header = open(os.path.join(SRC, "include", "tcpchaos.h")).read()
+    names = set(re.findall(r"TC_API[^;(]*?\b(tc_\w+)\s*\(", header))
+    from tcpchaos._cdef import CDEF
+    declared = set(re.findall(r"\b(tc_\w+)\s*\(", CDEF))
+    assert names and names <= declared
