@@ -4,14 +4,15 @@ import json
 import os
 import re
 import subprocess
+import sys
 
 import numpy as np
 import pytest
 
 import tcpchaos
 
-SRC = os.environ.get("TCPCHAOS_SRC", os.path.join(os.path.dirname(__file__), "..", ".."))
-CLI = os.environ.get("TCPCHAOS", "tcpchaos")
+SRC = os.path.abspath(os.environ.get("TCPCHAOS_SRC", os.path.join(os.path.dirname(__file__), "..", "..")))
+CLI = os.path.abspath(os.environ["TCPCHAOS"]) if "TCPCHAOS" in os.environ else "tcpchaos"
 S3 = os.path.join(SRC, "scenarios", "paper-3tcp.cfg")
 S1 = os.path.join(SRC, "scenarios", "single-loss.cfg")
 
@@ -164,3 +165,16 @@ def test_cdef_covers_the_header():
     from tcpchaos._cdef import CDEF
     declared = set(re.findall(r"\b(tc_\w+)\s*\(", CDEF))
     assert names and names <= declared
+
+
+def test_butterfly_example_reproduces_the_figure_data(tmp_path):
+    env = dict(os.environ, PYTHONPATH=os.path.join(SRC, "python"))
+    subprocess.run([sys.executable,
+                    os.path.join(SRC, "python", "examples", "butterfly.py"), S3],
+                   cwd=tmp_path, env=env, check=True, stdout=subprocess.DEVNULL)
+    cli("butterfly", S3, "--at", "120", "--until", "200", "-o", str(tmp_path / "bf"), "--no-render", "-q")
+    mine = np.loadtxt(tmp_path / "butterfly-py.csv", delimiter=",", skiprows=1)
+    want = np.loadtxt(tmp_path / "bf" / "trajectories.csv", delimiter=",", skiprows=1)
+    assert mine.shape == want.shape
+    assert np.array_equal(mine[:, 1:], want[:, 1:])  # every window of both runs
+    assert np.allclose(mine[:, 0], want[:, 0], rtol=0, atol=1e-9)  # sample times (float steps)
