@@ -50,7 +50,7 @@ find_package(Threads REQUIRED)
 # the public API of include/tcpchaos.h (TC_API). Hidden symbols keep calls inside the
 # library direct, so the CLI is as fast as with position-dependent code (bench/bench-ns2.sh).
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS
-  core/*.c net/*.c tcp/*.c model/*.c analysis/*.c ns2/*.c chaos/*.c api/*.c)
+  core/*.c net/*.c tcp/*.c engine/*.c model/*.c analysis/*.c ns2/*.c chaos/*.c api/*.c)
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.c)
 list(FILTER CLI_SOURCES EXCLUDE REGEX ".*/cli/main\\.c$")
 add_library(tcpchaos_obj OBJECT ${CORE_SOURCES})

@@ -5,9 +5,9 @@
 #include <string.h>
 
 #include "api/api_impl.h"
-#include "core/sim.h"
+#include "engine/sim.h"
 #include "model/model.h"
-#include "tcp/tcp.h"
+#include "net/link.h"
 
 /* The loss observer sees the record's new entries when the call that made them returns to
  * us, before it returns to the caller: the same order and values as during the run. */
@@ -27,7 +27,7 @@ static void report(tc_sim *s)
 static void on_cwnd(void *ctx, const struct sim *sim, int f)
 {
     tc_sim *s = ctx; /* hooks.ctx is &s->rec, the first member */
-    if (s->on_cwnd) s->on_cwnd(s->cwnd_ctx, tc_to_s(sim->now), f + 1, sim->tcp[f].cwnd);
+    if (s->on_cwnd) s->on_cwnd(s->cwnd_ctx, tc_to_s(sim->now), f + 1, sim_cwnd(sim, f));
 }
 
 static void attach(tc_sim *s)
