@@ -65,9 +65,29 @@ int cc_load(struct cc_common *o, const char *file, struct scenario *sc)
     return 0;
 }
 
-void cc_ctl(const struct cc_common *o, struct exp_ctl *ctl)
+/* TCPCHAOS_CANCEL_AFTER=N (tests): cancel once N results have arrived, as Ctrl-C would but at
+ * a known point, so a test can check that what finished is kept. */
+static void count_done(void *ctx, size_t done, size_t total)
+{
+    (void)total;
+    ((struct cc_common *)ctx)->arrived = done;
+}
+static int cancel_now(void *ctx)
+{
+    const struct cc_common *o = ctx;
+    return o->arrived >= o->cancel_after;
+}
+
+void cc_ctl(struct cc_common *o, struct exp_ctl *ctl)
 {
     memset(ctl, 0, sizeof *ctl);
+    const char *n = getenv("TCPCHAOS_CANCEL_AFTER");
+    if (n && *n) {
+        o->cancel_after = (size_t)strtoul(n, NULL, 10);
+        ctl->progress = count_done;
+        ctl->cancel = cancel_now;
+        ctl->ctx = o;
+    }
     ctl->model = o->model;
     ctl->workers = o->workers;
     ctl->bar = isatty(2) && !o->quiet;

@@ -22,6 +22,7 @@ struct cc_common {
     int workers, render, quiet;
     int model; /* --model: the fluid+phase model instead of the packet simulator */
     char durset[64];
+    size_t cancel_after, arrived; /* TCPCHAOS_CANCEL_AFTER (tests): cancel after N results */
 };
 
 /* Long options every chaos command takes, to append to its own table (values 0x100..). */
@@ -58,7 +59,7 @@ int cc_option(struct cc_common *o, int c, const char *arg);
 int cc_load(struct cc_common *o, const char *file, struct scenario *sc);
 /* How the experiments run for this command line (engine, workers, progress bar on a
  * terminal, Ctrl-C handling). */
-void cc_ctl(const struct cc_common *o, struct exp_ctl *ctl);
+void cc_ctl(struct cc_common *o, struct exp_ctl *ctl);
 /* An experiment's xxx_run result: 0, or the exit status after printing err. */
 int cc_status(const struct cc_common *o, int rc, const char *err);
 /* The output directory: -o, or runs/NAME-CMD (runs/ created). NULL on failure (printed). */

@@ -82,8 +82,15 @@ wait $pid
 st=$?
 check "interrupted exit status 130" test $st -eq 130
 check "interrupted summary marked" has "$work/bi/basin.json" '"complete":false'
-check "interrupted: some results kept" test "$(wc -l <"$work/bi/basin.csv")" -gt 1
 check "no worker left" test -z "$(pgrep -P $$ -f 'tcpchaos basin' 2>/dev/null)"
+# cancelled at a known point (after 3 results: TCPCHAOS_CANCEL_AFTER, the cancel callback of
+# chaos/exp.h): what finished is kept and marked
+TCPCHAOS_CANCEL_AFTER=3 "$TCPCHAOS" basin "$S3" --at 120 --radius 0.01 --grid 9 --workers 2 -o "$work/bc" --no-render >/dev/null 2>&1
+check "cancelled exit status 130" test $? -eq 130
+check "cancelled summary marked" has "$work/bc/basin.json" '"complete":false'
+nres=$(($(wc -l <"$work/bc/basin.csv") - 1))
+check "cancelled: the results that arrived are kept ($nres of 729)" test "$nres" -ge 3 -a "$nres" -lt 729
+check "cancelled: done counts them" has "$work/bc/basin.json" "\"done\":$nres,"
 
 # bad input: exit 2, a message naming the problem, nothing written
 "$TCPCHAOS" butterfly "$S3" --delta abc -o "$work/bad1" 2>"$work/err"
