@@ -10,6 +10,7 @@
 #include "analysis/frac.h"
 #include "analysis/psec.h"
 #include "analysis/sym.h"
+#include "analysis/sym_est.h"
 #include "analysis/sym_fit.h"
 
 #define ANA_MAX_SCALES 40
@@ -41,17 +42,27 @@ struct ana_opts {
     int has_Q; /* --Q given */
     double Q;
     int mf_n;         /* word length of the P(x) figure */
+    int est;          /* entropies: enum sym_estimator (default plateau) */
     int scales;       /* eps values, halving from extent/2 */
     size_t min_match; /* period detection: agreement beyond one period */
     int render;       /* run gnuplot */
 };
 void ana_opts_default(struct ana_opts *o);
 
+/* A measured number. f is what is reported: f.slope the value, f.se_slope its error (for an
+ * entropy: the window spread and the fit error combined with the bootstrap's), f.intercept. */
 struct ana_fit {
     int ok;
     struct fit_line f;
     int lo, hi; /* window: word lengths, or scale indices */
     int user;
+    /* entropies only: both estimators over the window, and the paper's own window */
+    int est;                  /* enum sym_estimator: which of e gave f */
+    int search_lo, search_hi; /* automatic: the window searched for a plateau */
+    int plateau_found;        /* 0: h(n) has no plateau in it; lo..hi = the whole search window */
+    struct sym_est e;         /* plateau of h(n) and slope of H(n) over lo..hi */
+    int paper_ok, paper_hi;
+    struct fit_line paper; /* slope of H(n) over n = 1..paper_hi (the paper's 12) */
 };
 
 struct ana_result {

@@ -34,6 +34,38 @@ static json_t *fit_obj(const struct ana_fit *f, const char *vname, double scale)
     return o;
 }
 
+static const char *est_name(int est)
+{
+    return est == SYM_EST_SLOPE ? "slope" : "plateau";
+}
+
+/* An entropy: fit_obj's keys (the reported estimator), then how it was obtained and the
+ * alternatives, so the choice can be judged: the plateau of h(n), the slope of H(n) over the
+ * same window, and the slope over the paper's window n = 1..12. */
+static void entropy_extra(json_t *o, const struct ana_fit *f, const char *vname)
+{
+    json_object_set_new(o, "estimator", json_string(est_name(f->est)));
+    json_object_set_new(o, "search_n", range_i(f->search_lo, f->search_hi));
+    json_object_set_new(o, "plateau_found",
+                        f->plateau_found < 0 ? json_null() : json_boolean(f->plateau_found));
+    if (f->ok) {
+        const struct sym_est *e = &f->e;
+        json_object_set_new(o, "window_spread", num(e->spread));
+        json_object_set_new(
+            o, "plateau", json_pack("{s:o,s:o}", vname, num(e->plateau), "spread", num(e->spread)));
+        json_object_set_new(o, "slope",
+                            json_pack("{s:o,s:o,s:o,s:o,s:o}", vname, num(e->slope.slope), "se",
+                                      num(e->slope.se_slope), "intercept", num(e->slope.intercept),
+                                      "intercept_se", num(e->slope.se_intercept), "rms_residual",
+                                      num(e->slope.rms)));
+    }
+    json_t *p = json_object();
+    json_object_set_new(p, "fit_n", range_i(1, f->paper_hi));
+    json_object_set_new(p, vname, f->paper_ok ? num(f->paper.slope) : json_null());
+    json_object_set_new(p, "se", f->paper_ok ? num(f->paper.se_slope) : json_null());
+    json_object_set_new(o, "paper_window", p);
+}
+
 static json_t *symbols_obj(const struct ana_opts *o, const struct ana_result *r)
 {
     json_t *s = json_object();
@@ -61,6 +93,18 @@ static json_t *symbols_obj(const struct ana_opts *o, const struct ana_result *r)
         json_object_set_new(kn, key, a);
     }
     json_object_set_new(s, "Kq_n", kn);
+    /* h(n) = H(n+1) - H(n), n = 1..nmax-1: "lnN" for K0, then every q */
+    json_t *hn = json_object();
+    for (int k = -1; k < o->nq; k++) {
+        char key[32];
+        snprintf(key, sizeof key, k < 0 ? "lnN" : "%g", k < 0 ? 0 : o->q[k]);
+        json_t *a = json_array();
+        for (int n = 1; n < r->nb; n++)
+            json_array_append_new(
+                a, num(sym_block_h(&r->blocks[n], k) - sym_block_h(&r->blocks[n - 1], k)));
+        json_object_set_new(hn, key, a);
+    }
+    json_object_set_new(s, "h_n", hn);
     return s;
 }
 
@@ -76,6 +120,7 @@ static json_t *topo_obj(const struct ana_result *r)
         json_object_set_new(t, "prefactor_se", num(A * r->k0.f.se_intercept));
         json_object_set_new(t, "D0_symbolic", num(r->k0.f.slope / log(r->L)));
     }
+    entropy_extra(t, &r->k0, "K0");
     return t;
 }
 
@@ -90,6 +135,7 @@ static json_t *renyi_obj(const struct ana_opts *o, const struct ana_result *r)
             json_object_set_new(e, "Dq", num(r->kq[k].f.slope / log(r->L)));
             json_object_set_new(e, "Dq_se", num(r->kq[k].f.se_slope / log(r->L)));
         }
+        entropy_extra(e, &r->kq[k], "Kq");
         json_array_append_new(a, e);
     }
     return a;

@@ -11,8 +11,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-static const char *const figures[] = {"topo",         "ks",      "renyi",
-                                      "multifractal", "section", "dimensions"};
+static const char *const figures[] = {"topo",    "ks",         "renyi",       "multifractal",
+                                      "section", "dimensions", "entropy_conv"};
 enum { NFIG = sizeof figures / sizeof figures[0], KQ_COL = 10 };
 /* An empty frame for a figure with nothing to show (gnuplot refuses a plot with no points). */
 #define PLACEHOLDER "set xrange [0:1]\nset yrange [0:1]\nplot -1 "
@@ -267,11 +267,41 @@ static int dimensions(const char *dir, const struct ana_result *r)
     return ana_gp_end(fp);
 }
 
+/* h_q(n) = H(n+1) - H(n) against n for K0 (ln N) and every q: a converged entropy is a
+ * plateau; the reported plateau is drawn over the differences it averages (n = lo..hi-1). */
+static int entropy_conv(const char *dir, const struct ana_opts *o, const struct ana_result *r)
+{
+    FILE *fp = ana_gp_begin(dir, "entropy_conv", "convergence of h(n) = H(n+1) - H(n)");
+    if (!fp) return -1;
+    fprintf(fp, "set title \"Block-entropy differences h(n) = H(n+1) - H(n)\"\nset xlabel "
+                "\"n\"\nset ylabel \"h(n) (nats per symbol)\"\nset key top right\n"
+                "plot 1/0 notitle");
+    for (int k = -1; k < o->nq; k++) {
+        if (k >= 0 && o->q[k] == 0) continue; /* same as ln N */
+        const struct ana_fit *f = k < 0 ? &r->k0 : &r->kq[k];
+        char name[32];
+        snprintf(name, sizeof name, k < 0 ? "K0" : "K%g", k < 0 ? 0 : o->q[k]);
+        int lc = k + 2;
+        fprintf(fp,
+                ", \"words.csv\" skip 1 using 1:%d with linespoints pt 7 lc %d title \"h(n) "
+                "for %s\"",
+                KQ_COL + o->nq + 1 + k, lc, name);
+        if (f->ok)
+            fprintf(fp,
+                    ", (x >= %d - 0.001 && x <= %d + 0.001 ? %.10g : 1/0) lc %d lw 3 title "
+                    "\"%s = %.4f +- %.4f (%s, n %d..%d)\"",
+                    f->lo, f->hi - 1, f->e.plateau, lc, name, f->f.slope, f->f.se_slope,
+                    f->est == SYM_EST_SLOPE ? "slope" : "plateau", f->lo, f->hi);
+    }
+    fprintf(fp, "\n");
+    return ana_gp_end(fp);
+}
+
 int ana_write_scripts(const char *dir, const struct ana_opts *o, const struct ana_input *in,
                       const struct ana_result *r)
 {
     if (topo(dir, r) || ks(dir, o, r) || renyi(dir, o, r) || multifractal(dir, r) ||
-        section(dir, in, r) || dimensions(dir, r))
+        section(dir, in, r) || dimensions(dir, r) || entropy_conv(dir, o, r))
         return -1;
     return 0;
 }

@@ -16,6 +16,7 @@ void ana_opts_default(struct ana_opts *o)
     o->nq = 5;
     memcpy(o->q, q, sizeof q);
     o->mf_n = 10;
+    o->est = SYM_EST_PLATEAU;
     o->scales = 12;
     o->min_match = 64;
     o->render = 1;
@@ -40,25 +41,55 @@ static int close_out(FILE *fp, const char *name, char *err, size_t errlen)
     return 0;
 }
 
+/* One entropy: the plateau of h(n) searched inside the automatic window w (a user window is
+ * taken whole), both estimators over it; f reports the one chosen by --estimator, with an error
+ * that covers the window (plateau: the spread of h(n); slope: GSL's standard error). */
+static void fit_entropy(const struct ana_opts *o, struct ana_result *r, int k, struct sym_window w,
+                        struct ana_fit *f)
+{
+    memset(f, 0, sizeof *f);
+    f->search_lo = w.lo, f->search_hi = w.hi;
+    if (w.user)
+        f->plateau_found = -1; /* not searched: the user's window is taken as it is */
+    else
+        w = sym_find_plateau(r->blocks, r->nb, k, w, &f->plateau_found);
+    f->lo = w.lo, f->hi = w.hi, f->user = w.user, f->est = o->est;
+    f->ok = sym_estimate(r->blocks, r->nb, k, w, o->est, &f->e) == 0;
+    if (f->ok) {
+        const struct sym_est *e = &f->e;
+        f->f = e->slope;
+        f->f.slope = e->value;
+        f->f.intercept = e->intercept;
+        if (o->est == SYM_EST_PLATEAU) {
+            f->f.se_slope = e->spread;
+            f->f.se_intercept = NAN;
+            double acc = 0;
+            for (int n = w.lo; n <= w.hi; n++) {
+                double d = sym_block_h(&r->blocks[n - 1], k) - (e->value * n + e->intercept);
+                acc += d * d;
+            }
+            f->f.rms = sqrt(acc / (w.hi - w.lo + 1));
+        }
+    }
+    /* the paper's window: slope over n = 1..12, like for like with its numbers */
+    struct sym_window pw = {1, r->nb < SYM_PAPER_N ? r->nb : SYM_PAPER_N, 0};
+    f->paper_hi = pw.hi;
+    f->paper_ok = sym_fit_window(r->blocks, r->nb, k, pw, &f->paper) == 0;
+}
+
 static void fit_words(const struct ana_opts *o, struct ana_result *r)
 {
     int cap = r->sat.detected ? r->sat.from_n : 0;
-    struct sym_window rare = sym_window_auto(r->blocks, r->nb, 1, cap);
-    struct sym_window freq = sym_window_auto(r->blocks, r->nb, 0, cap);
+    struct sym_window rare = sym_window_default(r->blocks, r->nb, r->L, 1, cap);
+    struct sym_window freq = sym_window_default(r->blocks, r->nb, r->L, 0, cap);
     if (o->fit_n[0] > 0) {
         rare.lo = freq.lo = o->fit_n[0];
         rare.hi = freq.hi = o->fit_n[1] < r->nb ? o->fit_n[1] : r->nb;
         rare.user = freq.user = 1;
     }
-    struct ana_fit *f = &r->k0;
-    f->lo = rare.lo, f->hi = rare.hi, f->user = rare.user;
-    f->ok = sym_fit_window(r->blocks, r->nb, -1, rare, &f->f) == 0;
-    for (int k = 0; k < o->nq; k++) {
-        struct sym_window w = o->q[k] < 1 ? rare : freq;
-        f = &r->kq[k];
-        f->lo = w.lo, f->hi = w.hi, f->user = w.user;
-        f->ok = sym_fit_window(r->blocks, r->nb, k, w, &f->f) == 0;
-    }
+    fit_entropy(o, r, -1, rare, &r->k0);
+    for (int k = 0; k < o->nq; k++)
+        fit_entropy(o, r, k, o->q[k] < 1 ? rare : freq, &r->kq[k]);
 }
 
 struct mf_ctx {
@@ -90,6 +121,9 @@ static int words_out(const char *dir, const struct ana_opts *o, struct sym_index
     fprintf(fp, "n,words,distinct,singles,doubles,unseen_chao1,sampled,sampled_rare,lnN");
     for (int k = 0; k < o->nq; k++)
         fprintf(fp, ",K%g", o->q[k]);
+    fprintf(fp, ",h_lnN");
+    for (int k = 0; k < o->nq; k++)
+        fprintf(fp, ",h%g", o->q[k]);
     fprintf(fp, "\n");
     for (int n = 1; n <= r->nb; n++) {
         const struct sym_block *b = &r->blocks[n - 1];
@@ -99,6 +133,12 @@ static int words_out(const char *dir, const struct ana_opts *o, struct sym_index
                 sym_well_sampled(b, 1), log((double)b->distinct));
         for (int k = 0; k < o->nq; k++)
             fprintf(fp, ",%.10g", b->renyi[k]);
+        /* h(n) = H(n+1) - H(n): empty in the last row */
+        for (int k = -1; k < o->nq; k++)
+            if (n < r->nb)
+                fprintf(fp, ",%.10g", sym_block_h(b + 1, k) - sym_block_h(b, k));
+            else
+                fprintf(fp, ",nan");
         fprintf(fp, "\n");
     }
     if (close_out(fp, "words.csv", err, errlen) != 0) return -1;

@@ -18,7 +18,8 @@ static void usage(FILE *fp)
             "DIR/analysis/: analysis.json, CSV data, gnuplot scripts, PNG and SVG figures.\n\n"
             "  --skip SECONDS   drop loss events before this simulated time (transient)\n"
             "  --nmax N         longest word for N(n) and Kq(n) (default 20; at most 64/bits)\n"
-            "  --fit-n A:B      fit entropies over word lengths A..B (default: automatic)\n"
+            "  --fit-n A:B      entropies over word lengths A..B (default: automatic)\n"
+            "  --estimator E    entropies: plateau (of h(n) = H(n+1) - H(n), default) or slope\n"
             "  --fit-eps A:B    fit dimensions over box sizes A <= eps <= B (default: automatic)\n"
             "  --q LIST         Renyi orders, comma separated (default 0,0.5,1,2,3)\n"
             "  --Q VALUE        loss surface sum w = Q (default: summary.json loss_surface.Q)\n"
@@ -83,12 +84,20 @@ static int parse_q(const char *s, struct ana_opts *o)
 
 static int parse_opts(int argc, char **argv, struct ana_opts *o, const char **dir)
 {
-    enum { SKIP = 256, NMAX, FITN, FITEPS, Q, QQ, MFN, SCALES, MINM, NORENDER };
-    static const struct option lo[] = {
-        {"skip", 1, 0, SKIP},          {"nmax", 1, 0, NMAX},     {"fit-n", 1, 0, FITN},
-        {"fit-eps", 1, 0, FITEPS},     {"q", 1, 0, Q},           {"Q", 1, 0, QQ},
-        {"mf-n", 1, 0, MFN},           {"scales", 1, 0, SCALES}, {"min-match", 1, 0, MINM},
-        {"no-render", 0, 0, NORENDER}, {"help", 0, 0, 'h'},      {0, 0, 0, 0}};
+    enum { SKIP = 256, NMAX, FITN, FITEPS, Q, QQ, MFN, SCALES, MINM, NORENDER, EST };
+    static const struct option lo[] = {{"skip", 1, 0, SKIP},
+                                       {"nmax", 1, 0, NMAX},
+                                       {"fit-n", 1, 0, FITN},
+                                       {"fit-eps", 1, 0, FITEPS},
+                                       {"q", 1, 0, Q},
+                                       {"Q", 1, 0, QQ},
+                                       {"mf-n", 1, 0, MFN},
+                                       {"scales", 1, 0, SCALES},
+                                       {"min-match", 1, 0, MINM},
+                                       {"no-render", 0, 0, NORENDER},
+                                       {"help", 0, 0, 'h'},
+                                       {"estimator", 1, 0, EST},
+                                       {0, 0, 0, 0}};
     int c, v;
     double a, b;
     optind = 1;
@@ -139,6 +148,14 @@ static int parse_opts(int argc, char **argv, struct ana_opts *o, const char **di
                 return bad("--min-match", optarg, "expected a positive integer");
             o->min_match = (size_t)v;
             break;
+        case EST:
+            if (!strcmp(optarg, "plateau"))
+                o->est = SYM_EST_PLATEAU;
+            else if (!strcmp(optarg, "slope"))
+                o->est = SYM_EST_SLOPE;
+            else
+                return bad("--estimator", optarg, "expected plateau or slope");
+            break;
         case NORENDER:
             o->render = 0;
             break;
@@ -187,11 +204,26 @@ static void line(const char *name, const struct ana_fit *f, const char *range)
         printf("  %-4s   not measured (%s: too short)\n", name, range);
 }
 
+/* K = value +- error (estimator, window); then the other estimator and the paper's window. */
 static void entropy(const char *name, const struct ana_fit *f)
 {
-    char range[64];
-    snprintf(range, sizeof range, "n %d..%d", f->lo, f->hi);
-    line(name, f, range);
+    if (!f->ok) {
+        printf("  %-4s   not measured (n %d..%d: too short)\n", name, f->lo, f->hi);
+        return;
+    }
+    const struct sym_est *e = &f->e;
+    int plateau = f->est == SYM_EST_PLATEAU;
+    printf("  %-4s = %.4f +- %.4f   (%s, n %d..%d, %s)", name, f->f.slope, f->f.se_slope,
+           plateau ? "plateau of h(n)" : "slope of H(n)", f->lo, f->hi,
+           f->user            ? "user"
+           : f->plateau_found ? "auto"
+                              : "auto, no plateau");
+    if (plateau)
+        printf("   slope %.4f", e->slope.slope);
+    else
+        printf("   plateau %.4f", e->plateau);
+    if (f->paper_ok) printf("   paper n 1..%d: %.4f", f->paper_hi, f->paper.slope);
+    printf("\n");
 }
 
 static void dimension(const char *name, const struct ana_fit *f, const struct ana_result *r)

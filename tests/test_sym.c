@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "analysis/sym.h"
+#include "analysis/sym_est.h"
 #include "analysis/sym_fit.h"
 
 static uint64_t splitmix(uint64_t *s)
@@ -34,6 +35,7 @@ struct measured {
     int nb;
     struct fit_line k0, k1, k2;
     struct sym_window w0, w1;
+    struct sym_est e0, e1, e2; /* the default estimator: plateau of h(n) */
     struct sym_saturation sat;
 };
 
@@ -51,6 +53,19 @@ static void measure(const uint8_t *s, size_t m, int L, int nmax, struct measured
     assert_int_equal(sym_fit_window(r->b, r->nb, -1, r->w0, &r->k0), 0);
     assert_int_equal(sym_fit_window(r->b, r->nb, K1, r->w1, &r->k1), 0);
     assert_int_equal(sym_fit_window(r->b, r->nb, K2, r->w1, &r->k2), 0);
+    struct sym_window d0 = sym_window_default(r->b, r->nb, L, 1, cap);
+    struct sym_window d1 = sym_window_default(r->b, r->nb, L, 0, cap);
+    int found;
+    d0 = sym_find_plateau(r->b, r->nb, -1, d0, &found);
+    assert_int_equal(sym_estimate(r->b, r->nb, -1, d0, SYM_EST_PLATEAU, &r->e0), 0);
+    struct sym_window p1 = sym_find_plateau(r->b, r->nb, K1, d1, &found);
+    assert_true(found);
+    assert_int_equal(sym_estimate(r->b, r->nb, K1, p1, SYM_EST_PLATEAU, &r->e1), 0);
+    p1 = sym_find_plateau(r->b, r->nb, K2, d1, &found);
+    assert_true(found);
+    assert_int_equal(sym_estimate(r->b, r->nb, K2, p1, SYM_EST_PLATEAU, &r->e2), 0);
+    print_message("K0 %.4f +- %.4f (n %d..%d), K1 %.4f +- %.4f, K2 %.4f\n", r->e0.value,
+                  r->e0.spread, d0.lo, d0.hi, r->e1.value, r->e1.spread, r->e2.value);
 }
 
 static void test_iid_uniform(void **st)
@@ -65,6 +80,9 @@ static void test_iid_uniform(void **st)
     measure(s, m, 3, 20, &r);
     assert_true(fabs(r.k0.slope - log(3)) < 0.01);
     assert_true(fabs(r.k1.slope - log(3)) < 0.01);
+    /* every length up to the sampling limit is complete: the plateau is at ln 3 exactly */
+    assert_true(fabs(r.e0.value - log(3)) < 1e-12);
+    assert_true(fabs(r.e1.value - log(3)) < 0.005);
     assert_false(r.sat.detected);
     assert_true(r.w1.hi >= 6);
     struct sym_period p;
@@ -100,6 +118,11 @@ static void test_golden_mean(void **st)
     }
     /* its measure entropy: 2/3 ln 2 */
     assert_true(fabs(r.k1.slope - 2.0 / 3 * log(2)) < 0.01);
+    /* default estimator: N(2) = 3 < 4, so the window starts at n = 2; a Markov chain's h1(n) is
+     * its entropy rate for every n >= 1 (up to sampling), ln N(n+1)/N(n) -> ln phi fast */
+    assert_true(fabs(r.e0.value - lnphi) < 0.003);
+    assert_true(fabs(r.e1.value - 2.0 / 3 * log(2)) < 0.003);
+    assert_true(r.e1.spread < 0.003);
     free(s);
 }
 
@@ -196,6 +219,11 @@ static void test_bernoulli(void **st)
     }
     assert_true(fabs(r.k1.slope - h) < 0.01);
     assert_true(fabs(r.k2.slope + log(s2)) < 0.01);
+    /* every length up to n = 5 is complete, so the plateau lies at n = 6..9, where the plug-in
+     * bias of h1(n), about -(N(n+1) - N(n))/(2T), is -0.003..-0.007 (the slope over 1..9 is
+     * dominated by short words and has less): the plateau is low by that much */
+    assert_true(r.e1.value < h && fabs(r.e1.value - h) < 0.01);
+    assert_true(fabs(r.e2.value + log(s2)) < 0.005);
     /* errors are reported and small, but not zero: the source is random */
     assert_true(r.k1.se_slope > 0 && r.k1.se_slope < 0.01);
     free(s);
@@ -276,6 +304,62 @@ static void test_scan_order_and_x(void **st)
     assert_int_equal(sym_bits(1), 1);
 }
 
+/* Made-up block entropies: H(n) with h(n) = H(n+1) - H(n) given, N(n) = 3^n up to n = 2. */
+static void fake_blocks(struct sym_block *b, int nb, const double *h)
+{
+    memset(b, 0, (size_t)nb * sizeof *b);
+    double H = 1.0;
+    for (int n = 1; n <= nb; n++) {
+        b[n - 1].n = n;
+        b[n - 1].words = 1000000;
+        b[n - 1].distinct = n <= 2 ? (uint64_t)pow(3, n) : 10 * (uint64_t)n;
+        b[n - 1].renyi[0] = H;
+        if (n < nb) H += h[n - 1];
+    }
+}
+
+static void test_plateau(void **st)
+{
+    (void)st;
+    /* converging, a plateau of 0.8 +- 1 % over h(4..8), then falling (cells, sampling) */
+    const double h[11] = {0.95, 0.9, 0.85, 0.805, 0.8, 0.795, 0.8, 0.81, 0.7, 0.6, 0.5};
+    struct sym_block b[12];
+    fake_blocks(b, 12, h);
+    assert_int_equal(sym_complete_len(b, 12, 3), 2);
+    struct sym_window w = {1, 12, 0}, p;
+    int found;
+    p = sym_find_plateau(b, 12, 0, w, &found);
+    assert_true(found);
+    assert_int_equal(p.lo, 4); /* h(4..8): lengths 4..9 */
+    assert_int_equal(p.hi, 9);
+    struct sym_est e;
+    assert_int_equal(sym_estimate(b, 12, 0, p, SYM_EST_PLATEAU, &e), 0);
+    assert_true(fabs(e.plateau - 0.802) < 1e-12); /* (0.805+0.8+0.795+0.8+0.81)/5 */
+    assert_true(fabs(e.spread - 0.008) < 1e-12);
+    assert_true(fabs(e.value - e.plateau) < 1e-15);
+    assert_int_equal(sym_estimate(b, 12, 0, p, SYM_EST_SLOPE, &e), 0);
+    assert_true(fabs(e.value - e.slope.slope) < 1e-15 && fabs(e.value - 0.802) < 0.01);
+    /* a window that stops inside the plateau finds its part of it */
+    w.hi = 7;
+    p = sym_find_plateau(b, 12, 0, w, &found);
+    assert_true(found && p.lo == 4 && p.hi == 7);
+    /* no two consecutive differences within 2 %: no plateau, the whole window is returned */
+    const double g[11] = {1.0, 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1, 0.05};
+    fake_blocks(b, 12, g);
+    w = (struct sym_window){3, 8, 0};
+    p = sym_find_plateau(b, 12, 0, w, &found);
+    assert_false(found);
+    assert_true(p.lo == 3 && p.hi == 8);
+    assert_int_equal(sym_estimate(b, 12, 0, p, SYM_EST_PLATEAU, &e), 0);
+    assert_true(fabs(e.plateau - 0.6) < 1e-12 && fabs(e.spread - 0.2) < 1e-12);
+    /* the default window starts after the complete lengths 1, 2 */
+    const double c[11] = {1.0, 0.9, 0.8, 0.8, 0.8, 0.8, 0.8, 0.8, 0.8, 0.8, 0.8};
+    fake_blocks(b, 12, c);
+    w = sym_window_default(b, 12, 3, 0, 0);
+    assert_int_equal(w.lo, 3);
+    assert_int_equal(w.hi, 12);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -283,6 +367,7 @@ int main(void)
         cmocka_unit_test(test_iid_uniform),      cmocka_unit_test(test_golden_mean),
         cmocka_unit_test(test_period17),         cmocka_unit_test(test_period_with_transient),
         cmocka_unit_test(test_bernoulli),        cmocka_unit_test(test_goy),
+        cmocka_unit_test(test_plateau),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

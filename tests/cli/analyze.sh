@@ -47,7 +47,7 @@ make_run "$work/r3" 3 196.5
 check "analyze exits 0" test $? -eq 0
 a=$work/r3/analysis
 for f in analysis.json words.csv multifractal.csv section.csv dimensions.csv topo.gp ks.gp \
-    renyi.gp multifractal.gp section.gp dimensions.gp; do
+    renyi.gp multifractal.gp section.gp dimensions.gp entropy_conv.gp; do
     check "output $f" test -s "$a/$f"
 done
 check "no temporary directory left" test -z "$(ls -d "$work"/r3/analysis.* 2>/dev/null)"
@@ -57,10 +57,16 @@ check "saturation detected" has "$a/analysis.json" '"saturation":{"detected":tru
 check "N(n) = 317 (17 + 300 transient words)" grep -q '^20,2981,317,' "$a/words.csv"
 check "cells estimate" has "$a/analysis.json" '"cells_goy":{"N":[0-9]'
 check "loss surface from summary" grep -q '"source": "summary.json"' "$a/analysis.json"
-check "K0 fit window reported" has "$a/analysis.json" '"window":"auto","fit_n":\[1,[0-9]*\]'
+# N(1..3) complete (all 3^n words), n = 4 the last with few unseen words: the window is
+# moved down to keep three lengths, n = 2..4, and h(n) has a plateau there.
+check "K0 window after complete lengths" has "$a/analysis.json" '"window":"auto","fit_n":\[2,4\]'
+check "K0 estimator named" has "$a/analysis.json" '"estimator":"plateau","search_n":\[2,4\],"plateau_found":true'
+check "paper window reported" has "$a/analysis.json" '"paper_window":{"fit_n":\[1,12\],"K0":0\.3'
+check "h(n) columns in words.csv" grep -q ',h_lnN,h0,h0.5,h1,h2,h3$' "$a/words.csv"
+check "estimator printed" grep -q 'K0   = 1.0861 +- 0.0125   (plateau of h(n), n 2..4, auto)' "$work/out"
 check "D0 reported" grep -q '"D0": [0-9]' "$a/analysis.json"
 if command -v gnuplot >/dev/null; then
-    for f in topo ks renyi multifractal section dimensions; do
+    for f in topo ks renyi multifractal section dimensions entropy_conv; do
         check "figure $f.png" test -s "$a/$f.png"
         check "figure $f.svg" test -s "$a/$f.svg"
     done
@@ -83,11 +89,13 @@ check "no stale png" test ! -e "$a/topo.png"
 make_run "$work/r2" 2 100
 echo '{"engine": "ns2", "loss_surface": null}' >"$work/r2/summary.json"
 "$TCPCHAOS" analyze "$work/r2" --no-render --skip 10 --nmax 12 --fit-n 1:3 --q 1,2 \
-    >/dev/null 2>"$work/err"
+    --estimator slope >"$work/out" 2>"$work/err"
 check "two flows exit 0" test $? -eq 0
 check "loss surface omitted notice" grep -q 'loss surface omitted: .*has no loss_surface.Q' "$work/err"
 check "skip applied" grep -q '"skipped": 20,' "$work/r2/analysis/analysis.json"
 check "user window" grep -q '"window": "user"' "$work/r2/analysis/analysis.json"
+check "slope estimator" has "$work/r2/analysis/analysis.json" '"estimator":"slope","search_n":\[1,3\],"plateau_found":null'
+check "slope estimator printed" grep -q '(slope of H(n), n 1..3, user)   plateau' "$work/out"
 check "Q override" bash -c "'$TCPCHAOS' analyze '$work/r2' --no-render --Q 101 >/dev/null 2>&1 &&
     grep -q '\"source\": \"--Q\"' '$work/r2/analysis/analysis.json'"
 
@@ -122,7 +130,7 @@ check "summary message names line" grep -q "summary.json:2:" "$work/err"
 check "missing losses.csv exits 2" test $? -eq 2
 check "missing names the file" grep -q "missing/losses.csv" "$work/err"
 
-for opt in "--nmax 0" "--fit-n 5:2" "--fit-eps 0:1" "--q 1,x" "--Q -3" "--bogus" "--scales 99"; do
+for opt in "--estimator mean" "--nmax 0" "--fit-n 5:2" "--fit-eps 0:1" "--q 1,x" "--Q -3" "--bogus" "--scales 99"; do
     # shellcheck disable=SC2086
     "$TCPCHAOS" analyze "$work/r3" $opt >/dev/null 2>"$work/err"
     check "bad option '$opt' exits 2" test $? -eq 2
