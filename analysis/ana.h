@@ -14,6 +14,7 @@
 #include "analysis/sym_fit.h"
 
 #define ANA_MAX_SCALES 40
+#define ANA_BOOT_DEFAULT 100 /* bootstrap replicates */
 
 /* The loss-event stream and what summary.json says about the bottleneck. */
 struct ana_input {
@@ -41,11 +42,14 @@ struct ana_opts {
     int nq;
     int has_Q; /* --Q given */
     double Q;
-    int mf_n;         /* word length of the P(x) figure */
-    int est;          /* entropies: enum sym_estimator (default plateau) */
-    int scales;       /* eps values, halving from extent/2 */
-    size_t min_match; /* period detection: agreement beyond one period */
-    int render;       /* run gnuplot */
+    int mf_n;          /* word length of the P(x) figure */
+    int est;           /* entropies: enum sym_estimator (default plateau) */
+    int scales;        /* eps values, halving from extent/2 */
+    size_t min_match;  /* period detection: agreement beyond one period */
+    int render;        /* run gnuplot */
+    int boot;          /* bootstrap replicates (0: none) */
+    size_t boot_block; /* 0: automatic */
+    uint64_t boot_seed;
 };
 void ana_opts_default(struct ana_opts *o);
 
@@ -63,6 +67,18 @@ struct ana_fit {
     struct sym_est e;         /* plateau of h(n) and slope of H(n) over lo..hi */
     int paper_ok, paper_hi;
     struct fit_line paper; /* slope of H(n) over n = 1..paper_hi (the paper's 12) */
+    /* errors: se_window the window's (plateau spread, or GSL's slope error); se_boot the
+     * moving-block bootstrap's standard deviation (NaN: not made); f.se_slope combines them in
+     * quadrature. alt_/paper_se_boot: the other estimator's and the paper window's. */
+    double se_window, se_boot, alt_se_boot, paper_se_boot;
+};
+
+/* Moving-block bootstrap settings and what was done (sym_boot.h). */
+struct ana_boot {
+    int replicates; /* 0: no bootstrap */
+    size_t block;   /* symbols per block (entropies) */
+    int len;        /* longest word resampled */
+    uint64_t seed;
 };
 
 struct ana_result {
@@ -72,6 +88,7 @@ struct ana_result {
     struct ana_fit k0;            /* ln N(n) vs n */
     struct ana_fit kq[SYM_MAX_Q]; /* Kq(n) vs n */
     struct sym_saturation sat;
+    struct ana_boot boot;
     struct sym_period period;
     int mf_n;
     uint64_t mf_words;

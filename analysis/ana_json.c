@@ -50,19 +50,29 @@ static void entropy_extra(json_t *o, const struct ana_fit *f, const char *vname)
                         f->plateau_found < 0 ? json_null() : json_boolean(f->plateau_found));
     if (f->ok) {
         const struct sym_est *e = &f->e;
+        int pl = f->est == SYM_EST_PLATEAU;
         json_object_set_new(o, "window_spread", num(e->spread));
-        json_object_set_new(
-            o, "plateau", json_pack("{s:o,s:o}", vname, num(e->plateau), "spread", num(e->spread)));
-        json_object_set_new(o, "slope",
-                            json_pack("{s:o,s:o,s:o,s:o,s:o}", vname, num(e->slope.slope), "se",
-                                      num(e->slope.se_slope), "intercept", num(e->slope.intercept),
-                                      "intercept_se", num(e->slope.se_intercept), "rms_residual",
-                                      num(e->slope.rms)));
+        json_object_set_new(o, "se_window", num(f->se_window));
+        json_object_set_new(o, "se_boot", num(f->se_boot));
+        json_t *x = json_object();
+        json_object_set_new(x, vname, num(e->plateau));
+        json_object_set_new(x, "spread", num(e->spread));
+        json_object_set_new(x, "se_boot", num(pl ? f->se_boot : f->alt_se_boot));
+        json_object_set_new(o, "plateau", x);
+        x = json_object();
+        json_object_set_new(x, vname, num(e->slope.slope));
+        json_object_set_new(x, "se", num(e->slope.se_slope));
+        json_object_set_new(x, "intercept", num(e->slope.intercept));
+        json_object_set_new(x, "intercept_se", num(e->slope.se_intercept));
+        json_object_set_new(x, "rms_residual", num(e->slope.rms));
+        json_object_set_new(x, "se_boot", num(pl ? f->alt_se_boot : f->se_boot));
+        json_object_set_new(o, "slope", x);
     }
     json_t *p = json_object();
     json_object_set_new(p, "fit_n", range_i(1, f->paper_hi));
     json_object_set_new(p, vname, f->paper_ok ? num(f->paper.slope) : json_null());
     json_object_set_new(p, "se", f->paper_ok ? num(f->paper.se_slope) : json_null());
+    json_object_set_new(p, "se_boot", num(f->paper_se_boot));
     json_object_set_new(o, "paper_window", p);
 }
 
@@ -250,6 +260,16 @@ int ana_write_json(const char *path, const struct ana_opts *o, const struct ana_
     json_object_set_new(j, "period", period_obj(o, r));
     json_object_set_new(j, "section", section_obj(r));
     json_object_set_new(j, "dimensions", dims_obj(r));
+    json_t *bt = json_object();
+    json_object_set_new(bt, "method", json_string("moving-block"));
+    json_object_set_new(bt, "replicates", json_integer(r->boot.replicates));
+    json_object_set_new(bt, "seed", json_integer((json_int_t)r->boot.seed));
+    json_object_set_new(
+        bt, "words",
+        r->boot.replicates
+            ? json_pack("{s:I,s:i}", "block", (json_int_t)r->boot.block, "word_len", r->boot.len)
+            : json_null());
+    json_object_set_new(j, "bootstrap", bt);
     json_object_set_new(j, "figures",
                         json_pack("{s:b,s:s}", "rendered", r->rendered, "notice", r->notice));
     int rc =

@@ -1,6 +1,7 @@
 /* ana_run.c: the measurement pipeline of `tcpchaos analyze`: symbols -> block entropies and
  * their fits -> P(x) -> period -> section -> dimensions, each result kept in ana_result. */
 #include "analysis/ana.h"
+#include "analysis/sym_boot.h"
 
 #include <errno.h>
 #include <math.h>
@@ -20,6 +21,8 @@ void ana_opts_default(struct ana_opts *o)
     o->scales = 12;
     o->min_match = 64;
     o->render = 1;
+    o->boot = ANA_BOOT_DEFAULT;
+    o->boot_seed = 1;
 }
 
 static FILE *open_out(const char *dir, const char *name, char *err, size_t errlen)
@@ -60,8 +63,9 @@ static void fit_entropy(const struct ana_opts *o, struct ana_result *r, int k, s
         f->f = e->slope;
         f->f.slope = e->value;
         f->f.intercept = e->intercept;
+        f->se_window = f->f.se_slope;
         if (o->est == SYM_EST_PLATEAU) {
-            f->f.se_slope = e->spread;
+            f->f.se_slope = f->se_window = e->spread;
             f->f.se_intercept = NAN;
             double acc = 0;
             for (int n = w.lo; n <= w.hi; n++) {
@@ -75,6 +79,89 @@ static void fit_entropy(const struct ana_opts *o, struct ana_result *r, int k, s
     struct sym_window pw = {1, r->nb < SYM_PAPER_N ? r->nb : SYM_PAPER_N, 0};
     f->paper_hi = pw.hi;
     f->paper_ok = sym_fit_window(r->blocks, r->nb, k, pw, &f->paper) == 0;
+    f->se_boot = f->alt_se_boot = f->paper_se_boot = NAN;
+}
+
+/* sqrt(a^2 + b^2) of the parts that were measured; NaN if neither. */
+static double quad(double a, double b)
+{
+    if (isnan(a)) return b;
+    if (isnan(b)) return a;
+    return hypot(a, b);
+}
+
+static double sd(const double *v, int n)
+{
+    if (n < 2) return NAN;
+    double m = 0, acc = 0;
+    for (int i = 0; i < n; i++)
+        m += v[i];
+    m /= n;
+    for (int i = 0; i < n; i++)
+        acc += (v[i] - m) * (v[i] - m);
+    return sqrt(acc / (n - 1));
+}
+
+/* Every entropy re-estimated on o->boot moving-block replicates over its own window and
+ * estimator (and the other estimator, and the paper's window); the standard deviations are the
+ * bootstrap errors. 0, or -1 on ENOMEM. */
+static int boot_words(const struct ana_opts *o, const uint8_t *s, struct ana_result *r)
+{
+    struct ana_boot *b = &r->boot;
+    b->replicates = 0, b->seed = o->boot_seed;
+    int nf = 1 + o->nq, len = 1;
+    struct ana_fit *fits[1 + SYM_MAX_Q];
+    fits[0] = &r->k0;
+    for (int k = 0; k < o->nq; k++)
+        fits[1 + k] = &r->kq[k];
+    for (int i = 0; i < nf; i++) {
+        if (fits[i]->ok && fits[i]->hi > len) len = fits[i]->hi;
+        if (fits[i]->paper_ok && fits[i]->paper_hi > len) len = fits[i]->paper_hi;
+    }
+    if (o->boot < 2 || len < 2 || (size_t)len >= r->m) return 0;
+    struct sym_boot *bt = sym_boot_new(s, r->m, r->L, len, o->q, o->nq);
+    int R = o->boot;
+    double *v = malloc((size_t)nf * 3 * (size_t)R * sizeof *v);
+    struct sym_block *blk = malloc((size_t)len * sizeof *blk);
+    if (!bt || !v || !blk) {
+        sym_boot_free(bt);
+        free(v);
+        free(blk);
+        return -1;
+    }
+    b->replicates = R, b->len = len;
+    b->block = o->boot_block ? o->boot_block : sym_boot_block_auto(r->m, len);
+    uint64_t rng = o->boot_seed;
+    int nok[1 + SYM_MAX_Q][3] = {{0}};
+    for (int rep = 0; rep < R; rep++) {
+        sym_boot_replicate(bt, b->block, &rng, blk);
+        for (int i = 0; i < nf; i++) {
+            const struct ana_fit *f = fits[i];
+            int k = i - 1;
+            struct sym_window w = {f->lo, f->hi, 0}, pw = {1, f->paper_hi, 0};
+            struct sym_est e;
+            struct fit_line pl;
+            double *vi = v + (size_t)i * 3 * (size_t)R;
+            if (f->ok && sym_estimate(blk, len, k, w, f->est, &e) == 0) {
+                vi[nok[i][0]++] = e.value;
+                vi[R + nok[i][1]++] = f->est == SYM_EST_SLOPE ? e.plateau : e.slope.slope;
+            }
+            if (f->paper_ok && sym_fit_window(blk, len, k, pw, &pl) == 0)
+                vi[2 * R + nok[i][2]++] = pl.slope;
+        }
+    }
+    for (int i = 0; i < nf; i++) {
+        struct ana_fit *f = fits[i];
+        const double *vi = v + (size_t)i * 3 * (size_t)R;
+        f->se_boot = sd(vi, nok[i][0]);
+        f->alt_se_boot = sd(vi + R, nok[i][1]);
+        f->paper_se_boot = sd(vi + 2 * R, nok[i][2]);
+        if (f->ok) f->f.se_slope = quad(f->se_window, f->se_boot);
+    }
+    sym_boot_free(bt);
+    free(v);
+    free(blk);
+    return 0;
 }
 
 static void fit_words(const struct ana_opts *o, struct ana_result *r)
@@ -169,6 +256,11 @@ static int symbols(const struct ana_opts *o, const uint8_t *s, const char *dir,
     }
     r->sat = sym_detect_saturation(r->blocks, r->nb);
     fit_words(o, r);
+    if (boot_words(o, s, r) != 0) {
+        sym_index_free(ix);
+        snprintf(err, errlen, "out of memory in the bootstrap");
+        return -1;
+    }
     int rc = words_out(dir, o, ix, r, err, errlen);
     sym_index_free(ix);
     if (rc == 0 && sym_find_period(s, r->m, o->min_match, &r->period) != 0) {

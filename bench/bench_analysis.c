@@ -3,6 +3,7 @@
  * Prints wall-clock times (best of 3); exits 1 if a target is missed. */
 #include "analysis/frac.h"
 #include "analysis/sym.h"
+#include "analysis/sym_boot.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -44,6 +45,22 @@ static double bench_boxes(const double *p, size_t n)
     return now() - t0;
 }
 
+/* The paper's sample, 150,000 symbols: 100 moving-block replicates of the counts of every word
+ * of length <= 12 (what analyze does for the entropies' errors). */
+static double bench_boot(const uint8_t *s, size_t m)
+{
+    const double q[] = {0, 0.5, 1, 2, 3};
+    struct sym_block b[12];
+    double t0 = now();
+    struct sym_boot *bt = sym_boot_new(s, m, 3, 12, q, 5);
+    if (!bt) exit(2);
+    uint64_t rng = 1;
+    for (int r = 0; r < 100; r++)
+        sym_boot_replicate(bt, sym_boot_block_auto(m, 12), &rng, b);
+    sym_boot_free(bt);
+    return now() - t0;
+}
+
 int main(void)
 {
     size_t m = 1000000, np = 150000;
@@ -61,16 +78,19 @@ int main(void)
         p[2 * i] = x;
         p[2 * i + 1] = y;
     }
-    double tw = 1e9, tb = 1e9;
+    double tw = 1e9, tb = 1e9, tr = 1e9;
     for (int r = 0; r < 3; r++) {
-        double a = bench_words(s, m), b = bench_boxes(p, np);
+        double a = bench_words(s, m), b = bench_boxes(p, np), c = bench_boot(s, 150000);
         tw = a < tw ? a : tw;
         tb = b < tb ? b : tb;
+        tr = c < tr ? c : tr;
     }
     printf("words: 10^6 symbols, L=3, N(n) K0(n) K1(n) K2(n) for n=1..20: %.3f s (target < 1 s)\n",
            tw);
     printf("boxes: 150000 points, 2-D, 12 scales (N and sum p^2): %.3f s (target < 1 s)\n", tb);
+    printf("bootstrap: 150000 symbols, 100 replicates, words <= 12, 5 q: %.3f s (target < 1 s)\n",
+           tr);
     free(s);
     free(p);
-    return tw < 1 && tb < 1 ? 0 : 1;
+    return tw < 1 && tb < 1 && tr < 1 ? 0 : 1;
 }

@@ -20,6 +20,10 @@ static void usage(FILE *fp)
             "  --nmax N         longest word for N(n) and Kq(n) (default 20; at most 64/bits)\n"
             "  --fit-n A:B      entropies over word lengths A..B (default: automatic)\n"
             "  --estimator E    entropies: plateau (of h(n) = H(n+1) - H(n), default) or slope\n"
+            "  --boot R         moving-block bootstrap replicates for the errors (default 100; 0: "
+            "none)\n"
+            "  --boot-block L   bootstrap block length in symbols (default: max(M^1/3, 4 n))\n"
+            "  --boot-seed S    bootstrap random seed (default 1)\n"
             "  --fit-eps A:B    fit dimensions over box sizes A <= eps <= B (default: automatic)\n"
             "  --q LIST         Renyi orders, comma separated (default 0,0.5,1,2,3)\n"
             "  --Q VALUE        loss surface sum w = Q (default: summary.json loss_surface.Q)\n"
@@ -84,7 +88,22 @@ static int parse_q(const char *s, struct ana_opts *o)
 
 static int parse_opts(int argc, char **argv, struct ana_opts *o, const char **dir)
 {
-    enum { SKIP = 256, NMAX, FITN, FITEPS, Q, QQ, MFN, SCALES, MINM, NORENDER, EST };
+    enum {
+        SKIP = 256,
+        NMAX,
+        FITN,
+        FITEPS,
+        Q,
+        QQ,
+        MFN,
+        SCALES,
+        MINM,
+        NORENDER,
+        EST,
+        BOOT,
+        BOOTB,
+        BOOTS
+    };
     static const struct option lo[] = {{"skip", 1, 0, SKIP},
                                        {"nmax", 1, 0, NMAX},
                                        {"fit-n", 1, 0, FITN},
@@ -96,6 +115,9 @@ static int parse_opts(int argc, char **argv, struct ana_opts *o, const char **di
                                        {"min-match", 1, 0, MINM},
                                        {"no-render", 0, 0, NORENDER},
                                        {"help", 0, 0, 'h'},
+                                       {"boot", 1, 0, BOOT},
+                                       {"boot-block", 1, 0, BOOTB},
+                                       {"boot-seed", 1, 0, BOOTS},
                                        {"estimator", 1, 0, EST},
                                        {0, 0, 0, 0}};
     int c, v;
@@ -156,6 +178,20 @@ static int parse_opts(int argc, char **argv, struct ana_opts *o, const char **di
             else
                 return bad("--estimator", optarg, "expected plateau or slope");
             break;
+        case BOOT:
+            if (parse_int(optarg, 0, 100000, &o->boot) || o->boot == 1)
+                return bad("--boot", optarg, "expected 0 (none) or 2..100000 replicates");
+            break;
+        case BOOTB:
+            if (parse_int(optarg, 1, 1 << 30, &v))
+                return bad("--boot-block", optarg, "expected a positive integer");
+            o->boot_block = (size_t)v;
+            break;
+        case BOOTS:
+            if (parse_int(optarg, 0, 1 << 30, &v))
+                return bad("--boot-seed", optarg, "expected an integer 0..2^30");
+            o->boot_seed = (uint64_t)v;
+            break;
         case NORENDER:
             o->render = 0;
             break;
@@ -204,7 +240,18 @@ static void line(const char *name, const struct ana_fit *f, const char *range)
         printf("  %-4s   not measured (%s: too short)\n", name, range);
 }
 
-/* K = value +- error (estimator, window); then the other estimator and the paper's window. */
+/* "%.4f", or "n/a" for a number that was not measured. */
+static const char *f4(char *buf, double x)
+{
+    if (isnan(x))
+        snprintf(buf, 16, "n/a");
+    else
+        snprintf(buf, 16, "%.4f", x);
+    return buf;
+}
+
+/* K = value +- error (estimator, window); its parts; the other estimator and the paper's window
+ * (with its bootstrap error). */
 static void entropy(const char *name, const struct ana_fit *f)
 {
     if (!f->ok) {
@@ -213,17 +260,19 @@ static void entropy(const char *name, const struct ana_fit *f)
     }
     const struct sym_est *e = &f->e;
     int plateau = f->est == SYM_EST_PLATEAU;
-    printf("  %-4s = %.4f +- %.4f   (%s, n %d..%d, %s)", name, f->f.slope, f->f.se_slope,
+    char b[4][16];
+    printf("  %-4s = %.4f +- %s   (%s, n %d..%d, %s)\n", name, f->f.slope, f4(b[0], f->f.se_slope),
            plateau ? "plateau of h(n)" : "slope of H(n)", f->lo, f->hi,
            f->user            ? "user"
            : f->plateau_found ? "auto"
                               : "auto, no plateau");
-    if (plateau)
-        printf("   slope %.4f", e->slope.slope);
+    printf("         error: %s %s, bootstrap %s;  %s %.4f;  paper (slope n 1..%d) ",
+           plateau ? "spread" : "fit", f4(b[1], f->se_window), f4(b[2], f->se_boot),
+           plateau ? "slope" : "plateau", plateau ? e->slope.slope : e->plateau, f->paper_hi);
+    if (f->paper_ok)
+        printf("%.4f +- %s\n", f->paper.slope, f4(b[3], f->paper_se_boot));
     else
-        printf("   plateau %.4f", e->plateau);
-    if (f->paper_ok) printf("   paper n 1..%d: %.4f", f->paper_hi, f->paper.slope);
-    printf("\n");
+        printf("n/a\n");
 }
 
 static void dimension(const char *name, const struct ana_fit *f, const struct ana_result *r)
@@ -238,6 +287,9 @@ static void dimension(const char *name, const struct ana_fit *f, const struct an
 static void summary(const struct ana_opts *o, const struct ana_result *r, const char *out)
 {
     printf("%zu symbols over %d flows (%zu events skipped)\n", r->m, r->L, r->skipped);
+    if (r->boot.replicates)
+        printf("  errors: window (+) moving-block bootstrap, %d replicates of blocks of %zu\n",
+               r->boot.replicates, r->boot.block);
     entropy("K0", &r->k0);
     for (int k = 0; k < o->nq; k++) {
         char name[16];

@@ -62,8 +62,11 @@ check "loss surface from summary" grep -q '"source": "summary.json"' "$a/analysi
 check "K0 window after complete lengths" has "$a/analysis.json" '"window":"auto","fit_n":\[2,4\]'
 check "K0 estimator named" has "$a/analysis.json" '"estimator":"plateau","search_n":\[2,4\],"plateau_found":true'
 check "paper window reported" has "$a/analysis.json" '"paper_window":{"fit_n":\[1,12\],"K0":0\.3'
+check "bootstrap recorded" has "$a/analysis.json" '"bootstrap":{"method":"moving-block","replicates":100,"seed":1,"words":{"block":[0-9]*,"word_len":[0-9]*}'
+check "bootstrap error of K0" has "$a/analysis.json" '"se_window":0.0125006511,"se_boot":[0-9]'
 check "h(n) columns in words.csv" grep -q ',h_lnN,h0,h0.5,h1,h2,h3$' "$a/words.csv"
-check "estimator printed" grep -q 'K0   = 1.0861 +- 0.0125   (plateau of h(n), n 2..4, auto)' "$work/out"
+check "estimator printed" grep -q 'K0   = 1.0861 +- 0.0525   (plateau of h(n), n 2..4, auto)' "$work/out"
+check "error parts printed" grep -q 'error: spread 0.0125, bootstrap 0.0510;  slope 1.0861;  paper (slope n 1..12) 0.3820 +- ' "$work/out"
 check "D0 reported" grep -q '"D0": [0-9]' "$a/analysis.json"
 if command -v gnuplot >/dev/null; then
     for f in topo ks renyi multifractal section dimensions entropy_conv; do
@@ -89,13 +92,15 @@ check "no stale png" test ! -e "$a/topo.png"
 make_run "$work/r2" 2 100
 echo '{"engine": "ns2", "loss_surface": null}' >"$work/r2/summary.json"
 "$TCPCHAOS" analyze "$work/r2" --no-render --skip 10 --nmax 12 --fit-n 1:3 --q 1,2 \
-    --estimator slope >"$work/out" 2>"$work/err"
+    --estimator slope --boot 0 >"$work/out" 2>"$work/err"
 check "two flows exit 0" test $? -eq 0
 check "loss surface omitted notice" grep -q 'loss surface omitted: .*has no loss_surface.Q' "$work/err"
 check "skip applied" grep -q '"skipped": 20,' "$work/r2/analysis/analysis.json"
 check "user window" grep -q '"window": "user"' "$work/r2/analysis/analysis.json"
 check "slope estimator" has "$work/r2/analysis/analysis.json" '"estimator":"slope","search_n":\[1,3\],"plateau_found":null'
-check "slope estimator printed" grep -q '(slope of H(n), n 1..3, user)   plateau' "$work/out"
+check "no bootstrap" has "$work/r2/analysis/analysis.json" '"bootstrap":{"method":"moving-block","replicates":0,"seed":1,"words":null}'
+check "slope estimator printed" grep -q '(slope of H(n), n 1..3, user)$' "$work/out"
+check "fit error without bootstrap" grep -q 'error: fit [0-9.]*, bootstrap n/a;  plateau ' "$work/out"
 check "Q override" bash -c "'$TCPCHAOS' analyze '$work/r2' --no-render --Q 101 >/dev/null 2>&1 &&
     grep -q '\"source\": \"--Q\"' '$work/r2/analysis/analysis.json'"
 
@@ -130,7 +135,7 @@ check "summary message names line" grep -q "summary.json:2:" "$work/err"
 check "missing losses.csv exits 2" test $? -eq 2
 check "missing names the file" grep -q "missing/losses.csv" "$work/err"
 
-for opt in "--estimator mean" "--nmax 0" "--fit-n 5:2" "--fit-eps 0:1" "--q 1,x" "--Q -3" "--bogus" "--scales 99"; do
+for opt in "--boot 1" "--boot-block 0" "--estimator mean" "--nmax 0" "--fit-n 5:2" "--fit-eps 0:1" "--q 1,x" "--Q -3" "--bogus" "--scales 99"; do
     # shellcheck disable=SC2086
     "$TCPCHAOS" analyze "$work/r3" $opt >/dev/null 2>"$work/err"
     check "bad option '$opt' exits 2" test $? -eq 2
