@@ -15,6 +15,10 @@
 
 #define ANA_MAX_SCALES 40
 #define ANA_BOOT_DEFAULT 100 /* bootstrap replicates */
+/* Grids in a bootstrap replicate of the box counts: the anchored one only (8 times cheaper than
+ * the FRAC_GRIDS of the estimate; on paper-3tcp its standard deviations are within 25 % of 8
+ * grids'). */
+#define FRAC_BOOT_GRIDS 1
 
 /* The loss-event stream and what summary.json says about the bottleneck. */
 struct ana_input {
@@ -71,13 +75,15 @@ struct ana_fit {
      * moving-block bootstrap's standard deviation (NaN: not made); f.se_slope combines them in
      * quadrature. alt_/paper_se_boot: the other estimator's and the paper window's. */
     double se_window, se_boot, alt_se_boot, paper_se_boot;
+    double se_fit; /* dimensions: GSL's standard error of the log-log slope */
 };
 
 /* Moving-block bootstrap settings and what was done (sym_boot.h). */
 struct ana_boot {
-    int replicates; /* 0: no bootstrap */
-    size_t block;   /* symbols per block (entropies) */
-    int len;        /* longest word resampled */
+    int replicates;      /* 0: no bootstrap */
+    size_t block;        /* symbols per block (entropies) */
+    size_t points_block; /* section points per block (dimensions), 0: not made */
+    int len;             /* longest word resampled */
     uint64_t seed;
 };
 

@@ -211,6 +211,11 @@ static json_t *dim_fit(const struct ana_result *r, const struct ana_fit *f, cons
 {
     json_t *d = fit_obj(f, name, 1);
     json_object_set_new(d, "fit_scales", range_i(f->lo, f->hi));
+    json_object_set_new(d, "plateau_found",
+                        f->plateau_found < 0 ? json_null() : json_boolean(f->plateau_found));
+    json_object_set_new(d, "se_fit", num(f->se_fit));
+    json_object_set_new(d, "se_window", num(f->se_window));
+    json_object_set_new(d, "se_boot", num(f->se_boot));
     int ok = f->lo >= 0 && f->hi < r->nscales && f->hi >= f->lo;
     json_object_set_new(d, "fit_eps",
                         ok ? json_pack("[oo]", num(r->scales[f->hi].eps), num(r->scales[f->lo].eps))
@@ -227,12 +232,24 @@ static json_t *dims_obj(const struct ana_result *r)
     json_t *e = json_array(), *n = json_array(), *s2 = json_array();
     for (int k = 0; k < r->nscales; k++) {
         json_array_append_new(e, num(r->scales[k].eps));
-        json_array_append_new(n, json_integer((json_int_t)r->scales[k].boxes));
+        json_array_append_new(n, num(r->scales[k].boxes));
         json_array_append_new(s2, num(r->scales[k].s2));
     }
+    json_t *nm = json_array(), *na = json_array(), *l0 = json_array(), *l2 = json_array();
+    for (int k = 0; k < r->nscales; k++) {
+        json_array_append_new(nm, num(r->scales[k].boxes_mean));
+        json_array_append_new(na, json_integer((json_int_t)r->scales[k].boxes_anchored));
+        json_array_append_new(l0, k ? num(frac_local_slope(r->scales, k, 0)) : json_null());
+        json_array_append_new(l2, k ? num(frac_local_slope(r->scales, k, 2)) : json_null());
+    }
+    json_object_set_new(d, "grids", json_integer(FRAC_GRIDS));
     json_object_set_new(d, "eps", e);
     json_object_set_new(d, "N", n);
     json_object_set_new(d, "S2", s2);
+    json_object_set_new(d, "N_mean", nm);
+    json_object_set_new(d, "N_anchored", na);
+    json_object_set_new(d, "local_D0", l0);
+    json_object_set_new(d, "local_D2", l2);
     json_object_set_new(d, "D0", dim_fit(r, &r->d0, "D0"));
     json_object_set_new(d, "D2", dim_fit(r, &r->d2, "D2"));
     return d;
@@ -269,6 +286,10 @@ int ana_write_json(const char *path, const struct ana_opts *o, const struct ana_
         r->boot.replicates
             ? json_pack("{s:I,s:i}", "block", (json_int_t)r->boot.block, "word_len", r->boot.len)
             : json_null());
+    json_object_set_new(bt, "points",
+                        r->boot.points_block
+                            ? json_pack("{s:I}", "block", (json_int_t)r->boot.points_block)
+                            : json_null());
     json_object_set_new(j, "bootstrap", bt);
     json_object_set_new(j, "figures",
                         json_pack("{s:b,s:s}", "rendered", r->rendered, "notice", r->notice));

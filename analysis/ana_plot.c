@@ -11,8 +11,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-static const char *const figures[] = {"topo",    "ks",         "renyi",       "multifractal",
-                                      "section", "dimensions", "entropy_conv"};
+static const char *const figures[] = {"topo",    "ks",         "renyi",        "multifractal",
+                                      "section", "dimensions", "entropy_conv", "dimensions_local"};
 enum { NFIG = sizeof figures / sizeof figures[0], KQ_COL = 10 };
 /* An empty frame for a figure with nothing to show (gnuplot refuses a plot with no points). */
 #define PLACEHOLDER "set xrange [0:1]\nset yrange [0:1]\nplot -1 "
@@ -297,11 +297,41 @@ static int entropy_conv(const char *dir, const struct ana_opts *o, const struct 
     return ana_gp_end(fp);
 }
 
+/* Local slopes of log N and log S2 against log eps (between each scale and the next coarser):
+ * a dimension is quoted where they are flat; the fits are drawn over their windows. */
+static int dimensions_local(const char *dir, const struct ana_result *r)
+{
+    FILE *fp = ana_gp_begin(dir, "dimensions_local", "local slopes of the box counts");
+    if (!fp) return -1;
+    if (r->nscales == 0) {
+        fprintf(fp, "set label 1 \"no section to measure\" at graph 0.5,0.5 center\n" PLACEHOLDER
+                    "notitle\n");
+        return ana_gp_end(fp);
+    }
+    fprintf(fp, "set title \"Local slopes: -dlog N/dlog eps and dlog S2/dlog eps\"\n"
+                "set xlabel \"log10(eps)\"\nset ylabel \"local dimension\"\nset key bottom "
+                "left\nplot \"dimensions.csv\" skip 1 using 3:12 with linespoints pt 7 lc 1 title "
+                "\"local D0\", \"dimensions.csv\" skip 1 using 3:13 with linespoints pt 5 lc 2 "
+                "title \"local D2\"");
+    const struct ana_fit *f[2] = {&r->d0, &r->d2};
+    for (int i = 0; i < 2; i++)
+        if (f[i]->ok)
+            fprintf(fp,
+                    ", (x >= %.10g && x <= %.10g ? %.10g : 1/0) lc %d lw 3 title \"%s = %.3f +- "
+                    "%.3f%s\"",
+                    log10(r->scales[f[i]->hi].eps) - 1e-9, log10(r->scales[f[i]->lo].eps) + 1e-9,
+                    f[i]->f.slope, i + 1, i ? "D2" : "D0", f[i]->f.slope, f[i]->f.se_slope,
+                    f[i]->plateau_found == 0 ? " (no plateau)" : "");
+    fprintf(fp, "\n");
+    return ana_gp_end(fp);
+}
+
 int ana_write_scripts(const char *dir, const struct ana_opts *o, const struct ana_input *in,
                       const struct ana_result *r)
 {
     if (topo(dir, r) || ks(dir, o, r) || renyi(dir, o, r) || multifractal(dir, r) ||
-        section(dir, in, r) || dimensions(dir, r) || entropy_conv(dir, o, r))
+        section(dir, in, r) || dimensions(dir, r) || entropy_conv(dir, o, r) ||
+        dimensions_local(dir, r))
         return -1;
     return 0;
 }

@@ -1,6 +1,7 @@
 /* ana_run.c: the measurement pipeline of `tcpchaos analyze`: symbols -> block entropies and
  * their fits -> P(x) -> period -> section -> dimensions, each result kept in ana_result. */
 #include "analysis/ana.h"
+#include "analysis/frac_boot.h"
 #include "analysis/sym_boot.h"
 
 #include <errno.h>
@@ -301,29 +302,95 @@ static int dims_out(const char *dir, const struct ana_result *r, char *err, size
 {
     FILE *fp = open_out(dir, "dimensions.csv", err, errlen);
     if (!fp) return -1;
-    fprintf(fp, "k,eps,log10_eps,boxes,log10_N,S2,log10_S2,fit_D0,fit_D2\n");
+    fprintf(fp, "k,eps,log10_eps,boxes,log10_N,S2,log10_S2,fit_D0,fit_D2,boxes_mean,"
+                "boxes_anchored,local_D0,local_D2\n");
     for (int k = 0; k < r->nscales; k++) {
         const struct frac_scale *s = &r->scales[k];
-        fprintf(fp, "%d,%.10g,%.10g,%llu,%.10g,%.10g,%.10g,%d,%d\n", k, s->eps, log10(s->eps),
-                (unsigned long long)s->boxes, log10((double)s->boxes), s->s2,
+        fprintf(fp, "%d,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%d,%.10g,%llu,%.10g,%.10g\n", k,
+                s->eps, log10(s->eps), s->boxes, log10(s->boxes), s->s2,
                 s->s2 > 0 ? log10(s->s2) : NAN, k >= r->d0.lo && k <= r->d0.hi,
-                k >= r->d2.lo && k <= r->d2.hi);
+                k >= r->d2.lo && k <= r->d2.hi, s->boxes_mean,
+                (unsigned long long)s->boxes_anchored, k ? frac_local_slope(r->scales, k, 0) : NAN,
+                k ? frac_local_slope(r->scales, k, 2) : NAN);
     }
     return close_out(fp, "dimensions.csv", err, errlen);
 }
 
-static void fit_dims(const struct ana_opts *o, struct ana_result *r)
+/* D0 (q = 0) or D2 (q = 2): the log-log fit over its window (chosen from the local slopes
+ * unless --fit-eps); se_window the larger of GSL's error and how far the fit moves when the
+ * window loses its coarsest or its finest scale, and, when the local slopes have no plateau,
+ * their largest distance from the fit. */
+static void fit_dim(const struct ana_opts *o, struct ana_result *r, int q, struct ana_fit *f)
 {
     int lo, hi, user = o->fit_eps[1] > 0;
-    if (user)
-        frac_window_eps(r->scales, r->nscales, o->fit_eps[0], o->fit_eps[1], &lo, &hi);
-    else
-        frac_window_auto(r->scales, r->nscales, r->m, &lo, &hi);
+    if (user) frac_window_eps(r->scales, r->nscales, o->fit_eps[0], o->fit_eps[1], &lo, &hi);
+    int found = -1;
+    if (!user) found = frac_window_auto(r->scales, r->nscales, r->m, q, &lo, &hi);
+    memset(f, 0, sizeof *f);
+    f->lo = lo, f->hi = hi, f->user = user;
+    f->plateau_found = found;
+    f->se_boot = f->alt_se_boot = f->paper_se_boot = NAN;
+    f->ok = hi >= lo + 1 && frac_fit(r->scales, lo, hi, q, &f->f) == 0;
+    if (!f->ok) return;
+    f->se_fit = f->f.se_slope;
+    double spread = NAN;
+    struct fit_line g;
+    if (hi - lo >= 2 && frac_fit(r->scales, lo + 1, hi, q, &g) == 0)
+        spread = fabs(g.slope - f->f.slope);
+    if (hi - lo >= 2 && frac_fit(r->scales, lo, hi - 1, q, &g) == 0)
+        spread =
+            isnan(spread) ? fabs(g.slope - f->f.slope) : fmax(spread, fabs(g.slope - f->f.slope));
+    f->se_window = isnan(f->se_fit) ? spread : isnan(spread) ? f->se_fit : fmax(spread, f->se_fit);
+    if (found == 0) /* no scaling region: the local slopes' range is the honest uncertainty */
+        for (int k = lo + 1; k <= hi; k++)
+            f->se_window = fmax(f->se_window, fabs(frac_local_slope(r->scales, k, q) - f->f.slope));
+    f->f.se_slope = f->se_window;
+}
+
+/* D0 and D2 re-measured on moving-block replicates of the points (frac_boot.h). */
+static int boot_dims(const struct ana_opts *o, const double *u, struct ana_result *r)
+{
     struct ana_fit *f[2] = {&r->d0, &r->d2};
-    for (int i = 0; i < 2; i++) {
-        f[i]->lo = lo, f[i]->hi = hi, f[i]->user = user;
-        f[i]->ok = hi >= lo + 1 && frac_fit(r->scales, lo, hi, 2 * i, &f[i]->f) == 0;
+    int lo = 64, hi = -1;
+    for (int i = 0; i < 2; i++)
+        if (f[i]->ok) {
+            lo = f[i]->lo < lo ? f[i]->lo : lo;
+            hi = f[i]->hi > hi ? f[i]->hi : hi;
+        }
+    if (o->boot < 2 || hi < lo) return 0;
+    struct frac_boot *fb = frac_boot_new(u, r->m, r->pdim, r->scales, lo, hi, FRAC_BOOT_GRIDS);
+    int R = o->boot;
+    double *v = malloc(2 * (size_t)R * sizeof *v);
+    if (!fb || !v) {
+        frac_boot_free(fb);
+        free(v);
+        return -1;
     }
+    r->boot.points_block = o->boot_block ? o->boot_block : sym_boot_block_auto(r->m, 1);
+    uint64_t rng = o->boot_seed ^ 0x5bd1e995u; /* not the symbols' stream */
+    struct frac_scale sc[ANA_MAX_SCALES];
+    int nok[2] = {0, 0};
+    for (int rep = 0; rep < R; rep++) {
+        frac_boot_replicate(fb, r->boot.points_block, &rng, sc);
+        for (int i = 0; i < 2; i++) {
+            struct fit_line g;
+            if (f[i]->ok && frac_fit(sc, f[i]->lo, f[i]->hi, 2 * i, &g) == 0)
+                v[(size_t)i * (size_t)R + (size_t)nok[i]++] = g.slope;
+        }
+    }
+    for (int i = 0; i < 2; i++) {
+        f[i]->se_boot = sd(v + (size_t)i * (size_t)R, nok[i]);
+        if (f[i]->ok) f[i]->f.se_slope = quad(f[i]->se_window, f[i]->se_boot);
+    }
+    frac_boot_free(fb);
+    free(v);
+    return 0;
+}
+
+static void fit_dims(const struct ana_opts *o, struct ana_result *r)
+{
+    fit_dim(o, r, 0, &r->d0);
+    fit_dim(o, r, 2, &r->d2);
 }
 
 static int section(const struct ana_opts *o, const struct ana_input *in, size_t first,
@@ -346,7 +413,11 @@ static int section(const struct ana_opts *o, const struct ana_input *in, size_t 
         frac_eps_ladder(r->extent, r->nscales, eps);
         if (r->extent > 0 && frac_count(u, r->m, r->pdim, eps, r->nscales, r->scales) == 0) {
             fit_dims(o, r);
-            rc = dims_out(dir, r, err, errlen);
+            if (boot_dims(o, u, r) != 0) {
+                snprintf(err, errlen, "out of memory in the bootstrap of the dimensions");
+                rc = -1;
+            }
+            if (rc == 0) rc = dims_out(dir, r, err, errlen);
         } else {
             r->nscales = 0;
         }

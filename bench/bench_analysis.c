@@ -1,6 +1,6 @@
 /* bench_analysis.c: the toolkit's speed targets (issue 4): 10^6 symbols, N(n), K1(n), K2(n)
  * for n <= 20 in under 1 s; box counting of 150,000 points over 12 scales in under 1 s.
- * Prints wall-clock times (best of 3); exits 1 if a target is missed. */
+ * Prints CPU times (best of 3); exits 1 if a target is missed. */
 #include "analysis/frac.h"
 #include "analysis/sym.h"
 #include "analysis/sym_boot.h"
@@ -12,7 +12,7 @@
 static double now(void)
 {
     struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t); /* CPU time: the machine may be shared */
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
@@ -87,7 +87,9 @@ int main(void)
     }
     printf("words: 10^6 symbols, L=3, N(n) K0(n) K1(n) K2(n) for n=1..20: %.3f s (target < 1 s)\n",
            tw);
-    printf("boxes: 150000 points, 2-D, 12 scales (N and sum p^2): %.3f s (target < 1 s)\n", tb);
+    printf(
+        "boxes: 150000 points, 2-D, 12 scales x %d grids (N and sum p^2): %.3f s (target < 1 s)\n",
+        FRAC_GRIDS, tb);
     printf("bootstrap: 150000 symbols, 100 replicates, words <= 12, 5 q: %.3f s (target < 1 s)\n",
            tr);
     free(s);

@@ -231,15 +231,6 @@ static int load(const char *dir, struct ana_input *in, int *no_summary)
     return 0;
 }
 
-static void line(const char *name, const struct ana_fit *f, const char *range)
-{
-    if (f->ok)
-        printf("  %-4s = %.4f +- %.4f   (%s, %s)\n", name, f->f.slope, f->f.se_slope, range,
-               f->user ? "user" : "auto");
-    else
-        printf("  %-4s   not measured (%s: too short)\n", name, range);
-}
-
 /* "%.4f", or "n/a" for a number that was not measured. */
 static const char *f4(char *buf, double x)
 {
@@ -277,10 +268,19 @@ static void entropy(const char *name, const struct ana_fit *f)
 
 static void dimension(const char *name, const struct ana_fit *f, const struct ana_result *r)
 {
-    char range[64] = "no scales";
+    char range[64] = "no scales", b[3][16];
     if (f->lo >= 0 && f->hi < r->nscales && f->lo <= f->hi)
         snprintf(range, sizeof range, "eps %.4g..%.4g", r->scales[f->hi].eps, r->scales[f->lo].eps);
-    line(name, f, range);
+    if (!f->ok) {
+        printf("  %-4s   not measured (%s: too short)\n", name, range);
+        return;
+    }
+    printf("  %-4s = %.4f +- %s   (%s, %s)\n", name, f->f.slope, f4(b[0], f->f.se_slope), range,
+           f->user            ? "user"
+           : f->plateau_found ? "auto"
+                              : "auto, no plateau of the local slopes");
+    printf("         error: window %s, bootstrap %s\n", f4(b[1], f->se_window),
+           f4(b[2], f->se_boot));
 }
 
 /* The headline numbers on stdout; everything is in analysis.json. */

@@ -174,7 +174,7 @@ static void test_frac_window_and_fit(void **st)
     }
     size_t npts = 10 * (size_t)s[8].boxes; /* exactly 10 per box at k = 8 */
     int lo, hi;
-    frac_window_auto(s, 12, npts, &lo, &hi);
+    frac_window_auto(s, 12, npts, 0, &lo, &hi);
     assert_int_equal(lo, FRAC_COARSE);
     assert_int_equal(hi, 8);
     struct fit_line f;

@@ -29,26 +29,35 @@ enum { NPTS = 150000, NEPS = 12 };
 
 struct dims {
     double d0, d2, se0;
-    int lo, hi;
+    int lo, hi, lo2, hi2;
 };
 
-static struct dims measure(const double *pts, size_t n, int dim)
+/* D0 and D2 as analyze measures them: FRAC_GRIDS shifted grids (minimum cover for N), each
+ * dimension over its own window chosen from the local slopes. */
+static struct dims measure_n(const double *pts, size_t n, int dim, int neps)
 {
-    double eps[NEPS];
-    struct frac_scale s[NEPS];
-    frac_eps_ladder(frac_extent(pts, n, dim), NEPS, eps);
-    assert_int_equal(frac_count(pts, n, dim, eps, NEPS, s), 0);
+    double eps[40];
+    struct frac_scale s[40];
+    frac_eps_ladder(frac_extent(pts, n, dim), neps, eps);
+    assert_int_equal(frac_count(pts, n, dim, eps, neps, s), 0);
     struct dims d;
-    frac_window_auto(s, NEPS, n, &d.lo, &d.hi);
-    assert_true(d.hi >= d.lo + 2);
+    assert_int_equal(frac_window_auto(s, neps, n, 0, &d.lo, &d.hi), 1);
+    assert_int_equal(frac_window_auto(s, neps, n, 2, &d.lo2, &d.hi2), 1);
+    assert_true(d.hi >= d.lo + 2 && d.hi2 >= d.lo2 + 2);
     struct fit_line f0, f2;
     assert_int_equal(frac_fit(s, d.lo, d.hi, 0, &f0), 0);
-    assert_int_equal(frac_fit(s, d.lo, d.hi, 2, &f2), 0);
+    assert_int_equal(frac_fit(s, d.lo2, d.hi2, 2, &f2), 0);
     d.d0 = f0.slope;
     d.se0 = f0.se_slope;
     d.d2 = f2.slope;
-    print_message("D0 = %.4f +- %.4f, D2 = %.4f, scales %d..%d\n", d.d0, d.se0, d.d2, d.lo, d.hi);
+    print_message("D0 = %.4f +- %.4f (scales %d..%d), D2 = %.4f (%d..%d)\n", d.d0, d.se0, d.lo,
+                  d.hi, d.d2, d.lo2, d.hi2);
     return d;
+}
+
+static struct dims measure(const double *pts, size_t n, int dim)
+{
+    return measure_n(pts, n, dim, NEPS);
 }
 
 /* Chaos game on an equilateral triangle: not aligned with the dyadic grid. */
@@ -69,8 +78,9 @@ static void test_sierpinski(void **st)
         }
     }
     struct dims d = measure(p, NPTS, 2);
-    assert_true(fabs(d.d0 - log(3) / log(2)) < 0.03);
-    assert_true(fabs(d.d2 - log(3) / log(2)) < 0.05);
+    /* one grid anchored at the corner gave 1.604; the best of 8 shifted grids 1.590 */
+    assert_true(fabs(d.d0 - log(3) / log(2)) < 0.02);
+    assert_true(fabs(d.d2 - log(3) / log(2)) < 0.02);
     free(p);
 }
 
@@ -132,9 +142,31 @@ static void test_cantor(void **st)
             x += (splitmix(&seed) & 1) ? 2 * w : 0;
         p[i] = x;
     }
-    struct dims d = measure(p, NPTS, 1);
-    assert_true(fabs(d.d0 - log(2) / log(3)) < 0.03);
-    assert_true(fabs(d.d2 - log(2) / log(3)) < 0.03);
+    struct dims d = measure_n(p, NPTS, 1, 14);
+    assert_true(fabs(d.d0 - log(2) / log(3)) < 0.02);
+    assert_true(fabs(d.d2 - log(2) / log(3)) < 0.02);
+    free(p);
+}
+
+/* The Henon attractor, a = 1.4, b = 0.3: D0 = 1.26 (Russell, Hanson, Ott 1980), D2 = 1.21-1.22
+ * (Grassberger, Procaccia 1983), 150,000 points like the others. */
+static void test_henon(void **st)
+{
+    (void)st;
+    size_t n = NPTS;
+    double *p = malloc(2 * n * sizeof *p), x = 0, y = 0;
+    for (size_t i = 0; i < n + 1000; i++) {
+        double xn = 1 - 1.4 * x * x + y;
+        y = 0.3 * x;
+        x = xn;
+        if (i >= 1000) {
+            p[2 * (i - 1000)] = x;
+            p[2 * (i - 1000) + 1] = y;
+        }
+    }
+    struct dims d = measure_n(p, n, 2, 14);
+    assert_true(fabs(d.d0 - 1.26) < 0.02);
+    assert_true(fabs(d.d2 - 1.215) < 0.02);
     free(p);
 }
 
@@ -184,7 +216,7 @@ int main(void)
         cmocka_unit_test(test_counts_exact), cmocka_unit_test(test_projection),
         cmocka_unit_test(test_sierpinski),   cmocka_unit_test(test_square),
         cmocka_unit_test(test_segment),      cmocka_unit_test(test_cantor),
-        cmocka_unit_test(test_plane_in_6d),
+        cmocka_unit_test(test_plane_in_6d),  cmocka_unit_test(test_henon),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

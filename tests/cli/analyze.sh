@@ -47,7 +47,7 @@ make_run "$work/r3" 3 196.5
 check "analyze exits 0" test $? -eq 0
 a=$work/r3/analysis
 for f in analysis.json words.csv multifractal.csv section.csv dimensions.csv topo.gp ks.gp \
-    renyi.gp multifractal.gp section.gp dimensions.gp entropy_conv.gp; do
+    renyi.gp multifractal.gp section.gp dimensions.gp entropy_conv.gp dimensions_local.gp; do
     check "output $f" test -s "$a/$f"
 done
 check "no temporary directory left" test -z "$(ls -d "$work"/r3/analysis.* 2>/dev/null)"
@@ -67,9 +67,18 @@ check "bootstrap error of K0" has "$a/analysis.json" '"se_window":0.0125006511,"
 check "h(n) columns in words.csv" grep -q ',h_lnN,h0,h0.5,h1,h2,h3$' "$a/words.csv"
 check "estimator printed" grep -q 'K0   = 1.0861 +- 0.0525   (plateau of h(n), n 2..4, auto)' "$work/out"
 check "error parts printed" grep -q 'error: spread 0.0125, bootstrap 0.0510;  slope 1.0861;  paper (slope n 1..12) 0.3820 +- ' "$work/out"
-check "D0 reported" grep -q '"D0": [0-9]' "$a/analysis.json"
+# the windows take 50 distinct values (i mod 50): a finite set, D0 = 0 at the fine scales,
+# where the local slopes have their plateau
+check "D0 of a finite set" has "$a/analysis.json" '"D0":{"D0":0.0,'
+check "D0 window at the fine scales" has "$a/analysis.json" '"fit_scales":\[7,11\],"plateau_found":true'
+check "D0 printed" grep -q '^  D0   = 0.0000 +- 0.0000   (eps 0.03298..0.5277, auto)$' "$work/out"
+check "D0 errors reported" has "$a/analysis.json" '"plateau_found":[a-z]*,"se_fit":[0-9.e-]*,"se_window":[0-9.e-]*,"se_boot":[0-9]'
+check "8 grids, local slopes" has "$a/analysis.json" '"grids":8,"eps"'
+check "dimensions.csv local slopes" grep -q ',boxes_mean,boxes_anchored,local_D0,local_D2$' "$a/dimensions.csv"
+check "points bootstrap block" has "$a/analysis.json" '"points":{"block":14}'
+check "dimension errors printed" grep -q '^         error: window [0-9.]*, bootstrap [0-9.]*$' "$work/out"
 if command -v gnuplot >/dev/null; then
-    for f in topo ks renyi multifractal section dimensions entropy_conv; do
+    for f in topo ks renyi multifractal section dimensions entropy_conv dimensions_local; do
         check "figure $f.png" test -s "$a/$f.png"
         check "figure $f.svg" test -s "$a/$f.svg"
     done
@@ -98,7 +107,7 @@ check "loss surface omitted notice" grep -q 'loss surface omitted: .*has no loss
 check "skip applied" grep -q '"skipped": 20,' "$work/r2/analysis/analysis.json"
 check "user window" grep -q '"window": "user"' "$work/r2/analysis/analysis.json"
 check "slope estimator" has "$work/r2/analysis/analysis.json" '"estimator":"slope","search_n":\[1,3\],"plateau_found":null'
-check "no bootstrap" has "$work/r2/analysis/analysis.json" '"bootstrap":{"method":"moving-block","replicates":0,"seed":1,"words":null}'
+check "no bootstrap" has "$work/r2/analysis/analysis.json" '"bootstrap":{"method":"moving-block","replicates":0,"seed":1,"words":null,"points":null}'
 check "slope estimator printed" grep -q '(slope of H(n), n 1..3, user)$' "$work/out"
 check "fit error without bootstrap" grep -q 'error: fit [0-9.]*, bootstrap n/a;  plateau ' "$work/out"
 check "Q override" bash -c "'$TCPCHAOS' analyze '$work/r2' --no-render --Q 101 >/dev/null 2>&1 &&
