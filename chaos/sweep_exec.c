@@ -46,6 +46,7 @@ static int task(void *vctx, size_t t, struct wp_out *out)
     char err[2048] = "";
     int rc = sw_run_one(c->p, &c->p->runs[c->todo[t]], c->dir, stop, err, sizeof err);
     wp_out_put(out, err, strlen(err) + 1);
+    if (*stop) return 3; /* this worker was signalled: it runs nothing more, the sweep stops */
     return rc == 0 ? 0 : rc == -1 ? 1 : 2;
 }
 
@@ -179,6 +180,9 @@ int sw_execute(const struct sw_plan *p, const char *dir, const struct sw_exec_op
         } else if (res->status == 1) {
             st->ran++;
             st->failed++;
+        } else if (res->status == 3) {
+            st->missing++;
+            st->interrupted = 1;
         } else {
             st->missing++;
             if (res->status == 2 && rc == WP_DONE && res->n && !err[0])
@@ -186,7 +190,8 @@ int sw_execute(const struct sw_plan *p, const char *dir, const struct sw_exec_op
         }
     }
     if (rc == WP_FAILED) snprintf(err, len, "%s", pool.err);
-    st->interrupted = rc == WP_INTERRUPTED || (rc == WP_DONE && st->missing && !err[0]);
+    st->interrupted |= rc == WP_INTERRUPTED || (rc == WP_DONE && st->missing && !err[0]);
+    if (st->interrupted) err[0] = '\0';
     wp_free(&pool);
     free(c.todo);
     st->wall = wall() - t0;

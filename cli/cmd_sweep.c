@@ -9,7 +9,7 @@
 #include "chaos/sweep.h"
 #include "cli/cli.h"
 
-enum { EXIT_SOME_FAILED = 3 };
+enum { EXIT_SOME_FAILED = 3, EXIT_INTERRUPTED = 130 }; /* 130: as the other pool commands */
 
 static void usage(FILE *fp)
 {
@@ -27,8 +27,8 @@ static void usage(FILE *fp)
         "  -h, --help         this help\n\n"
         "merge: the table of shard directories DIR... of one spec into OUT, byte-identical to\n"
         "a single run of the whole spec; refuses shards of different specs or missing shards.\n"
-        "Exit status: 0 done, 1 runtime failure or interrupted (rerun to finish), 2 bad spec\n"
-        "or options (before anything runs) or DIR not ours, 3 finished but some runs failed.\n",
+        "Exit status: 0 done, 1 runtime failure, 2 bad spec or options (before anything runs)\n"
+        "or DIR not ours, 3 finished but some runs failed, 130 interrupted (rerun to finish).\n",
         fp);
 }
 
@@ -62,7 +62,7 @@ static int status(int rc, const char *err, const struct sw_report *r, const char
                 "tcpchaos sweep: interrupted; finished runs are kept in %s/runs: run the "
                 "same command again to finish\n",
                 out);
-        return EXIT_FAIL;
+        return EXIT_INTERRUPTED;
     }
     if (rc == SW_SOME_FAILED) {
         fprintf(stderr, "tcpchaos sweep: %zu runs failed, %zu missing (errors in %s/results.csv)\n",

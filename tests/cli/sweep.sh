@@ -72,7 +72,7 @@ done
 kill -INT $pid
 wait $pid
 rc=$?
-check "interrupted: exit 1 (or finished first: 0)" test $rc -eq 1 -o $rc -eq 0
+check "interrupted: exit 130 (or finished first: 0)" test $rc -eq 130 -o $rc -eq 0
 check "interrupted: no temporary directories" test -z "$(find "$work/cut" -name '*.tmp.*')"
 sw "$work/b.cfg" -o "$work/cut" -j 2 -q 2>/dev/null
 check "resumed: exit 0" test $? -eq 0
