@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "core/rng.h"
+#include "core/rng_lcg.h"
 #include "net/queue.h"
 #include "tcp/agents.h"
 
@@ -104,7 +105,10 @@ int sim_init(struct sim *s, const struct scenario *sc)
     double *drawn = ticks + sc->nflows;
     for (int f = 0; f < sc->nflows; f++)
         ticks[f] = sc->flows[f].tcp.tcpTick_;
-    int rc = rng_ns2_boot_times_seeded((uint32_t)sc->seed, sc->nflows, ticks, drawn);
+    /* (ns-2.1b5 drew them from its LCG16807 generator instead: core/rng_lcg.h) */
+    int rc = sc->rng == RNG_LCG16807
+                 ? rng_lcg_boot_times_seeded((uint32_t)sc->seed, sc->nflows, ticks, drawn)
+                 : rng_ns2_boot_times_seeded((uint32_t)sc->seed, sc->nflows, ticks, drawn);
     for (int f = 0; f < sc->nflows && rc == 0; f++) {
         const struct sc_flow *fl = &sc->flows[f];
         double boot = fl->tcp.boot_time_ >= 0 ? fl->tcp.boot_time_ : drawn[f];

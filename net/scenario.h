@@ -14,6 +14,7 @@
 #define SC_MAX_NODES 256
 #define SC_MAX_LINKS 512
 #define SC_MAX_FLOWS 64
+#define TCP_PRODUCE_MAX 1073741824 /* ns-2's TCP_MAXSEQ: an FTP `produce` count up to it */
 
 /* The sender classes a scenario can name (`type`): ns-2.35's Agent/TCP (Tahoe),
  * Agent/TCP/Reno and Agent/TCP/Newreno. The engine makes each flow's sender the agent type of
@@ -52,6 +53,9 @@ struct tcp_params {
     int aggressive_maxburst_;
     int max_ssthresh_;
     double boot_time_; /* RTT-sampling clock offset in [0, tcpTick_); <0: draw as ns-2 does */
+    /* logic switches with no ns-2 parameter (tcpchaos names; 1 = ns-2.35, 0 = ns-2.1b5) */
+    int exitedState_;    /* Reno: a new ACK after fast retransmit ends the dupack state */
+    int newtimerMaxseq_; /* newtimer() also re-arms when ackno < maxseq_ or cwnd_ < 1 */
     /* Agent/TCP/Newreno only */
     int newreno_changes_;          /* only 0 (ns-2's default) is modelled */
     int newreno_changes1_;         /* reset the timer on the first partial ACK only */
@@ -80,7 +84,9 @@ struct sc_flow {
     tc_time start; /* FTP start */
     tc_time stop;  /* FTP stop, or -1: runs to the end */
     struct tcp_params tcp;
+    int32_t produce;      /* FTP `produce N` at start (N packets, seqnos 0..N-1); 0: `start` */
     int sink_packetSize_; /* ACK size, bytes (ns-2: 40) */
+    int sink_MWS_;        /* sink receive ring (ns-2 MWS): 0 = grows (2.35), N = fixed (2.1b5) */
     int line;
 };
 
@@ -101,6 +107,9 @@ struct scenario {
     uint64_t hash; /* FNV-1a of the file bytes and every --set override */
     tc_time duration;
     uint64_t seed;
+    int compat;    /* enum compat_profile (net/compat.h): whose defaults */
+    int rng;       /* enum rng_kind (core/rng_lcg.h): the generator boot_time_ is drawn from */
+    int sink_MWS_; /* default of the flows' sink_MWS_ */
     int nnodes, nlinks, nflows;
     struct sc_node nodes[SC_MAX_NODES];
     struct sc_link links[SC_MAX_LINKS];
