@@ -5,8 +5,11 @@
 #include <string.h>
 
 #include "core/rng.h"
+#include "net/node.h"
 #include "net/queue.h"
 #include "tcp/agents.h"
+#include "tcp/sink.h"
+#include "tcp/tcp.h"
 
 static int64_t gcd64(int64_t a, int64_t b)
 {
@@ -224,12 +227,35 @@ void sim_sample_every(struct sim *s, tc_time dt)
     sched_at(&s->sched, s->ev_sample, s->now, tc_to_s(s->now), s->now);
 }
 
+/* Packet pkt arrived over a link at node n: forwarded (net/node.h), or handed to its agent
+ * through the agent's table. The two agent types of the paper's runs are called directly when
+ * they are the ones in the table (as Linux's INDIRECT_CALL_2): the same function, a direct
+ * call the compiler can inline on the per-packet path; any other type takes the table. */
+static inline void arrive(struct sim *s, int n, int32_t pkt)
+{
+    const struct packet *p = &s->pool.pk[pkt];
+    if (p->dst != n) {
+        node_recv(s, n, pkt);
+        return;
+    }
+    const struct agent *a =
+        &s->agents[agent_of(p->flow, p->type == PKT_DATA ? AGENT_RECEIVER : AGENT_SENDER)];
+    if (a->ops == &tcp_sink_agent)
+        sink_recv(s, a->st, pkt);
+    else if (a->ops == &tcp_reno_agent)
+        tcp_reno_recv(s, a->st, pkt);
+    else
+        a->ops->recv(s, a->st, pkt);
+}
+
 static void dispatch(struct sim *s, const struct event *e, int id)
 {
     switch (e->kind) {
-    case EV_DELIVER:
-        link_deliver(s, e->owner);
+    case EV_DELIVER: {
+        int32_t pkt = link_deliver(s, e->owner);
+        arrive(s, s->dirs[e->owner].to, pkt);
         break;
+    }
     case EV_TIMER: {
         const struct agent *a = &s->agents[e->owner];
         a->ops->timer(s, a->st, id);

@@ -13,7 +13,6 @@
 #include <string.h>
 
 #include "core/sim.h"
-#include "net/node.h"
 
 int link_init(struct linkdir *l, int from, int to, int64_t rate, tc_time delay, int limit,
               const struct queue_ops *q)
@@ -233,7 +232,7 @@ void link_free_line(struct sim *s, int d)
     if (s->hooks.queue) s->hooks.queue(s->hooks.ctx, s, '-', d, &s->pool.pk[e->pkt]);
 }
 
-void link_deliver(struct sim *s, int d)
+int32_t link_deliver(struct sim *s, int d)
 {
     struct linkdir *l = &s->dirs[d];
     int32_t pkt = entry(l, l->head)->pkt;
@@ -243,5 +242,5 @@ void link_deliver(struct sim *s, int d)
         l->wait = l->head;
     if (l->head != l->tail && entry(l, l->head)->ready) arm_delivery(s, l, entry(l, l->head));
     if (s->hooks.queue) s->hooks.queue(s->hooks.ctx, s, 'r', d, &s->pool.pk[pkt]);
-    node_recv(s, l->to, pkt);
+    return pkt;
 }

@@ -71,8 +71,9 @@ void link_free(struct linkdir *l);
 int link_clone(struct linkdir *dst, const struct linkdir *src);
 /* Offer packet pkt to direction d at the current time: 1 accepted, 0 dropped (pkt freed). */
 int link_accept(struct sim *s, int d, int32_t pkt);
-/* The delivery event of direction d fired: hand its head packet to the next node. */
-void link_deliver(struct sim *s, int d);
+/* The delivery event of direction d fired: its head packet leaves the line; returns it, for
+ * the caller to hand to node l->to (engine/sim.c; net/node.h). */
+int32_t link_deliver(struct sim *s, int d);
 /* Run direction d's pending line-free instant (the simulation's now is its time). */
 void link_free_line(struct sim *s, int d);
 static inline int link_waiting(const struct linkdir *l)

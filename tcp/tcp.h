@@ -156,6 +156,7 @@ static inline struct tcp *tcp_of(const struct sim *s, int f)
 /* the variants: reno.c, tahoe.c, newreno.c */
 extern const struct tcp_variant tcp_reno, tcp_tahoe, tcp_newreno;
 extern const struct agent_ops tcp_reno_agent, tcp_tahoe_agent, tcp_newreno_agent;
+void tcp_reno_recv(struct sim *s, void *a, int32_t pkt); /* tcp_reno_agent.recv */
 
 /* rtt.c: the RFC 2988 estimator in ns-2's fixed-point ticks */
 void rtt_init(struct tcp *t);
