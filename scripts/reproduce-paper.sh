@@ -4,7 +4,8 @@
 # tcpchaos under the ns-2.1b5 profile (docs/ns2-2.1b5.md) with the shipped delays (each link T/2)
 # and with one-way delays T (the paper leaves the interpretation open).
 # Writes runs/reproduce/ (every run directory, with analysis/ and figures) and
-# runs/reproduce/report.md, and prints the report. About 12 minutes on 2 cores.
+# runs/reproduce/report.md, and prints the report. About 5 minutes on 2 cores, plus the two
+# profile columns (their orbit searches and basins were not timed on an idle machine).
 #   scripts/reproduce-paper.sh [--quick]     (--quick: shorter runs, for a look in ~1 minute)
 set -euo pipefail
 cd "$(dirname "$0")/.."
