@@ -73,8 +73,9 @@ foreach(sh ${SH_TESTS})
   get_filename_component(dir ${dir} NAME)
   get_filename_component(name ${sh} NAME_WE)
   add_test(NAME ${dir}_${name} COMMAND bash ${sh} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  set_tests_properties(${dir}_${name} PROPERTIES ENVIRONMENT
-    "TCPCHAOS=$<TARGET_FILE:tcpchaos>;TCPCHAOS_SRC=${CMAKE_SOURCE_DIR}")
+  # exit 77: the test could not run (e.g. no ns-2): ctest reports it as skipped, not passed
+  set_tests_properties(${dir}_${name} PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT
+    "TCPCHAOS=$<TARGET_FILE:tcpchaos>;TCPCHAOS_SRC=${CMAKE_SOURCE_DIR};TCPCHAOS_BUILD=${CMAKE_BINARY_DIR}")
 endforeach()
 # bench/bench_*.c: benchmarks, built but not registered as tests.
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/bench_*.c)

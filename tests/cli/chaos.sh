@@ -34,6 +34,23 @@ if command -v gnuplot >/dev/null; then
     check "figure butterfly.png" test -s "$work/bf/butterfly.png"
     check "figure divergence.svg" test -s "$work/bf/divergence.svg"
 fi
+# the summary recomputed from the data files: the first differing loss is where the two loss
+# streams first differ (and they agree before it), the losses before the perturbation are the
+# reference's before --at, the largest distance is divergence.csv's (known: 110.556)
+check "butterfly summary agrees with its data files" python3 - "$work/bf" <<'PY'
+import csv, json, sys
+d = sys.argv[1]; j = json.load(open(d + "/butterfly.json"))
+ref = [r[:3] for r in csv.reader(open(d + "/losses_ref.csv"))][1:]
+twin = [r[:3] for r in csv.reader(open(d + "/losses_twin.csv"))][1:]
+i = next(k for k in range(min(len(ref), len(twin))) if ref[k] != twin[k])
+f = j["first_differing_loss"]
+ok = (f["index"] == i == 245 and int(ref[i][1]) == f["reference"]["flow"] and int(twin[i][2]) == f["twin"]["seqno"]
+      and j["losses_before_perturbation"] == sum(float(r[0]) < j["at_s"] for r in ref)
+      and (len(ref), len(twin)) == (j["losses"]["reference"], j["losses"]["twin"]))
+dist = max(float(r["dist"]) for r in csv.DictReader(open(d + "/divergence.csv")))
+ok = ok and abs(dist - j["max_distance"]) < 1e-9 and 110 < dist < 111
+sys.exit(0 if ok else 1)
+PY
 cp -r "$work/bf" "$work/bf1"
 "$TCPCHAOS" butterfly "$S3" --at 120 --delta 0.01 --until 200 -o "$work/bf" --no-render >/dev/null 2>&1
 "$TCPCHAOS" butterfly "$S3" --at 120 --delta 0.01 --until 200 -o "$work/bf2" --no-render >/dev/null 2>&1
@@ -59,6 +76,55 @@ check "lyapunov exits 0" test $? -eq 0
 check "lyapunov exponent" has "$work/ly/lyapunov.json" '"lambda":{"mean":[0-9-]'
 check "K1 next to it" has "$work/ly/lyapunov.json" '"K1":{"K1":0\.[0-9]'
 check "lyapunov K1 analysis" test -s "$work/ly/analysis/analysis.json"
+# lyap_ok DIR LO HI [K1LO K1HI]: the exponent recomputed from bases.csv by the definition in
+# docs/experiments.md (mean of lambda_i over measured base points, its standard error; a
+# saturated base point grew by at least saturate/delta, so lambda_i * n_i >= ln(saturate/delta);
+# an unsaturated one was followed for the whole horizon; growth 0 at k = 0) and <lambda> (and K1)
+# within [LO, HI]. The ranges are measured (the outputs are deterministic) with room for a
+# changed tie-break, and exclude what a broken estimator gives: no /n (lambda ~ 7), a sign error,
+# 0 for no growth, or chaos where a single flow has none.
+lyap_ok() {
+    python3 - "$@" <<'PY'
+import csv, json, math, sys
+d, lo, hi = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
+j = json.load(open(d + "/lyapunov.json"))
+lam, bad = j["lambda"], []
+rows = [r for r in csv.DictReader(open(d + "/bases.csv")) if r["done"] == "1" and r["converged"] == "0"]
+x = [float(r["lambda"]) for r in rows]
+if len(x) != j["bases"]["measured"]: bad.append("measured %d, bases.csv %d" % (j["bases"]["measured"], len(x)))
+m = sum(x) / len(x)
+if abs(m - lam["mean"]) > 1e-8 * max(1, abs(m)): bad.append("mean %r, recomputed %r" % (lam["mean"], m))
+if len(x) > 1:
+    se = math.sqrt(sum((v - m) ** 2 for v in x) / (len(x) - 1) / len(x))
+    if abs(se - lam["se"]) > 1e-6 * max(1e-3, se): bad.append("se %r, recomputed %r" % (lam["se"], se))
+floor = math.log(j["saturate"] / j["delta"])
+for r in rows:
+    n, l = int(r["loss_events"]), float(r["lambda"])
+    if r["saturated"] == "1" and l * n < floor - 1e-9: bad.append("base %s: lambda*n %g < ln(saturate/delta) %g" % (r["base"], l * n, floor))
+    if r["saturated"] == "0" and n != j["horizon"]: bad.append("base %s unsaturated after %d < horizon events" % (r["base"], n))
+k0 = next(csv.DictReader(open(d + "/lyapunov.csv")))
+if float(k0["mean_ln_growth"]) != 0: bad.append("growth at k = 0 is not 0")
+if not lo <= lam["mean"] <= hi: bad.append("<lambda> %g outside [%g, %g]" % (lam["mean"], lo, hi))
+if len(sys.argv) > 5:
+    k1 = j["K1"]["K1"]
+    if k1 is None or not float(sys.argv[4]) <= k1 <= float(sys.argv[5]): bad.append("K1 %r outside [%s, %s]" % (k1, sys.argv[4], sys.argv[5]))
+for b in bad: print("lyapunov " + d + ": " + b)
+sys.exit(1 if bad else 0)
+PY
+}
+# paper-3tcp: measured <lambda> 0.6755 +- 0.158 (7 saturated base points), K1 0.798 +- 0.002
+# (docs: 1.07 +- 0.05 and 0.794 +- 0.003 at the defaults' 182 base points, 20,000 s)
+check "lyapunov paper-3tcp: exponent by its definition, in [0.55, 0.8], K1 in [0.77, 0.83]" \
+    lyap_ok "$work/ly" 0.55 0.8 0.77 0.83
+check "lyapunov paper-3tcp: ensemble slope positive, below <lambda> (docs)" python3 -c "
+import json, sys; j = json.load(open('$work/ly/lyapunov.json'))
+sys.exit(not 0.2 < j['lambda_ensemble_fit']['slope'] < j['lambda']['mean'])"
+# one flow is not chaotic (a periodic orbit, see orbit below): no base point saturates within
+# the horizon and |lambda| is near 0 (measured 0.0129: the perturbation grows ~2x in 60 events)
+"$TCPCHAOS" lyapunov "$S1" --duration 1200 --bases 2 --skip 500 --spacing 200 -o "$work/ly1" --no-render >/dev/null 2>&1
+check "lyapunov single-loss exits 0" test $? -eq 0
+check "lyapunov single-loss: no chaos, |lambda| < 0.05" lyap_ok "$work/ly1" -0.05 0.05
+check "lyapunov single-loss: nothing saturated" has "$work/ly1/lyapunov.json" '"saturated":0,'
 
 # orbit: single-loss, integer clock: transient 48, period 3125 loss events
 "$TCPCHAOS" orbit "$S1" --ics 2 -o "$work/orb" --no-render >/dev/null 2>&1
@@ -113,6 +179,9 @@ check "butterfly --model delta 0: identical loss streams" cmp "$work/bfm0/losses
 "$TCPCHAOS" lyapunov "$S3" --model --duration 3000 --bases 10 --skip 500 --spacing 200 -o "$work/lym" --no-render >/dev/null 2>&1
 check "lyapunov --model exits 0" test $? -eq 0
 check "lyapunov --model lambda" has "$work/lym/lyapunov.json" '"lambda":{"mean":[0-9]'
+# the model: measured <lambda> 1.487 +- 0.18 (10 saturated), K1 0.834
+check "lyapunov --model: exponent by its definition, in [1.2, 1.8], K1 in [0.8, 0.87]" \
+    lyap_ok "$work/lym" 1.2 1.8 0.8 0.87
 "$TCPCHAOS" basin "$S3" --model --at 120 --radius 0.002 --grid 3 --workers 1 -o "$work/bm1" --no-render >/dev/null 2>&1
 check "basin --model exits 0" test $? -eq 0
 "$TCPCHAOS" basin "$S3" --model --at 120 --radius 0.002 --grid 3 --workers 2 -o "$work/bm2" --no-render >/dev/null 2>&1

@@ -4,9 +4,11 @@
 set -euo pipefail
 : "${TCPCHAOS:?TCPCHAOS must name the tcpchaos binary}"
 : "${TCPCHAOS_SRC:?TCPCHAOS_SRC must name the source tree}"
+# Without ns-2 the test did not run: exit 77, which CMakeLists.txt declares as ctest's
+# SKIP_RETURN_CODE, so ctest reports it as skipped (never as passed); ./run-tests then fails.
 if ! command -v ns >/dev/null 2>&1; then
     echo "SKIP: ns not installed (apt-get install ns2)"
-    exit 0
+    exit 77
 fi
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/tcpchaos-ns2.XXXXXX")
 trap 'rm -rf "$WORK"' EXIT
@@ -32,7 +34,8 @@ both() {
 NS2_EXPORT_FLAGS=""
 TC_RUN_FLAGS=""
 
-# same_losses NAME: every loss event identical (flow, seqno; time within 1 us)
+# same_losses NAME [COUNT]: every loss event identical (flow, seqno; time within 1 us); with
+# COUNT, ns-2 must have exactly COUNT loss events (a known answer: an empty stream is not a pass)
 same_losses() {
     local a="$WORK/$1.tc/losses.csv" b="$WORK/$1.ns2/losses.csv"
     awk -F, 'NR == FNR { t[FNR] = $1; f[FNR] = $2; s[FNR] = $3; n = FNR; next }
@@ -43,7 +46,9 @@ same_losses() {
                   s[FNR] ", ns-2 " $1 " flow " $2 " seq " $3; bad = 1; exit } }
         END { if (!bad && FNR < n) { print "ns-2 has only " FNR - 1 " of " n - 1 " events"; bad = 1 }
               exit bad }' "$a" "$b" || fail "$1: loss events differ"
-    echo "$1: $(($(wc -l <"$b") - 1)) ns-2 loss events checked"
+    local n=$(($(wc -l <"$b") - 1))
+    if [ $# -ge 2 ] && [ "$n" -ne "$2" ]; then fail "$1: $n ns-2 loss events, expected $2"; fi
+    echo "$1: $n ns-2 loss events checked"
 }
 
 # agree NAME: same winner; share within 0.5 pp; drops and timeouts within 5% (or 10 events,

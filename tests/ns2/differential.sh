@@ -10,8 +10,8 @@ BIN=${TCPCHAOS:?TCPCHAOS must point to the tcpchaos binary}
 SRC=${TCPCHAOS_SRC:-$(pwd)}
 cd "$SRC" || exit 1
 if ! command -v ns > /dev/null; then
-  echo "differential.sh: ns (ns-2.35) is not on PATH: cannot compare"
-  exit 1
+  echo "SKIP: differential.sh: ns (ns-2.35) is not on PATH: cannot compare"
+  exit 77 # ctest's SKIP_RETURN_CODE (CMakeLists.txt): reported as skipped
 fi
 T=$(mktemp -d "${TMPDIR:-/tmp}/tcpchaos-ns2diff.XXXXXX")
 trap 'rm -rf "$T"' EXIT
