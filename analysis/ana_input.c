@@ -1,6 +1,7 @@
 /* ana_input.c: strict readers for losses.csv and summary.json. Any defect is reported with the
  * file, line and field so that a user can find it; nothing is guessed. */
 #include "analysis/ana.h"
+#include "analysis/jsonin.h"
 
 #include <errno.h>
 #include <jansson.h>
@@ -158,6 +159,10 @@ int ana_read_losses(const char *path, struct ana_input *in, char *err, size_t er
         if (l && line[l - 1] == '\r') line[--l] = '\0';
         if (lineno == 1) {
             if (parse_header(line, path, &in->nflows, err, errlen) != 0) goto out;
+            /* a row holds 5 + N non-empty fields, so at least 2 (5 + N) bytes: memory stays
+             * linear in the file's size whatever the header claims (empty lines are errors) */
+            size_t most = len / (2 * (size_t)(NFIXED + in->nflows)) + 1;
+            if (lines > most) lines = most;
             in->time = malloc((lines + 1) * sizeof *in->time);
             in->sym = malloc(lines + 1);
             in->w = malloc((lines + 1) * (size_t)in->nflows * sizeof *in->w);
@@ -168,6 +173,10 @@ int ana_read_losses(const char *path, struct ana_input *in, char *err, size_t er
             continue;
         }
         if (!save && l == 0) break; /* the final newline */
+        if (row > lines) {
+            snprintf(err, errlen, "%s:%zu: more rows than the file can hold", path, lineno);
+            goto out;
+        }
         char *f[NFIXED + SYM_MAX_L + 1];
         int k = split(line, f, NFIXED + in->nflows);
         if (parse_row(f, k, in, row, path, lineno, err, errlen) != 0) goto out;
@@ -186,18 +195,9 @@ out:
 
 int ana_read_summary(const char *path, struct ana_input *in, char *err, size_t errlen)
 {
-    FILE *fp = fopen(path, "r");
-    if (!fp) {
-        snprintf(err, errlen, "%s: %s", path, strerror(errno));
-        return 1;
-    }
-    json_error_t je;
-    json_t *root = json_loadf(fp, 0, &je);
-    fclose(fp);
-    if (!root) {
-        snprintf(err, errlen, "%s:%d: %s", path, je.line, je.text);
-        return -1;
-    }
+    int missing;
+    json_t *root = jsonin_load(path, &missing, err, errlen);
+    if (!root) return missing ? 1 : -1;
     int rc = -1;
     if (!json_is_object(root)) {
         snprintf(err, errlen, "%s:1: not a JSON object", path);

@@ -1,6 +1,8 @@
 /* rundir.c: run-directory reader for `tcpchaos compare`. */
 #include "cli/rundir.h"
 
+#include "analysis/jsonin.h"
+
 #include <errno.h>
 #include <jansson.h>
 #include <math.h>
@@ -85,6 +87,10 @@ static int load_losses(struct rundir *r, char *err, int errlen)
     long cap = 0, ln = 1;
     while (rc == 0 && fgets(line, sizeof line, fp)) {
         ln++;
+        if (!strchr(line, '\n') && !feof(fp)) {
+            rc = fail(err, errlen, "%s:%ld: line longer than %zu bytes", path, ln, sizeof line - 2);
+            break;
+        }
         if (r->nloss == cap) {
             cap = cap ? 2 * cap : 4096;
             void *a = realloc(r->loss, sizeof *r->loss * (size_t)cap);
@@ -112,7 +118,9 @@ static void load_summary(struct rundir *r)
 {
     char path[4200];
     snprintf(path, sizeof path, "%s/summary.json", r->path);
-    json_t *o = json_load_file(path, 0, NULL), *fl;
+    char e[64];
+    int missing;
+    json_t *o = jsonin_load(path, &missing, e, sizeof e), *fl;
     if (!o) return;
     const char *eng = json_string_value(json_object_get(o, "engine"));
     snprintf(r->engine, sizeof r->engine, "%s", eng ? eng : "?");
@@ -146,7 +154,9 @@ static void load_analysis(struct rundir *r)
 {
     char path[4200];
     snprintf(path, sizeof path, "%s/analysis/analysis.json", r->path);
-    json_t *o = json_load_file(path, 0, NULL), *x;
+    char e[64];
+    int missing;
+    json_t *o = jsonin_load(path, &missing, e, sizeof e), *x;
     if (!o) return;
     val_se(r, RD_K0, json_object_get(o, "topological_entropy"), "K0");
     size_t i;

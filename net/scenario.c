@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "net/route.h"
+#include "net/scen_input.h"
 
 struct ctx {
     const char *file;
@@ -646,18 +647,6 @@ static uint64_t fnv1a(uint64_t h, const void *data, size_t n)
     return h;
 }
 
-static int hash_file(const char *file, uint64_t *h)
-{
-    FILE *fp = fopen(file, "rb");
-    if (!fp) return -1;
-    unsigned char buf[65536];
-    size_t n;
-    while ((n = fread(buf, 1, sizeof buf, fp)) > 0)
-        *h = fnv1a(*h, buf, n);
-    fclose(fp);
-    return 0;
-}
-
 static int interpret(struct ctx *c, struct scenario *sc, config_t *cfg)
 {
     static const char *const keys[] = {"name",  "duration", "seed",  "links", "tcp",
@@ -739,14 +728,16 @@ int scenario_load(struct scenario *sc, const char *file, const char *const *over
     const char *base = strrchr(file, '/');
     base = base ? base + 1 : file;
     snprintf(sc->name, sizeof sc->name, "%.*s", (int)strcspn(base, "."), base);
-    sc->hash = 1469598103934665603ULL;
-    if (hash_file(file, &sc->hash) != 0) {
-        snprintf(err, (size_t)errlen, "%s: cannot read: %s", file, strerror(errno));
-        return -1;
-    }
+    /* bounds first (net/scen_input.c): libconfig is quadratic in some inputs */
+    char *text;
+    size_t len;
+    if (sci_read(file, &text, &len, err, errlen)) return -1;
+    sc->hash = fnv1a(1469598103934665603ULL, text, len);
     config_t cfg;
     config_init(&cfg);
-    if (!config_read_file(&cfg, file)) {
+    int ok = config_read_string(&cfg, text);
+    free(text);
+    if (!ok) {
         snprintf(err, (size_t)errlen, "%s:%d: syntax: %s", file, config_error_line(&cfg),
                  config_error_text(&cfg));
         config_destroy(&cfg);
@@ -755,7 +746,12 @@ int scenario_load(struct scenario *sc, const char *file, const char *const *over
     int rc = 0;
     for (int i = 0; i < noverrides && rc == 0; i++) {
         sc->hash = fnv1a(sc->hash, overrides[i], strlen(overrides[i]) + 1);
-        rc = apply_override(&c, &cfg, overrides[i]);
+        if (strlen(overrides[i]) > SCI_MAX_OVERRIDE) {
+            snprintf(err, (size_t)errlen, "%s: --set %.40s...: longer than %d bytes", file,
+                     overrides[i], SCI_MAX_OVERRIDE);
+            rc = -1;
+        } else
+            rc = apply_override(&c, &cfg, overrides[i]);
     }
     if (rc == 0) rc = interpret(&c, sc, &cfg);
     config_destroy(&cfg);

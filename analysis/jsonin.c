@@ -1,0 +1,54 @@
+/* jsonin.c: jansson fed through a counting reader that stops at JSONIN_MAX_BYTES. */
+#include "analysis/jsonin.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <string.h>
+
+struct src {
+    FILE *fp;
+    size_t n;
+    int over;
+};
+
+static size_t feed(void *buf, size_t len, void *data)
+{
+    struct src *s = data;
+    if (s->n >= (size_t)JSONIN_MAX_BYTES) {
+        s->over = 1;
+        return (size_t)-1; /* jansson: a read error */
+    }
+    if (len > (size_t)JSONIN_MAX_BYTES - s->n) len = (size_t)JSONIN_MAX_BYTES - s->n + 1;
+    size_t got = fread(buf, 1, len, s->fp);
+    s->n += got;
+    return got == 0 && ferror(s->fp) ? (size_t)-1 : got;
+}
+
+json_t *jsonin_load(const char *path, int *missing, char *err, size_t errlen)
+{
+    *missing = 0;
+    struct src s = {fopen(path, "rb"), 0, 0};
+    if (!s.fp) {
+        *missing = errno == ENOENT;
+        snprintf(err, errlen, "%s: %s", path, strerror(errno));
+        return NULL;
+    }
+    json_error_t je;
+    json_t *j = json_load_callback(feed, &s, 0, &je);
+    int rderr = ferror(s.fp);
+    fclose(s.fp);
+    if (j && s.n > (size_t)JSONIN_MAX_BYTES) s.over = 1;
+    if (s.over) {
+        json_decref(j);
+        snprintf(err, errlen, "%s: larger than %ld bytes, the limit of a run directory's JSON",
+                 path, JSONIN_MAX_BYTES);
+        return NULL;
+    }
+    if (!j) {
+        if (rderr)
+            snprintf(err, errlen, "%s: cannot read", path);
+        else
+            snprintf(err, errlen, "%s:%d: %s", path, je.line, je.text);
+    }
+    return j;
+}

@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# limits.sh: hostile inputs end in exit 2 with a message naming the file (and the line where
+# there is one) and the limit, with no output: scenario files beyond the input limits of
+# net/scen_input.h (size, token, joined strings, group members, list entries, nesting, @include,
+# NUL), an over-long --set, and run-directory files for `analyze` and `compare` (a losses.csv
+# whose header claims many flows over millions of empty lines: memory stays linear; an over-long
+# line; a summary.json beyond 64 MiB). libconfig alone took minutes on some of these; none may
+# now take long, but speed is not asserted here (docs/reliability.md gives the times).
+set -u
+: "${TCPCHAOS:?}" "${TCPCHAOS_SRC:?}"
+T=$(mktemp -d "${TMPDIR:-/tmp}/tcpchaos-limits.XXXXXX")
+trap 'rm -rf "$T"' EXIT
+fails=0
+# expect NAME WANT CMD...: exit 2, stderr holds WANT, no $T/out
+expect() {
+    local name=$1 want=$2
+    shift 2
+    "$@" >"$T/stdout" 2>"$T/stderr"
+    local rc=$? why=""
+    [ $rc -eq 2 ] || why="$why exit $rc;"
+    grep -qF -- "$want" "$T/stderr" || why="$why no '$want' in: $(head -c 300 "$T/stderr");"
+    [ ! -e "$T/out" ] || why="$why output exists;"
+    if [ -z "$why" ]; then echo "ok: $name"; else echo "FAIL: $name:$why"; fails=$((fails + 1)); fi
+    rm -rf "$T/out"
+}
+S=$T/s.cfg
+py() { python3 -c "import sys; sys.stdout.write($1)" >"$S"; }
+run() { expect "$1" "$2" "$TCPCHAOS" run "$S" -q -o "$T/out"; }
+py "'a' * (10 << 20)"
+run "10 MB word" "s.cfg:1: word longer than 4096 bytes"
+py "'s = \"' + 'a' * (3 << 20) + '\";'"
+run "3 MB string" "s.cfg:1: string longer than 4096 bytes"
+py "'s = ' + '\"abcdefgh\"\n' * 40000 + ';'"
+run "40,000 joined strings" "s.cfg:513: string longer than 4096 bytes"
+py "''.join('a%d = 1;\n' % i for i in range(80000))"
+run "80,000 settings" "s.cfg:1025: more than 1024 settings in one group"
+py "'l = (' + '1,' * 400000 + '1);'"
+run "400,001 list entries" "s.cfg:1: more than 20000 entries in one list"
+py "'x = ' + '(' * 200000 + ')' * 200000 + ';'"
+run "nesting 200,000" "s.cfg:1: nested deeper than 32"
+py "'# ' + 'x' * (1 << 20) + '\n'"
+run "1 MB comment line" "s.cfg:1: line longer than 262144 bytes"
+py "'# x\n' * (5 << 20)"
+run "20 MB file" "s.cfg: larger than 16777216 bytes"
+py "'@include \"/dev/zero\"\n'"
+run "@include" "s.cfg:1: @ directives"
+py "'name = \"x\";\n\0\n'"
+run "NUL byte" "s.cfg:2: NUL byte"
+expect "/dev/zero as a scenario" "/dev/zero: larger than" "$TCPCHAOS" run /dev/zero -q -o "$T/out"
+long=$(python3 -c "print('x' * 2000)")
+expect "--set of 2,000 bytes" "longer than 1000 bytes" "$TCPCHAOS" run \
+    "$TCPCHAOS_SRC/scenarios/paper-3tcp.cfg" --set "name=$long" -q -o "$T/out"
+
+# run directories: a real one, then damaged copies
+"$TCPCHAOS" run "$TCPCHAOS_SRC/scenarios/paper-3tcp.cfg" --duration 200 -q -o "$T/good" || fails=$((fails + 1))
+mk() { rm -rf "$T/bad"; cp -r "$T/good" "$T/bad"; }
+mk
+python3 -c "
+import sys; sys.stdout.write('time,flow,seqno,node,link,' + ','.join('w%d' % i for i in range(1, 65)) + '\n' + '\n' * (20 << 20))" >"$T/bad/losses.csv"
+expect "analyze: 64 flows claimed over 20 M empty lines" "losses.csv:2:" \
+    "$TCPCHAOS" analyze "$T/bad"
+[ ! -e "$T/bad/analysis" ] || { echo "FAIL: analyze left analysis/"; fails=$((fails + 1)); }
+mk
+python3 -c "
+import sys; sys.stdout.write('time,flow,seqno,node,link,w1,w2,w3\n' + '1,1,1,r0,r0-r1,' + '1' * 100000 + ',1,1\n')" >"$T/bad/losses.csv"
+"$TCPCHAOS" compare "$T/good" "$T/bad" >"$T/stdout" 2>"$T/stderr"
+rc=$?
+if [ $rc -eq 2 ] && grep -q 'losses.csv:2: line longer than' "$T/stderr"; then echo "ok: compare: long line"
+else echo "FAIL: compare: long line: exit $rc $(head -c 200 "$T/stderr")"; fails=$((fails + 1)); fi
+mk
+python3 -c "
+import sys; sys.stdout.write('{\"engine\": \"' + 'x' * (65 << 20) + '\"}')" >"$T/bad/summary.json"
+expect "analyze: 65 MB summary.json" "summary.json: larger than 67108864 bytes" \
+    "$TCPCHAOS" analyze "$T/bad"
+[ ! -e "$T/bad/analysis" ] || { echo "FAIL: analyze left analysis/"; fails=$((fails + 1)); }
+echo "limits.sh: $fails failed"
+test $fails -eq 0
