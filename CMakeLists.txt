@@ -18,6 +18,16 @@ if(TCPCHAOS_IPO AND CMAKE_BUILD_TYPE STREQUAL "Release")
 endif()
 
 option(TCPCHAOS_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+# libFuzzer harnesses (tests/fuzz/fuzz_*.c, target fuzz_harnesses): a clang build, everything
+# instrumented for coverage and built with ASan + UBSan. docs/reliability.md.
+option(TCPCHAOS_FUZZ "Build the libFuzzer harnesses (needs clang)" OFF)
+if(TCPCHAOS_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TCPCHAOS_FUZZ needs clang: -DCMAKE_C_COMPILER=clang")
+  endif()
+  set(TCPCHAOS_SANITIZE ON)
+  add_compile_options(-fsanitize=fuzzer-no-link -O1)
+endif()
 
 add_compile_options(-Wall -Wextra -Werror -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE)
 if(TCPCHAOS_SANITIZE)
@@ -77,6 +87,31 @@ foreach(sh ${SH_TESTS})
   set_tests_properties(${dir}_${name} PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT
     "TCPCHAOS=$<TARGET_FILE:tcpchaos>;TCPCHAOS_SRC=${CMAKE_SOURCE_DIR};TCPCHAOS_BUILD=${CMAKE_BINARY_DIR}")
 endforeach()
+# tests/fuzz/fuzz_*.c: one libFuzzer harness per reader, built by a TCPCHAOS_FUZZ (clang) build;
+# every build registers a bounded run of each (tests/fuzz/run.sh H --runs N) against the
+# harnesses of TCPCHAOS_FUZZ_BUILD, which ./run-tests builds; without them the tests skip (77).
+set(TCPCHAOS_FUZZ_BUILD "${CMAKE_SOURCE_DIR}/build-fuzz" CACHE PATH "the TCPCHAOS_FUZZ build")
+foreach(h scenario:1500 losses:20000 summary:20000 rundir:5000 ns2trace:20000)
+  string(REPLACE ":" ";" hn ${h})
+  list(GET hn 0 hname)
+  list(GET hn 1 hruns)
+  add_test(NAME fuzz_${hname} COMMAND bash tests/fuzz/run.sh ${hname} --runs ${hruns}
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(fuzz_${hname} PROPERTIES SKIP_RETURN_CODE 77
+                       ENVIRONMENT "TCPCHAOS_FUZZ_BUILD=${TCPCHAOS_FUZZ_BUILD}")
+endforeach()
+if(TCPCHAOS_FUZZ)
+  add_custom_target(fuzz_harnesses)
+  file(GLOB FUZZ_SOURCES CONFIGURE_DEPENDS tests/fuzz/fuzz_*.c)
+  list(FILTER FUZZ_SOURCES EXCLUDE REGEX ".*/fuzz_io\\.c$")
+  foreach(src ${FUZZ_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src} tests/fuzz/fuzz_io.c)
+    target_link_libraries(${name} PRIVATE tcpchaos_lib)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+    add_dependencies(fuzz_harnesses ${name})
+  endforeach()
+endif()
 # bench/bench_*.c: benchmarks, built but not registered as tests.
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/bench_*.c)
 foreach(src ${BENCH_SOURCES})

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Install the Debian packages tcpchaos needs, if any are missing (sourced by ./paper and
 # ./run-tests). Build: cmake, gcc, pkg-config and the -dev libraries. Run: gnuplot for figures,
-# ns2 as the differential-testing oracle, python3 for the differential tests' JSON checks.
+# ns2 as the differential-testing oracle, python3 for the differential tests' JSON checks, clang
+# (and its runtime libraries: libFuzzer) for the fuzz harnesses and the cross-build test.
 tc_deps() {
     local pkgs=(cmake gcc make pkg-config libev-dev libcmocka-dev libconfig-dev libjansson-dev
-                libgsl-dev gnuplot-nox ns2 python3)
+                libgsl-dev gnuplot-nox ns2 python3 clang libclang-rt-dev)
     local need=() p
     for p in "${pkgs[@]}"; do
         dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need+=("$p")

@@ -1,0 +1,16 @@
+/* fuzz_losses.c: libFuzzer harness of `tcpchaos analyze`'s losses.csv reader
+ * (analysis/ana_input.c). */
+#include <stdint.h>
+
+#include "analysis/ana.h"
+#include "tests/fuzz/fuzz_io.h"
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t n)
+{
+    struct ana_input in = {0};
+    char err[512];
+    const char *path = fz_write(0, "losses.csv", data, n);
+    (void)ana_read_losses(path, &in, err, sizeof err);
+    ana_input_free(&in);
+    return 0;
+}
