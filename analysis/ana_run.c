@@ -32,9 +32,12 @@ static FILE *open_out(const char *dir, const char *name, char *err, size_t errle
 
 static int close_out(FILE *fp, const char *name, char *err, size_t errlen)
 {
+    errno = 0;
     int bad = ferror(fp);
+    int e = errno;
     if (fclose(fp) != 0 || bad) {
-        snprintf(err, errlen, "%s: write error", name);
+        if (!e) e = errno;
+        snprintf(err, errlen, "%s: write error: %s", name, e ? strerror(e) : "I/O error");
         return -1;
     }
     return 0;

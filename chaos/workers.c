@@ -1,6 +1,8 @@
 /* workers.c: the forked worker pool (diagram in workers.h). */
 #include "chaos/workers.h"
 
+#include "core/sigclean.h"
+
 #include <errno.h>
 #include <ev.h>
 #include <fcntl.h>
@@ -32,7 +34,7 @@ struct wrun {
     struct worker *w;
     int nw, live, stopping, failed, interrupted;
     size_t next;
-    ev_signal sigint, sigterm;
+    ev_signal sigint, sigterm, sighup;
     double t0, last;
 };
 
@@ -95,6 +97,7 @@ static void child_main(int cmd, int res, wp_task_fn fn, void *ctx)
 {
     signal(SIGINT, SIG_DFL);
     signal(SIGTERM, SIG_DFL);
+    signal(SIGHUP, SIG_DFL);
     signal(SIGPIPE, SIG_DFL);
     signal(SIGCHLD, SIG_DFL);
     sigset_t none;
@@ -259,6 +262,7 @@ static void on_signal(struct ev_loop *loop, ev_signal *sw, int revents)
     (void)loop;
     (void)revents;
     struct wrun *r = sw->data;
+    sigclean_note(sw->signum); /* the command exits with 128 + it, keeping partial results */
     if (!r->stopping) {
         r->interrupted = 1;
         stop_all(r);
@@ -345,9 +349,11 @@ int wp_run(struct wp *p, size_t ntasks, wp_task_fn fn, void *ctx, const struct w
     r.t0 = r.last = wall();
     ev_signal_init(&r.sigint, on_signal, SIGINT);
     ev_signal_init(&r.sigterm, on_signal, SIGTERM);
-    r.sigint.data = r.sigterm.data = &r;
+    ev_signal_init(&r.sighup, on_signal, SIGHUP);
+    r.sigint.data = r.sigterm.data = r.sighup.data = &r;
     ev_signal_start(r.loop, &r.sigint);
     ev_signal_start(r.loop, &r.sigterm);
+    ev_signal_start(r.loop, &r.sighup);
     for (int i = 0; i < r.nw; i++) {
         struct worker *w = &r.w[i];
         w->run = &r;
@@ -364,6 +370,8 @@ int wp_run(struct wp *p, size_t ntasks, wp_task_fn fn, void *ctx, const struct w
     progress(&r, 1);
     ev_signal_stop(r.loop, &r.sigint);
     ev_signal_stop(r.loop, &r.sigterm);
+    ev_signal_stop(r.loop, &r.sighup);
+    sigclean_reinstall(); /* libev left the three at their defaults */
     for (int i = 0; i < r.nw; i++) {
         struct worker *w = &r.w[i];
         if (ev_is_active(&w->io)) ev_io_stop(r.loop, &w->io);

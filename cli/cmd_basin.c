@@ -12,6 +12,7 @@
 #include "chaos/workers.h"
 #include "cli/chaos_cli.h"
 #include "cli/cli.h"
+#include "core/sigclean.h"
 #include "core/state.h"
 #include "version.h"
 
@@ -30,7 +31,7 @@ static void usage(FILE *fp)
           "  -h, --help      this help\n\n"
           "Outputs in DIR: basin.json, basin.csv (every perturbation), fraction.csv (converging\n"
           "fraction vs |dw|), trajectory.csv, basin.gp/.png/.svg (Fig. 8).\n"
-          "Exit status: 0 done, 1 failure, 2 bad input, 130 interrupted (partial, marked).\n",
+          "Exit status: 0 done, 1 failure, 2 bad input, 128+N on signal N (partial, marked).\n",
           fp);
 }
 
@@ -420,5 +421,5 @@ int cmd_basin(int argc, char **argv)
                nconv ? max_conv : NAN, nconv ? max_conv_inf : NAN, min_div, min_div_inf);
         printf("outputs: %s/\n", dir);
     }
-    return complete ? EXIT_OK : 130;
+    return complete ? EXIT_OK : sigclean_status(); /* 128 + the signal */
 }

@@ -90,11 +90,17 @@ int cmd_export_ns2(int argc, char **argv)
         if (af_open(&f, out, NS2_EXPORT_MARK) != 0) {
             fprintf(stderr, "tcpchaos export-ns2: %s\n", f.why);
             rc = f.refused ? EXIT_BADINPUT : EXIT_FAIL;
-        } else if (af_close(&f, ns2_export_write(sc, &o, f.fp) == 0) != 0) {
-            fprintf(stderr, "tcpchaos export-ns2: %s: write failed\n", out);
-            rc = EXIT_FAIL;
+        } else {
+            errno = 0;
+            if (af_close(&f, ns2_export_write(sc, &o, f.fp) == 0) != 0) {
+                fprintf(stderr, "tcpchaos export-ns2: %s: write failed: %s (nothing written)\n",
+                        out, errno ? strerror(errno) : "I/O error");
+                rc = EXIT_FAIL;
+            }
         }
     } else if (ns2_export_write(sc, &o, stdout) != 0 || fflush(stdout) != 0) {
+        fprintf(stderr, "tcpchaos export-ns2: writing to standard output failed: %s\n",
+                errno ? strerror(errno) : "I/O error");
         rc = EXIT_FAIL;
     }
     free(sc);

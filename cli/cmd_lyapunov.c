@@ -15,6 +15,7 @@
 #include "chaos/workers.h"
 #include "cli/chaos_cli.h"
 #include "cli/cli.h"
+#include "core/sigclean.h"
 #include "version.h"
 
 static void usage(FILE *fp)
@@ -30,7 +31,7 @@ static void usage(FILE *fp)
           "10)\n" CC_HELP "  -h, --help      this help\n\n"
           "Outputs in DIR: lyapunov.json, lyapunov.csv (mean ln(|dw_k|/|dw0|) per loss event k),\n"
           "bases.csv, losses.csv (reference), analysis/ (K1), lyapunov.gp/.png/.svg.\n"
-          "Exit status: 0 done, 1 failure, 2 bad input, 130 interrupted (partial, marked).\n",
+          "Exit status: 0 done, 1 failure, 2 bad input, 128+N on signal N (partial, marked).\n",
           fp);
 }
 
@@ -430,5 +431,5 @@ int cmd_lyapunov(int argc, char **argv)
                lam, lam_se, lam_fit, lam_fit_se, kfit, K1, K1se);
         printf("outputs: %s/\n", dir);
     }
-    return complete ? EXIT_OK : 130;
+    return complete ? EXIT_OK : sigclean_status(); /* 128 + the signal */
 }

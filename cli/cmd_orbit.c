@@ -13,6 +13,7 @@
 #include "chaos/workers.h"
 #include "cli/chaos_cli.h"
 #include "cli/cli.h"
+#include "core/sigclean.h"
 #include "version.h"
 
 #define MAX_ICS 256
@@ -32,7 +33,7 @@ static void usage(FILE *fp)
         "  -h, --help        this help\n\n"
         "Outputs in DIR: orbit.json, orbits.csv, words.csv, losses.csv (condition 0),\n"
         "section.csv + orbit.gp/.png/.svg, analysis/ (entropies for the GOY estimate).\n"
-        "Exit status: 0 done, 1 failure, 2 bad input, 130 interrupted (partial, marked).\n",
+        "Exit status: 0 done, 1 failure, 2 bad input, 128+N on signal N (partial, marked).\n",
         fp);
 }
 
@@ -478,5 +479,5 @@ int cmd_orbit(int argc, char **argv)
         printf("outputs: %s/\n", dir);
     }
     free(ics);
-    return complete ? EXIT_OK : 130;
+    return complete ? EXIT_OK : sigclean_status(); /* 128 + the signal */
 }

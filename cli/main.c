@@ -1,7 +1,9 @@
 /* main.c: dispatch `tcpchaos COMMAND ...` to the subcommand table. */
 #include "cli/cli.h"
+#include "core/sigclean.h"
 #include "version.h"
 
+#include <errno.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -46,7 +48,18 @@ int main(int argc, char **argv)
         return EXIT_OK;
     }
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
-        if (!strcmp(argv[1], commands[i].name)) return commands[i].fn(argc - 1, argv + 1);
+        if (!strcmp(argv[1], commands[i].name)) {
+            sigclean_install(commands[i].name); /* SIGINT/TERM/HUP: no temporary left behind */
+            int rc = commands[i].fn(argc - 1, argv + 1);
+            /* stdout is buffered: a full disk or a closed pipe shows only now (compare's
+             * report, a trace on stdout); a failed write is a failure, never a silent 0 */
+            if ((fflush(stdout) != 0 || ferror(stdout)) && rc == EXIT_OK) {
+                fprintf(stderr, "tcpchaos %s: writing to standard output failed: %s\n",
+                        commands[i].name, errno ? strerror(errno) : "I/O error");
+                rc = EXIT_FAIL;
+            }
+            return rc;
+        }
     fprintf(stderr, "tcpchaos: unknown command '%s'\n", argv[1]);
     usage(stderr);
     return EXIT_BADINPUT;

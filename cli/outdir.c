@@ -26,6 +26,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "core/sigclean.h"
 #include "version.h"
 
 #define MANIFEST ".tcpchaos"
@@ -188,9 +189,14 @@ int outdir_begin(struct outdir *o, const char *final)
     o->final[n] = '\0';
     if (replaceable(o->final, o->why, sizeof o->why, &o->refused) != 0) return -1;
     snprintf(o->tmp, sizeof o->tmp, "%s.tmp.%ld", o->final, (long)getpid());
-    if (mkdir(o->tmp, 0777) != 0) {
-        o->refused = errno == EEXIST;
-        return say(o->why, sizeof o->why, "cannot create %s: %s%s", o->tmp, strerror(errno),
+    sigclean_hold(); /* a signal between mkdir and tracking would leave the directory */
+    int made = mkdir(o->tmp, 0777);
+    int e = errno;
+    if (made == 0) sigclean_track(o->tmp);
+    sigclean_release();
+    if (made != 0) {
+        o->refused = e == EEXIST;
+        return say(o->why, sizeof o->why, "cannot create %s: %s%s", o->tmp, strerror(e),
                    o->refused ? " (" HOWTO ")" : "");
     }
     return 0;
@@ -204,21 +210,36 @@ const char *outdir_path(const struct outdir *o, const char *name, char *buf, siz
 
 int outdir_commit(struct outdir *o)
 {
+    errno = 0;
     if (mark_tree(o->tmp, 0) != 0)
-        return say(o->why, sizeof o->why, "cannot write the manifest in %s", o->tmp);
+        return say(o->why, sizeof o->why, "cannot write the manifest in %s: %s", o->tmp,
+                   errno ? strerror(errno) : "out of memory");
     /* Check again: the user may have put something into DIR while we ran. */
     if (replaceable(o->final, o->why, sizeof o->why, &o->refused) != 0) return -1;
+    /* Signals wait (core/sigclean.h) while the earlier output is moved aside, the new one takes
+     * its name and the earlier one is removed: a signal finds one finished output, never none
+     * and never a DIR.old.PID. */
+    sigclean_hold();
     struct stat st;
+    char old[4300] = "";
     if (lstat(o->final, &st) == 0) {
-        char old[4300];
         snprintf(old, sizeof old, "%s.old.%ld", o->final, (long)getpid());
-        if (lstat(old, &st) == 0 || rename(o->final, old) != 0)
+        if (lstat(old, &st) == 0 || rename(o->final, old) != 0) {
+            sigclean_release();
             return say(o->why, sizeof o->why, "cannot move %s aside to %s", o->final, old);
-        rm_tree(old);
+        }
     }
-    if (rename(o->tmp, o->final) != 0)
+    if (rename(o->tmp, o->final) != 0) {
+        int e = errno;
+        if (old[0]) rename(old, o->final); /* the earlier output back */
+        sigclean_release();
         return say(o->why, sizeof o->why, "cannot rename %s to %s: %s", o->tmp, o->final,
-                   strerror(errno));
+                   strerror(e));
+    }
+    if (old[0]) rm_tree(old);
+    sigclean_untrack(o->tmp);
+    sigclean_done(o->final);
+    sigclean_release();
     return 0;
 }
 
@@ -231,6 +252,7 @@ int outdir_report(const struct outdir *o, const char *cmd)
 void outdir_abort(struct outdir *o)
 {
     rm_tree(o->tmp);
+    sigclean_untrack(o->tmp);
 }
 
 /* A single file: replaceable when absent, empty, or starting with `mark` (NULL: never). */
@@ -259,8 +281,12 @@ int af_open(struct afile *f, const char *path, const char *mark)
                        path);
         f->refused = 0;
     }
+    sigclean_hold();
     f->fp = fopen(f->tmp, "wx");
-    if (!f->fp) return say(f->why, sizeof f->why, "cannot write %s: %s", f->tmp, strerror(errno));
+    int e = errno;
+    if (f->fp) sigclean_track(f->tmp);
+    sigclean_release();
+    if (!f->fp) return say(f->why, sizeof f->why, "cannot write %s: %s", f->tmp, strerror(e));
     return 0;
 }
 
@@ -271,8 +297,19 @@ int af_close(struct afile *f, int ok)
     if (fclose(f->fp) != 0) err = 1;
     f->fp = NULL;
     if (!ok || err) {
+        int e = errno;
         remove(f->tmp);
+        sigclean_untrack(f->tmp);
+        errno = e; /* the write's error, for the caller's message */
         return -1;
     }
-    return rename(f->tmp, f->final);
+    sigclean_hold();
+    int rc = rename(f->tmp, f->final);
+    if (rc == 0)
+        sigclean_done(f->final);
+    else
+        remove(f->tmp);
+    sigclean_untrack(f->tmp);
+    sigclean_release();
+    return rc;
 }

@@ -3,6 +3,7 @@
 #include "ns2/import.h"
 
 #include <jansson.h>
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -215,10 +216,14 @@ static int write_file(const char *dir, const char *name, int (*fn)(const void *,
 {
     char path[4200];
     snprintf(path, sizeof path, "%s/%s", dir, name);
+    errno = 0;
     FILE *fp = fopen(path, "w");
     int rc = fp ? fn(arg, fp) : -1;
+    if (fp && ferror(fp)) rc = -1;
     if (fp && fclose(fp) != 0) rc = -1;
-    if (rc) snprintf(err, (size_t)errlen, "%s: cannot write", path);
+    if (rc)
+        snprintf(err, (size_t)errlen, "%s: cannot write: %s", path,
+                 errno ? strerror(errno) : "I/O error");
     return rc;
 }
 

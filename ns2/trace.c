@@ -2,6 +2,7 @@
 #include "ns2/trace.h"
 
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -134,6 +135,10 @@ static int var_line(struct ns2_trace *t, const struct rd *r, char **f, int n)
     int is_cwnd = !strcmp(f[5], "cwnd_"), is_ss = !strcmp(f[5], "ssthresh_");
     if (!is_cwnd && !is_ss) return 0;
     if (num(f[6], &v)) return bad(r, f[5], "'%s' is not a number", f[6]);
+    /* ns-2's ssthresh_ is an int (found by tests/fuzz: 1e300 made the conversion undefined) */
+    if (is_ss && !(v >= INT_MIN && v <= INT_MAX)) return bad(r, f[5], "'%s' is not an int", f[6]);
+    if (sa < INT_MIN || sa > INT_MAX || sp < INT_MIN || sp > INT_MAX)
+        return bad(r, "address", "'%s %s' out of range", f[1], f[2]);
     if (grow((void **)&t->cw, &t->cap_cw, t->ncw + 1, sizeof *t->cw))
         return bad(r, "memory", "out of memory");
     struct ns2_cwnd *c = &t->cw[t->ncw++];
