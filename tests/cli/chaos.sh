@@ -139,7 +139,11 @@ check "orbit collisions counted" has "$work/orb10/orbit.json" '"hash_collisions"
 # Ctrl-C: a long basin run interrupted keeps what finished and says it is incomplete
 "$TCPCHAOS" basin "$S3" --at 120 --radius 0.01 --grid 9 --workers 2 -o "$work/bi" --no-render >/dev/null 2>&1 &
 pid=$!
-sleep 1.5
+# signal it while its pool runs (once its workers exist: on a busy machine the reference run
+# before the pool can take longer than any fixed sleep)
+i=0
+while [ $i -lt 600 ] && [ -z "$(pgrep -P $pid)" ]; do sleep 0.1; i=$((i + 1)); done
+sleep 1
 kill -INT $pid
 wait $pid
 st=$?
