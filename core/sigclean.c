@@ -155,11 +155,6 @@ void sigclean_done(const char *path)
     sigclean_release();
 }
 
-void sigclean_reinstall(void)
-{
-    if (sc.pid == getpid()) sigclean_install(sc.cmd);
-}
-
 void sigclean_track(const char *path)
 {
     size_t n = strlen(path);

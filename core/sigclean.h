@@ -21,8 +21,6 @@ void sigclean_hold(void);
 void sigclean_release(void);
 /* PATH is a finished output (the message says it was kept). */
 void sigclean_done(const char *path);
-/* Install again after a pool's event loop gave the signals back to their defaults. */
-void sigclean_reinstall(void);
 /* A pool caught SIG (the command keeps its marked partial results). */
 void sigclean_note(int sig);
 /* 128 + the signal a pool caught (130, SIGINT's, if none was noted). */
