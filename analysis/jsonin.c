@@ -14,13 +14,14 @@ struct src {
 static size_t feed(void *buf, size_t len, void *data)
 {
     struct src *s = data;
-    if (s->n >= (size_t)JSONIN_MAX_BYTES) {
+    size_t room = (size_t)JSONIN_MAX_BYTES - s->n; /* s->n <= the limit: see below */
+    if (len > room + 1) len = room + 1;            /* one byte past the limit tells */
+    size_t got = fread(buf, 1, len, s->fp);
+    s->n += got;
+    if (s->n > (size_t)JSONIN_MAX_BYTES) {
         s->over = 1;
         return (size_t)-1; /* jansson: a read error */
     }
-    if (len > (size_t)JSONIN_MAX_BYTES - s->n) len = (size_t)JSONIN_MAX_BYTES - s->n + 1;
-    size_t got = fread(buf, 1, len, s->fp);
-    s->n += got;
     return got == 0 && ferror(s->fp) ? (size_t)-1 : got;
 }
 
@@ -37,7 +38,6 @@ json_t *jsonin_load(const char *path, int *missing, char *err, size_t errlen)
     json_t *j = json_load_callback(feed, &s, 0, &je);
     int rderr = ferror(s.fp);
     fclose(s.fp);
-    if (j && s.n > (size_t)JSONIN_MAX_BYTES) s.over = 1;
     if (s.over) {
         json_decref(j);
         snprintf(err, errlen, "%s: larger than %ld bytes, the limit of a run directory's JSON",

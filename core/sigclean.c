@@ -36,12 +36,13 @@ struct dent64 {
     char name[];
 };
 
-/* remove NAME in directory DFD, a tree if it is one (depth-limited) */
-static void rm_at(int dfd, const char *name, int depth)
+/* remove NAME in directory DFD, a tree if it is one (depth-limited): 0 when it is gone */
+static int rm_at(int dfd, const char *name, int depth)
 {
-    if (unlinkat(dfd, name, 0) == 0 || (errno != EISDIR && errno != EPERM) || depth > 16) return;
+    if (unlinkat(dfd, name, 0) == 0) return 0;
+    if ((errno != EISDIR && errno != EPERM) || depth > 16) return -1;
     int fd = openat(dfd, name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
-    if (fd < 0) return;
+    if (fd < 0) return -1;
     char buf[4096];
     for (;;) {
         long n = syscall(SYS_getdents64, fd, buf, sizeof buf);
@@ -50,14 +51,14 @@ static void rm_at(int dfd, const char *name, int depth)
         for (long off = 0; off < n;) {
             struct dent64 *d = (struct dent64 *)(void *)(buf + off);
             off += d->reclen;
-            if (!strcmp(d->name, ".") || !strcmp(d->name, "..")) continue;
-            rm_at(fd, d->name, depth + 1);
-            removed = 1;
+            if (strcmp(d->name, ".") && strcmp(d->name, "..") && rm_at(fd, d->name, depth + 1) == 0)
+                removed = 1;
         }
-        if (removed) lseek(fd, 0, SEEK_SET); /* entries moved: read again from the start */
+        /* entries moved under the reader: read again from the start while that removes any */
+        if (removed) lseek(fd, 0, SEEK_SET);
     }
     close(fd);
-    unlinkat(dfd, name, AT_REMOVEDIR);
+    return unlinkat(dfd, name, AT_REMOVEDIR);
 }
 
 static void say(const char *s)
@@ -85,7 +86,7 @@ static void on_signal(int sig)
     const char *removed = NULL;
     for (int i = 0; i < SC_SLOTS; i++)
         if (sc.used[i]) {
-            rm_at(AT_FDCWD, sc.path[i], 0);
+            (void)rm_at(AT_FDCWD, sc.path[i], 0);
             if (!removed) removed = sc.path[i];
         }
     say("tcpchaos ");
