@@ -27,7 +27,9 @@ sig() {
     local pid=$! i=0
     pids+=("$pid")
     # a pool command creates its output after the pool: signal it when its workers run
-    if [ "$keep" != 0 ]; then
+    if [ "$keep" = early ]; then
+        sleep 1 # computing, before any output exists
+    elif [ "$keep" != 0 ]; then
         while [ $i -lt 600 ] && [ -z "$(pgrep -P "$pid")" ]; do sleep 0.1; i=$((i + 1)); done
     else
         while [ $i -lt 600 ] && ! compgen -G "$W/out.tmp.*" >/dev/null; do sleep 0.1; i=$((i + 1)); done
@@ -38,12 +40,14 @@ sig() {
     local rc=$? why=""
     [ $rc -eq $((128 + $(num "$s"))) ] || why="$why exit $rc, expected $((128 + $(num "$s")));"
     ! compgen -G "$W/out.tmp.*" >/dev/null || why="$why left $(ls -d "$W"/out.tmp.*);"
-    if [ "$keep" != 0 ]; then
+    if [ "$keep" != 0 ] && [ "$keep" != early ]; then
         grep -q '"complete": *false' "$W/out/$keep" 2>/dev/null || why="$why no partial $keep marked incomplete;"
     else
         [ ! -e "$W/out" ] || why="$why out exists;"
         [ "$(grep -c . "$W/err")" -eq 1 ] || why="$why stderr not one line: $(head -c 300 "$W/err");"
-        grep -q "interrupted by SIG$s: nothing kept (removed out.tmp.[0-9]*)" "$W/err" ||
+        local want="interrupted by SIG$s: nothing kept (removed out.tmp.[0-9]*)"
+        [ "$keep" = early ] && want="interrupted by SIG$s: nothing kept$"
+        grep -q "$want" "$W/err" ||
             why="$why message: $(head -c 200 "$W/err");"
     fi
     if [ -z "$why" ]; then echo "ok: $name SIG$s ($((SECONDS - t0)) s)"; else echo "FAIL: $name SIG$s:$why"; fails=$((fails + 1)); fi
@@ -52,7 +56,7 @@ sig run TERM 0 "$TCPCHAOS" run "$S3" -q
 sig run INT 0 "$TCPCHAOS" run "$S3" -q
 sig run HUP 0 "$TCPCHAOS" run "$S3" -q
 sig model TERM 0 "$TCPCHAOS" model "$S3" --duration 2000000 -q
-sig butterfly HUP 0 "$TCPCHAOS" butterfly "$S3" --at 100 --until 20000 --no-render
+sig "butterfly (computing, no output yet)" HUP early "$TCPCHAOS" butterfly "$S3" --at 100 --until 20000 --no-render
 sig "lyapunov (pool: partial kept)" INT lyapunov.json "$TCPCHAOS" lyapunov "$S3" --duration 5000 --bases 40 --spacing 100 --no-render
 sig "basin (pool: partial kept)" TERM basin.json "$TCPCHAOS" basin "$S3" --at 120 --radius 0.01 --grid 9 --workers 2 --no-render
 sig "basin (pool: partial kept)" HUP basin.json "$TCPCHAOS" basin "$S3" --at 120 --radius 0.01 --grid 9 --workers 2 --no-render
