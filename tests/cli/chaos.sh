@@ -140,9 +140,12 @@ check "orbit collisions counted" has "$work/orb10/orbit.json" '"hash_collisions"
 "$TCPCHAOS" basin "$S3" --at 120 --radius 0.01 --grid 9 --workers 2 -o "$work/bi" --no-render >/dev/null 2>&1 &
 pid=$!
 # wait for the pool (the base run to 120 s comes first; slow under sanitizers and load), then
-# give the workers time to finish some cells
-for _ in $(seq 300); do pgrep -P $pid >/dev/null && break; sleep 0.1; done
-sleep 2
+# give the workers time to finish some cells: 2 s, or twice what the base run took on a machine
+# loaded enough that a cell takes longer (synchronisation, not a timed assertion)
+t0=$SECONDS
+for _ in $(seq 3000); do pgrep -P $pid >/dev/null && break; sleep 0.1; done
+base=$((SECONDS - t0))
+sleep $((2 + 2 * base))
 kill -INT $pid
 wait $pid
 st=$?
