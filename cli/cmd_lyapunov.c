@@ -7,6 +7,7 @@
 #include "chaos/exp_lyapunov.h"
 #include "cli/chaos_cli.h"
 #include "cli/cli.h"
+#include "core/sigclean.h"
 
 static void usage(FILE *fp)
 {
@@ -21,7 +22,7 @@ static void usage(FILE *fp)
           "10)\n" CC_HELP "  -h, --help      this help\n\n"
           "Outputs in DIR: lyapunov.json, lyapunov.csv (mean ln(|dw_k|/|dw0|) per loss event k),\n"
           "bases.csv, losses.csv (reference), analysis/ (K1), lyapunov.gp/.png/.svg.\n"
-          "Exit status: 0 done, 1 failure, 2 bad input, 130 interrupted (partial, marked).\n",
+          "Exit status: 0 done, 1 failure, 2 bad input, 128+N on signal N (partial, marked).\n",
           fp);
 }
 
@@ -115,7 +116,7 @@ int cmd_lyapunov(int argc, char **argv)
         rc = cc_out_end(&cc, &od, wbad, dir, notice);
     }
     if (!rc && !cc.quiet) report(&sc, &r, dir);
-    if (!rc && !r.complete) rc = 130;
+    if (!rc && !r.complete) rc = sigclean_status(); /* 128 + the signal */
     lyapunov_free(&r);
     return rc;
 }

@@ -7,6 +7,7 @@
 #include "chaos/exp_orbit.h"
 #include "cli/chaos_cli.h"
 #include "cli/cli.h"
+#include "core/sigclean.h"
 
 static void usage(FILE *fp)
 {
@@ -23,7 +24,7 @@ static void usage(FILE *fp)
         "  -h, --help        this help\n\n"
         "Outputs in DIR: orbit.json, orbits.csv, words.csv, losses.csv (condition 0),\n"
         "section.csv + orbit.gp/.png/.svg, analysis/ (entropies for the GOY estimate).\n"
-        "Exit status: 0 done, 1 failure, 2 bad input, 130 interrupted (partial, marked).\n",
+        "Exit status: 0 done, 1 failure, 2 bad input, 128+N on signal N (partial, marked).\n",
         fp);
 }
 
@@ -142,7 +143,7 @@ int cmd_orbit(int argc, char **argv)
         rc = cc_out_end(&cc, &od, wbad, dir, notice);
     }
     if (!rc && !cc.quiet) report(&sc, &o, &r, dir);
-    if (!rc && !r.complete) rc = 130;
+    if (!rc && !r.complete) rc = sigclean_status(); /* 128 + the signal */
     orbit_exp_free(&r);
     return rc;
 }
