@@ -16,6 +16,7 @@
 
 #include "core/agent.h"
 #include "core/pool.h"
+#include "core/rng.h"
 #include "core/sched.h"
 
 /* Scheduler event kinds: EV_DELIVER (owner: a link direction), EV_TIMER (owner: an agent; its
@@ -64,6 +65,10 @@ struct sim {
      * rounding drift; equal times tie-break by stamp and seq only). For exact recurrence
      * (tcpchaos orbit --clock integer); 0, ns-2.35's clock, is the default. */
     int int_clock;
+    /* ns-2's default RNG after the agents' boot_time_ draws: what RED's Random::uniform()
+     * draws from (net/red.c). Part of the canonical state when a discipline draws (rng_live). */
+    struct rng rng;
+    int rng_live;
     struct sim_hooks hooks;
 };
 

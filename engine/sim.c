@@ -93,8 +93,9 @@ int sim_init(struct sim *s, const struct scenario *sc)
         for (int dir = 0; dir < 2; dir++) {
             struct linkdir *ld = &s->dirs[2 * l + dir];
             if (link_init(ld, dir ? lk->b : lk->a, dir ? lk->a : lk->b, lk->rate_bps[dir],
-                          lk->delay[dir], lk->limit[dir], &droptail_ops))
+                          lk->delay[dir], lk->limit[dir], &lk->queue[dir]))
                 goto oom;
+            s->rng_live |= lk->queue[dir].ops->random;
             if ((ld->ev = sched_event(&s->sched, EV_DELIVER, 2 * l + dir)) < 0) goto oom;
         }
     }
@@ -105,6 +106,10 @@ int sim_init(struct sim *s, const struct scenario *sc)
     for (int f = 0; f < sc->nflows; f++)
         ticks[f] = sc->flows[f].tcp.tcpTick_;
     int rc = rng_ns2_boot_times_seeded((uint32_t)sc->seed, sc->nflows, ticks, drawn);
+    /* the same stream, past those draws: two per agent (creation, `$ns run`) */
+    if (rc == 0) rc = rng_seed_ns2(&s->rng, (uint32_t)sc->seed);
+    for (int k = 0; k < 2 * sc->nflows && rc == 0; k++)
+        (void)rng_u01(&s->rng);
     for (int f = 0; f < sc->nflows && rc == 0; f++) {
         const struct sc_flow *fl = &sc->flows[f];
         double boot = fl->tcp.boot_time_ >= 0 ? fl->tcp.boot_time_ : drawn[f];

@@ -71,6 +71,9 @@ static void walk(struct state_walk *w, const void *ctx)
     for (int d = 0; d < s->ndirs; d++)
         walk_link(w, s, &s->dirs[d]);
     walk_events(w, s);
+    if (s->rng_live) /* RED's draws ahead depend on it */
+        for (int i = 0; i < 6; i++)
+            state_put_d(w, s->rng.s[i]);
 }
 
 int state_serialize(const struct sim *s, struct state_buf *b)

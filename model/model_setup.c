@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "model/model.h"
+#include "net/queue.h"
 #include "net/route.h"
 
 #define MAXHOPS 64
@@ -64,6 +65,15 @@ int model_setup(struct model_setup *su, const struct scenario *sc, const struct 
                      sc->flows[f].name, tcp_type_class(sc->flows[f].tcp.type));
             return -1;
         }
+    for (int l = 0; l < sc->nlinks; l++)
+        for (int d = 0; d < 2; d++)
+            if (sc->links[l].queue[d].ops != &droptail_ops) { /* the model's buffer drops at B */
+                snprintf(why, (size_t)len,
+                         "outside the model's class (drop-tail queues): link %s-%s (%s) is %s",
+                         sc->nodes[sc->links[l].a].name, sc->nodes[sc->links[l].b].name,
+                         d ? "reverse" : "forward", sc->links[l].queue[d].ops->name);
+                return -1;
+            }
     if (scenario_bottleneck(sc, &su->bn, r, sizeof r) != 0) {
         snprintf(why, (size_t)len,
                  "outside the model's class (one drop-tail buffer shared by every flow): %s", r);

@@ -16,8 +16,9 @@
 #include "net/node.h"
 
 int link_init(struct linkdir *l, int from, int to, int64_t rate, tc_time delay, int limit,
-              const struct queue_ops *q)
+              const struct queue_conf *qc)
 {
+    const struct queue_ops *q = qc->ops;
     memset(l, 0, sizeof *l);
     if (!q->fifo) return -1; /* the ring holds FIFO disciplines only (net/queue.h) */
     l->q = q;
@@ -30,7 +31,8 @@ int link_init(struct linkdir *l, int from, int to, int64_t rate, tc_time delay, 
     l->limit = limit;
     l->mask = 63;
     l->ring = malloc(sizeof *l->ring * (l->mask + 1));
-    return l->ring ? 0 : -1;
+    if (!l->ring) return -1;
+    return q->init ? q->init(l->qst, qc, l) : 0;
 }
 
 void link_free(struct linkdir *l)
@@ -138,6 +140,16 @@ static void pend_free(struct sim *s, int d, uint32_t i)
     }
 }
 
+int link_busy(const struct sim *s, const struct linkdir *l)
+{
+    if (l->tail == l->head) return 0;
+    const struct lentry *last = entry(l, l->tail - 1);
+    int64_t now = now_ticks(s);
+    if (last->start > now || !last->ready) return 1; /* still waiting: the line is busy */
+    return last->end > now ||
+           (last->end == now && !freed_before(s, last->end_clk, ns_of(s, last->start), last->seq));
+}
+
 int link_accept(struct sim *s, int d, int32_t pkt)
 {
     struct linkdir *l = &s->dirs[d];
@@ -204,7 +216,7 @@ int link_accept(struct sim *s, int d, int32_t pkt)
     if (was_empty) arm_delivery(s, l, &e);
     if (e.queued && !l->free_pending) pend_free(s, d, l->tail - 1);
     if (!e.queued) {
-        if (l->q->dequeued) l->q->dequeued(s, l, l->qst, p);
+        if (l->q->dequeued) l->q->dequeued(s, l, l->qst, p, entry(l, l->tail - 1));
         if (s->hooks.queue) s->hooks.queue(s->hooks.ctx, s, '-', d, p);
     }
     return 1;
@@ -229,7 +241,7 @@ void link_free_line(struct sim *s, int d)
                 break;
             }
     }
-    if (l->q->dequeued) l->q->dequeued(s, l, l->qst, &s->pool.pk[e->pkt]);
+    if (l->q->dequeued) l->q->dequeued(s, l, l->qst, &s->pool.pk[e->pkt], e);
     if (s->hooks.queue) s->hooks.queue(s->hooks.ctx, s, '-', d, &s->pool.pk[e->pkt]);
 }
 

@@ -66,7 +66,7 @@ struct sim;
 
 /* -1 on OOM or a discipline the ring cannot hold (queue_ops.fifo 0). */
 int link_init(struct linkdir *l, int from, int to, int64_t rate, tc_time delay, int limit,
-              const struct queue_ops *q);
+              const struct queue_conf *qc);
 void link_free(struct linkdir *l);
 int link_clone(struct linkdir *dst, const struct linkdir *src);
 /* Offer packet pkt to direction d at the current time: 1 accepted, 0 dropped (pkt freed). */
@@ -75,6 +75,9 @@ int link_accept(struct sim *s, int d, int32_t pkt);
 void link_deliver(struct sim *s, int d);
 /* Run direction d's pending line-free instant (the simulation's now is its time). */
 void link_free_line(struct sim *s, int d);
+/* Is a packet on the line at the current time, in ns-2's event order (its line-free event has
+ * not run yet)? For disciplines that see idle periods (ns-2's deque() finding no packet). */
+int link_busy(const struct sim *s, const struct linkdir *l);
 static inline int link_waiting(const struct linkdir *l)
 {
     return (int)(l->tail - l->wait);

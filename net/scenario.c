@@ -403,11 +403,109 @@ static int node_ref(struct ctx *c, struct scenario *sc, const config_setting_t *
     return sc->nnodes++;
 }
 
+/* A discipline's parameter group g (field where) into qc, by the discipline's table. */
+static int apply_queue_group(struct ctx *c, const config_setting_t *g, const char *where,
+                             struct queue_conf *qc)
+{
+    char field[128];
+    const struct queue_ops *q = qc->ops;
+    if (!config_setting_is_group(g))
+        return fail(c, g, where, "must be a group { name = value; ... }");
+    for (int i = 0; i < config_setting_length(g); i++) {
+        const config_setting_t *s = config_setting_get_elem(g, (unsigned)i);
+        const char *name = config_setting_name(s);
+        snprintf(field, sizeof field, "%s.%s", where, name);
+        const struct queue_param *d = NULL;
+        for (int k = 0; k < q->nparams; k++)
+            if (!strcmp(q->params[k].name, name)) d = &q->params[k];
+        if (!d) {
+            for (int k = 0; k < q->nrefused; k++)
+                if (!strcmp(q->refused[k], name))
+                    return fail(c, s, field,
+                                "ns-2 %s variable not modelled by tcpchaos (no effect in"
+                                " ns-2.35, or state rather than a parameter)",
+                                q->name);
+            return fail(c, s, field, "unknown %s parameter (ns-2 names, e.g. %s)", q->name,
+                        q->params[0].name);
+        }
+        double v;
+        if (get_number(s, &v) != 0)
+            return fail(c, s, field, "must be a number%s", d->type == QP_BOOL ? " or boolean" : "");
+        char *base = (char *)qc + d->off;
+        if (d->type == QP_DBL) {
+            *(double *)base = v;
+        } else {
+            if (v != floor(v) || fabs(v) > 2e9)
+                return fail(c, s, field, "must be an integer, got %g", v);
+            *(int *)base = d->type == QP_BOOL ? v != 0 : (int)v;
+        }
+    }
+    return 0;
+}
+
+/* queue / reverse_queue (a discipline's ns-2 name, both directions / the reverse one) and
+ * the discipline's parameter group (e.g. red, both directions; reverse_red on top of it for
+ * the reverse one). A group for a discipline not in force is an error. */
+static int parse_queues(struct ctx *c, const config_setting_t *g, const char *where,
+                        struct sc_link *l)
+{
+    char f[96], key[64];
+    const struct queue_ops *ops[2] = {&droptail_ops, &droptail_ops};
+    static const char *const qkey[2] = {"queue", "reverse_queue"};
+    for (int d = 0; d < 2; d++) {
+        const config_setting_t *s = config_setting_get_member(g, qkey[d]);
+        if (!s) continue;
+        snprintf(f, sizeof f, "%s.%s", where, qkey[d]);
+        if (config_setting_type(s) != CONFIG_TYPE_STRING ||
+            !(ops[d] = queue_find(config_setting_get_string(s))))
+            return fail(c, s, f,
+                        "unknown queue type (DropTail, RED, or Queue/DropTail, Queue/RED)");
+        if (d == 0 && !config_setting_get_member(g, qkey[1])) ops[1] = ops[0];
+    }
+    for (int d = 0; d < 2; d++)
+        queue_conf_defaults(&l->queue[d], ops[d]);
+    /* each direction's group(s), the reverse one after the shared one */
+    for (int d = 0; d < 2; d++) {
+        const char *grp = ops[d]->group;
+        if (!grp) continue;
+        for (int rev = 0; rev <= d; rev++) {
+            snprintf(key, sizeof key, "%s%s", rev ? "reverse_" : "", grp);
+            const config_setting_t *s = config_setting_get_member(g, key);
+            snprintf(f, sizeof f, "%s.%s", where, key);
+            if (s && apply_queue_group(c, s, f, &l->queue[d])) return -1;
+        }
+    }
+    /* a group of a discipline not in force where it applies is an error */
+    for (int i = 0; i < config_setting_length(g); i++) {
+        const config_setting_t *s = config_setting_get_elem(g, (unsigned)i);
+        const char *name = config_setting_name(s);
+        int rev = !strncmp(name, "reverse_", 8);
+        const struct queue_ops *want = queue_find_group(rev ? name + 8 : name);
+        if (!want || ops[1] == want || (!rev && ops[0] == want)) continue;
+        snprintf(f, sizeof f, "%s.%s", where, name);
+        return fail(c, s, f, "parameters of %s, but the %s is %s", want->name,
+                    rev ? "reverse queue" : "queue", ops[rev]->name);
+    }
+    for (int d = 0; d < 2; d++) {
+        const char *bad;
+        char why[256];
+        const struct queue_conf *qc = &l->queue[d];
+        if (qc->ops->check && qc->ops->check(qc, &bad, why, sizeof why)) {
+            snprintf(key, sizeof key, "%s%s", d ? "reverse_" : "", qc->ops->group);
+            const config_setting_t *s = config_setting_get_member(g, key);
+            if (!s && d) s = config_setting_get_member(g, qc->ops->group);
+            snprintf(f, sizeof f, "%s.%s.%s", where, s ? config_setting_name(s) : key, bad);
+            return fail(c, s ? s : g, f, "%s", why);
+        }
+    }
+    return 0;
+}
+
 static int parse_link(struct ctx *c, struct scenario *sc, const config_setting_t *g, int idx)
 {
     static const char *const keys[] = {
-        "from",          "to",           "rate",          "delay", "limit",
-        "reverse_limit", "reverse_rate", "reverse_delay", "cost",  NULL};
+        "from",          "to",   "rate",  "delay",         "limit", "reverse_limit", "reverse_rate",
+        "reverse_delay", "cost", "queue", "reverse_queue", "red",   "reverse_red",   NULL};
     char where[64], f[96];
     snprintf(where, sizeof where, "links[%d]", idx);
     if (!config_setting_is_group(g))
@@ -455,6 +553,7 @@ static int parse_link(struct ctx *c, struct scenario *sc, const config_setting_t
         if (get_number(s, &l->cost) || config_setting_type(s) == CONFIG_TYPE_BOOL || l->cost <= 0)
             return fail(c, s, f, "must be a positive number");
     }
+    if (parse_queues(c, g, where, l)) return -1;
     sc->nlinks++;
     return 0;
 }

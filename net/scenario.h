@@ -9,6 +9,7 @@
 #include <stdint.h>
 
 #include "core/time.h"
+#include "net/queue.h"
 
 #define SC_NAME_MAX 32
 #define SC_MAX_NODES 256
@@ -66,12 +67,13 @@ struct sc_node {
 
 /* A duplex link a<->b. Direction 0 is a->b, direction 1 is b->a. */
 struct sc_link {
-    int a, b;            /* node indices */
-    int64_t rate_bps[2]; /* bits per second */
-    tc_time delay[2];    /* one-way propagation, ns */
-    int limit[2];        /* drop-tail queue limit_ (packets) of each direction */
-    double cost;         /* routing cost (ns-2: 1) */
-    int line;            /* line in the scenario file, for messages */
+    int a, b;                   /* node indices */
+    int64_t rate_bps[2];        /* bits per second */
+    tc_time delay[2];           /* one-way propagation, ns */
+    int limit[2];               /* queue limit_ (packets) of each direction */
+    struct queue_conf queue[2]; /* each direction's discipline and its parameters */
+    double cost;                /* routing cost (ns-2: 1) */
+    int line;                   /* line in the scenario file, for messages */
 };
 
 struct sc_flow {

@@ -168,10 +168,28 @@ static void write_header(const struct scenario *sc, const struct ns2_export_opts
                 sc->nodes[i].name);
 }
 
+/* Every parameter of the discipline, on the queue after the link exists: ns-2 fixes them at
+ * `$ns run` (REDQueue::reset), so the automatic settings (0, -1) see these values. */
+static void write_queue_params(FILE *out, int from, int to, const struct queue_conf *qc)
+{
+    if (!qc->ops->nparams) return;
+    fprintf(out, "set q [[$ns link $n(%d) $n(%d)] queue]\n", from, to);
+    for (int k = 0; k < qc->ops->nparams; k++) {
+        const struct queue_param *p = &qc->ops->params[k];
+        const char *v = (const char *)qc + p->off;
+        if (p->type == QP_DBL)
+            fprintf(out, "$q set %s %.17g\n", p->name, *(const double *)v);
+        else if (p->type == QP_BOOL)
+            fprintf(out, "$q set %s %s\n", p->name, tf(*(const int *)v));
+        else
+            fprintf(out, "$q set %s %d\n", p->name, *(const int *)v);
+    }
+}
+
 static void write_links(const struct scenario *sc, FILE *out)
 {
     char b1[64];
-    fprintf(out, "\n# links: each direction a simplex DropTail link; drops traced only\n");
+    fprintf(out, "\n# links: each direction a simplex link with its queue; drops traced only\n");
     fprintf(out, "proc tc_trace_drops {from to} {\n"
                  "    global ns tf n\n"
                  "    set l [$ns link $n($from) $n($to)]\n"
@@ -184,9 +202,12 @@ static void write_links(const struct scenario *sc, FILE *out)
         const struct sc_link *l = &sc->links[i];
         for (int d = 0; d < 2; d++) {
             int from = d ? l->b : l->a, to = d ? l->a : l->b;
-            fprintf(out, "$ns simplex-link $n(%d) $n(%d) %" PRId64 " %s DropTail\n", from, to,
-                    l->rate_bps[d], secs(l->delay[d], b1, sizeof b1));
+            const struct queue_conf *qc = &l->queue[d];
+            fprintf(out, "$ns simplex-link $n(%d) $n(%d) %" PRId64 " %s %s\n", from, to,
+                    l->rate_bps[d], secs(l->delay[d], b1, sizeof b1),
+                    qc->ops->name + strlen("Queue/"));
             fprintf(out, "$ns queue-limit $n(%d) $n(%d) %d\n", from, to, l->limit[d]);
+            write_queue_params(out, from, to, qc);
             if (l->cost != 1.0) fprintf(out, "$ns cost $n(%d) $n(%d) %.17g\n", from, to, l->cost);
             fprintf(out, "tc_trace_drops %d %d\n", from, to);
         }

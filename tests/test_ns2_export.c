@@ -44,6 +44,7 @@ static struct scenario *paper3(void)
             l->rate_bps[d] = i == 0 ? 1000000 : 10000000;
             l->delay[d] = i == 0 ? 200 * TC_MS : (25 + 25 * i) * TC_MS;
             l->limit[d] = i == 0 && d == 0 ? 100 : 50;
+            queue_conf_defaults(&l->queue[d], &droptail_ops);
         }
     }
     sc->nflows = 3;

@@ -301,9 +301,10 @@ static int test_admit(struct sim *s, struct linkdir *l, void *q, const struct pa
     nadmit++;
     return droptail_admits(waiting, l->limit);
 }
-static void test_dequeued(struct sim *s, struct linkdir *l, void *q, const struct packet *p)
+static void test_dequeued(struct sim *s, struct linkdir *l, void *q, const struct packet *p,
+                          const struct lentry *e)
 {
-    (void)s, (void)l, (void)q, (void)p;
+    (void)s, (void)l, (void)q, (void)p, (void)e;
     ndequeued++;
 }
 static const struct queue_ops test_queue = {
@@ -341,19 +342,23 @@ static void test_queue_table(void **state)
     assert_true(a.n > 50);
     assert_ptr_equal(queue_find("DropTail"), &droptail_ops);
     assert_ptr_equal(queue_find("Queue/DropTail"), &droptail_ops);
-    assert_null(queue_find("RED"));
+    assert_ptr_equal(queue_find("RED"), &red_ops);
+    assert_ptr_equal(queue_find("Queue/RED"), &red_ops);
+    assert_null(queue_find("CoDel"));
     sim_free(&s);
     drops_reset(&a);
     drops_reset(&b);
 }
 
-/* types[f]: flow f's sender class (every class clones, and serialises, through its table) */
-static void clone_check(const enum tcp_type *types)
+/* types[f]: flow f's sender class (every class clones, and serialises, through its table);
+ * red: Queue/RED on the bottleneck (its state and the RNG it draws from clone too) */
+static void clone_check_q(const enum tcp_type *types, int red)
 {
     load("scenarios/paper-3tcp.cfg");
     sc.duration = 200 * TC_S;
     for (int f = 0; f < sc.nflows; f++)
         sc.flows[f].tcp.type = types[f];
+    if (red) queue_conf_defaults(&sc.links[0].queue[0], &red_ops);
     static struct sim s0, s1, s2;
     static struct drops ref, r1, r2;
     uint64_t ev;
@@ -386,6 +391,14 @@ static void clone_check(const enum tcp_type *types)
     assert_int_equal(state_serialize(&s1, &b1), 0);
     assert_int_equal(state_serialize(&s2, &b2), 0);
     assert_true(state_equal(&b1, &b2) && b1.n > 100);
+    if (red) { /* the RNG's state is part of the state: one draw more changes it */
+        struct sim s3;
+        assert_int_equal(sim_clone(&s3, &s1), 0);
+        (void)rng_u01(&s3.rng);
+        assert_int_equal(state_serialize(&s3, &b2), 0);
+        assert_false(state_equal(&b1, &b2));
+        sim_free(&s3);
+    }
     state_buf_free(&b1);
     state_buf_free(&b2);
 
@@ -406,6 +419,20 @@ static void clone_check(const enum tcp_type *types)
     drops_reset(&r1);
     drops_reset(&r2);
     drops_reset(&ref);
+}
+
+static void clone_check(const enum tcp_type *types)
+{
+    clone_check_q(types, 0);
+}
+
+static void test_clone_red(void **state)
+{
+    (void)state;
+    static const enum tcp_type reno[] = {TCP_RENO, TCP_RENO, TCP_RENO};
+    static const enum tcp_type mixed[] = {TCP_TAHOE, TCP_NEWRENO, TCP_RENO};
+    clone_check_q(reno, 1);
+    clone_check_q(mixed, 1);
 }
 
 static void test_clone_continues_identically(void **state)
@@ -540,6 +567,7 @@ int main(void)
         cmocka_unit_test(test_queue_table),
         cmocka_unit_test(test_clone_continues_identically),
         cmocka_unit_test(test_clone_other_senders),
+        cmocka_unit_test(test_clone_red),
         cmocka_unit_test(test_routes),
         cmocka_unit_test(test_seed),
         cmocka_unit_test(test_integer_clock_no_drift),

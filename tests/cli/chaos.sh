@@ -43,6 +43,20 @@ check "delta 0: no differing loss" has "$work/bf0/butterfly.json" '"first_differ
 check "delta 0: distance 0" has "$work/bf0/butterfly.json" '"max_distance":0.0,'
 check "delta 0: identical loss streams" cmp "$work/bf0/losses_ref.csv" "$work/bf0/losses_twin.csv"
 
+# butterfly on a RED bottleneck (its average, count and the RNG are in the copied state)
+"$TCPCHAOS" butterfly "$S3" --set links.r0-r1.queue=RED --at 120 --delta 0 --until 200 -o "$work/bfr0" --no-render >/dev/null 2>&1
+check "RED butterfly exits 0" test $? -eq 0
+check "RED delta 0: no differing loss" has "$work/bfr0/butterfly.json" '"first_differing_loss":null'
+check "RED delta 0: identical loss streams" cmp "$work/bfr0/losses_ref.csv" "$work/bfr0/losses_twin.csv"
+"$TCPCHAOS" run "$S3" --set links.r0-r1.queue=RED --duration 200 -q -o "$work/runr" >/dev/null 2>&1
+check "RED: the reference is the plain run's losses" cmp <(cut -d, -f1-3 "$work/runr/losses.csv") <(cut -d, -f1-3 "$work/bfr0/losses_ref.csv")
+"$TCPCHAOS" butterfly "$S3" --set links.r0-r1.queue=RED --at 120 --delta 0.01 --until 200 -o "$work/bfr" --no-render >/dev/null 2>&1
+check "RED delta 0.01: a first differing loss" has "$work/bfr/butterfly.json" '"first_differing_loss":{"index":[0-9]'
+"$TCPCHAOS" basin "$S3" --set links.r0-r1.queue=RED --at 120 --radius 0.002 --grid 2 --workers 1 -o "$work/br1" --no-render >/dev/null 2>&1
+check "RED basin exits 0" test $? -eq 0
+"$TCPCHAOS" basin "$S3" --set links.r0-r1.queue=RED --at 120 --radius 0.002 --grid 2 --workers 2 -o "$work/br2" --no-render >/dev/null 2>&1
+check "RED basin 1 vs 2 workers identical" diff -r "$work/br1" "$work/br2"
+
 # basin: identical results for 1 and 2 workers
 "$TCPCHAOS" basin "$S3" --at 120 --radius 0.002 --grid 3 --workers 1 -o "$work/b1" --no-render >/dev/null 2>&1
 check "basin exits 0" test $? -eq 0

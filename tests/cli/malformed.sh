@@ -528,6 +528,48 @@ flows = (
     tcp = { type = "Tahoe"; }; }
 );
 CFG
+# queue disciplines and their parameters (issue 11): Queue/RED
+case_ "unknown queue type" 4 "links[0].queue" <<'CFG'
+name = "m";
+duration = 10.0;
+links = ( { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms";
+            queue = "CoDel"; } );
+flows = ( { name = "f0"; from = "a"; to = "b"; } );
+CFG
+case_ "RED parameters on a DropTail link" 4 "links[0].red" <<'CFG'
+name = "m";
+duration = 10.0;
+links = ( { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms";
+            red = { thresh_ = 5; }; } );
+flows = ( { name = "f0"; from = "a"; to = "b"; } );
+CFG
+case_ "reverse_red, reverse queue DropTail" 5 "links[0].reverse_red" <<'CFG'
+name = "m";
+duration = 10.0;
+links = ( { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms";
+            queue = "RED"; reverse_queue = "DropTail";
+            reverse_red = { thresh_ = 5; }; } );
+flows = ( { name = "f0"; from = "a"; to = "b"; } );
+CFG
+case_ "unknown RED parameter" 5 "links[0].red.minthresh_" <<'CFG'
+name = "m";
+duration = 10.0;
+links = ( { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms";
+            queue = "RED";
+            red = { minthresh_ = 5; }; } );
+flows = ( { name = "f0"; from = "a"; to = "b"; } );
+CFG
+case_ "RED setbit_ true (ECN not modelled)" 4 "links[0].red.setbit_" <<'CFG'
+name = "m";
+duration = 10.0;
+links = ( { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; queue = "RED";
+            red = { setbit_ = true; }; } );
+flows = ( { name = "f0"; from = "a"; to = "b"; } );
+CFG
+case_ "RED q_weight_ 2" - "links[0].red.q_weight_" --set links.a-b.queue=RED --set links.a-b.red.q_weight_=2 <<<"$GOOD"
+case_ "RED adaptive_ 1 (not modelled)" - "links[0].red.adaptive_" --set links.a-b.queue=RED --set links.a-b.red.adaptive_=1 <<<"$GOOD"
+case_ "RED drop_front_ (not modelled)" - "links[0].red.drop_front_" --set links.a-b.queue=RED --set links.a-b.red.drop_front_=true <<<"$GOOD"
+case_ "RED state variable ave_" - "links[0].red.ave_" --set links.a-b.queue=RED --set links.a-b.red.ave_=1 <<<"$GOOD"
 case_ "newreno_changes_ 1 (not modelled)" 5 "tcp.newreno_changes_" <<'CFG'
 name = "m";
 duration = 10.0;

@@ -63,6 +63,10 @@ check "outside the class: says why" grep -q "outside the model's class.*share no
 check "non-Reno sender: exit 2" test $? -eq 2
 check "non-Reno sender: says why" grep -q "outside the model's class.*tcp2 is Agent/TCP/Newreno" "$work/err"
 check "non-Reno sender: no output" test ! -e "$work/z"
+"$TCPCHAOS" model scenarios/paper-3tcp.cfg --set links.r0-r1.queue=RED -o "$work/z" 2>"$work/err"
+check "RED queue: exit 2" test $? -eq 2
+check "RED queue: says why" grep -q "outside the model's class (drop-tail queues): link r0-r1 (forward) is Queue/RED" "$work/err"
+check "RED queue: no output" test ! -e "$work/z"
 
 echo "model.sh: $pass passed, $fails failed"
 test "$fails" -eq 0

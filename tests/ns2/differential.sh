@@ -131,6 +131,21 @@ case_ "paper-3tcp Newreno exit_recovery_fix_" $P duration=500 tcp.type=Newreno t
 case_ "paper-3tcp Tahoe bugFix_ false"    $P duration=500 tcp.type=Tahoe tcp.bugFix_=false
 case_ "test-many Newreno (10 flows)"      scenarios/test-many.cfg tcp.type=Newreno
 case_ "test-rnd33 Tahoe (random topology)" scenarios/test-rnd33.cfg tcp.type=Tahoe
+# Queue/RED (issue 11): on the bottleneck with several flows, ns-2.35's defaults (gentle_,
+# bytes, automatic thresholds and q_weight_), gentle_ off, in packets, classic 1993 settings,
+# without wait_, other senders over it, a random topology with RED on every direction
+R=links.r0-r1.queue=RED
+case_ "paper-3tcp RED defaults 2000 s"    $P duration=2000 $R
+case_ "paper-3tcp RED gentle_ false"      $P duration=1000 $R links.r0-r1.red.gentle_=false
+case_ "paper-3tcp RED in packets"         $P duration=1000 $R links.r0-r1.red.queue_in_bytes_=false links.r0-r1.red.bytes_=false
+case_ "paper-3tcp RED 5/15/0.002, no gentle" $P duration=1000 $R links.r0-r1.red.queue_in_bytes_=false links.r0-r1.red.bytes_=false links.r0-r1.red.thresh_=5 links.r0-r1.red.maxthresh_=15 links.r0-r1.red.q_weight_=0.002 links.r0-r1.red.gentle_=false links.r0-r1.red.use_mark_p_=false
+case_ "paper-3tcp RED wait_ false, q_weight_ 0" $P duration=1000 $R links.r0-r1.red.wait_=false links.r0-r1.red.q_weight_=0 links.r0-r1.red.linterm_=3
+case_ "paper-3tcp RED limit 20, seed 7"   $P duration=1000 $R seed=7 links.r0-r1.red.q_weight_=-2 links.r0-r1.limit=20
+case_ "paper-3tcp RED Tahoe+Newreno+Reno" $P duration=1000 $R flows.tcp1.type=Tahoe flows.tcp2.type=Newreno
+case_ "paper-3tcp RED, flow stopped (idle)" $P duration=600 $R flows.tcp1.stop=200 flows.tcp2.stop=200 flows.tcp3.stop=300 flows.tcp3.start=250
+case_ "test-red-rnd (RED everywhere)"     scenarios/test-red-rnd.cfg
+case_ "test-red-rnd seed 3, 300 s"        scenarios/test-red-rnd.cfg seed=3 duration=300
+case_ "test-many RED on both bottlenecks" scenarios/test-many.cfg links.r0-r1.queue=RED links.r1-r2.queue=RED
 
 # Full queue traces: `tcpchaos run --ns2-trace` against ns-2's own `$ns trace-all` of the same
 # script (`export-ns2 --trace-all`), byte for byte: every + - r d event, in order, with ns-2's
@@ -165,6 +180,8 @@ trace_case_ "full trace: test-rnd33 (no zero delay)" scenarios/test-rnd33.cfg du
 trace_case_ "full trace: test-w219 (1-ns rounding order)" scenarios/test-w219.cfg duration=0.6
 trace_case_ "full trace: paper-3tcp Newreno 60 s" $P duration=60 tcp.type=Newreno links.r0-r1.limit=10
 trace_case_ "full trace: paper-3tcp Tahoe 60 s" $P duration=60 tcp.type=Tahoe links.r0-r1.limit=10
+trace_case_ "full trace: paper-3tcp RED 60 s" $P duration=60 $R links.r0-r1.limit=30
+trace_case_ "full trace: test-red-rnd 30 s" scenarios/test-red-rnd.cfg duration=30
 
 # The two engines' summary.json must mean the same thing by the same field: on the first case
 # (identical loss streams) every per-flow statistic both engines report must agree.
