@@ -95,7 +95,7 @@ int sim_init(struct sim *s, const struct scenario *sc)
             if (link_init(ld, dir ? lk->b : lk->a, dir ? lk->a : lk->b, lk->rate_bps[dir],
                           lk->delay[dir], lk->limit[dir], &lk->queue[dir]))
                 goto oom;
-            s->rng_live |= lk->queue[dir].ops->random;
+            s->rng_live |= queue_conf_ops(&lk->queue[dir])->random;
             if ((ld->ev = sched_event(&s->sched, EV_DELIVER, 2 * l + dir)) < 0) goto oom;
         }
     }

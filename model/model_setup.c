@@ -67,11 +67,12 @@ int model_setup(struct model_setup *su, const struct scenario *sc, const struct 
         }
     for (int l = 0; l < sc->nlinks; l++)
         for (int d = 0; d < 2; d++)
-            if (sc->links[l].queue[d].ops != &droptail_ops) { /* the model's buffer drops at B */
+            if (queue_conf_ops(&sc->links[l].queue[d]) !=
+                &droptail_ops) { /* the model's buffer drops at B */
                 snprintf(why, (size_t)len,
                          "outside the model's class (drop-tail queues): link %s-%s (%s) is %s",
                          sc->nodes[sc->links[l].a].name, sc->nodes[sc->links[l].b].name,
-                         d ? "reverse" : "forward", sc->links[l].queue[d].ops->name);
+                         d ? "reverse" : "forward", queue_conf_ops(&sc->links[l].queue[d])->name);
                 return -1;
             }
     if (scenario_bottleneck(sc, &su->bn, r, sizeof r) != 0) {

@@ -18,7 +18,7 @@
 int link_init(struct linkdir *l, int from, int to, int64_t rate, tc_time delay, int limit,
               const struct queue_conf *qc)
 {
-    const struct queue_ops *q = qc->ops;
+    const struct queue_ops *q = queue_conf_ops(qc);
     memset(l, 0, sizeof *l);
     if (!q->fifo) return -1; /* the ring holds FIFO disciplines only (net/queue.h) */
     l->q = q;

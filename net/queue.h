@@ -77,6 +77,11 @@ const struct queue_ops *queue_find(const char *name);
 const struct queue_ops *queue_find_group(const char *group);
 extern const struct queue_ops droptail_ops;
 extern const struct queue_ops red_ops;
+/* c's discipline: a zeroed conf (a scenario built in code) is DropTail's. */
+static inline const struct queue_ops *queue_conf_ops(const struct queue_conf *c)
+{
+    return c->ops ? c->ops : &droptail_ops;
+}
 /* The discipline's ns-2 defaults into c (and c->ops = ops). */
 void queue_conf_defaults(struct queue_conf *c, const struct queue_ops *ops);
 

@@ -172,7 +172,7 @@ static void write_header(const struct scenario *sc, const struct ns2_export_opts
  * `$ns run` (REDQueue::reset), so the automatic settings (0, -1) see these values. */
 static void write_queue_params(FILE *out, int from, int to, const struct queue_conf *qc)
 {
-    if (!qc->ops->nparams) return;
+    if (!qc->ops || !qc->ops->nparams) return;
     fprintf(out, "set q [[$ns link $n(%d) $n(%d)] queue]\n", from, to);
     for (int k = 0; k < qc->ops->nparams; k++) {
         const struct queue_param *p = &qc->ops->params[k];
@@ -205,7 +205,7 @@ static void write_links(const struct scenario *sc, FILE *out)
             const struct queue_conf *qc = &l->queue[d];
             fprintf(out, "$ns simplex-link $n(%d) $n(%d) %" PRId64 " %s %s\n", from, to,
                     l->rate_bps[d], secs(l->delay[d], b1, sizeof b1),
-                    qc->ops->name + strlen("Queue/"));
+                    queue_conf_ops(qc)->name + strlen("Queue/"));
             fprintf(out, "$ns queue-limit $n(%d) $n(%d) %d\n", from, to, l->limit[d]);
             write_queue_params(out, from, to, qc);
             if (l->cost != 1.0) fprintf(out, "$ns cost $n(%d) $n(%d) %.17g\n", from, to, l->cost);
