@@ -56,11 +56,11 @@ static int64_t ticks_per_ns(const struct scenario *sc)
     return div;
 }
 
-/* The agent types of a flow (tcp/agents.c): its sender's ns-2 class, and a TCPSink. */
+/* The agent types of a flow (tcp/agents.c): its sender's and its receiver's ns-2 classes. */
 static const struct agent_type *flow_agent(const struct sc_flow *fl, int role)
 {
-    return agent_type_find(role == AGENT_SENDER ? tcp_type_class(fl->tcp.type) : "Agent/TCPSink",
-                           role);
+    return agent_type_find(
+        role == AGENT_SENDER ? tcp_type_class(fl->tcp.type) : sink_type_class(fl->sink.type), role);
 }
 
 static int agent_new(struct sim *s, int f, int role, double boot)

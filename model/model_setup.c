@@ -65,6 +65,13 @@ int model_setup(struct model_setup *su, const struct scenario *sc, const struct 
                      sc->flows[f].name, tcp_type_class(sc->flows[f].tcp.type));
             return -1;
         }
+    for (int f = 0; f < sc->nflows; f++)
+        if (sc->flows[f].sink.type != SINK_TCPSINK) { /* the model's senders see every ACK */
+            snprintf(why, (size_t)len,
+                     "outside the model's class (TCPSink receivers): flow %s's sink is %s",
+                     sc->flows[f].name, sink_type_class(sc->flows[f].sink.type));
+            return -1;
+        }
     for (int l = 0; l < sc->nlinks; l++)
         for (int d = 0; d < 2; d++)
             if (queue_conf_ops(&sc->links[l].queue[d]) !=

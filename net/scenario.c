@@ -76,6 +76,24 @@ static const char *const tp_refused[] = {
 };
 /* clang-format on */
 
+static const char *const sink_classes[SINK_NTYPES][2] = {
+    {"Agent/TCPSink", "TCPSink"},
+    {"Agent/TCPSink/DelAck", "DelAck"},
+};
+
+const char *sink_type_class(enum sink_type t)
+{
+    return sink_classes[t][0];
+}
+
+static void sink_params_ns2_defaults(struct sink_params *p)
+{
+    memset(p, 0, sizeof *p); /* Agent/TCPSink/DelAck, as `ns` prints them */
+    p->interval_ = 0.1;
+    p->RFC2581_immediate_ack_ = 1;
+    p->SYN_immediate_ack_ = 1;
+}
+
 const char *tcp_type_class(enum tcp_type t)
 {
     return tcp_classes[t][0];
@@ -558,11 +576,64 @@ static int parse_link(struct ctx *c, struct scenario *sc, const config_setting_t
     return 0;
 }
 
+/* A sink group ({ type = "DelAck"; interval_ = 0.2; ... }) g over p: the top-level defaults or
+ * a flow's own. A DelAck parameter where the class in force is TCPSink is an error. */
+static int apply_sink_group(struct ctx *c, const config_setting_t *g, const char *where,
+                            struct sink_params *p)
+{
+    char field[128];
+    if (!config_setting_is_group(g))
+        return fail(c, g, where, "must be a group { type = \"DelAck\"; interval_ = ...; }");
+    const config_setting_t *ts = config_setting_get_member(g, "type");
+    if (ts) {
+        snprintf(field, sizeof field, "%s.type", where);
+        const char *n =
+            config_setting_type(ts) == CONFIG_TYPE_STRING ? config_setting_get_string(ts) : "";
+        int k = 0;
+        while (k < SINK_NTYPES && strcmp(n, sink_classes[k][0]) && strcmp(n, sink_classes[k][1]))
+            k++;
+        if (k == SINK_NTYPES)
+            return fail(c, ts, field,
+                        "unknown sink type (TCPSink, DelAck, or their ns-2 classes Agent/TCPSink,"
+                        " Agent/TCPSink/DelAck)");
+        p->type = (enum sink_type)k;
+    }
+    for (int i = 0; i < config_setting_length(g); i++) {
+        const config_setting_t *s = config_setting_get_elem(g, (unsigned)i);
+        const char *name = config_setting_name(s);
+        if (s == ts) continue;
+        snprintf(field, sizeof field, "%s.%s", where, name);
+        int isint = strcmp(name, "interval_") != 0;
+        if (strcmp(name, "interval_") && strcmp(name, "RFC2581_immediate_ack_") &&
+            strcmp(name, "SYN_immediate_ack_"))
+            return fail(c, s, field,
+                        "unknown sink parameter (interval_, RFC2581_immediate_ack_,"
+                        " SYN_immediate_ack_; the ACK size is flows[i].sink_packetSize_)");
+        if (p->type != SINK_DELACK)
+            return fail(c, s, field,
+                        "a parameter of Agent/TCPSink/DelAck, not of %s (the type"
+                        " in force here)",
+                        sink_classes[p->type][0]);
+        double v;
+        if (get_number(s, &v) != 0) return fail(c, s, field, "must be a number or boolean");
+        if (!isint) {
+            if (!(v >= 0 && v <= 20))
+                return fail(c, s, field, "must be in [0, 20] s (the simulator's look-ahead)");
+            p->interval_ = v;
+        } else {
+            *(!strcmp(name, "SYN_immediate_ack_") ? &p->SYN_immediate_ack_
+                                                  : &p->RFC2581_immediate_ack_) = v != 0;
+        }
+        p->typed_set = 1;
+    }
+    return 0;
+}
+
 static int parse_flow(struct ctx *c, struct scenario *sc, const config_setting_t *g, int idx,
-                      const struct tcp_params *base)
+                      const struct tcp_params *base, const struct sink_params *sbase)
 {
     static const char *const keys[] = {
-        "name", "from", "to", "start", "stop", "tcp", "sink_packetSize_", "type", NULL};
+        "name", "from", "to", "start", "stop", "tcp", "sink_packetSize_", "type", "sink", NULL};
     char where[64], f[96];
     snprintf(where, sizeof where, "flows[%d]", idx);
     if (!config_setting_is_group(g))
@@ -621,6 +692,22 @@ static int parse_flow(struct ctx *c, struct scenario *sc, const config_setting_t
     long ack;
     if (get_int(c, g, "sink_packetSize_", where, 1, 65535, 40, &ack)) return -1;
     fl->sink_packetSize_ = (int)ack;
+    fl->sink = *sbase;
+    const config_setting_t *sk = config_setting_get_member(g, "sink");
+    if (sk) {
+        snprintf(f, sizeof f, "%s.sink", where);
+        const config_setting_t *st = config_setting_get_member(sk, "type");
+        if (st && config_setting_is_group(sk) && sbase->typed_set) { /* class changes here */
+            struct sink_params probe = *sbase;
+            if (apply_sink_group(c, sk, f, &probe)) return -1;
+            if (probe.type != SINK_DELACK)
+                return fail(c, st, f,
+                            "%s, but the top-level sink group sets DelAck's parameters"
+                            " for every flow",
+                            sink_classes[probe.type][0]);
+        }
+        if (apply_sink_group(c, sk, f, &fl->sink)) return -1;
+    }
     const config_setting_t *t = config_setting_get_member(g, "tcp");
     snprintf(f, sizeof f, "%s.tcp", where);
     if (t && apply_tcp_group(c, t, f, &fl->tcp, 0)) return -1;
@@ -872,8 +959,8 @@ static int check_backlogs(struct ctx *c, const struct scenario *sc)
 
 static int interpret(struct ctx *c, struct scenario *sc, config_t *cfg)
 {
-    static const char *const keys[] = {"name",  "duration", "seed",  "links", "tcp",
-                                       "flows", "output",   "nodes", "model", NULL};
+    static const char *const keys[] = {"name",   "duration", "seed",  "links", "tcp", "flows",
+                                       "output", "nodes",    "model", "sink",  NULL};
     const config_setting_t *root = config_root_setting(cfg);
     if (allowed_keys(c, root, "", keys)) return -1;
     const char *name;
@@ -913,12 +1000,18 @@ static int interpret(struct ctx *c, struct scenario *sc, config_t *cfg)
     if (tcp && (apply_tcp_group(c, tcp, "tcp", &base, 1) || check_tcp(c, tcp, "tcp", &base)))
         return -1;
 
+    struct sink_params sbase;
+    sink_params_ns2_defaults(&sbase);
+    const config_setting_t *sk = config_setting_get_member(root, "sink");
+    if (sk && apply_sink_group(c, sk, "sink", &sbase)) return -1;
+
     const config_setting_t *flows = config_setting_get_member(root, "flows");
     if (!flows) return fail(c, root, "flows", "missing (a list of flows)");
     if (!config_setting_is_list(flows) || config_setting_length(flows) == 0)
         return fail(c, flows, "flows", "must be a non-empty list ( {...}, {...} )");
     for (int i = 0; i < config_setting_length(flows); i++)
-        if (parse_flow(c, sc, config_setting_get_elem(flows, (unsigned)i), i, &base)) return -1;
+        if (parse_flow(c, sc, config_setting_get_elem(flows, (unsigned)i), i, &base, &sbase))
+            return -1;
 
     const config_setting_t *out = config_setting_get_member(root, "output");
     if (out && parse_output(c, sc, out)) return -1;

@@ -61,6 +61,18 @@ struct tcp_params {
     uint64_t typed_set; /* which class-specific parameters were given (bit per tp_table row) */
 };
 
+/* The receiver classes a flow can name (`sink = { type = ...; }`): ns-2.35's Agent/TCPSink and
+ * Agent/TCPSink/DelAck, with DelAck's own parameters and ns-2.35's defaults. */
+enum sink_type { SINK_TCPSINK = 0, SINK_DELACK, SINK_NTYPES };
+const char *sink_type_class(enum sink_type t); /* "Agent/TCPSink", ... */
+struct sink_params {
+    enum sink_type type;
+    double interval_;           /* DelAck: the delay, s (ns-2: 100ms) */
+    int RFC2581_immediate_ack_; /* DelAck: acknowledge a gap-filling arrival at once */
+    int SYN_immediate_ack_;     /* DelAck: acknowledge seqno 0 at once */
+    int typed_set;              /* DelAck's parameters were given */
+};
+
 struct sc_node {
     char name[SC_NAME_MAX];
 };
@@ -83,6 +95,7 @@ struct sc_flow {
     tc_time stop;  /* FTP stop, or -1: runs to the end */
     struct tcp_params tcp;
     int sink_packetSize_; /* ACK size, bytes (ns-2: 40) */
+    struct sink_params sink;
     int line;
 };
 

@@ -230,8 +230,14 @@ static void write_flows(const struct scenario *sc, const struct ns2_export_opts 
                 " [$tcp(%d) set agent_port_] %s %d\"\n",
                 k, f->name, f->tcp.packetSize_, k, k, secs(f->start, b1, sizeof b1),
                 f->tcp.syn_ ? 1 : 0);
-        fprintf(out, "set sink(%d) [new Agent/TCPSink]\n$sink(%d) set packetSize_ %d\n", k, k,
-                f->sink_packetSize_);
+        fprintf(out, "set sink(%d) [new %s]\n$sink(%d) set packetSize_ %d\n", k,
+                sink_type_class(f->sink.type), k, f->sink_packetSize_);
+        if (f->sink.type == SINK_DELACK)
+            fprintf(out,
+                    "$sink(%d) set interval_ %.17g\n$sink(%d) set RFC2581_immediate_ack_ %s\n"
+                    "$sink(%d) set SYN_immediate_ack_ %s\n",
+                    k, f->sink.interval_, k, tf(f->sink.RFC2581_immediate_ack_), k,
+                    tf(f->sink.SYN_immediate_ack_));
         fprintf(out, "$ns attach-agent $n(%d) $sink(%d)\n$ns connect $tcp(%d) $sink(%d)\n", f->dst,
                 k, k, k);
         if (o->trace_cwnd)

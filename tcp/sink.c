@@ -1,6 +1,6 @@
 /* sink.c: ns-2's Agent/TCPSink with its Acker: remember which sequence numbers arrived, advance
  * the in-order edge, and answer every data packet with one ACK carrying the highest in-order
- * seqno (next_ - 1), sent at once (no delayed ACKs). */
+ * seqno (next_ - 1), sent at once (tcp/delack.c delays them). */
 #include "tcp/sink.h"
 
 #include <stdlib.h>
@@ -57,31 +57,34 @@ static int fit(struct sink *k, int32_t seq)
     return 0;
 }
 
-void sink_recv(struct sim *s, struct sink *k, int32_t pkt)
+int sink_update(struct sim *s, struct sink *k, const struct packet *p)
 {
-    struct packet *p = &s->pool.pk[pkt];
     int32_t seq = p->seqno;
-    int size = p->size;
-    tc_time ts = p->ts;
     k->received++;
     if (seq < k->next || (seq <= k->maxseen && k->seen[(uint32_t)seq & k->mask])) {
         k->dups++;
-    } else if (fit(k, seq) != 0) {
-        s->stopped = -1; /* out of memory: end the run, reported by the caller */
-        pool_put(&s->pool, pkt);
-        return;
-    } else {
-        for (int32_t i = k->maxseen + 1; i < seq; i++)
-            k->seen[(uint32_t)i & k->mask] = 0;
-        if (seq > k->maxseen) k->maxseen = seq;
-        k->seen[(uint32_t)seq & k->mask] = 1;
-        while (k->next <= k->maxseen && k->seen[(uint32_t)k->next & k->mask]) {
-            k->seen[(uint32_t)k->next & k->mask] = 0;
-            k->next++;
-        }
-        k->bytes += (uint64_t)size; /* counted once per distinct packet */
+        return 0;
     }
-    /* reuse the data packet as its ACK */
+    if (fit(k, seq) != 0) {
+        s->stopped = -1; /* out of memory: end the run, reported by the caller */
+        return -1;
+    }
+    for (int32_t i = k->maxseen + 1; i < seq; i++)
+        k->seen[(uint32_t)i & k->mask] = 0;
+    if (seq > k->maxseen) k->maxseen = seq;
+    k->seen[(uint32_t)seq & k->mask] = 1;
+    while (k->next <= k->maxseen && k->seen[(uint32_t)k->next & k->mask]) {
+        k->seen[(uint32_t)k->next & k->mask] = 0;
+        k->next++;
+    }
+    k->bytes += (uint64_t)p->size; /* counted once per distinct packet */
+    return 0;
+}
+
+void sink_ack(struct sim *s, struct sink *k, int32_t pkt)
+{
+    struct packet *p = &s->pool.pk[pkt];
+    /* reuse the data packet as its ACK (ns-2 allocates one now: its uid is the next) */
     p->type = PKT_ACK;
     p->flags = 0;
     p->seqno = k->next - 1;
@@ -89,9 +92,17 @@ void sink_recv(struct sim *s, struct sink *k, int32_t pkt)
     p->src = (int16_t)k->node;
     p->dst = (int16_t)k->peer;
     p->ts = s->now;
-    (void)ts;
     p->uid = s->uid++;
     node_recv(s, k->node, pkt);
+}
+
+void sink_recv(struct sim *s, struct sink *k, int32_t pkt)
+{
+    if (sink_update(s, k, &s->pool.pk[pkt]) != 0) {
+        pool_put(&s->pool, pkt);
+        return;
+    }
+    sink_ack(s, k, pkt);
 }
 
 /* ---- the agent table (core/agent.h) ---- */
@@ -119,9 +130,8 @@ static void a_free(void *a)
 }
 
 /* Its window of arrivals, relative to the sender's highest ACK. */
-static void a_walk(const struct sim *s, const void *a, struct state_walk *w)
+void sink_walk(const struct sim *s, const struct sink *k, struct state_walk *w)
 {
-    const struct sink *k = a;
     const struct agent *snd = &s->agents[agent_of(k->flow, AGENT_SENDER)];
     int32_t base = snd->ops->seq_base(snd->st);
     state_put_i(w, k->next - base);
@@ -130,7 +140,12 @@ static void a_walk(const struct sim *s, const void *a, struct state_walk *w)
         state_put_i(w, k->seen[(uint32_t)i & k->mask]);
 }
 
-static void a_stats(const struct sim *s, const void *a, struct agent_stats *st)
+static void a_walk(const struct sim *s, const void *a, struct state_walk *w)
+{
+    sink_walk(s, a, w);
+}
+
+void sink_stats(const struct sim *s, const void *a, struct agent_stats *st)
 {
     (void)s;
     st->in_order = ((const struct sink *)a)->next;
@@ -143,5 +158,5 @@ const struct agent_ops tcp_sink_agent = {
     .clone = a_clone,
     .free = a_free,
     .walk = a_walk,
-    .stats = a_stats,
+    .stats = sink_stats,
 };

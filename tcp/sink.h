@@ -22,13 +22,24 @@ int sink_init(struct sink *k, int flow, int node, int peer, int ack_size);
 void sink_free(struct sink *k);
 int sink_clone(struct sink *dst, const struct sink *src);
 void sink_recv(struct sim *s, struct sink *k, int32_t pkt);
+/* The Acker's part of a data packet's arrival (ns-2 Acker::update); -1 on OOM (run stopped). */
+int sink_update(struct sim *s, struct sink *k, const struct packet *p);
+/* Send packet pkt back as the ACK of everything in order so far (ns-2 TcpSink::ack). */
+void sink_ack(struct sim *s, struct sink *k, int32_t pkt);
+struct state_walk;
+struct agent_stats;
+void sink_walk(const struct sim *s, const struct sink *k, struct state_walk *w);
+void sink_stats(const struct sim *s, const void *a, struct agent_stats *st);
 
 /* The receiver as an agent (core/agent.h); sink_agent_init for flow f's receiver. */
 struct sc_flow;
 extern const struct agent_ops tcp_sink_agent;
+extern const struct agent_ops tcp_delack_agent; /* tcp/delack.c */
+int delack_agent_init(struct sim *s, void *a, int f, const struct sc_flow *fl, double boot,
+                      const void *arg);
 int sink_agent_init(struct sim *s, void *a, int f, const struct sc_flow *fl, double boot,
                     const void *arg);
-/* The receiver of flow f (every receiver agent is a struct sink). */
+/* The receiver of flow f (every receiver agent's state begins with a struct sink). */
 static inline struct sink *sink_of(const struct sim *s, int f)
 {
     return (struct sink *)s->agents[agent_of(f, AGENT_RECEIVER)].st;

@@ -359,6 +359,9 @@ static void clone_check_q(const enum tcp_type *types, int red)
     for (int f = 0; f < sc.nflows; f++)
         sc.flows[f].tcp.type = types[f];
     if (red) queue_conf_defaults(&sc.links[0].queue[0], &red_ops);
+    if (red > 1) /* and DelAck receivers: their timers and held packets clone and serialise */
+        for (int f = 0; f < sc.nflows; f++)
+            sc.flows[f].sink.type = SINK_DELACK, sc.flows[f].sink.interval_ = 0.1;
     static struct sim s0, s1, s2;
     static struct drops ref, r1, r2;
     uint64_t ev;
@@ -433,6 +436,7 @@ static void test_clone_red(void **state)
     static const enum tcp_type mixed[] = {TCP_TAHOE, TCP_NEWRENO, TCP_RENO};
     clone_check_q(reno, 1);
     clone_check_q(mixed, 1);
+    clone_check_q(mixed, 2);
 }
 
 static void test_clone_continues_identically(void **state)

@@ -570,6 +570,22 @@ case_ "RED q_weight_ 2" - "links[0].red.q_weight_" --set links.a-b.queue=RED --s
 case_ "RED adaptive_ 1 (not modelled)" - "links[0].red.adaptive_" --set links.a-b.queue=RED --set links.a-b.red.adaptive_=1 <<<"$GOOD"
 case_ "RED drop_front_ (not modelled)" - "links[0].red.drop_front_" --set links.a-b.queue=RED --set links.a-b.red.drop_front_=true <<<"$GOOD"
 case_ "RED state variable ave_" - "links[0].red.ave_" --set links.a-b.queue=RED --set links.a-b.red.ave_=1 <<<"$GOOD"
+# receiver classes (issue 11): Agent/TCPSink/DelAck
+case_ "unknown sink type" - "sink.type" --set sink.type=Sack1 <<<"$GOOD"
+case_ "a DelAck parameter on TCPSink" - "sink.interval_" --set sink.interval_=0.2 <<<"$GOOD"
+case_ "DelAck interval_ 100 s" - "sink.interval_" --set sink.type=DelAck --set sink.interval_=100 <<<"$GOOD"
+case_ "unknown sink parameter" - "flows[0].sink.ackSize_" --set flows.f1.sink.ackSize_=1 <<<"$GOOD"
+case_ "DelAck parameters, flow TCPSink" 8 "flows[1].sink" <<'CFG'
+name = "m";
+duration = 10.0;
+links = ( { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; },
+          { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; } );
+sink = { type = "DelAck"; interval_ = 0.2; };
+flows = (
+  { name = "f0"; from = "a"; to = "c"; },
+  { name = "f1"; from = "a"; to = "c"; sink = { type = "TCPSink"; }; }
+);
+CFG
 case_ "newreno_changes_ 1 (not modelled)" 5 "tcp.newreno_changes_" <<'CFG'
 name = "m";
 duration = 10.0;

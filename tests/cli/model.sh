@@ -67,6 +67,10 @@ check "non-Reno sender: no output" test ! -e "$work/z"
 check "RED queue: exit 2" test $? -eq 2
 check "RED queue: says why" grep -q "outside the model's class (drop-tail queues): link r0-r1 (forward) is Queue/RED" "$work/err"
 check "RED queue: no output" test ! -e "$work/z"
+"$TCPCHAOS" model scenarios/paper-3tcp.cfg --set flows.tcp2.sink.type=DelAck -o "$work/z" 2>"$work/err"
+check "DelAck sink: exit 2" test $? -eq 2
+check "DelAck sink: says why" grep -q "outside the model's class (TCPSink receivers): flow tcp2's sink is Agent/TCPSink/DelAck" "$work/err"
+check "DelAck sink: no output" test ! -e "$work/z"
 
 echo "model.sh: $pass passed, $fails failed"
 test "$fails" -eq 0

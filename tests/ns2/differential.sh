@@ -146,6 +146,17 @@ case_ "paper-3tcp RED, flow stopped (idle)" $P duration=600 $R flows.tcp1.stop=2
 case_ "test-red-rnd (RED everywhere)"     scenarios/test-red-rnd.cfg
 case_ "test-red-rnd seed 3, 300 s"        scenarios/test-red-rnd.cfg seed=3 duration=300
 case_ "test-many RED on both bottlenecks" scenarios/test-many.cfg links.r0-r1.queue=RED links.r1-r2.queue=RED
+# Agent/TCPSink/DelAck (issue 11): every flow, one flow among TCPSinks, under other senders,
+# its parameters off their defaults, over RED, many flows, two-way traffic, a random topology
+case_ "paper-3tcp all DelAck 1000 s"      $P duration=1000 sink.type=DelAck
+case_ "single-loss DelAck"                scenarios/single-loss.cfg sink.type=DelAck
+case_ "paper-3tcp DelAck+TCPSink, Newreno" $P duration=1000 flows.tcp1.sink.type=DelAck flows.tcp2.type=Newreno
+case_ "paper-3tcp DelAck 200 ms, no RFC2581, Newreno" $P duration=1000 sink.type=DelAck tcp.type=Newreno sink.interval_=0.2 sink.RFC2581_immediate_ack_=false
+case_ "paper-3tcp DelAck SYN delayed, Tahoe" $P duration=500 sink.type=DelAck sink.SYN_immediate_ack_=false tcp.type=Tahoe
+case_ "paper-3tcp DelAck over RED"        $P duration=1000 sink.type=DelAck $R
+case_ "test-many DelAck (10 flows)"       scenarios/test-many.cfg sink.type=DelAck
+case_ "test-twoway DelAck"                scenarios/test-twoway.cfg sink.type=DelAck
+case_ "test-rnd33 DelAck (random topology)" scenarios/test-rnd33.cfg sink.type=DelAck
 
 # Full queue traces: `tcpchaos run --ns2-trace` against ns-2's own `$ns trace-all` of the same
 # script (`export-ns2 --trace-all`), byte for byte: every + - r d event, in order, with ns-2's
@@ -182,6 +193,7 @@ trace_case_ "full trace: paper-3tcp Newreno 60 s" $P duration=60 tcp.type=Newren
 trace_case_ "full trace: paper-3tcp Tahoe 60 s" $P duration=60 tcp.type=Tahoe links.r0-r1.limit=10
 trace_case_ "full trace: paper-3tcp RED 60 s" $P duration=60 $R links.r0-r1.limit=30
 trace_case_ "full trace: test-red-rnd 30 s" scenarios/test-red-rnd.cfg duration=30
+trace_case_ "full trace: paper-3tcp DelAck 60 s" $P duration=60 sink.type=DelAck links.r0-r1.limit=10 flows.tcp3.sink.interval_=0.05
 
 # The two engines' summary.json must mean the same thing by the same field: on the first case
 # (identical loss streams) every per-flow statistic both engines report must agree.
