@@ -192,7 +192,7 @@ trace_case_ "full trace: test-w219 (1-ns rounding order)" scenarios/test-w219.cf
 trace_case_ "full trace: paper-3tcp Newreno 60 s" $P duration=60 tcp.type=Newreno links.r0-r1.limit=10
 trace_case_ "full trace: paper-3tcp Tahoe 60 s" $P duration=60 tcp.type=Tahoe links.r0-r1.limit=10
 trace_case_ "full trace: paper-3tcp RED 60 s" $P duration=60 $R links.r0-r1.limit=30
-trace_case_ "full trace: test-red-rnd 30 s" scenarios/test-red-rnd.cfg duration=30
+trace_case_ "full trace: test-red-rnd 40 s" scenarios/test-red-rnd.cfg duration=40
 trace_case_ "full trace: paper-3tcp DelAck 60 s" $P duration=60 sink.type=DelAck links.r0-r1.limit=10 flows.tcp3.sink.interval_=0.05
 
 # The two engines' summary.json must mean the same thing by the same field: on the first case
