@@ -60,11 +60,11 @@ static int64_t ticks_per_ns(const struct scenario *sc)
     return div;
 }
 
-/* The agent types of a flow (tcp/agents.c): its sender's ns-2 class, and a TCPSink. */
+/* The agent types of a flow (tcp/agents.c): its sender's and its receiver's ns-2 classes. */
 static const struct agent_type *flow_agent(const struct sc_flow *fl, int role)
 {
-    return agent_type_find(role == AGENT_SENDER ? tcp_type_class(fl->tcp.type) : "Agent/TCPSink",
-                           role);
+    return agent_type_find(
+        role == AGENT_SENDER ? tcp_type_class(fl->tcp.type) : sink_type_class(fl->sink.type), role);
 }
 
 static int agent_new(struct sim *s, int f, int role, double boot)
@@ -97,8 +97,9 @@ int sim_init(struct sim *s, const struct scenario *sc)
         for (int dir = 0; dir < 2; dir++) {
             struct linkdir *ld = &s->dirs[2 * l + dir];
             if (link_init(ld, dir ? lk->b : lk->a, dir ? lk->a : lk->b, lk->rate_bps[dir],
-                          lk->delay[dir], lk->limit[dir], &droptail_ops))
+                          lk->delay[dir], lk->limit[dir], &lk->queue[dir]))
                 goto oom;
+            s->rng_live |= queue_conf_ops(&lk->queue[dir])->random;
             if ((ld->ev = sched_event(&s->sched, EV_DELIVER, 2 * l + dir)) < 0) goto oom;
         }
     }
@@ -112,6 +113,10 @@ int sim_init(struct sim *s, const struct scenario *sc)
     int rc = sc->rng == RNG_LCG16807
                  ? rng_lcg_boot_times_seeded((uint32_t)sc->seed, sc->nflows, ticks, drawn)
                  : rng_ns2_boot_times_seeded((uint32_t)sc->seed, sc->nflows, ticks, drawn);
+    /* RED's draws: the same stream, past those draws: two per agent (creation, `$ns run`) */
+    if (rc == 0) rc = rng_seed_ns2(&s->rng, (uint32_t)sc->seed);
+    for (int k = 0; k < 2 * sc->nflows && rc == 0; k++)
+        (void)rng_u01(&s->rng);
     for (int f = 0; f < sc->nflows && rc == 0; f++) {
         const struct sc_flow *fl = &sc->flows[f];
         double boot = fl->tcp.boot_time_ >= 0 ? fl->tcp.boot_time_ : drawn[f];

@@ -9,6 +9,7 @@
 #include <stdint.h>
 
 #include "core/time.h"
+#include "net/queue.h"
 
 #define SC_NAME_MAX 32
 #define SC_MAX_NODES 256
@@ -64,18 +65,31 @@ struct tcp_params {
     uint64_t typed_set; /* which class-specific parameters were given (bit per tp_table row) */
 };
 
+/* The receiver classes a flow can name (`sink = { type = ...; }`): ns-2.35's Agent/TCPSink and
+ * Agent/TCPSink/DelAck, with DelAck's own parameters and ns-2.35's defaults. */
+enum sink_type { SINK_TCPSINK = 0, SINK_DELACK, SINK_NTYPES };
+const char *sink_type_class(enum sink_type t); /* "Agent/TCPSink", ... */
+struct sink_params {
+    enum sink_type type;
+    double interval_;           /* DelAck: the delay, s (ns-2: 100ms) */
+    int RFC2581_immediate_ack_; /* DelAck: acknowledge a gap-filling arrival at once */
+    int SYN_immediate_ack_;     /* DelAck: acknowledge seqno 0 at once */
+    int typed_set;              /* DelAck's parameters were given */
+};
+
 struct sc_node {
     char name[SC_NAME_MAX];
 };
 
 /* A duplex link a<->b. Direction 0 is a->b, direction 1 is b->a. */
 struct sc_link {
-    int a, b;            /* node indices */
-    int64_t rate_bps[2]; /* bits per second */
-    tc_time delay[2];    /* one-way propagation, ns */
-    int limit[2];        /* drop-tail queue limit_ (packets) of each direction */
-    double cost;         /* routing cost (ns-2: 1) */
-    int line;            /* line in the scenario file, for messages */
+    int a, b;                   /* node indices */
+    int64_t rate_bps[2];        /* bits per second */
+    tc_time delay[2];           /* one-way propagation, ns */
+    int limit[2];               /* queue limit_ (packets) of each direction */
+    struct queue_conf queue[2]; /* each direction's discipline and its parameters */
+    double cost;                /* routing cost (ns-2: 1) */
+    int line;                   /* line in the scenario file, for messages */
 };
 
 struct sc_flow {
@@ -87,6 +101,7 @@ struct sc_flow {
     int32_t produce;      /* FTP `produce N` at start (N packets, seqnos 0..N-1); 0: `start` */
     int sink_packetSize_; /* ACK size, bytes (ns-2: 40) */
     int sink_MWS_;        /* sink receive ring (ns-2 MWS): 0 = grows (2.35), N = fixed (2.1b5) */
+    struct sink_params sink;
     int line;
 };
 
