@@ -103,6 +103,7 @@ struct tcp {
     tc_time rto_ns;
     uint64_t rtx_seq;
     int started;
+    int32_t produce;  /* FTP `produce N` at start (the flow's produce), 0: infinite `start` */
     int firstpartial; /* NewReno: a partial ACK was seen in this recovery (firstpartial_) */
     /* statistics */
     uint64_t ndatapack, nrexmitpack, nackpack, nrexmit, nfastrx;
@@ -118,6 +119,7 @@ int tcp_agent_init(struct sim *s, void *t, int f, const struct sc_flow *fl, doub
                    const void *variant);
 void tcp_start(struct sim *s, struct tcp *t);              /* FTP start: infinite backlog */
 void tcp_stop(struct sim *s, struct tcp *t);               /* FTP stop: no new data */
+void tcp_produce(struct sim *s, struct tcp *t, int32_t n); /* FTP produce n: n packets */
 void tcp_recv(struct sim *s, struct tcp *t, int32_t pkt);  /* an ACK arrived */
 void tcp_rtx_fired(struct sim *s, struct tcp *t);          /* the timer's heap entry fired */
 void tcp_timeout(struct sim *s, struct tcp *t);            /* the variant's timeout */
