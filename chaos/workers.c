@@ -1,6 +1,8 @@
 /* workers.c: the forked worker pool (diagram in workers.h). */
 #include "chaos/workers.h"
 
+#include "core/sigclean.h"
+
 #include <errno.h>
 #include <ev.h>
 #include <fcntl.h>
@@ -32,7 +34,7 @@ struct wrun {
     struct worker *w;
     int nw, live, stopping, failed, interrupted;
     size_t next;
-    ev_signal sigint, sigterm;
+    ev_signal sigint, sigterm, sighup;
     ev_timer poll;
     double t0, last;
 };
@@ -96,6 +98,7 @@ static void child_main(int cmd, int res, wp_task_fn fn, void *ctx)
 {
     signal(SIGINT, SIG_DFL);
     signal(SIGTERM, SIG_DFL);
+    signal(SIGHUP, SIG_DFL);
     signal(SIGPIPE, SIG_DFL);
     signal(SIGCHLD, SIG_DFL);
     sigset_t none;
@@ -272,6 +275,7 @@ static void on_signal(struct ev_loop *loop, ev_signal *sw, int revents)
     (void)loop;
     (void)revents;
     struct wrun *r = sw->data;
+    sigclean_note(sw->signum); /* the command exits with 128 + it, keeping partial results */
     if (!r->stopping) {
         r->interrupted = 1;
         stop_all(r);
@@ -365,13 +369,16 @@ int wp_run(struct wp *p, size_t ntasks, wp_task_fn fn, void *ctx, const struct w
     r.t0 = r.last = wall();
     ev_signal_init(&r.sigint, on_signal, SIGINT);
     ev_signal_init(&r.sigterm, on_signal, SIGTERM);
-    r.sigint.data = r.sigterm.data = &r;
-    struct sigaction oldint, oldterm;
+    ev_signal_init(&r.sighup, on_signal, SIGHUP);
+    r.sigint.data = r.sigterm.data = r.sighup.data = &r;
+    struct sigaction oldint, oldterm, oldhup;
     if (o->signals) {
         sigaction(SIGINT, NULL, &oldint);
         sigaction(SIGTERM, NULL, &oldterm);
+        sigaction(SIGHUP, NULL, &oldhup);
         ev_signal_start(r.loop, &r.sigint);
         ev_signal_start(r.loop, &r.sigterm);
+        ev_signal_start(r.loop, &r.sighup);
     }
     ev_timer_init(&r.poll, on_poll, 0.05, 0.05);
     r.poll.data = &r;
@@ -393,8 +400,11 @@ int wp_run(struct wp *p, size_t ntasks, wp_task_fn fn, void *ctx, const struct w
     if (o->signals) {
         ev_signal_stop(r.loop, &r.sigint);
         ev_signal_stop(r.loop, &r.sigterm);
-        sigaction(SIGINT, &oldint, NULL); /* libev leaves SIG_DFL behind */
+        ev_signal_stop(r.loop, &r.sighup);
+        /* libev leaves SIG_DFL behind: back to core/sigclean's handlers */
+        sigaction(SIGINT, &oldint, NULL);
         sigaction(SIGTERM, &oldterm, NULL);
+        sigaction(SIGHUP, &oldhup, NULL);
     }
     if (ev_is_active(&r.poll)) ev_timer_stop(r.loop, &r.poll);
     for (int i = 0; i < r.nw; i++) {

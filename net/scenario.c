@@ -14,6 +14,7 @@
 
 #include "net/compat.h"
 #include "net/route.h"
+#include "net/scen_input.h"
 
 struct ctx {
     const char *file;
@@ -77,6 +78,24 @@ static const char *const tp_refused[] = {
     "bugFix_ack_", "bugFix_ts_", "lessCareful_", "oldCode_", "SetCWRonRetransmit_",
 };
 /* clang-format on */
+
+static const char *const sink_classes[SINK_NTYPES][2] = {
+    {"Agent/TCPSink", "TCPSink"},
+    {"Agent/TCPSink/DelAck", "DelAck"},
+};
+
+const char *sink_type_class(enum sink_type t)
+{
+    return sink_classes[t][0];
+}
+
+static void sink_params_ns2_defaults(struct sink_params *p)
+{
+    memset(p, 0, sizeof *p); /* Agent/TCPSink/DelAck, as `ns` prints them */
+    p->interval_ = 0.1;
+    p->RFC2581_immediate_ack_ = 1;
+    p->SYN_immediate_ack_ = 1;
+}
 
 const char *tcp_type_class(enum tcp_type t)
 {
@@ -407,11 +426,109 @@ static int node_ref(struct ctx *c, struct scenario *sc, const config_setting_t *
     return sc->nnodes++;
 }
 
+/* A discipline's parameter group g (field where) into qc, by the discipline's table. */
+static int apply_queue_group(struct ctx *c, const config_setting_t *g, const char *where,
+                             struct queue_conf *qc)
+{
+    char field[128];
+    const struct queue_ops *q = qc->ops;
+    if (!config_setting_is_group(g))
+        return fail(c, g, where, "must be a group { name = value; ... }");
+    for (int i = 0; i < config_setting_length(g); i++) {
+        const config_setting_t *s = config_setting_get_elem(g, (unsigned)i);
+        const char *name = config_setting_name(s);
+        snprintf(field, sizeof field, "%s.%s", where, name);
+        const struct queue_param *d = NULL;
+        for (int k = 0; k < q->nparams; k++)
+            if (!strcmp(q->params[k].name, name)) d = &q->params[k];
+        if (!d) {
+            for (int k = 0; k < q->nrefused; k++)
+                if (!strcmp(q->refused[k], name))
+                    return fail(c, s, field,
+                                "ns-2 %s variable not modelled by tcpchaos (no effect in"
+                                " ns-2.35, or state rather than a parameter)",
+                                q->name);
+            return fail(c, s, field, "unknown %s parameter (ns-2 names, e.g. %s)", q->name,
+                        q->params[0].name);
+        }
+        double v;
+        if (get_number(s, &v) != 0)
+            return fail(c, s, field, "must be a number%s", d->type == QP_BOOL ? " or boolean" : "");
+        char *base = (char *)qc + d->off;
+        if (d->type == QP_DBL) {
+            *(double *)base = v;
+        } else {
+            if (v != floor(v) || fabs(v) > 2e9)
+                return fail(c, s, field, "must be an integer, got %g", v);
+            *(int *)base = d->type == QP_BOOL ? v != 0 : (int)v;
+        }
+    }
+    return 0;
+}
+
+/* queue / reverse_queue (a discipline's ns-2 name, both directions / the reverse one) and
+ * the discipline's parameter group (e.g. red, both directions; reverse_red on top of it for
+ * the reverse one). A group for a discipline not in force is an error. */
+static int parse_queues(struct ctx *c, const config_setting_t *g, const char *where,
+                        struct sc_link *l)
+{
+    char f[96], key[64];
+    const struct queue_ops *ops[2] = {&droptail_ops, &droptail_ops};
+    static const char *const qkey[2] = {"queue", "reverse_queue"};
+    for (int d = 0; d < 2; d++) {
+        const config_setting_t *s = config_setting_get_member(g, qkey[d]);
+        if (!s) continue;
+        snprintf(f, sizeof f, "%s.%s", where, qkey[d]);
+        if (config_setting_type(s) != CONFIG_TYPE_STRING ||
+            !(ops[d] = queue_find(config_setting_get_string(s))))
+            return fail(c, s, f,
+                        "unknown queue type (DropTail, RED, or Queue/DropTail, Queue/RED)");
+        if (d == 0 && !config_setting_get_member(g, qkey[1])) ops[1] = ops[0];
+    }
+    for (int d = 0; d < 2; d++)
+        queue_conf_defaults(&l->queue[d], ops[d]);
+    /* each direction's group(s), the reverse one after the shared one */
+    for (int d = 0; d < 2; d++) {
+        const char *grp = ops[d]->group;
+        if (!grp) continue;
+        for (int rev = 0; rev <= d; rev++) {
+            snprintf(key, sizeof key, "%s%s", rev ? "reverse_" : "", grp);
+            const config_setting_t *s = config_setting_get_member(g, key);
+            snprintf(f, sizeof f, "%s.%s", where, key);
+            if (s && apply_queue_group(c, s, f, &l->queue[d])) return -1;
+        }
+    }
+    /* a group of a discipline not in force where it applies is an error */
+    for (int i = 0; i < config_setting_length(g); i++) {
+        const config_setting_t *s = config_setting_get_elem(g, (unsigned)i);
+        const char *name = config_setting_name(s);
+        int rev = !strncmp(name, "reverse_", 8);
+        const struct queue_ops *want = queue_find_group(rev ? name + 8 : name);
+        if (!want || ops[1] == want || (!rev && ops[0] == want)) continue;
+        snprintf(f, sizeof f, "%s.%s", where, name);
+        return fail(c, s, f, "parameters of %s, but the %s is %s", want->name,
+                    rev ? "reverse queue" : "queue", ops[rev]->name);
+    }
+    for (int d = 0; d < 2; d++) {
+        const char *bad;
+        char why[256];
+        const struct queue_conf *qc = &l->queue[d];
+        if (qc->ops->check && qc->ops->check(qc, &bad, why, sizeof why)) {
+            snprintf(key, sizeof key, "%s%s", d ? "reverse_" : "", qc->ops->group);
+            const config_setting_t *s = config_setting_get_member(g, key);
+            if (!s && d) s = config_setting_get_member(g, qc->ops->group);
+            snprintf(f, sizeof f, "%s.%s.%s", where, s ? config_setting_name(s) : key, bad);
+            return fail(c, s ? s : g, f, "%s", why);
+        }
+    }
+    return 0;
+}
+
 static int parse_link(struct ctx *c, struct scenario *sc, const config_setting_t *g, int idx)
 {
     static const char *const keys[] = {
-        "from",          "to",           "rate",          "delay", "limit",
-        "reverse_limit", "reverse_rate", "reverse_delay", "cost",  NULL};
+        "from",          "to",   "rate",  "delay",         "limit", "reverse_limit", "reverse_rate",
+        "reverse_delay", "cost", "queue", "reverse_queue", "red",   "reverse_red",   NULL};
     char where[64], f[96];
     snprintf(where, sizeof where, "links[%d]", idx);
     if (!config_setting_is_group(g))
@@ -459,16 +576,70 @@ static int parse_link(struct ctx *c, struct scenario *sc, const config_setting_t
         if (get_number(s, &l->cost) || config_setting_type(s) == CONFIG_TYPE_BOOL || l->cost <= 0)
             return fail(c, s, f, "must be a positive number");
     }
+    if (parse_queues(c, g, where, l)) return -1;
     sc->nlinks++;
     return 0;
 }
 
+/* A sink group ({ type = "DelAck"; interval_ = 0.2; ... }) g over p: the top-level defaults or
+ * a flow's own. A DelAck parameter where the class in force is TCPSink is an error. */
+static int apply_sink_group(struct ctx *c, const config_setting_t *g, const char *where,
+                            struct sink_params *p)
+{
+    char field[128];
+    if (!config_setting_is_group(g))
+        return fail(c, g, where, "must be a group { type = \"DelAck\"; interval_ = ...; }");
+    const config_setting_t *ts = config_setting_get_member(g, "type");
+    if (ts) {
+        snprintf(field, sizeof field, "%s.type", where);
+        const char *n =
+            config_setting_type(ts) == CONFIG_TYPE_STRING ? config_setting_get_string(ts) : "";
+        int k = 0;
+        while (k < SINK_NTYPES && strcmp(n, sink_classes[k][0]) && strcmp(n, sink_classes[k][1]))
+            k++;
+        if (k == SINK_NTYPES)
+            return fail(c, ts, field,
+                        "unknown sink type (TCPSink, DelAck, or their ns-2 classes Agent/TCPSink,"
+                        " Agent/TCPSink/DelAck)");
+        p->type = (enum sink_type)k;
+    }
+    for (int i = 0; i < config_setting_length(g); i++) {
+        const config_setting_t *s = config_setting_get_elem(g, (unsigned)i);
+        const char *name = config_setting_name(s);
+        if (s == ts) continue;
+        snprintf(field, sizeof field, "%s.%s", where, name);
+        int isint = strcmp(name, "interval_") != 0;
+        if (strcmp(name, "interval_") && strcmp(name, "RFC2581_immediate_ack_") &&
+            strcmp(name, "SYN_immediate_ack_"))
+            return fail(c, s, field,
+                        "unknown sink parameter (interval_, RFC2581_immediate_ack_,"
+                        " SYN_immediate_ack_; the ACK size is flows[i].sink_packetSize_)");
+        if (p->type != SINK_DELACK)
+            return fail(c, s, field,
+                        "a parameter of Agent/TCPSink/DelAck, not of %s (the type"
+                        " in force here)",
+                        sink_classes[p->type][0]);
+        double v;
+        if (get_number(s, &v) != 0) return fail(c, s, field, "must be a number or boolean");
+        if (!isint) {
+            if (!(v >= 0 && v <= 20))
+                return fail(c, s, field, "must be in [0, 20] s (the simulator's look-ahead)");
+            p->interval_ = v;
+        } else {
+            *(!strcmp(name, "SYN_immediate_ack_") ? &p->SYN_immediate_ack_
+                                                  : &p->RFC2581_immediate_ack_) = v != 0;
+        }
+        p->typed_set = 1;
+    }
+    return 0;
+}
+
 static int parse_flow(struct ctx *c, struct scenario *sc, const config_setting_t *g, int idx,
-                      const struct tcp_params *base)
+                      const struct tcp_params *base, const struct sink_params *sbase)
 {
     static const char *const keys[] = {
         "name", "from",    "to",        "start", "stop", "tcp", "sink_packetSize_",
-        "type", "produce", "sink_MWS_", NULL};
+        "type", "produce", "sink_MWS_", "sink", NULL};
     char where[64], f[96];
     snprintf(where, sizeof where, "flows[%d]", idx);
     if (!config_setting_is_group(g))
@@ -532,6 +703,22 @@ static int parse_flow(struct ctx *c, struct scenario *sc, const config_setting_t
     fl->produce = (int32_t)produce;
     if (get_int(c, g, "sink_MWS_", where, 0, 1 << 30, sc->sink_MWS_, &mws)) return -1;
     fl->sink_MWS_ = (int)mws;
+    fl->sink = *sbase;
+    const config_setting_t *sk = config_setting_get_member(g, "sink");
+    if (sk) {
+        snprintf(f, sizeof f, "%s.sink", where);
+        const config_setting_t *st = config_setting_get_member(sk, "type");
+        if (st && config_setting_is_group(sk) && sbase->typed_set) { /* class changes here */
+            struct sink_params probe = *sbase;
+            if (apply_sink_group(c, sk, f, &probe)) return -1;
+            if (probe.type != SINK_DELACK)
+                return fail(c, st, f,
+                            "%s, but the top-level sink group sets DelAck's parameters"
+                            " for every flow",
+                            sink_classes[probe.type][0]);
+        }
+        if (apply_sink_group(c, sk, f, &fl->sink)) return -1;
+    }
     const config_setting_t *t = config_setting_get_member(g, "tcp");
     snprintf(f, sizeof f, "%s.tcp", where);
     if (t && apply_tcp_group(c, t, f, &fl->tcp, 0)) return -1;
@@ -742,18 +929,6 @@ static uint64_t fnv1a(uint64_t h, const void *data, size_t n)
     return h;
 }
 
-static int hash_file(const char *file, uint64_t *h)
-{
-    FILE *fp = fopen(file, "rb");
-    if (!fp) return -1;
-    unsigned char buf[65536];
-    size_t n;
-    while ((n = fread(buf, 1, sizeof buf, fp)) > 0)
-        *h = fnv1a(*h, buf, n);
-    fclose(fp);
-    return 0;
-}
-
 /* A full queue's drain time is a time the simulation computes from the input (a packet
  * accepted now starts that much later): it must stay within the time limit (core/time.h) like
  * every time given directly. */
@@ -785,7 +960,7 @@ static int interpret(struct ctx *c, struct scenario *sc, config_t *cfg)
 {
     static const char *const keys[] = {"name",  "duration",  "seed",  "links", "tcp",
                                        "flows", "output",    "nodes", "model", "compat",
-                                       "rng",   "sink_MWS_", NULL};
+                                       "rng",   "sink_MWS_", "sink",  NULL};
     const config_setting_t *root = config_root_setting(cfg);
     if (allowed_keys(c, root, "", keys)) return -1;
     const char *name;
@@ -841,12 +1016,18 @@ static int interpret(struct ctx *c, struct scenario *sc, config_t *cfg)
     if (tcp && (apply_tcp_group(c, tcp, "tcp", &base, 1) || check_tcp(c, tcp, "tcp", &base)))
         return -1;
 
+    struct sink_params sbase;
+    sink_params_ns2_defaults(&sbase);
+    const config_setting_t *sk = config_setting_get_member(root, "sink");
+    if (sk && apply_sink_group(c, sk, "sink", &sbase)) return -1;
+
     const config_setting_t *flows = config_setting_get_member(root, "flows");
     if (!flows) return fail(c, root, "flows", "missing (a list of flows)");
     if (!config_setting_is_list(flows) || config_setting_length(flows) == 0)
         return fail(c, flows, "flows", "must be a non-empty list ( {...}, {...} )");
     for (int i = 0; i < config_setting_length(flows); i++)
-        if (parse_flow(c, sc, config_setting_get_elem(flows, (unsigned)i), i, &base)) return -1;
+        if (parse_flow(c, sc, config_setting_get_elem(flows, (unsigned)i), i, &base, &sbase))
+            return -1;
 
     const config_setting_t *out = config_setting_get_member(root, "output");
     if (out && parse_output(c, sc, out)) return -1;
@@ -881,14 +1062,16 @@ int scenario_load(struct scenario *sc, const char *file, const char *const *over
     const char *base = strrchr(file, '/');
     base = base ? base + 1 : file;
     snprintf(sc->name, sizeof sc->name, "%.*s", (int)strcspn(base, "."), base);
-    sc->hash = 1469598103934665603ULL;
-    if (hash_file(file, &sc->hash) != 0) {
-        snprintf(err, (size_t)errlen, "%s: cannot read: %s", file, strerror(errno));
-        return -1;
-    }
+    /* bounds first (net/scen_input.c): libconfig is quadratic in some inputs */
+    char *text;
+    size_t len;
+    if (sci_read(file, &text, &len, err, errlen)) return -1;
+    sc->hash = fnv1a(1469598103934665603ULL, text, len);
     config_t cfg;
     config_init(&cfg);
-    if (!config_read_file(&cfg, file)) {
+    int ok = config_read_string(&cfg, text);
+    free(text);
+    if (!ok) {
         snprintf(err, (size_t)errlen, "%s:%d: syntax: %s", file, config_error_line(&cfg),
                  config_error_text(&cfg));
         config_destroy(&cfg);
@@ -897,7 +1080,12 @@ int scenario_load(struct scenario *sc, const char *file, const char *const *over
     int rc = 0;
     for (int i = 0; i < noverrides && rc == 0; i++) {
         sc->hash = fnv1a(sc->hash, overrides[i], strlen(overrides[i]) + 1);
-        rc = apply_override(&c, &cfg, overrides[i]);
+        if (strlen(overrides[i]) > SCI_MAX_OVERRIDE) {
+            snprintf(err, (size_t)errlen, "%s: --set %.40s...: longer than %d bytes", file,
+                     overrides[i], SCI_MAX_OVERRIDE);
+            rc = -1;
+        } else
+            rc = apply_override(&c, &cfg, overrides[i]);
     }
     if (rc == 0) rc = interpret(&c, sc, &cfg);
     config_destroy(&cfg);
