@@ -25,7 +25,11 @@ static void dupack_action(struct sim *s, struct tcp *t)
 static void reno_ack(struct sim *s, struct tcp *t, const struct packet *ack)
 {
     if (ack->seqno > t->last_ack) {
-        if (t->last_cwnd_action == CWND_ACTION_DUPACK) t->last_cwnd_action = CWND_ACTION_EXITED;
+        /* ns-2.35 (since 2005) leaves the dupack state here, so bugFix_ forbids another fast
+         * retransmit until recover_ is passed; ns-2.1b5 (tcp-reno.cc:75-80) stays in it and
+         * allow_fast_retransmit() lets a later triple dupack halve again (exitedState_ 0). */
+        if (t->last_cwnd_action == CWND_ACTION_DUPACK && t->p.exitedState_)
+            t->last_cwnd_action = CWND_ACTION_EXITED;
         t->dupwnd = 0;
         tcp_newack(s, t, ack);
         t->cc->on_newack(s, t);
