@@ -18,7 +18,12 @@ static void usage(FILE *fp)
             "DIR/analysis/: analysis.json, CSV data, gnuplot scripts, PNG and SVG figures.\n\n"
             "  --skip SECONDS   drop loss events before this simulated time (transient)\n"
             "  --nmax N         longest word for N(n) and Kq(n) (default 20; at most 64/bits)\n"
-            "  --fit-n A:B      fit entropies over word lengths A..B (default: automatic)\n"
+            "  --fit-n A:B      entropies over word lengths A..B (default: automatic)\n"
+            "  --estimator E    entropies: plateau (of h(n) = H(n+1) - H(n), default) or slope\n"
+            "  --boot R         moving-block bootstrap replicates for the errors (default 100; 0: "
+            "none)\n"
+            "  --boot-block L   bootstrap block length in symbols (default: max(M^1/3, 4 n))\n"
+            "  --boot-seed S    bootstrap random seed (default 1)\n"
             "  --fit-eps A:B    fit dimensions over box sizes A <= eps <= B (default: automatic)\n"
             "  --q LIST         Renyi orders, comma separated (default 0,0.5,1,2,3)\n"
             "  --Q VALUE        loss surface sum w = Q (default: summary.json loss_surface.Q)\n"
@@ -83,12 +88,38 @@ static int parse_q(const char *s, struct ana_opts *o)
 
 static int parse_opts(int argc, char **argv, struct ana_opts *o, const char **dir)
 {
-    enum { SKIP = 256, NMAX, FITN, FITEPS, Q, QQ, MFN, SCALES, MINM, NORENDER };
-    static const struct option lo[] = {
-        {"skip", 1, 0, SKIP},          {"nmax", 1, 0, NMAX},     {"fit-n", 1, 0, FITN},
-        {"fit-eps", 1, 0, FITEPS},     {"q", 1, 0, Q},           {"Q", 1, 0, QQ},
-        {"mf-n", 1, 0, MFN},           {"scales", 1, 0, SCALES}, {"min-match", 1, 0, MINM},
-        {"no-render", 0, 0, NORENDER}, {"help", 0, 0, 'h'},      {0, 0, 0, 0}};
+    enum {
+        SKIP = 256,
+        NMAX,
+        FITN,
+        FITEPS,
+        Q,
+        QQ,
+        MFN,
+        SCALES,
+        MINM,
+        NORENDER,
+        EST,
+        BOOT,
+        BOOTB,
+        BOOTS
+    };
+    static const struct option lo[] = {{"skip", 1, 0, SKIP},
+                                       {"nmax", 1, 0, NMAX},
+                                       {"fit-n", 1, 0, FITN},
+                                       {"fit-eps", 1, 0, FITEPS},
+                                       {"q", 1, 0, Q},
+                                       {"Q", 1, 0, QQ},
+                                       {"mf-n", 1, 0, MFN},
+                                       {"scales", 1, 0, SCALES},
+                                       {"min-match", 1, 0, MINM},
+                                       {"no-render", 0, 0, NORENDER},
+                                       {"help", 0, 0, 'h'},
+                                       {"boot", 1, 0, BOOT},
+                                       {"boot-block", 1, 0, BOOTB},
+                                       {"boot-seed", 1, 0, BOOTS},
+                                       {"estimator", 1, 0, EST},
+                                       {0, 0, 0, 0}};
     int c, v;
     double a, b;
     optind = 1;
@@ -139,6 +170,28 @@ static int parse_opts(int argc, char **argv, struct ana_opts *o, const char **di
                 return bad("--min-match", optarg, "expected a positive integer");
             o->min_match = (size_t)v;
             break;
+        case EST:
+            if (!strcmp(optarg, "plateau"))
+                o->est = SYM_EST_PLATEAU;
+            else if (!strcmp(optarg, "slope"))
+                o->est = SYM_EST_SLOPE;
+            else
+                return bad("--estimator", optarg, "expected plateau or slope");
+            break;
+        case BOOT:
+            if (parse_int(optarg, 0, 100000, &o->boot) || o->boot == 1)
+                return bad("--boot", optarg, "expected 0 (none) or 2..100000 replicates");
+            break;
+        case BOOTB:
+            if (parse_int(optarg, 1, 1 << 30, &v))
+                return bad("--boot-block", optarg, "expected a positive integer");
+            o->boot_block = (size_t)v;
+            break;
+        case BOOTS:
+            if (parse_int(optarg, 0, 1 << 30, &v))
+                return bad("--boot-seed", optarg, "expected an integer 0..2^30");
+            o->boot_seed = (uint64_t)v;
+            break;
         case NORENDER:
             o->render = 0;
             break;
@@ -178,34 +231,65 @@ static int load(const char *dir, struct ana_input *in, int *no_summary)
     return 0;
 }
 
-static void line(const char *name, const struct ana_fit *f, const char *range)
+/* "%.4f", or "n/a" for a number that was not measured. */
+static const char *f4(char *buf, double x)
 {
-    if (f->ok)
-        printf("  %-4s = %.4f +- %.4f   (%s, %s)\n", name, f->f.slope, f->f.se_slope, range,
-               f->user ? "user" : "auto");
+    if (isnan(x))
+        snprintf(buf, 16, "n/a");
     else
-        printf("  %-4s   not measured (%s: too short)\n", name, range);
+        snprintf(buf, 16, "%.4f", x);
+    return buf;
 }
 
+/* K = value +- error (estimator, window); its parts; the other estimator and the paper's window
+ * (with its bootstrap error). */
 static void entropy(const char *name, const struct ana_fit *f)
 {
-    char range[64];
-    snprintf(range, sizeof range, "n %d..%d", f->lo, f->hi);
-    line(name, f, range);
+    if (!f->ok) {
+        printf("  %-4s   not measured (n %d..%d: too short)\n", name, f->lo, f->hi);
+        return;
+    }
+    const struct sym_est *e = &f->e;
+    int plateau = f->est == SYM_EST_PLATEAU;
+    char b[4][16];
+    printf("  %-4s = %.4f +- %s   (%s, n %d..%d, %s)\n", name, f->f.slope, f4(b[0], f->f.se_slope),
+           plateau ? "plateau of h(n)" : "slope of H(n)", f->lo, f->hi,
+           f->user            ? "user"
+           : f->plateau_found ? "auto"
+                              : "auto, no plateau");
+    printf("         error: %s %s, bootstrap %s;  %s %.4f;  paper (slope n 1..%d) ",
+           plateau ? "spread" : "fit", f4(b[1], f->se_window), f4(b[2], f->se_boot),
+           plateau ? "slope" : "plateau", plateau ? e->slope.slope : e->plateau, f->paper_hi);
+    if (f->paper_ok)
+        printf("%.4f +- %s\n", f->paper.slope, f4(b[3], f->paper_se_boot));
+    else
+        printf("n/a\n");
 }
 
 static void dimension(const char *name, const struct ana_fit *f, const struct ana_result *r)
 {
-    char range[64] = "no scales";
+    char range[64] = "no scales", b[3][16];
     if (f->lo >= 0 && f->hi < r->nscales && f->lo <= f->hi)
         snprintf(range, sizeof range, "eps %.4g..%.4g", r->scales[f->hi].eps, r->scales[f->lo].eps);
-    line(name, f, range);
+    if (!f->ok) {
+        printf("  %-4s   not measured (%s: too short)\n", name, range);
+        return;
+    }
+    printf("  %-4s = %.4f +- %s   (%s, %s)\n", name, f->f.slope, f4(b[0], f->f.se_slope), range,
+           f->user            ? "user"
+           : f->plateau_found ? "auto"
+                              : "auto, no plateau of the local slopes");
+    printf("         error: window %s, bootstrap %s\n", f4(b[1], f->se_window),
+           f4(b[2], f->se_boot));
 }
 
 /* The headline numbers on stdout; everything is in analysis.json. */
 static void summary(const struct ana_opts *o, const struct ana_result *r, const char *out)
 {
     printf("%zu symbols over %d flows (%zu events skipped)\n", r->m, r->L, r->skipped);
+    if (r->boot.replicates)
+        printf("  errors: window (+) moving-block bootstrap, %d replicates of blocks of %zu\n",
+               r->boot.replicates, r->boot.block);
     entropy("K0", &r->k0);
     for (int k = 0; k < o->nq; k++) {
         char name[16];

@@ -7,6 +7,7 @@
 #include "chaos/exp_basin.h"
 #include "cli/chaos_cli.h"
 #include "cli/cli.h"
+#include "core/sigclean.h"
 
 static void usage(FILE *fp)
 {
@@ -21,7 +22,7 @@ static void usage(FILE *fp)
           "  -h, --help      this help\n\n"
           "Outputs in DIR: basin.json, basin.csv (every perturbation), fraction.csv (converging\n"
           "fraction vs |dw|), trajectory.csv, basin.gp/.png/.svg (Fig. 8).\n"
-          "Exit status: 0 done, 1 failure, 2 bad input, 130 interrupted (partial, marked).\n",
+          "Exit status: 0 done, 1 failure, 2 bad input, 128+N on signal N (partial, marked).\n",
           fp);
 }
 
@@ -114,7 +115,7 @@ int cmd_basin(int argc, char **argv)
         rc = cc_out_end(&cc, &od, wbad, dir, notice);
     }
     if (!rc && !cc.quiet) report(&sc, &o, &r, dir);
-    if (!rc && !r.complete) rc = 130;
+    if (!rc && !r.complete) rc = sigclean_status(); /* 128 + the signal */
     basin_free(&r);
     return rc;
 }
