@@ -113,7 +113,7 @@ int sim_init(struct sim *s, const struct scenario *sc)
     int rc = sc->rng == RNG_LCG16807
                  ? rng_lcg_boot_times_seeded((uint32_t)sc->seed, sc->nflows, ticks, drawn)
                  : rng_ns2_boot_times_seeded((uint32_t)sc->seed, sc->nflows, ticks, drawn);
-    /* RED's draws: the same stream, past those draws: two per agent (creation, `$ns run`) */
+    /* the same stream, past those draws: two per agent (creation, `$ns run`) */
     if (rc == 0) rc = rng_seed_ns2(&s->rng, (uint32_t)sc->seed);
     for (int k = 0; k < 2 * sc->nflows && rc == 0; k++)
         (void)rng_u01(&s->rng);

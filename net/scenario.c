@@ -639,7 +639,7 @@ static int parse_flow(struct ctx *c, struct scenario *sc, const config_setting_t
 {
     static const char *const keys[] = {
         "name", "from",    "to",        "start", "stop", "tcp", "sink_packetSize_",
-        "type", "produce", "sink_MWS_", "sink", NULL};
+        "type", "produce", "sink_MWS_", "sink",  NULL};
     char where[64], f[96];
     snprintf(where, sizeof where, "flows[%d]", idx);
     if (!config_setting_is_group(g))
@@ -698,11 +698,6 @@ static int parse_flow(struct ctx *c, struct scenario *sc, const config_setting_t
     long ack;
     if (get_int(c, g, "sink_packetSize_", where, 1, 65535, 40, &ack)) return -1;
     fl->sink_packetSize_ = (int)ack;
-    long produce, mws;
-    if (get_int(c, g, "produce", where, 1, TCP_PRODUCE_MAX, 0, &produce)) return -1;
-    fl->produce = (int32_t)produce;
-    if (get_int(c, g, "sink_MWS_", where, 0, 1 << 30, sc->sink_MWS_, &mws)) return -1;
-    fl->sink_MWS_ = (int)mws;
     fl->sink = *sbase;
     const config_setting_t *sk = config_setting_get_member(g, "sink");
     if (sk) {
@@ -719,6 +714,11 @@ static int parse_flow(struct ctx *c, struct scenario *sc, const config_setting_t
         }
         if (apply_sink_group(c, sk, f, &fl->sink)) return -1;
     }
+    long produce, mws;
+    if (get_int(c, g, "produce", where, 1, TCP_PRODUCE_MAX, 0, &produce)) return -1;
+    fl->produce = (int32_t)produce;
+    if (get_int(c, g, "sink_MWS_", where, 0, 1 << 30, sc->sink_MWS_, &mws)) return -1;
+    fl->sink_MWS_ = (int)mws;
     const config_setting_t *t = config_setting_get_member(g, "tcp");
     snprintf(f, sizeof f, "%s.tcp", where);
     if (t && apply_tcp_group(c, t, f, &fl->tcp, 0)) return -1;
@@ -1035,6 +1035,27 @@ static int interpret(struct ctx *c, struct scenario *sc, config_t *cfg)
     if (mg && keep_model_group(c, sc, mg)) return -1;
 
     if (check_backlogs(c, sc)) return -1;
+    /* RED and DelAck are ns-2.35's (net/red.c, tcp/delack.c): RED draws from MRG32k3a */
+    if (sc->compat != COMPAT_NS235 || sc->rng != RNG_MRG32K3A) {
+        for (int i = 0; i < sc->nlinks; i++)
+            for (int d = 0; d < 2; d++)
+                if (queue_conf_ops(&sc->links[i].queue[d]) != &droptail_ops) {
+                    snprintf(c->err, (size_t)c->errlen,
+                             "%s:%d: links[%d].%s: %s is modelled as ns-2.35's only (compat"
+                             " \"ns-2.35\", rng \"MRG32k3a\")",
+                             c->file, sc->links[i].line, i, d ? "reverse_queue" : "queue",
+                             queue_conf_ops(&sc->links[i].queue[d])->name);
+                    return -1;
+                }
+        for (int i = 0; i < sc->nflows; i++)
+            if (sc->flows[i].sink.type != SINK_TCPSINK) {
+                snprintf(c->err, (size_t)c->errlen,
+                         "%s:%d: flows[%d].sink.type: %s is modelled as ns-2.35's only (compat"
+                         " \"ns-2.35\")",
+                         c->file, sc->flows[i].line, i, sink_type_class(sc->flows[i].sink.type));
+                return -1;
+            }
+    }
 
     struct route rt;
     if (route_compute(&rt, sc) != 0) return fail(c, NULL, "routing", "out of memory");

@@ -100,8 +100,8 @@ struct sc_flow {
     struct tcp_params tcp;
     int32_t produce;      /* FTP `produce N` at start (N packets, seqnos 0..N-1); 0: `start` */
     int sink_packetSize_; /* ACK size, bytes (ns-2: 40) */
-    int sink_MWS_;        /* sink receive ring (ns-2 MWS): 0 = grows (2.35), N = fixed (2.1b5) */
     struct sink_params sink;
+    int sink_MWS_;        /* sink receive ring (ns-2 MWS): 0 = grows (2.35), N = fixed (2.1b5) */
     int line;
 };
 

@@ -65,7 +65,9 @@ int sink_update(struct sim *s, struct sink *k, const struct packet *p)
         /* ns-2.1b5 Acker::update (tcp-sink.cc:76): a seqno MWM = MWS - 1 or more past next_ is
          * not recorded at all ("the missing ACK will ultimately cause sender timeout"); the
          * packet is still ACKed */
-    } else if (seq < k->next || (seq <= k->maxseen && k->seen[(uint32_t)seq & k->mask])) {
+        return 0;
+    }
+    if (seq < k->next || (seq <= k->maxseen && k->seen[(uint32_t)seq & k->mask])) {
         k->dups++;
         return 0;
     }
