@@ -64,7 +64,11 @@ void sink_recv(struct sim *s, struct sink *k, int32_t pkt)
     int size = p->size;
     tc_time ts = p->ts;
     k->received++;
-    if (seq < k->next || (seq <= k->maxseen && k->seen[(uint32_t)seq & k->mask])) {
+    if (k->mws && seq - k->next >= k->mws - 1) {
+        /* ns-2.1b5 Acker::update (tcp-sink.cc:76): a seqno MWM = MWS - 1 or more past next_ is
+         * not recorded at all ("the missing ACK will ultimately cause sender timeout"); the
+         * packet is still ACKed */
+    } else if (seq < k->next || (seq <= k->maxseen && k->seen[(uint32_t)seq & k->mask])) {
         k->dups++;
     } else if (fit(k, seq) != 0) {
         s->stopped = -1; /* out of memory: end the run, reported by the caller */
@@ -100,7 +104,9 @@ int sink_agent_init(struct sim *s, void *a, int f, const struct sc_flow *fl, dou
                     const void *arg)
 {
     (void)s, (void)boot, (void)arg;
-    return sink_init(a, f, fl->dst, fl->src, fl->sink_packetSize_);
+    if (sink_init(a, f, fl->dst, fl->src, fl->sink_packetSize_)) return -1;
+    ((struct sink *)a)->mws = fl->sink_MWS_;
+    return 0;
 }
 
 static void a_recv(struct sim *s, void *a, int32_t pkt)
