@@ -10,9 +10,15 @@
 #include "analysis/frac.h"
 #include "analysis/psec.h"
 #include "analysis/sym.h"
+#include "analysis/sym_est.h"
 #include "analysis/sym_fit.h"
 
 #define ANA_MAX_SCALES 40
+#define ANA_BOOT_DEFAULT 100 /* bootstrap replicates */
+/* Grids in a bootstrap replicate of the box counts: the anchored one only (8 times cheaper than
+ * the FRAC_GRIDS of the estimate; on paper-3tcp its standard deviations are within 25 % of 8
+ * grids'). */
+#define FRAC_BOOT_GRIDS 1
 
 /* The loss-event stream and what summary.json says about the bottleneck. */
 struct ana_input {
@@ -40,18 +46,45 @@ struct ana_opts {
     int nq;
     int has_Q; /* --Q given */
     double Q;
-    int mf_n;         /* word length of the P(x) figure */
-    int scales;       /* eps values, halving from extent/2 */
-    size_t min_match; /* period detection: agreement beyond one period */
-    int render;       /* run gnuplot */
+    int mf_n;          /* word length of the P(x) figure */
+    int est;           /* entropies: enum sym_estimator (default plateau) */
+    int scales;        /* eps values, halving from extent/2 */
+    size_t min_match;  /* period detection: agreement beyond one period */
+    int render;        /* run gnuplot */
+    int boot;          /* bootstrap replicates (0: none) */
+    size_t boot_block; /* 0: automatic */
+    uint64_t boot_seed;
 };
 void ana_opts_default(struct ana_opts *o);
 
+/* A measured number. f is what is reported: f.slope the value, f.se_slope its error (for an
+ * entropy: the window spread and the fit error combined with the bootstrap's), f.intercept. */
 struct ana_fit {
     int ok;
     struct fit_line f;
     int lo, hi; /* window: word lengths, or scale indices */
     int user;
+    /* entropies only: both estimators over the window, and the paper's own window */
+    int est;                  /* enum sym_estimator: which of e gave f */
+    int search_lo, search_hi; /* automatic: the window searched for a plateau */
+    int plateau_found;        /* 0: h(n) has no plateau in it; lo..hi = the whole search window */
+    struct sym_est e;         /* plateau of h(n) and slope of H(n) over lo..hi */
+    int paper_ok, paper_hi;
+    struct fit_line paper; /* slope of H(n) over n = 1..paper_hi (the paper's 12) */
+    /* errors: se_window the window's (plateau spread, or GSL's slope error); se_boot the
+     * moving-block bootstrap's standard deviation (NaN: not made); f.se_slope combines them in
+     * quadrature. alt_/paper_se_boot: the other estimator's and the paper window's. */
+    double se_window, se_boot, alt_se_boot, paper_se_boot;
+    double se_fit; /* dimensions: GSL's standard error of the log-log slope */
+};
+
+/* Moving-block bootstrap settings and what was done (sym_boot.h). */
+struct ana_boot {
+    int replicates;      /* 0: no bootstrap */
+    size_t block;        /* symbols per block (entropies) */
+    size_t points_block; /* section points per block (dimensions), 0: not made */
+    int len;             /* longest word resampled */
+    uint64_t seed;
 };
 
 struct ana_result {
@@ -61,6 +94,7 @@ struct ana_result {
     struct ana_fit k0;            /* ln N(n) vs n */
     struct ana_fit kq[SYM_MAX_Q]; /* Kq(n) vs n */
     struct sym_saturation sat;
+    struct ana_boot boot;
     struct sym_period period;
     int mf_n;
     uint64_t mf_words;

@@ -35,6 +35,48 @@ static json_t *fit_obj(const struct ana_fit *f, const char *vname, double scale)
     return o;
 }
 
+static const char *est_name(int est)
+{
+    return est == SYM_EST_SLOPE ? "slope" : "plateau";
+}
+
+/* An entropy: fit_obj's keys (the reported estimator), then how it was obtained and the
+ * alternatives, so the choice can be judged: the plateau of h(n), the slope of H(n) over the
+ * same window, and the slope over the paper's window n = 1..12. */
+static void entropy_extra(json_t *o, const struct ana_fit *f, const char *vname)
+{
+    json_object_set_new(o, "estimator", json_string(est_name(f->est)));
+    json_object_set_new(o, "search_n", range_i(f->search_lo, f->search_hi));
+    json_object_set_new(o, "plateau_found",
+                        f->plateau_found < 0 ? json_null() : json_boolean(f->plateau_found));
+    if (f->ok) {
+        const struct sym_est *e = &f->e;
+        int pl = f->est == SYM_EST_PLATEAU;
+        json_object_set_new(o, "window_spread", num(e->spread));
+        json_object_set_new(o, "se_window", num(f->se_window));
+        json_object_set_new(o, "se_boot", num(f->se_boot));
+        json_t *x = json_object();
+        json_object_set_new(x, vname, num(e->plateau));
+        json_object_set_new(x, "spread", num(e->spread));
+        json_object_set_new(x, "se_boot", num(pl ? f->se_boot : f->alt_se_boot));
+        json_object_set_new(o, "plateau", x);
+        x = json_object();
+        json_object_set_new(x, vname, num(e->slope.slope));
+        json_object_set_new(x, "se", num(e->slope.se_slope));
+        json_object_set_new(x, "intercept", num(e->slope.intercept));
+        json_object_set_new(x, "intercept_se", num(e->slope.se_intercept));
+        json_object_set_new(x, "rms_residual", num(e->slope.rms));
+        json_object_set_new(x, "se_boot", num(pl ? f->alt_se_boot : f->se_boot));
+        json_object_set_new(o, "slope", x);
+    }
+    json_t *p = json_object();
+    json_object_set_new(p, "fit_n", range_i(1, f->paper_hi));
+    json_object_set_new(p, vname, f->paper_ok ? num(f->paper.slope) : json_null());
+    json_object_set_new(p, "se", f->paper_ok ? num(f->paper.se_slope) : json_null());
+    json_object_set_new(p, "se_boot", num(f->paper_se_boot));
+    json_object_set_new(o, "paper_window", p);
+}
+
 static json_t *symbols_obj(const struct ana_opts *o, const struct ana_result *r)
 {
     json_t *s = json_object();
@@ -62,6 +104,18 @@ static json_t *symbols_obj(const struct ana_opts *o, const struct ana_result *r)
         json_object_set_new(kn, key, a);
     }
     json_object_set_new(s, "Kq_n", kn);
+    /* h(n) = H(n+1) - H(n), n = 1..nmax-1: "lnN" for K0, then every q */
+    json_t *hn = json_object();
+    for (int k = -1; k < o->nq; k++) {
+        char key[32];
+        snprintf(key, sizeof key, k < 0 ? "lnN" : "%g", k < 0 ? 0 : o->q[k]);
+        json_t *a = json_array();
+        for (int n = 1; n < r->nb; n++)
+            json_array_append_new(
+                a, num(sym_block_h(&r->blocks[n], k) - sym_block_h(&r->blocks[n - 1], k)));
+        json_object_set_new(hn, key, a);
+    }
+    json_object_set_new(s, "h_n", hn);
     return s;
 }
 
@@ -77,6 +131,7 @@ static json_t *topo_obj(const struct ana_result *r)
         json_object_set_new(t, "prefactor_se", num(A * r->k0.f.se_intercept));
         json_object_set_new(t, "D0_symbolic", num(r->k0.f.slope / log(r->L)));
     }
+    entropy_extra(t, &r->k0, "K0");
     return t;
 }
 
@@ -91,6 +146,7 @@ static json_t *renyi_obj(const struct ana_opts *o, const struct ana_result *r)
             json_object_set_new(e, "Dq", num(r->kq[k].f.slope / log(r->L)));
             json_object_set_new(e, "Dq_se", num(r->kq[k].f.se_slope / log(r->L)));
         }
+        entropy_extra(e, &r->kq[k], "Kq");
         json_array_append_new(a, e);
     }
     return a;
@@ -156,6 +212,11 @@ static json_t *dim_fit(const struct ana_result *r, const struct ana_fit *f, cons
 {
     json_t *d = fit_obj(f, name, 1);
     json_object_set_new(d, "fit_scales", range_i(f->lo, f->hi));
+    json_object_set_new(d, "plateau_found",
+                        f->plateau_found < 0 ? json_null() : json_boolean(f->plateau_found));
+    json_object_set_new(d, "se_fit", num(f->se_fit));
+    json_object_set_new(d, "se_window", num(f->se_window));
+    json_object_set_new(d, "se_boot", num(f->se_boot));
     int ok = f->lo >= 0 && f->hi < r->nscales && f->hi >= f->lo;
     json_object_set_new(d, "fit_eps",
                         ok ? json_pack("[oo]", num(r->scales[f->hi].eps), num(r->scales[f->lo].eps))
@@ -172,12 +233,24 @@ static json_t *dims_obj(const struct ana_result *r)
     json_t *e = json_array(), *n = json_array(), *s2 = json_array();
     for (int k = 0; k < r->nscales; k++) {
         json_array_append_new(e, num(r->scales[k].eps));
-        json_array_append_new(n, json_integer((json_int_t)r->scales[k].boxes));
+        json_array_append_new(n, num(r->scales[k].boxes));
         json_array_append_new(s2, num(r->scales[k].s2));
     }
+    json_t *nm = json_array(), *na = json_array(), *l0 = json_array(), *l2 = json_array();
+    for (int k = 0; k < r->nscales; k++) {
+        json_array_append_new(nm, num(r->scales[k].boxes_mean));
+        json_array_append_new(na, json_integer((json_int_t)r->scales[k].boxes_anchored));
+        json_array_append_new(l0, k ? num(frac_local_slope(r->scales, k, 0)) : json_null());
+        json_array_append_new(l2, k ? num(frac_local_slope(r->scales, k, 2)) : json_null());
+    }
+    json_object_set_new(d, "grids", json_integer(FRAC_GRIDS));
     json_object_set_new(d, "eps", e);
     json_object_set_new(d, "N", n);
     json_object_set_new(d, "S2", s2);
+    json_object_set_new(d, "N_mean", nm);
+    json_object_set_new(d, "N_anchored", na);
+    json_object_set_new(d, "local_D0", l0);
+    json_object_set_new(d, "local_D2", l2);
     json_object_set_new(d, "D0", dim_fit(r, &r->d0, "D0"));
     json_object_set_new(d, "D2", dim_fit(r, &r->d2, "D2"));
     return d;
@@ -205,6 +278,20 @@ int ana_write_json(const char *path, const struct ana_opts *o, const struct ana_
     json_object_set_new(j, "period", period_obj(o, r));
     json_object_set_new(j, "section", section_obj(r));
     json_object_set_new(j, "dimensions", dims_obj(r));
+    json_t *bt = json_object();
+    json_object_set_new(bt, "method", json_string("moving-block"));
+    json_object_set_new(bt, "replicates", json_integer(r->boot.replicates));
+    json_object_set_new(bt, "seed", json_integer((json_int_t)r->boot.seed));
+    json_object_set_new(
+        bt, "words",
+        r->boot.replicates
+            ? json_pack("{s:I,s:i}", "block", (json_int_t)r->boot.block, "word_len", r->boot.len)
+            : json_null());
+    json_object_set_new(bt, "points",
+                        r->boot.points_block
+                            ? json_pack("{s:I}", "block", (json_int_t)r->boot.points_block)
+                            : json_null());
+    json_object_set_new(j, "bootstrap", bt);
     json_object_set_new(j, "figures",
                         json_pack("{s:b,s:s}", "rendered", r->rendered, "notice", r->notice));
     int rc =
