@@ -27,6 +27,7 @@ int delack_agent_init(struct sim *s, void *a, int f, const struct sc_flow *fl, d
     (void)boot, (void)arg;
     struct delack *d = a;
     if (sink_init(&d->k, f, fl->dst, fl->src, fl->sink_packetSize_) != 0) return -1;
+    d->k.mws = fl->sink_MWS_;
     d->save = -1;
     d->interval = fl->sink.interval_;
     d->interval_ns = tc_from_s(fl->sink.interval_);
