@@ -1,6 +1,8 @@
 /* rundir.c: run-directory reader for `tcpchaos compare`. */
 #include "cli/rundir.h"
 
+#include "analysis/jsonin.h"
+
 #include <errno.h>
 #include <jansson.h>
 #include <math.h>
@@ -81,20 +83,42 @@ static int row(struct rundir *r, char *line, long ln, const char *path, char **f
     return 0;
 }
 
+/* The longest line a valid losses.csv can have: its fields are numbers and short names, so a
+ * longer line is a defect (and a hostile file never makes the reader allocate without bound). */
+#define RD_MAX_HEADER ((size_t)1 << 23) /* w1..wN for a million flows */
+#define RD_MAX_FIELD 64
+
 static int load_losses(struct rundir *r, char *err, int errlen)
 {
-    char path[4200], *line = NULL, **f = NULL;
-    size_t lcap = 0;
+    char path[4200], **f = NULL;
     snprintf(path, sizeof path, "%s/losses.csv", r->path);
     FILE *fp = fopen(path, "r");
     if (!fp) return fail(err, errlen, "%s: %s", path, strerror(errno));
-    int rc = getline(&line, &lcap, fp) >= 0 ? header(r, line, path, err, errlen)
-                                            : fail(err, errlen, "%s:1: empty file", path);
-    if (rc == 0 && !(f = malloc(sizeof *f * ((size_t)r->nflows + 7))))
+    size_t cap_line = RD_MAX_HEADER;
+    char *line = malloc(cap_line);
+    int rc = 0;
+    if (!line)
         rc = fail(err, errlen, "out of memory");
+    else if (!fgets(line, (int)cap_line, fp))
+        rc = fail(err, errlen, "%s:1: empty file", path);
+    else if (!strchr(line, '\n') && !feof(fp))
+        rc = fail(err, errlen, "%s:1: line longer than %zu bytes", path, cap_line - 2);
+    else
+        rc = header(r, line, path, err, errlen);
+    if (rc == 0) {
+        cap_line = (size_t)(6 + (r->wide ? r->nflows : 1)) * RD_MAX_FIELD + 2;
+        char *l2 = realloc(line, cap_line);
+        if (l2) line = l2;
+        if (!l2 || !(f = malloc(sizeof *f * ((size_t)r->nflows + 7))))
+            rc = fail(err, errlen, "out of memory");
+    }
     long cap = 0, ln = 1;
-    while (rc == 0 && getline(&line, &lcap, fp) >= 0) {
+    while (rc == 0 && fgets(line, (int)cap_line, fp)) {
         ln++;
+        if (!strchr(line, '\n') && !feof(fp)) {
+            rc = fail(err, errlen, "%s:%ld: line longer than %zu bytes", path, ln, cap_line - 2);
+            break;
+        }
         if (r->nloss == cap) {
             cap = cap ? 2 * cap : 4096;
             void *a = realloc(r->loss, sizeof *r->loss * (size_t)cap);
@@ -127,7 +151,9 @@ static void load_summary(struct rundir *r)
 {
     char path[4200];
     snprintf(path, sizeof path, "%s/summary.json", r->path);
-    json_t *o = json_load_file(path, 0, NULL), *fl;
+    char e[64];
+    int missing;
+    json_t *o = jsonin_load(path, &missing, e, sizeof e), *fl;
     if (!o) return;
     const char *eng = json_string_value(json_object_get(o, "engine"));
     snprintf(r->engine, sizeof r->engine, "%s", eng ? eng : "?");
@@ -170,7 +196,9 @@ static void load_analysis(struct rundir *r)
 {
     char path[4200];
     snprintf(path, sizeof path, "%s/analysis/analysis.json", r->path);
-    json_t *o = json_load_file(path, 0, NULL), *x;
+    char e[64];
+    int missing;
+    json_t *o = jsonin_load(path, &missing, e, sizeof e), *x;
     if (!o) return;
     val_se(r, RD_K0, json_object_get(o, "topological_entropy"), "K0");
     size_t i;

@@ -199,19 +199,55 @@ static const struct sc_group *group_at(const struct scenario *sc, int links, int
     return NULL;
 }
 
-static void link_dir(FILE *out, const char *from, const char *to, const char *rate,
-                     const char *delay, const char *limit, double cost)
+/* Every parameter of the discipline, on the queue after the link exists: ns-2 fixes them at
+ * `$ns run` (REDQueue::reset), so the automatic settings (0, -1) see these values. */
+static void write_queue_params(FILE *out, const char *from, const char *to,
+                               const struct queue_conf *qc)
 {
-    fprintf(out, "$ns simplex-link $n(%s) $n(%s) %s %s DropTail\n", from, to, rate, delay);
+    if (!qc->ops || !qc->ops->nparams) return;
+    fprintf(out, "set q [[$ns link $n(%s) $n(%s)] queue]\n", from, to);
+    for (int k = 0; k < qc->ops->nparams; k++) {
+        const struct queue_param *p = &qc->ops->params[k];
+        const char *v = (const char *)qc + p->off;
+        if (p->type == QP_DBL)
+            fprintf(out, "$q set %s %.17g\n", p->name, *(const double *)v);
+        else if (p->type == QP_BOOL)
+            fprintf(out, "$q set %s %s\n", p->name, tf(*(const int *)v));
+        else
+            fprintf(out, "$q set %s %d\n", p->name, *(const int *)v);
+    }
+}
+
+static void link_dir(FILE *out, const char *from, const char *to, const char *rate,
+                     const char *delay, const char *limit, const struct queue_conf *qc, double cost)
+{
+    fprintf(out, "$ns simplex-link $n(%s) $n(%s) %s %s %s\n", from, to, rate, delay,
+            queue_conf_ops(qc)->name + strlen("Queue/"));
     fprintf(out, "$ns queue-limit $n(%s) $n(%s) %s\n", from, to, limit);
+    write_queue_params(out, from, to, qc);
     if (cost != 1.0) fprintf(out, "$ns cost $n(%s) $n(%s) %.17g\n", from, to, cost);
     fprintf(out, "tc_trace_drops %s %s\n", from, to);
+}
+
+/* Do two links have the same disciplines and parameters (one loop body serves both)? */
+static int same_queues(const struct sc_link *a, const struct sc_link *b)
+{
+    for (int d = 0; d < 2; d++) {
+        const struct queue_conf *x = &a->queue[d], *y = &b->queue[d];
+        if (queue_conf_ops(x) != queue_conf_ops(y)) return 0;
+        for (int k = 0; x->ops && k < x->ops->nparams; k++) {
+            const struct queue_param *p = &x->ops->params[k];
+            size_t n = p->type == QP_DBL ? sizeof(double) : sizeof(int);
+            if (memcmp((const char *)x + p->off, (const char *)y + p->off, n)) return 0;
+        }
+    }
+    return 1;
 }
 
 static void write_links(const struct scenario *sc, FILE *out)
 {
     char b1[64];
-    fprintf(out, "\n# links: each direction a simplex DropTail link; drops traced only\n");
+    fprintf(out, "\n# links: each direction a simplex link with its queue; drops traced only\n");
     fprintf(out, "proc tc_trace_drops {from to} {\n"
                  "    global ns tf n\n"
                  "    set l [$ns link $n($from) $n($to)]\n"
@@ -224,7 +260,8 @@ static void write_links(const struct scenario *sc, FILE *out)
         const struct sc_group *g = group_at(sc, 1, i);
         int same_cost = 1;
         for (int k = 0; g && k < g->count; k++)
-            same_cost &= sc->links[i + k].cost == sc->links[i].cost;
+            same_cost &= sc->links[i + k].cost == sc->links[i].cost &&
+                         same_queues(&sc->links[i + k], &sc->links[i]);
         if (g && same_cost) {
             fprintf(out, "# link group (line %d): %d links\n", g->line, g->count);
             fprintf(out, "foreach {a b ra da la rb db lb} {\n");
@@ -236,8 +273,10 @@ static void write_links(const struct scenario *sc, FILE *out)
                         l->rate_bps[1], secs(l->delay[1], b2, sizeof b2), l->limit[1]);
             }
             fprintf(out, "} {\n");
-            link_dir(out, "$a", "$b", "$ra", "$da", "$la", sc->links[i].cost);
-            link_dir(out, "$b", "$a", "$rb", "$db", "$lb", sc->links[i].cost);
+            link_dir(out, "$a", "$b", "$ra", "$da", "$la", &sc->links[i].queue[0],
+                     sc->links[i].cost);
+            link_dir(out, "$b", "$a", "$rb", "$db", "$lb", &sc->links[i].queue[1],
+                     sc->links[i].cost);
             fprintf(out, "}\n");
             i += g->count - 1;
             continue;
@@ -249,7 +288,8 @@ static void write_links(const struct scenario *sc, FILE *out)
             snprintf(to, sizeof to, "%d", d ? l->a : l->b);
             snprintf(rate, sizeof rate, "%" PRId64, l->rate_bps[d]);
             snprintf(lim, sizeof lim, "%d", l->limit[d]);
-            link_dir(out, from, to, rate, secs(l->delay[d], b1, sizeof b1), lim, l->cost);
+            link_dir(out, from, to, rate, secs(l->delay[d], b1, sizeof b1), lim, &l->queue[d],
+                     l->cost);
         }
     }
 }
@@ -267,8 +307,14 @@ static void flow_body(FILE *out, const struct ns2_export_opts *o, const struct s
             "puts $tf \"tcpchaos-flow %s %s %d [$tcp(%s) set agent_addr_]"
             " [$tcp(%s) set agent_port_] %s %d\"\n",
             k, name, f->tcp.packetSize_, k, k, start, f->tcp.syn_ ? 1 : 0);
-    fprintf(out, "set sink(%s) [new Agent/TCPSink]\n$sink(%s) set packetSize_ %d\n", k, k,
-            f->sink_packetSize_);
+    fprintf(out, "set sink(%s) [new %s]\n$sink(%s) set packetSize_ %d\n", k,
+            sink_type_class(f->sink.type), k, f->sink_packetSize_);
+    if (f->sink.type == SINK_DELACK)
+        fprintf(out,
+                "$sink(%s) set interval_ %.17g\n$sink(%s) set RFC2581_immediate_ack_ %s\n"
+                "$sink(%s) set SYN_immediate_ack_ %s\n",
+                k, f->sink.interval_, k, tf(f->sink.RFC2581_immediate_ack_), k,
+                tf(f->sink.SYN_immediate_ack_));
     fprintf(out, "$ns attach-agent $n(%s) $sink(%s)\n$ns connect $tcp(%s) $sink(%s)\n", dst, k, k,
             k);
     if (o->trace_cwnd)
@@ -288,7 +334,10 @@ static void flow_body(FILE *out, const struct ns2_export_opts *o, const struct s
 static int same_params(const struct sc_flow *a, const struct sc_flow *b)
 {
     return !memcmp(&a->tcp, &b->tcp, sizeof a->tcp) && a->sink_packetSize_ == b->sink_packetSize_ &&
-           a->produce == b->produce && a->sink_MWS_ == b->sink_MWS_;
+           a->produce == b->produce && a->sink_MWS_ == b->sink_MWS_ &&
+           a->sink.type == b->sink.type && a->sink.interval_ == b->sink.interval_ &&
+           a->sink.RFC2581_immediate_ack_ == b->sink.RFC2581_immediate_ack_ &&
+           a->sink.SYN_immediate_ack_ == b->sink.SYN_immediate_ack_;
 }
 
 static void write_flows(const struct scenario *sc, const struct ns2_export_opts *o, FILE *out)

@@ -82,6 +82,13 @@ static int setup(void **state)
     return rc;
 }
 
+static int teardown(void **state)
+{
+    (void)state;
+    scenario_free(&sc);
+    return 0;
+}
+
 /* The workload: 0 when it completed, 1 when it reported an allocation failure. */
 static int workload(void)
 {
@@ -137,5 +144,5 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_every_allocation_fails_cleanly),
     };
-    return cmocka_run_group_tests(tests, setup, NULL);
+    return cmocka_run_group_tests(tests, setup, teardown);
 }
