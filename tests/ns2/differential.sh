@@ -157,6 +157,9 @@ case_ "paper-3tcp DelAck over RED"        $P duration=1000 sink.type=DelAck $R
 case_ "test-many DelAck (10 flows)"       scenarios/test-many.cfg sink.type=DelAck
 case_ "test-twoway DelAck"                scenarios/test-twoway.cfg sink.type=DelAck
 case_ "test-rnd33 DelAck (random topology)" scenarios/test-rnd33.cfg sink.type=DelAck
+# groups (issue 9) carry the discipline and the sink class: the export's Tcl loops over 30 links
+# and flows, RED on the bottleneck, DelAck sinks, one member's sender changed by name
+case_ "dumbbell-30 groups, RED bottleneck, DelAck, f7 Newreno" scenarios/dumbbell-30.cfg duration=60 links.r1-r2.queue=RED sink.type=DelAck flows.f7.type=Newreno
 
 # Full queue traces: `tcpchaos run --ns2-trace` against ns-2's own `$ns trace-all` of the same
 # script (`export-ns2 --trace-all`), byte for byte: every + - r d event, in order, with ns-2's
