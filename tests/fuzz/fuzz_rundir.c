@@ -1,4 +1,4 @@
-/* fuzz_rundir.c: libFuzzer harness of `tcpchaos compare`'s run-directory reader (cli/rundir.c):
+/* fuzz_rundir.c: libFuzzer harness of `tcpchaos compare`'s run-directory reader (analysis/rundir.c):
  * losses.csv, summary.json and analysis/analysis.json. The input is the three files separated
  * by lines "%%%%" (missing parts: the file is absent). */
 #include <stdint.h>
@@ -7,7 +7,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "cli/rundir.h"
+#include "analysis/rundir.h"
 #include "tests/fuzz/fuzz_io.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t n)

@@ -1,5 +1,5 @@
-/* rundir.c: run-directory reader for `tcpchaos compare`. */
-#include "cli/rundir.h"
+/* rundir.c: run-directory reader for comparisons (`tcpchaos compare`, tc_compare). */
+#include "analysis/rundir.h"
 
 #include "analysis/jsonin.h"
 
@@ -114,13 +114,18 @@ static void val(struct rundir_val *v, json_t *j)
     v->v = v->have ? json_number_value(j) : NAN;
 }
 
+/* DIR/name, parsed; NULL when absent or malformed (the comparison shows n/a then) */
+static json_t *load_json(const struct rundir *r, const char *name)
+{
+    char path[4200], e[64];
+    int missing;
+    snprintf(path, sizeof path, "%s/%s", r->path, name);
+    return jsonin_load(path, &missing, e, sizeof e);
+}
+
 static void load_summary(struct rundir *r)
 {
-    char path[4200];
-    snprintf(path, sizeof path, "%s/summary.json", r->path);
-    char e[64];
-    int missing;
-    json_t *o = jsonin_load(path, &missing, e, sizeof e), *fl;
+    json_t *o = load_json(r, "summary.json"), *fl;
     if (!o) return;
     const char *eng = json_string_value(json_object_get(o, "engine"));
     snprintf(r->engine, sizeof r->engine, "%s", eng ? eng : "?");
@@ -152,11 +157,7 @@ static void val_se(struct rundir *r, int i, json_t *obj, const char *key)
  * its fit's standard error "se". */
 static void load_analysis(struct rundir *r)
 {
-    char path[4200];
-    snprintf(path, sizeof path, "%s/analysis/analysis.json", r->path);
-    char e[64];
-    int missing;
-    json_t *o = jsonin_load(path, &missing, e, sizeof e), *x;
+    json_t *o = load_json(r, "analysis/analysis.json"), *x;
     if (!o) return;
     val_se(r, RD_K0, json_object_get(o, "topological_entropy"), "K0");
     size_t i;

@@ -1,5 +1,5 @@
 /* cmp_metrics.c: loss-stream comparisons (first difference, word statistics, Poincare clouds). */
-#include "cli/cmp_metrics.h"
+#include "analysis/cmp_metrics.h"
 
 #include <math.h>
 #include <stdint.h>

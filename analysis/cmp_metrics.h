@@ -2,7 +2,7 @@
 #ifndef TC_CMP_METRICS_H
 #define TC_CMP_METRICS_H
 
-#include "cli/rundir.h"
+#include "analysis/rundir.h"
 
 #define CMP_TIME_TOL 1e-6 /* loss events differ when times differ by more than 1 us */
 #define CMP_MAX_WORD 8

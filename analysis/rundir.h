@@ -1,5 +1,5 @@
 /* rundir.h: read a finished run directory (docs/formats.md): losses.csv, summary.json and, if
- * present, analysis/analysis.json. Used by `tcpchaos compare`. */
+ * present, analysis/analysis.json. Used by `tcpchaos compare` (analysis/cmp_report.c). */
 #ifndef TC_RUNDIR_H
 #define TC_RUNDIR_H
 
