@@ -1,6 +1,7 @@
-/* sweep_run.c: one run of a sweep into DIR/runs/ID (a run directory as `tcpchaos run` or
- * `tcpchaos model` writes it, analysed as `tcpchaos analyze --no-render` would, plus run.json),
- * committed atomically. A run that fails leaves DIR/runs/ID with run.json only, saying why. */
+/* sweep_run.c: one run of a sweep into DIR/runs/ID (the run directory `tcpchaos run` or
+ * `tcpchaos model` writes, by the same code, chaos/run_write.c; analysed as `tcpchaos analyze
+ * --no-render` would, plus run.json), committed atomically. A run that fails leaves DIR/runs/ID
+ * with run.json only, saying why. */
 #include <errno.h>
 #include <jansson.h>
 #include <stdio.h>
@@ -8,120 +9,34 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "chaos/run_write.h"
 #include "chaos/sweep.h"
 #include "core/outdir.h"
-#include "engine/sim.h"
-#include "engine/summary.h"
-#include "engine/trace.h"
-#include "model/model.h"
-#include "model/model_out.h"
-#include "model/model_params.h"
-#include "model/model_setup.h"
 #include "version.h"
 
-static FILE *open_in(const struct outdir *o, const char *name)
-{
-    char path[4300];
-    return fopen(outdir_path(o, name, path, sizeof path), "w");
-}
-
-static int run_packet(const struct scenario *sc, const struct outdir *od,
+/* The run's own files (chaos/run_write.h, as `tcpchaos run` and `tcpchaos model` write
+ * them, with no wall time so that the bytes repeat), in 64 slices between which stop is
+ * polled. */
+static int run_engine(struct scenario *sc, int engine, const struct outdir *od,
                       volatile sig_atomic_t *stop, char *err, size_t len)
 {
-    struct tracer tr = {.sc = sc};
-    struct sim *s = malloc(sizeof *s);
-    tr.losses = open_in(od, "losses.csv");
+    /* a sweep keeps only what the table needs: no cwnd.csv, no ns-2 trace */
+    sc->cwnd = CWND_OFF;
+    sc->ns2_trace[0] = '\0';
+    struct rw_opts o = {.slices = 64, .stop = stop};
+    struct rw_result res;
+    struct model *m = NULL;
     int rc = -1;
-    if (!s || !tr.losses) {
-        snprintf(err, len, "cannot write losses.csv: %s", strerror(errno));
-        goto out;
+    if (engine == SW_MODEL && !(m = malloc(sizeof *m)))
+        snprintf(err, len, "out of memory");
+    else if (m && rw_model_build(m, sc, NULL, err, len) != 0)
+        rc = -1;
+    else if ((m ? rw_model(sc, m, od, &o, &res, err, len)
+                : rw_packet(sc, od, &o, &res, err, len)) == RW_OK) {
+        rw_result_free(&res);
+        rc = 0;
     }
-    trace_headers(&tr);
-    if (sim_init(s, sc) != 0) {
-        snprintf(err, len, "out of memory building the simulation");
-        free(s);
-        s = NULL;
-        goto out;
-    }
-    trace_attach(&tr, s);
-    tc_time chunk = sc->duration / 64 > TC_S ? sc->duration / 64 : TC_S;
-    while (!sim_run(s, s->now + chunk) && s->stopped >= 0 && !*stop) {
-    }
-    if (*stop) {
-        snprintf(err, len, "interrupted");
-    } else if (s->stopped < 0) {
-        snprintf(err, len, "out of memory at t=%.9f s", tc_to_s(s->now));
-    } else {
-        struct run_stats st;
-        if (summary_from_sim(&st, s, 0) == 0) {
-            st.losses = tr.nlosses;
-            char path[4300];
-            int ok = !tr.failed && fclose(tr.losses) == 0;
-            tr.losses = NULL;
-            ok &= summary_write(outdir_path(od, "summary.json", path, sizeof path), sc, &st) == 0;
-            summary_release(&st);
-            rc = ok ? 0 : -1;
-            if (!ok) snprintf(err, len, "writing the run failed: %s", strerror(errno));
-        } else {
-            snprintf(err, len, "out of memory summarising the run");
-        }
-    }
-    sim_free(s);
-out:
-    free(s);
-    if (tr.losses) fclose(tr.losses);
-    return rc;
-}
-
-static void on_loss(void *ctx, tc_time t, int flow, long seqno, const double *w)
-{
-    struct model_out *o = ctx;
-    trace_loss(o->tr, t, flow, seqno, o->node, o->link, w);
-}
-
-static int run_model(const struct scenario *sc, const struct outdir *od,
-                     volatile sig_atomic_t *stop, char *err, size_t len)
-{
-    struct model_params p;
-    struct model_setup su;
-    char why[1024];
-    if (model_params_parse(&p, sc, why, sizeof why) != 0 ||
-        model_setup(&su, sc, &p, why, sizeof why) != 0) {
-        snprintf(err, len, "%s", why);
-        return -1;
-    }
-    struct model *m = malloc(sizeof *m);
-    struct tracer tr = {.sc = sc};
-    tr.losses = open_in(od, "losses.csv");
-    int rc = -1;
-    if (!m || !tr.losses) {
-        snprintf(err, len, "cannot write losses.csv: %s", strerror(errno));
-        goto out;
-    }
-    model_init(m, &su, &p);
-    struct model_out mo = {.tr = &tr, .node = m->su.node, .link = m->su.link};
-    trace_headers(&tr);
-    m->hooks = (struct model_hooks){.ctx = &mo, .loss = on_loss};
-    int64_t chunk = m->su.end / 64 + 1;
-    while (m->n < m->su.end && !*stop)
-        model_run(m, m->n + chunk);
-    if (*stop) {
-        snprintf(err, len, "interrupted");
-        goto out;
-    }
-    model_finish(m);
-    struct run_stats st;
-    model_stats(m, &st);
-    char path[4300];
-    int ok = !tr.failed && fclose(tr.losses) == 0;
-    tr.losses = NULL;
-    ok &= summary_write(outdir_path(od, "summary.json", path, sizeof path), sc, &st) == 0;
-    ok &= model_out_json(outdir_path(od, "model.json", path, sizeof path), sc, m) == 0;
-    rc = ok ? 0 : -1;
-    if (!ok) snprintf(err, len, "writing the run failed: %s", strerror(errno));
-out:
     free(m);
-    if (tr.losses) fclose(tr.losses);
     return rc;
 }
 
@@ -183,13 +98,12 @@ static int write_run_json(const struct outdir *od, const char *scenario, const s
     return rc;
 }
 
-int sw_run_one(const struct sw_plan *p, const struct sw_run *r, const char *dir,
-               volatile sig_atomic_t *stop, char *err, size_t len)
+static int one(const struct sw_plan *p, const struct sw_run *r, const char *dir,
+               volatile sig_atomic_t *stop, struct scenario *sc, char *buf, size_t buflen,
+               char *err, size_t len)
 {
-    static char buf[65536];
-    static struct scenario sc;
     const char *sets[SW_MAX_SETS + SW_MAX_AXES + 24];
-    int n = sw_run_sets(p, r, sets, (int)(sizeof sets / sizeof *sets), buf, sizeof buf);
+    int n = sw_run_sets(p, r, sets, (int)(sizeof sets / sizeof *sets), buf, buflen);
     char final[4300], why[2048] = "", file[1100];
     snprintf(final, sizeof final, "%s/runs/%s", dir, r->id);
     struct outdir od;
@@ -200,10 +114,9 @@ int sw_run_one(const struct sw_plan *p, const struct sw_run *r, const char *dir,
     int rc = -1;
     if (n < 0) {
         snprintf(why, sizeof why, "too many overrides");
-    } else if (scenario_load(&sc, sw_run_scenario(p, r, file, sizeof file), sets, n, why,
+    } else if (scenario_load(sc, sw_run_scenario(p, r, file, sizeof file), sets, n, why,
                              sizeof why) == 0) {
-        rc = r->engine == SW_MODEL ? run_model(&sc, &od, stop, why, sizeof why)
-                                   : run_packet(&sc, &od, stop, why, sizeof why);
+        rc = run_engine(sc, r->engine, &od, stop, why, sizeof why);
         if (rc == 0) rc = analyse(&p->spec->ana, &od, why, sizeof why);
     }
     if (*stop) {
@@ -227,4 +140,22 @@ int sw_run_one(const struct sw_plan *p, const struct sw_run *r, const char *dir,
     }
     if (rc) snprintf(err, len, "%s", why);
     return rc ? -1 : 0;
+}
+
+int sw_run_one(const struct sw_plan *p, const struct sw_run *r, const char *dir,
+               volatile sig_atomic_t *stop, char *err, size_t len)
+{
+    enum { BUFLEN = 65536 };
+    char *buf = malloc(BUFLEN);
+    struct scenario *sc = malloc(sizeof *sc);
+    if (!buf || !sc) {
+        free(buf);
+        free(sc);
+        snprintf(err, len, "out of memory");
+        return -2;
+    }
+    int rc = one(p, r, dir, stop, sc, buf, BUFLEN, err, len);
+    free(buf);
+    free(sc);
+    return rc;
 }

@@ -1,18 +1,13 @@
 /* cmd_run.c: `tcpchaos run SCENARIO [-o DIR] [--duration S] [--set k=v]... [--cwnd MODE]
- * [--ns2-trace FILE] [--quiet]`: run the packet-level simulator and write a run directory. */
-#include <errno.h>
+ * [--ns2-trace FILE] [--quiet]`: parse, run the packet-level simulator into a run directory
+ * (chaos/run_write.h), print. */
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <time.h>
 #include <unistd.h>
 
+#include "chaos/run_write.h"
 #include "cli/cli.h"
 #include "cli/scen_opts.h"
-#include "engine/sim.h"
-#include "engine/summary.h"
-#include "engine/trace.h"
 
 static void run_usage(FILE *fp)
 {
@@ -33,128 +28,38 @@ static void run_usage(FILE *fp)
         fp);
 }
 
-static double wall_now(void)
+static void progress(void *ctx, const struct rw_progress *p)
 {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + ts.tv_nsec / 1e9;
-}
-
-static void progress(const struct sim *s, double t0, int final)
-{
-    double el = wall_now() - t0;
-    double frac = (double)s->now / (double)s->sc->duration;
-    double eps = el > 0 ? (double)s->events / el : 0;
-    double eta = frac > 0 ? el * (1 - frac) / frac : 0;
-    fprintf(stderr, "\r[%s] t=%.0f/%.0f s  %5.1f%%  %.2fM ev/s  ETA %.0f s   %s", s->sc->name,
-            tc_to_s(s->now), tc_to_s(s->sc->duration), 100 * frac, eps / 1e6, eta,
-            final ? "\n" : "");
+    (void)ctx;
+    double eps = p->elapsed > 0 ? (double)p->events / p->elapsed : 0;
+    double eta = p->frac > 0 ? p->elapsed * (1 - p->frac) / p->frac : 0;
+    fprintf(stderr, "\r[%s] t=%.0f/%.0f s  %5.1f%%  %.2fM ev/s  ETA %.0f s   %s", p->name, p->now,
+            p->end, 100 * p->frac, eps / 1e6, eta, p->final ? "\n" : "");
     fflush(stderr);
-}
-
-static FILE *open_in(const struct outdir *o, const char *name)
-{
-    char path[4200];
-    return fopen(outdir_path(o, name, path, sizeof path), "w");
 }
 
 static int run_to_dir(const struct scenario *sc, const char *dir, int quiet)
 {
-    struct outdir od;
-    if (outdir_begin(&od, dir) != 0) return outdir_report(&od, "run");
-    struct tracer tr = {.sc = sc};
-    struct afile ns2 = {0};
-    struct sim s;
-    int rc = EXIT_FAIL, have_sim = 0;
-    tr.losses = open_in(&od, "losses.csv");
-    if (sc->cwnd != CWND_OFF) {
-        tr.cwnd = open_in(&od, "cwnd.csv");
-        tr.cwnd_grid = sc->cwnd == CWND_GRID;
-    }
-    int ns2_stdout = !strcmp(sc->ns2_trace, "-");
-    FILE *report = ns2_stdout ? stderr : stdout; /* stdout carries the trace then */
-    if (ns2_stdout) {
-        tr.ns2 = stdout;
-    } else if (sc->ns2_trace[0]) {
-        if (af_open(&ns2, sc->ns2_trace, NULL) != 0) {
-            fprintf(stderr, "tcpchaos run: %s\n", ns2.why);
-            if (ns2.refused) rc = EXIT_BADINPUT;
-            goto done;
-        }
-        tr.ns2 = ns2.fp;
-    }
-    if (!tr.losses || (sc->cwnd != CWND_OFF && !tr.cwnd)) {
-        fprintf(stderr, "tcpchaos run: cannot write in %s: %s\n", od.tmp, strerror(errno));
-        goto done;
-    }
-    trace_headers(&tr);
-    if (sim_init(&s, sc) != 0) {
-        fprintf(stderr, "tcpchaos run: out of memory building the simulation\n");
-        goto done;
-    }
-    have_sim = 1;
-    trace_attach(&tr, &s);
-    if (sc->cwnd == CWND_GRID) sim_sample_every(&s, sc->cwnd_dt);
-    int tty = isatty(2);
-    double t0 = wall_now(), last = t0;
-    tc_time chunk = sc->duration / 200 > TC_S ? sc->duration / 200 : TC_S;
-    while (!sim_run(&s, s.now + chunk)) {
-        if (s.stopped < 0) break;
-        if (tty && wall_now() - last > 0.25) {
-            progress(&s, t0, 0);
-            last = wall_now();
-        }
-    }
-    double wall = wall_now() - t0;
-    if (tty && wall > 0.25) progress(&s, t0, 1);
-    if (s.stopped < 0) {
-        fprintf(stderr, "tcpchaos run: out of memory at t=%.9f s\n", tc_to_s(s.now));
-        goto done;
-    }
-    struct run_stats st;
-    if (summary_from_sim(&st, &s, wall) != 0) goto done;
-    st.losses = tr.nlosses;
-    char path[4200];
-    int ok = !tr.failed && fclose(tr.losses) == 0;
-    tr.losses = NULL;
-    if (tr.cwnd) {
-        ok &= fclose(tr.cwnd) == 0;
-        tr.cwnd = NULL;
-    }
-    ok &= summary_write(outdir_path(&od, "summary.json", path, sizeof path), sc, &st) == 0;
-    if (ns2.fp) {
-        ok &= af_close(&ns2, 1) == 0;
-        tr.ns2 = NULL;
-    } else if (ns2_stdout) {
-        ok &= fflush(stdout) == 0;
-    }
-    if (!ok) {
-        fprintf(stderr, "tcpchaos run: writing %s failed: %s\n", dir, strerror(errno));
-        summary_release(&st);
-        goto done;
-    }
-    if (outdir_commit(&od) != 0) {
-        rc = outdir_report(&od, "run");
-        summary_release(&st);
-        goto done;
+    struct rw_opts o = {.wall = 1, .progress = isatty(2) ? progress : NULL, .every = 0.25};
+    struct rw_result res;
+    char err[4400];
+    int rc = rw_dir(sc, NULL, dir, &o, &res, err, sizeof err);
+    if (rc != RW_OK) {
+        fprintf(stderr, "tcpchaos run: %s\n", err);
+        return rc == RW_REFUSED ? EXIT_BADINPUT : EXIT_FAIL;
     }
     if (!quiet) {
-        fprintf(report, "%s: %.0f simulated s, %llu loss events, %.2f s wall (%.1fM events/s)\n",
-                sc->name, st.sim_seconds, (unsigned long long)st.losses, wall,
-                wall > 0 ? (double)st.events / wall / 1e6 : 0);
-        summary_print(report, sc, &st);
-        fprintf(report, "outputs: %s/ (losses.csv, summary.json%s)\n", dir,
+        FILE *fp = strcmp(sc->ns2_trace, "-") ? stdout : stderr; /* stdout carries the trace */
+        double wall = res.wall;
+        fprintf(fp, "%s: %.0f simulated s, %llu loss events, %.2f s wall (%.1fM events/s)\n",
+                sc->name, res.st.sim_seconds, (unsigned long long)res.st.losses, wall,
+                wall > 0 ? (double)res.st.events / wall / 1e6 : 0);
+        summary_print(fp, sc, &res.st);
+        fprintf(fp, "outputs: %s/ (losses.csv, summary.json%s)\n", dir,
                 sc->cwnd ? ", cwnd.csv" : "");
     }
-    summary_release(&st);
-    rc = EXIT_OK;
-done:
-    if (tr.losses) fclose(tr.losses);
-    if (tr.cwnd) fclose(tr.cwnd);
-    if (ns2.fp) af_close(&ns2, 0);
-    if (rc != EXIT_OK) outdir_abort(&od);
-    if (have_sim) sim_free(&s);
-    return rc;
+    rw_result_free(&res);
+    return EXIT_OK;
 }
 
 int cmd_run(int argc, char **argv)
