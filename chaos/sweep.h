@@ -99,6 +99,8 @@ struct sw_shard {
     int i, n;
 };
 int sw_in_shard(const struct sw_shard *sh, size_t point);
+/* "I/N" with 0 <= I < N <= 2^20: 0, or -1 (sh unchanged). */
+int sw_shard_parse(struct sw_shard *sh, const char *text);
 
 struct sw_exec_opts {
     int workers;  /* 0: one per CPU */
@@ -155,6 +157,10 @@ enum { SW_OK = 0, SW_INTERRUPTED = 1, SW_SOME_FAILED = 2, SW_FAIL = -1, SW_REFUS
  * failed), SW_INTERRUPTED (rerun to finish), SW_FAIL or SW_REFUSED (DIR is not ours), err. */
 int sw_sweep(const struct sw_plan *p, const char *dir, const struct sw_opts *o,
              struct sw_report *rep, char *err, size_t len);
+/* The whole sweep of the spec file: sw_spec_load, sw_plan_build (a bad spec is SW_REFUSED,
+ * before anything runs), then sw_sweep. */
+int sw_sweep_spec(const char *spec, const char *dir, const struct sw_opts *o, struct sw_report *rep,
+                  char *err, size_t len);
 /* The table of shards dirs[0..n) of one plan into OUT. SW_OK, SW_SOME_FAILED (runs failed or
  * missing), SW_REFUSED (different plans, shards missing or twice, OUT not ours), SW_FAIL. */
 int sw_merge(const char *out, const char *const *dirs, int n, int figures, struct sw_report *rep,

@@ -105,6 +105,27 @@ int sw_sweep(const struct sw_plan *p, const char *dir, const struct sw_opts *o,
     return rep->tot.failed || rep->tot.missing ? SW_SOME_FAILED : SW_OK;
 }
 
+int sw_sweep_spec(const char *spec, const char *dir, const struct sw_opts *o, struct sw_report *rep,
+                  char *err, size_t len)
+{
+    memset(rep, 0, sizeof *rep);
+    struct sw_spec *s = calloc(1, sizeof *s);
+    struct sw_plan *p = calloc(1, sizeof *p);
+    int rc = SW_FAIL;
+    if (!s || !p) {
+        snprintf(err, len, "out of memory");
+    } else if (sw_spec_load(s, spec, err, len) || sw_plan_build(p, s, err, len)) {
+        rc = SW_REFUSED;
+    } else {
+        rc = sw_sweep(p, dir, o, rep, err, len);
+    }
+    if (p) sw_plan_free(p);
+    if (s) sw_spec_free(s);
+    free(p);
+    free(s);
+    return rc;
+}
+
 int sw_merge(const char *out, const char *const *dirs, int n, int figures, struct sw_report *rep,
              char *err, size_t len)
 {

@@ -58,6 +58,29 @@ int sw_in_shard(const struct sw_shard *sh, size_t point)
     return sh->n <= 1 || (int)(point % (size_t)sh->n) == sh->i;
 }
 
+static int parse_int(const char *s, int lo, int hi, int *v)
+{
+    char *end;
+    long x = strtol(s, &end, 10);
+    if (end == s || *end || x < lo || x > hi) return -1;
+    *v = (int)x;
+    return 0;
+}
+
+int sw_shard_parse(struct sw_shard *sh, const char *text)
+{
+    char a[32] = "", b[32] = "";
+    const char *slash = strchr(text, '/');
+    if (slash && slash - text < 31 && strlen(slash + 1) < 31) {
+        snprintf(a, sizeof a, "%.*s", (int)(slash - text), text);
+        snprintf(b, sizeof b, "%s", slash + 1);
+    }
+    struct sw_shard x;
+    if (!slash || parse_int(b, 1, 1 << 20, &x.n) || parse_int(a, 0, x.n - 1, &x.i)) return -1;
+    *sh = x;
+    return 0;
+}
+
 static int put(const char **out, int *n, int max, char **buf, size_t *left, const char *fmt,
                const char *a, const char *b)
 {

@@ -72,109 +72,74 @@ static int status(int rc, const char *err, const struct sw_report *r, const char
     return EXIT_OK;
 }
 
-static int merge(int argc, char **argv)
+struct args {
+    const char *out;
+    struct sw_opts o;
+    int quiet;
+};
+
+/* argv of `sweep SPEC ...` (merge 0) or `sweep merge ...` (merge 1, no -j or --shard): -1 to
+ * go on, else the exit status. */
+static int parse(int argc, char **argv, int merge, struct args *a)
 {
-    static const struct option lo[] = {{"output", 1, 0, 'o'},
-                                       {"no-render", 0, 0, 'R'},
-                                       {"quiet", 0, 0, 'q'},
-                                       {"help", 0, 0, 'h'},
-                                       {0, 0, 0, 0}};
-    const char *out = NULL;
-    int render = 1, quiet = 0;
+    static const struct option lo[] = {
+        {"output", 1, 0, 'o'}, {"no-render", 0, 0, 'R'}, {"quiet", 0, 0, 'q'}, {"help", 0, 0, 'h'},
+        {"jobs", 1, 0, 'j'},   {"shard", 1, 0, 'S'},     {0, 0, 0, 0}};
+    static const struct option merge_lo[] = {{"output", 1, 0, 'o'},
+                                             {"no-render", 0, 0, 'R'},
+                                             {"quiet", 0, 0, 'q'},
+                                             {"help", 0, 0, 'h'},
+                                             {0, 0, 0, 0}};
+    *a = (struct args){.o = {.figures = 1, .exec = {.shard = {0, 1}, .progress = isatty(2)}}};
     optind = 1;
-    for (int c; (c = getopt_long(argc, argv, "o:qh", lo, NULL)) != -1;) {
-        if (c == 'o')
-            out = optarg;
-        else if (c == 'R')
-            render = 0;
-        else if (c == 'q')
-            quiet = 1;
-        else if (c == 'h') {
+    for (int c; (c = getopt_long(argc, argv, merge ? "o:qh" : "o:j:qh", merge ? merge_lo : lo,
+                                 NULL)) != -1;) {
+        if (c == 'o') {
+            a->out = optarg;
+        } else if (c == 'j' && parse_int(optarg, 1, 4096, &a->o.exec.workers)) {
+            fprintf(stderr, "tcpchaos sweep: -j '%s': expected a number of workers 1..4096\n",
+                    optarg);
+            return EXIT_BADINPUT;
+        } else if (c == 'S' && sw_shard_parse(&a->o.exec.shard, optarg)) {
+            fprintf(stderr, "tcpchaos sweep: --shard '%s': expected I/N with 0 <= I < N\n", optarg);
+            return EXIT_BADINPUT;
+        } else if (c == 'R') {
+            a->o.figures = 0;
+        } else if (c == 'q') {
+            a->quiet = 1;
+        } else if (c == 'h') {
             usage(stdout);
             return EXIT_OK;
-        } else {
+        } else if (c != 'j' && c != 'S') {
             usage(stderr);
             return EXIT_BADINPUT;
         }
     }
-    if (!out || optind >= argc) {
-        fprintf(stderr, "tcpchaos sweep merge: expected -o OUT and at least one DIR\n");
-        return EXIT_BADINPUT;
-    }
-    char err[2048] = "";
-    struct sw_report rep;
-    int rc = sw_merge(out, (const char *const *)argv + optind, argc - optind, render, &rep, err,
-                      sizeof err);
-    return status(rc, err, &rep, out, quiet);
+    return -1;
 }
 
 int cmd_sweep(int argc, char **argv)
 {
-    if (argc >= 2 && !strcmp(argv[1], "merge")) return merge(argc - 1, argv + 1);
-    static const struct option lo[] = {
-        {"output", 1, 0, 'o'}, {"jobs", 1, 0, 'j'}, {"shard", 1, 0, 'S'}, {"no-render", 0, 0, 'R'},
-        {"quiet", 0, 0, 'q'},  {"help", 0, 0, 'h'}, {0, 0, 0, 0}};
-    const char *out = NULL;
-    struct sw_opts o = {.figures = 1, .exec = {.shard = {0, 1}, .progress = isatty(2)}};
-    int quiet = 0;
-    optind = 1;
-    for (int c; (c = getopt_long(argc, argv, "o:j:qh", lo, NULL)) != -1;) {
-        switch (c) {
-        case 'o':
-            out = optarg;
-            break;
-        case 'j':
-            if (parse_int(optarg, 1, 4096, &o.exec.workers)) {
-                fprintf(stderr, "tcpchaos sweep: -j '%s': expected a number of workers 1..4096\n",
-                        optarg);
-                return EXIT_BADINPUT;
-            }
-            break;
-        case 'S': {
-            char a[32] = "", b[32] = "";
-            const char *slash = strchr(optarg, '/');
-            if (slash && slash - optarg < 31 && strlen(slash + 1) < 31) {
-                snprintf(a, sizeof a, "%.*s", (int)(slash - optarg), optarg);
-                snprintf(b, sizeof b, "%s", slash + 1);
-            }
-            if (!slash || parse_int(b, 1, 1 << 20, &o.exec.shard.n) ||
-                parse_int(a, 0, o.exec.shard.n - 1, &o.exec.shard.i)) {
-                fprintf(stderr, "tcpchaos sweep: --shard '%s': expected I/N with 0 <= I < N\n",
-                        optarg);
-                return EXIT_BADINPUT;
-            }
-            break;
+    int merge = argc >= 2 && !strcmp(argv[1], "merge");
+    struct args a;
+    int rc = parse(argc - merge, argv + merge, merge, &a);
+    if (rc >= 0) return rc;
+    char err[2048] = "";
+    struct sw_report rep;
+    if (merge) {
+        if (!a.out || optind >= argc - 1) {
+            fprintf(stderr, "tcpchaos sweep merge: expected -o OUT and at least one DIR\n");
+            return EXIT_BADINPUT;
         }
-        case 'R':
-            o.figures = 0;
-            break;
-        case 'q':
-            quiet = 1;
-            break;
-        case 'h':
-            usage(stdout);
-            return EXIT_OK;
-        default:
+        rc = sw_merge(a.out, (const char *const *)argv + 1 + optind, argc - 1 - optind, a.o.figures,
+                      &rep, err, sizeof err);
+    } else {
+        if (optind != argc - 1 || !a.out) {
+            fprintf(stderr, "tcpchaos sweep: expected SPEC and -o DIR\n");
             usage(stderr);
             return EXIT_BADINPUT;
         }
+        rc = sw_sweep_spec(argv[optind], a.out, &a.o, &rep, err, sizeof err);
     }
-    if (optind != argc - 1 || !out) {
-        fprintf(stderr, "tcpchaos sweep: expected SPEC and -o DIR\n");
-        usage(stderr);
-        return EXIT_BADINPUT;
-    }
-    char err[2048] = "";
-    static struct sw_spec s;
-    static struct sw_plan p;
-    if (sw_spec_load(&s, argv[optind], err, sizeof err) || sw_plan_build(&p, &s, err, sizeof err)) {
-        fprintf(stderr, "tcpchaos sweep: %s\n", err);
-        return EXIT_BADINPUT;
-    }
-    struct sw_report rep;
-    int rc = sw_sweep(&p, out, &o, &rep, err, sizeof err);
-    rc = status(rc, err, &rep, out, quiet);
-    sw_plan_free(&p);
-    sw_spec_free(&s);
-    return rc;
+    return status(rc, err, &rep, a.out, a.quiet);
 }
