@@ -136,6 +136,22 @@ TC_API char *tc_analyze(int nflows, size_t n, const double *time, const int *flo
 /* The same for a simulation's loss record (Q from its scenario when it has a bottleneck). */
 TC_API char *tc_sim_analyze(const tc_sim *s, const char *outdir, tc_error *err);
 
+/* ---- Run directories ----------------------------------------------------------------------
+ * The directories of docs/formats.md, as the CLI writes and reads them. */
+
+/* Run the scenario from start to end on `engine` and write the run directory `dir`, exactly
+ * as `tcpchaos run` (TC_PACKET) or `tcpchaos model` (TC_MODEL) do: losses.csv, summary.json,
+ * model.json for the model, and cwnd.csv and the ns-2 trace when the scenario's output
+ * settings ask for them (an ns2_trace of "-" is standard output). Atomic: dir appears
+ * complete or not at all. An existing dir is replaced only when tcpchaos wrote all of it,
+ * else TC_EINPUT and nothing is touched; a scenario outside the model's class is TC_EINPUT. */
+TC_API int tc_run_dir(const tc_scenario *sc, int engine, const char *dir, tc_error *err);
+/* `tcpchaos compare DIR_A DIR_B [--json]` on two run directories (tcpchaos run, model,
+ * import-ns2; with their analysis/analysis.json when present): the report, text or (json
+ * nonzero) the JSON document, byte for byte what the CLI prints; tc_free it. NULL on error:
+ * TC_EINPUT when a directory is missing or malformed (the message names FILE:LINE). */
+TC_API char *tc_compare(const char *dir_a, const char *dir_b, int json, tc_error *err);
+
 /* ---- Experiments --------------------------------------------------------------------------
  * "butterfly", "lyapunov", "basin" or "orbit" (docs/experiments.md) with the CLI's options
  * as "key=value" strings (NULL-terminated list, or NULL): butterfly at until dt delta depart

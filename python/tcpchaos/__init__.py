@@ -24,7 +24,8 @@ from cffi import FFI
 
 from ._cdef import CDEF
 
-__all__ = ["TcpChaosError", "Scenario", "Simulation", "analyze", "model", "butterfly",
+__all__ = ["TcpChaosError", "Scenario", "Simulation", "analyze", "model", "run_dir", "compare",
+           "butterfly",
            "lyapunov", "basin", "orbit", "experiment", "version", "loss_dtype"]
 
 _ffi = FFI()
@@ -282,6 +283,24 @@ def analyze(losses, Q=None, outdir=None):
                         math.nan if Q is None else float(Q),
                         os.fsencode(outdir) if outdir else _ffi.NULL, err)
     return json.loads(_take_string(p, err))
+
+
+def run_dir(scenario, outdir, *, engine="packet", duration=None, sets=()):
+    """Write the run directory outdir as `tcpchaos run` (engine "packet") or `tcpchaos model`
+    ("model") would: losses.csv, summary.json, ... (docs/formats.md)."""
+    sc = _scenario(scenario, duration, sets)
+    err = _ffi.new("tc_error *")
+    _lib.tc_run_dir(sc._p, _ENGINES[engine], os.fsencode(outdir), err)
+    _check(err)
+
+
+def compare(dir_a, dir_b, *, as_json=True):
+    """`tcpchaos compare DIR_A DIR_B`: the comparison of two run directories, as the dict of
+    `--json` (as_json=False: the text report)."""
+    err = _ffi.new("tc_error *")
+    p = _lib.tc_compare(os.fsencode(dir_a), os.fsencode(dir_b), 1 if as_json else 0, err)
+    text = _take_string(p, err)
+    return json.loads(text) if as_json else text
 
 
 def experiment(name, scenario, *, outdir=None, engine="packet", workers=0, render=False,

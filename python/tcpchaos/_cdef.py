@@ -43,6 +43,9 @@ char *tc_analyze(int nflows, size_t n, const double *time, const int *flow,
                  const double *w, double Q, const char *outdir, tc_error *err);
 char *tc_sim_analyze(const tc_sim *s, const char *outdir, tc_error *err);
 
+int tc_run_dir(const tc_scenario *sc, int engine, const char *dir, tc_error *err);
+char *tc_compare(const char *dir_a, const char *dir_b, int json, tc_error *err);
+
 typedef struct tc_run_ctl {
     int engine;
     int workers;

@@ -178,3 +178,32 @@ def test_butterfly_example_reproduces_the_figure_data(tmp_path):
     assert mine.shape == want.shape
     assert np.array_equal(mine[:, 1:], want[:, 1:])  # every window of both runs
     assert np.allclose(mine[:, 0], want[:, 0], rtol=0, atol=1e-9)  # sample times (float steps)
+
+
+def test_run_dir_and_compare_are_the_cli(tmp_path):
+    """tc_run_dir writes the CLI's run directory (the same loss stream, byte for byte);
+    tc_compare prints the CLI's report, text and JSON, byte for byte."""
+    a, b, m = tmp_path / "a", tmp_path / "b", tmp_path / "m"
+    cli("run", S3, "--duration", "300", "-o", str(a), "-q")
+    tcpchaos.run_dir(S3, str(b), duration=300, sets=["flows.tcp2.start=0.2"])
+    tcpchaos.run_dir(S3, str(m), engine="model", duration=300)
+    cli("model", S3, "--duration", "300", "-o", str(tmp_path / "m2"), "-q")
+    assert (m / "losses.csv").read_bytes() == (tmp_path / "m2" / "losses.csv").read_bytes()
+    assert (m / "model.json").exists()
+    cli("run", S3, "--duration", "300", "--set", "flows.tcp2.start=0.2", "-o", str(tmp_path / "b2"), "-q")
+    assert (b / "losses.csv").read_bytes() == (tmp_path / "b2" / "losses.csv").read_bytes()
+    for as_json, flag in ((False, []), (True, ["--json"])):
+        want = subprocess.run([CLI, "compare", str(a), str(b), *flag], check=True,
+                              capture_output=True, text=True).stdout
+        got = tcpchaos.compare(str(a), str(b), as_json=as_json)
+        assert got == (json.loads(want) if as_json else want)
+    d = tcpchaos.compare(str(a), str(b))
+    assert d["first_difference"]["index"] == 1 and d["losses_a"] != d["losses_b"]
+    with pytest.raises(tcpchaos.TcpChaosError) as e:
+        tcpchaos.compare(str(a), str(tmp_path / "none"))
+    assert e.value.code == 2 and "losses.csv" in str(e.value)
+    (tmp_path / "mine").mkdir()
+    (tmp_path / "mine" / "notes.txt").write_text("user data")
+    with pytest.raises(tcpchaos.TcpChaosError) as e:
+        tcpchaos.run_dir(S3, str(tmp_path / "mine"), duration=10)
+    assert e.value.code == 2 and (tmp_path / "mine" / "notes.txt").read_text() == "user data"
