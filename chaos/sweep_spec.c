@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "chaos/sweep.h"
+#include "net/scen_input.h"
 
 const char *const sw_engine_names[3] = {"", "packet", "model"};
 
@@ -461,14 +462,16 @@ int sw_spec_load(struct sw_spec *s, const char *file, char *err, size_t len)
     struct sctx c = {file, err, len};
     config_t cfg;
     config_init(&cfg);
-    FILE *fp = fopen(file, "r");
-    if (!fp) {
-        snprintf(err, len, "%s: cannot read", file);
+    /* the scenario files' input limits first (net/scen_input.c): libconfig is quadratic in
+     * some inputs */
+    char *text;
+    size_t n;
+    if (sci_read(file, &text, &n, err, (int)len)) {
         config_destroy(&cfg);
         return -1;
     }
-    int ok = config_read(&cfg, fp);
-    fclose(fp);
+    int ok = config_read_string(&cfg, text);
+    free(text);
     if (!ok) {
         snprintf(err, len, "%s:%d: syntax: %s", file, config_error_line(&cfg),
                  config_error_text(&cfg));

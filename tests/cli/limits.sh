@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # limits.sh: hostile inputs end in exit 2 with a message naming the file (and the line where
-# there is one) and the limit, with no output: scenario files beyond the input limits of
+# there is one) and the limit, with no output: scenario files (and sweep specs) beyond the input limits of
 # net/scen_input.h (size, token, joined strings, group members, list entries, nesting, @include,
 # NUL), an over-long --set, and run-directory files for `analyze` and `compare` (a losses.csv
 # whose header claims many flows over millions of empty lines: memory stays linear; an over-long
@@ -46,6 +46,11 @@ py "'@include \"/dev/zero\"\n'"
 run "@include" "s.cfg:1: @ directives"
 py "'name = \"x\";\n\0\n'"
 run "NUL byte" "s.cfg:2: NUL byte"
+# a sweep spec has the scenario files' limits (chaos/sweep_spec.c reads it through them)
+py "'a' * (10 << 20)"
+expect "sweep spec: 10 MB word" "s.cfg:1: word longer than 4096 bytes" "$TCPCHAOS" sweep "$S" -o "$T/out"
+py "''.join('a%d = 1;\n' % i for i in range(80000))"
+expect "sweep spec: 80,000 settings" "s.cfg:1025: more than 1024 settings" "$TCPCHAOS" sweep "$S" -o "$T/out"
 expect "/dev/zero as a scenario" "/dev/zero: larger than" "$TCPCHAOS" run /dev/zero -q -o "$T/out"
 long=$(python3 -c "print('x' * 2000)")
 expect "--set of 2,000 bytes" "longer than 1000 bytes" "$TCPCHAOS" run \
