@@ -10,6 +10,8 @@
 # (every past finding, committed); a campaign's new corpus goes to a temporary directory; a new
 # finding is copied to tests/fuzz/findings/HARNESS/ and the run exits 1: minimise it
 # (fuzz_HARNESS -minimize_crash=1 FILE), fix the bug, commit the input under regress/HARNESS/.
+# TCPCHAOS_FUZZ_CORPUS=DIR keeps a campaign's generated corpus in DIR (created; reused when it
+# exists, so campaigns can be continued) instead of a temporary directory.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 src=$(cd "$here/../.." && pwd)
@@ -24,7 +26,8 @@ dict=()
 [ "$h" = scenario ] && dict=(-dict="$here/scenario.dict")
 work=$(mktemp -d "${TMPDIR:-/tmp}/tcpchaos-fuzz-$h.XXXXXX")
 trap 'rm -rf "$work"' EXIT
-mkdir -p "$work/corpus" "$work/art"
+corpus=${TCPCHAOS_FUZZ_CORPUS:-$work/corpus}
+mkdir -p "$corpus" "$work/art"
 # -timeout: an input that takes 5 s is a finding (a hang or a super-linear reader);
 # -rss_limit_mb: so is one that needs 2 GB
 opts=(-timeout=5 -rss_limit_mb=2048 -max_len=65536 -artifact_prefix="$work/art/" -print_final_stats=1)
@@ -44,11 +47,12 @@ if [ "${2:-}" = --runs ]; then
         "${inputs[@]}" >"$work/log" 2>&1 || rc=1; }
 else
     secs=${2:?SECONDS}
-    "$bin" "${opts[@]}" "${dict[@]}" -max_total_time="$secs" "$work/corpus" "${inputs[@]}" \
+    "$bin" "${opts[@]}" "${dict[@]}" -max_total_time="$secs" "$corpus" "${inputs[@]}" \
         >"$work/log" 2>&1 || rc=1
 fi
 if [ -f "$work/log" ]; then
     grep -E '^stat::number_of_executed_units|^stat::peak_rss_mb|^Done [0-9]+ runs' "$work/log" || true
+    grep -E '^#[0-9]+.*(DONE|cov:)' "$work/log" | tail -1 || true
 fi
 if [ -n "$(ls -A "$work/art")" ]; then
     mkdir -p "$here/findings/$h"
