@@ -136,8 +136,9 @@ static int parse_opts(int argc, char **argv, struct ana_opts *o, const char **di
                 return bad("--nmax", optarg, "expected an integer 1..64");
             break;
         case FITN:
-            if (parse_range(optarg, &a, &b) || a < 1 || a != floor(a) || b != floor(b))
-                return bad("--fit-n", optarg, "expected A:B, integers 1 <= A < B");
+            /* B at most the longest word (--nmax <= 64): (int)B is defined */
+            if (parse_range(optarg, &a, &b) || a < 1 || b > 64 || a != floor(a) || b != floor(b))
+                return bad("--fit-n", optarg, "expected A:B, integers 1 <= A < B <= 64");
             o->fit_n[0] = (int)a;
             o->fit_n[1] = (int)b;
             break;

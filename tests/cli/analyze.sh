@@ -144,7 +144,7 @@ check "summary message names line" grep -q "summary.json:2:" "$work/err"
 check "missing losses.csv exits 2" test $? -eq 2
 check "missing names the file" grep -q "missing/losses.csv" "$work/err"
 
-for opt in "--boot 1" "--boot-block 0" "--estimator mean" "--nmax 0" "--fit-n 5:2" "--fit-eps 0:1" "--q 1,x" "--Q -3" "--bogus" "--scales 99"; do
+for opt in "--boot 1" "--boot-block 0" "--estimator mean" "--nmax 0" "--fit-n 5:2" "--fit-n 1:1e300" "--fit-n 1:65" "--fit-eps 0:1" "--q 1,x" "--Q -3" "--bogus" "--scales 99"; do
     # shellcheck disable=SC2086
     "$TCPCHAOS" analyze "$work/r3" $opt >/dev/null 2>"$work/err"
     check "bad option '$opt' exits 2" test $? -eq 2
