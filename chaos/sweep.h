@@ -23,6 +23,15 @@
 #define SW_MAX_SETS 64
 #define SW_MAX_ENS 1024
 #define SW_MAX_POINTS 1000000
+#define SW_MAX_RUNS 1000000     /* points x engines x ensemble members */
+#define SW_MAX_SHARDS (1 << 20) /* --shard I/N: N at most */
+/* sweep.json: 10^6 run ids (22 MB) and up to 1,000,007 axis values of at most 63 printable
+ * bytes, each at most doubled by escapes (160 MB) */
+#define SW_STATE_MAX_BYTES (256L << 20)
+/* text of one run's overrides (sw_run_sets): SW_MAX_SETS of up to 1,000 bytes (the --set
+ * limit), 8 axes of key and value, 16 ensemble starts, seed, duration */
+#define SW_SETS_BYTES (1 << 17)
+#define SW_MAX_INT_END 9007199254740992.0 /* 2^53: integer range ends, exact in a double */
 
 enum { SW_PACKET = 1, SW_MODEL = 2 };
 extern const char *const sw_engine_names[3]; /* [SW_PACKET], [SW_MODEL] */

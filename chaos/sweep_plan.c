@@ -218,7 +218,7 @@ int sw_plan_build(struct sw_plan *p, const struct sw_spec *s, char *err, size_t 
         for (int i = 0; i < s->axes[a].n; i++)
             ph = fnv_str(ph, s->axes[a].text[i]);
     }
-    static char buf[65536];
+    static char buf[SW_SETS_BYTES];
     const char *sets[SW_MAX_SETS + SW_MAX_AXES + 24];
     for (size_t k = 0; k < p->nruns && rc == 0; k++) {
         struct sw_run *r = &p->runs[k];

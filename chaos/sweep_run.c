@@ -186,7 +186,7 @@ static int write_run_json(const struct outdir *od, const char *scenario, const s
 int sw_run_one(const struct sw_plan *p, const struct sw_run *r, const char *dir,
                volatile sig_atomic_t *stop, char *err, size_t len)
 {
-    static char buf[65536];
+    static char buf[SW_SETS_BYTES];
     static struct scenario sc;
     const char *sets[SW_MAX_SETS + SW_MAX_AXES + 24];
     int n = sw_run_sets(p, r, sets, (int)(sizeof sets / sizeof *sets), buf, sizeof buf);

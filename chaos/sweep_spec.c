@@ -1,5 +1,6 @@
 /* sweep_spec.c: the sweep specification file (docs/sweeps.md), read strictly: an unknown key,
  * a value of the wrong type or out of range is an error naming SPEC:LINE: field. */
+#include <jansson.h>
 #include <libconfig.h>
 #include <math.h>
 #include <stdarg.h>
@@ -78,16 +79,28 @@ static void fmt_num(char *buf, size_t n, double v)
     }
 }
 
+/* A number in [lo, hi] (NaN and infinities are outside); integer: an integer one. */
 static int get_num(struct sctx *c, const config_setting_t *g, const char *key, const char *field,
-                   double lo, double hi, double *v)
+                   double lo, double hi, int integer, double *v)
 {
     const config_setting_t *s = config_setting_get_member(g, key);
     if (!s) return 0;
-    if (!is_num(s)) return fail(c, s, field, "expected a number");
+    if (integer ? !is_int(s) : !is_num(s))
+        return fail(c, s, field, integer ? "expected an integer" : "expected a number");
     double x = num(s);
     if (!(x >= lo && x <= hi)) return fail(c, s, field, "%g is outside [%g, %g]", x, lo, hi);
     *v = x;
     return 1;
+}
+
+/* UTF-8 (jansson writes it to sweep.json) without control characters */
+static int printable(const char *s)
+{
+    for (const unsigned char *p = (const unsigned char *)s; *p; p++)
+        if (*p < 0x20 || *p == 0x7f) return 0;
+    json_t *j = json_string(s);
+    json_decref(j);
+    return j != NULL;
 }
 
 static int axis_alloc(struct sw_axis *a, int n)
@@ -119,6 +132,9 @@ static int parse_values(struct sctx *c, const config_setting_t *v, struct sw_axi
             break;
         case CONFIG_TYPE_FLOAT:
             a->num[i] = num(e);
+            /* libconfig reads 1e999 as infinity: no scenario field takes it */
+            if (!isfinite(a->num[i]))
+                return fail(c, e, field, "value %d: not a finite number", i + 1);
             fmt_num(a->text[i], sizeof a->text[i], a->num[i]);
             break;
         case CONFIG_TYPE_BOOL:
@@ -128,8 +144,10 @@ static int parse_values(struct sctx *c, const config_setting_t *v, struct sw_axi
             break;
         case CONFIG_TYPE_STRING: {
             const char *s = config_setting_get_string(e);
-            if (!*s || strlen(s) >= sizeof a->text[i] || strchr(s, '\n'))
-                return fail(c, e, field, "value %d: expected a non-empty string under 64 bytes",
+            if (!*s || strlen(s) >= sizeof a->text[i] || !printable(s))
+                return fail(c, e, field,
+                            "value %d: expected a non-empty string under 64 bytes, UTF-8 "
+                            "without control characters",
                             i + 1);
             snprintf(a->text[i], sizeof a->text[i], "%s", s);
             char *end;
@@ -161,7 +179,13 @@ static int parse_range(struct sctx *c, const config_setting_t *g, const config_s
     if (!is_num(e0) || !is_num(e1)) return fail(c, r, field, "expected two numbers");
     double lo = num(e0), hi = num(e1);
     int integer = is_int(e0) && is_int(e1);
-    if (!isfinite(lo) || !isfinite(hi) || lo == hi) return fail(c, r, field, "expected from != to");
+    if (!isfinite(lo) || !isfinite(hi) || lo == hi)
+        return fail(c, r, field, "expected finite from != to");
+    /* every value between is computed as lo + t * (hi - lo); integer ends print as long long */
+    if (!isfinite(hi - lo)) return fail(c, r, field, "to - from is beyond the range of a double");
+    if (integer && (fabs(lo) > SW_MAX_INT_END || fabs(hi) > SW_MAX_INT_END))
+        return fail(c, r, field, "integer ends beyond +-%.0f (2^53, exact in a double)",
+                    SW_MAX_INT_END);
     const config_setting_t *st = config_setting_get_member(g, "steps");
     snprintf(field, sizeof field, "%s.steps", f);
     if (!st) return fail(c, r, field, "missing (the number of values of the range)");
@@ -186,6 +210,7 @@ static int parse_range(struct sctx *c, const config_setting_t *g, const config_s
         x = logscale ? exp(log(lo) + t * (log(hi) - log(lo))) : lo + t * (hi - lo);
         if (i == n - 1) x = hi; /* the end exactly, whatever the rounding */
         if (integer) x = floor(x + 0.5);
+        if (!isfinite(x)) return fail(c, r, field, "value %d is not a finite number", i + 1);
         if (k && a->num[k - 1] == x) continue;
         a->num[k] = x;
         if (integer)
@@ -304,6 +329,8 @@ static int parse_ensemble(struct sctx *c, const config_setting_t *g, struct sw_s
                        b = num(config_setting_get_elem(sr, 1));
                 s->ens_start[i] = s->ens_size == 1 ? a : a + (b - a) * i / (s->ens_size - 1);
             }
+            if (!isfinite(s->ens_start[i]))
+                return fail(c, l, field, "member %d: start time is not a finite number", i + 1);
             if (!(s->ens_start[i] >= 0) && !s->ens_offsets)
                 return fail(c, l, field, "start times must be >= 0");
         }
@@ -323,13 +350,13 @@ static int parse_analysis(struct sctx *c, const config_setting_t *g, struct sw_s
     struct ana_opts *o = &s->ana;
     double v;
     int r;
-    if ((r = get_num(c, g, "nmax", "analysis.nmax", 1, 64, &v)) < 0) return -1;
+    if ((r = get_num(c, g, "nmax", "analysis.nmax", 1, 64, 1, &v)) < 0) return -1;
     if (r) o->nmax = (int)v;
-    if ((r = get_num(c, g, "scales", "analysis.scales", 3, ANA_MAX_SCALES, &v)) < 0) return -1;
+    if ((r = get_num(c, g, "scales", "analysis.scales", 3, ANA_MAX_SCALES, 1, &v)) < 0) return -1;
     if (r) o->scales = (int)v;
-    if ((r = get_num(c, g, "mf_n", "analysis.mf_n", 1, 64, &v)) < 0) return -1;
+    if ((r = get_num(c, g, "mf_n", "analysis.mf_n", 1, 64, 1, &v)) < 0) return -1;
     if (r) o->mf_n = (int)v;
-    if ((r = get_num(c, g, "min_match", "analysis.min_match", 1, 1 << 30, &v)) < 0) return -1;
+    if ((r = get_num(c, g, "min_match", "analysis.min_match", 1, 1 << 30, 1, &v)) < 0) return -1;
     if (r) o->min_match = (size_t)v;
     const char *pair[2] = {"fit_n", "fit_eps"};
     for (int k = 0; k < 2; k++) {
@@ -342,9 +369,12 @@ static int parse_analysis(struct sctx *c, const config_setting_t *g, struct sw_s
             !is_num(config_setting_get_elem(x, 1)))
             return fail(c, x, field, "expected [from, to]");
         double a = num(config_setting_get_elem(x, 0)), b = num(config_setting_get_elem(x, 1));
-        if (!(a < b) || (k == 0 && (a < 1 || a != floor(a) || b != floor(b))) || (k == 1 && a <= 0))
+        /* fit_n: word lengths, at most the longest word (nmax <= 64) */
+        if (!(a < b) || (k == 0 && (a < 1 || b > 64 || a != floor(a) || b != floor(b))) ||
+            (k == 1 && (a <= 0 || !isfinite(b))))
             return fail(c, x, field,
-                        k ? "expected 0 < from < to" : "expected integers 1 <= from < to");
+                        k ? "expected finite 0 < from < to"
+                          : "expected integers 1 <= from < to <= 64");
         if (k == 0) {
             o->fit_n[0] = (int)a;
             o->fit_n[1] = (int)b;
@@ -387,9 +417,9 @@ static int parse(struct sctx *c, config_t *cfg, struct sw_spec *s)
     if (x && (!sc || !*sc)) return fail(c, x, "scenario", "expected a file name");
     if (sc) sw_resolve(s, sc, s->scenario, sizeof s->scenario);
     double v;
-    if (get_num(c, root, "duration", "duration", 1e-6, 1e9, &v) < 0) return -1;
+    if (get_num(c, root, "duration", "duration", 1e-6, 1e9, 0, &v) < 0) return -1;
     if (config_setting_get_member(root, "duration")) s->duration = v;
-    if (get_num(c, root, "skip", "skip", 0, 1e12, &s->ana.skip) < 0) return -1;
+    if (get_num(c, root, "skip", "skip", 0, 1e12, 0, &s->ana.skip) < 0) return -1;
     s->engines = SW_PACKET;
     if ((x = config_setting_get_member(root, "engines"))) {
         const char *e = config_setting_get_string(x);
@@ -409,6 +439,9 @@ static int parse(struct sctx *c, config_t *cfg, struct sw_spec *s)
             const char *kv = config_setting_get_string_elem(x, (unsigned)i);
             if (!kv || !strchr(kv, '=') || kv[0] == '=')
                 return fail(c, x, "set", "entry %d: expected \"key=value\"", i + 1);
+            if (strlen(kv) > SCI_MAX_OVERRIDE)
+                return fail(c, x, "set", "entry %d: longer than %d bytes (as --set)", i + 1,
+                            SCI_MAX_OVERRIDE);
             if (s->nsets == SW_MAX_SETS)
                 return fail(c, x, "set", "at most %d entries", SW_MAX_SETS);
             if (!(s->sets[s->nsets++] = strdup(kv))) return fail(c, x, "set", "out of memory");
@@ -425,6 +458,19 @@ static int parse(struct sctx *c, config_t *cfg, struct sw_spec *s)
     else if (!sc)
         return fail(c, root, "scenario", "missing (the base scenario file, or an axis over them)");
     if ((x = config_setting_get_member(root, "ensemble")) && parse_ensemble(c, x, s)) return -1;
+    /* the plan holds (and resolves) every run before any runs: bound their number */
+    double points = 1;
+    for (int i = 0; i < s->naxes; i++)
+        points *= s->axes[i].n;
+    int engines = s->engines == (SW_PACKET | SW_MODEL) ? 2 : 1;
+    double runs = points * engines * s->ens_size;
+    if (runs > SW_MAX_RUNS) {
+        const config_setting_t *e = config_setting_get_member(root, "ensemble");
+        return fail(c, e ? e : config_setting_get_member(root, "engines"),
+                    e ? "ensemble.size" : "engines",
+                    "%.0f points x %d engines x %d members = %.0f runs, more than %d", points,
+                    engines, s->ens_size, runs, SW_MAX_RUNS);
+    }
     if ((x = config_setting_get_member(root, "analysis")) && parse_analysis(c, x, s)) return -1;
     for (int i = 0; i < s->naxes; i++) {
         const char *k = s->axes[i].key;

@@ -86,7 +86,7 @@ int sci_check(const char *name, const char *t, size_t n, char *err, int errlen)
             continue;
         }
         strrun = 0;
-        if (c == '@') return fail(&s, "@ directives (@include) are not accepted in a scenario");
+        if (c == '@') return fail(&s, "@ directives (@include) are not accepted");
         if (bare(c)) {
             size_t b = i;
             while (i + 1 < n && bare((unsigned char)t[i + 1]))
@@ -162,10 +162,11 @@ int sci_read(const char *file, char **buf, size_t *len, char *err, int errlen)
         return -1;
     }
     if (n > (size_t)SCI_MAX_BYTES) {
-        snprintf(err, (size_t)errlen,
-                 "%s: larger than %ld bytes, the limit of a scenario file (docs/formats.md, "
-                 "input limits)",
-                 file, SCI_MAX_BYTES);
+        snprintf(
+            err, (size_t)errlen,
+            "%s: larger than %ld bytes, the limit of a scenario or sweep spec (docs/formats.md, "
+            "input limits)",
+            file, SCI_MAX_BYTES);
         free(b);
         return -1;
     }

@@ -135,6 +135,119 @@ scenario = "@SC@";
 set = [ "noequals" ];
 S
 
+# bounds on every count and number computed from the spec (chaos/sweep_spec.c)
+case_ "9 axes" 2 "axes" <<'S'
+scenario = "@SC@";
+axes = ( { key = "a1"; values = [ 1 ]; }, { key = "a2"; values = [ 1 ]; }, { key = "a3"; values = [ 1 ]; },
+         { key = "a4"; values = [ 1 ]; }, { key = "a5"; values = [ 1 ]; }, { key = "a6"; values = [ 1 ]; },
+         { key = "a7"; values = [ 1 ]; }, { key = "a8"; values = [ 1 ]; }, { key = "a9"; values = [ 1 ]; } );
+S
+case_ "points beyond 10^6" 4 "more than 1000000 points" <<'S'
+scenario = "@SC@";
+axes = ( { key = "links.r0-r1.limit"; range = [ 1.0, 2.0 ]; steps = 1000; },
+         { key = "links.r1-r2.limit"; range = [ 1.0, 2.0 ]; steps = 1000; },
+         { key = "seed"; values = [ 1, 2 ]; } );
+S
+case_ "steps beyond 10^6" 2 "axes[0].steps" <<'S'
+scenario = "@SC@";
+axes = ( { key = "links.r0-r1.limit"; range = [ 1.0, 2.0 ]; steps = 1000001; } );
+S
+case_ "steps not an integer" 2 "axes[0].steps" <<'S'
+scenario = "@SC@";
+axes = ( { key = "links.r0-r1.limit"; range = [ 1.0, 2.0 ]; steps = 10.0; } );
+S
+case_ "runs beyond 10^6: ensemble" 5 "ensemble.size: 1000000 points x 2 engines x 3 members" <<'S'
+scenario = "@SC@";
+engines = "both";
+axes = ( { key = "links.r0-r1.limit"; range = [ 1.0, 2.0 ]; steps = 1000; },
+         { key = "links.r1-r2.limit"; range = [ 1.0, 2.0 ]; steps = 1000; } );
+ensemble = { size = 3; seed = true; };
+S
+case_ "runs beyond 10^6: engines" 1 "engines: 1000000 points x 2 engines x 1 members" <<'S'
+engines = "both"; scenario = "@SC@";
+axes = ( { key = "links.r0-r1.limit"; range = [ 1.0, 2.0 ]; steps = 1000; },
+         { key = "links.r1-r2.limit"; range = [ 1.0, 2.0 ]; steps = 1000; } );
+S
+case_ "value with a control character" 2 "axes[0].values: value 2" <<'S'
+scenario = "@SC@";
+axes = ( { key = "name"; values = [ "a", "b\tc" ]; } );
+S
+case_ "value not UTF-8" 2 "axes[0].values: value 1" < <(printf 'scenario = "@SC@";\naxes = ( { key = "name"; values = [ "caf\xe9" ]; } );\n')
+case_ "ensemble size huge" 2 "ensemble.size" <<'S'
+scenario = "@SC@";
+ensemble = { size = 100000000000L; seed = true; };
+S
+case_ "log range below 0" 2 "axes[0].scale" <<'S'
+scenario = "@SC@";
+axes = ( { key = "links.r0-r1.limit"; range = [ -10.0, 400.0 ]; steps = 5; scale = "log"; } );
+S
+case_ "range to infinity" 2 "axes[0].range" <<'S'
+scenario = "@SC@";
+axes = ( { key = "links.r0-r1.limit"; range = [ 1.0, 1e999 ]; steps = 3; } );
+S
+case_ "range wider than a double" 2 "axes[0].range" <<'S'
+scenario = "@SC@";
+axes = ( { key = "links.r0-r1.limit"; range = [ -1e308, 1e308 ]; steps = 3; } );
+S
+case_ "integer range beyond 2^53" 2 "axes[0].range: integer ends beyond" <<'S'
+scenario = "@SC@";
+axes = ( { key = "seed"; range = [ 1L, 9223372036854775807L ]; steps = 3; } );
+S
+case_ "infinite value" 2 "axes[0].values: value 2: not a finite" <<'S'
+scenario = "@SC@";
+axes = ( { key = "links.r0-r1.limit"; values = [ 10.0, 1e999 ]; } );
+S
+case_ "ensemble start infinite" 2 "ensemble.start" <<'S'
+scenario = "@SC@";
+ensemble = { size = 1; flows = [ "tcp2" ]; start = [ 1e999 ]; };
+S
+case_ "ensemble start_range overflows" 3 "ensemble.start_range: member 1: start time is not a finite" <<'S'
+scenario = "@SC@";
+ensemble = { size = 3; flows = [ "tcp2" ]; offsets = true;
+             start_range = [ -1e308, 1e308 ]; };
+S
+case_ "duration infinite" 2 "duration" <<'S'
+scenario = "@SC@";
+duration = 1e999;
+S
+case_ "analysis fit_n beyond int" 2 "analysis.fit_n" <<'S'
+scenario = "@SC@";
+analysis = { fit_n = [ 1.0, 1e300 ]; };
+S
+case_ "analysis fit_n beyond 64" 2 "analysis.fit_n" <<'S'
+scenario = "@SC@";
+analysis = { fit_n = [ 1, 65 ]; };
+S
+case_ "analysis fit_eps infinite" 2 "analysis.fit_eps" <<'S'
+scenario = "@SC@";
+analysis = { fit_eps = [ 1.0, 1e999 ]; };
+S
+case_ "analysis nmax not an integer" 2 "analysis.nmax" <<'S'
+scenario = "@SC@";
+analysis = { nmax = 2.5; };
+S
+case_ "analysis min_match huge" 2 "analysis.min_match" <<'S'
+scenario = "@SC@";
+analysis = { min_match = 100000000000L; };
+S
+case_ "analysis q infinite" 2 "analysis.q" <<'S'
+scenario = "@SC@";
+analysis = { q = [ 1e999 ]; };
+S
+
+long=$(printf 'x%.0s' $(seq 1000))
+case_ "set entry over 1,000 bytes" 2 "set: entry 2: longer than 1000 bytes" <<S
+scenario = "@SC@";
+set = [ "seed=2", "name=$long" ];
+S
+# (not through a pipe: case_ must count in this shell)
+case_ "65 set entries" 2 "set: at most 64" < <(
+    echo 'scenario = "@SC@";'
+    printf 'set = [ '
+    for i in $(seq 64); do printf '"seed=%d", ' "$i"; done
+    echo '"seed=65" ];'
+)
+
 # options
 "$BIN" sweep /dev/null -o "$T/x" --shard 2/2 2>"$T/stderr"
 [ $? -eq 2 ] && grep -q -- "--shard '2/2'" "$T/stderr" || { FAILS=$((FAILS + 1)); echo "FAIL --shard 2/2"; }
