@@ -7,18 +7,18 @@
 
 struct src {
     FILE *fp;
-    size_t n;
+    size_t n, max;
     int over;
 };
 
 static size_t feed(void *buf, size_t len, void *data)
 {
     struct src *s = data;
-    size_t room = (size_t)JSONIN_MAX_BYTES - s->n; /* s->n <= the limit: see below */
-    if (len > room + 1) len = room + 1;            /* one byte past the limit tells */
+    size_t room = s->max - s->n;        /* s->n <= the limit: see below */
+    if (len > room + 1) len = room + 1; /* one byte past the limit tells */
     size_t got = fread(buf, 1, len, s->fp);
     s->n += got;
-    if (s->n > (size_t)JSONIN_MAX_BYTES) {
+    if (s->n > s->max) {
         s->over = 1;
         return (size_t)-1; /* jansson: a read error */
     }
@@ -27,8 +27,13 @@ static size_t feed(void *buf, size_t len, void *data)
 
 json_t *jsonin_load(const char *path, int *missing, char *err, size_t errlen)
 {
+    return jsonin_load_max(path, (size_t)JSONIN_MAX_BYTES, missing, err, errlen);
+}
+
+json_t *jsonin_load_max(const char *path, size_t max, int *missing, char *err, size_t errlen)
+{
     *missing = 0;
-    struct src s = {fopen(path, "rb"), 0, 0};
+    struct src s = {fopen(path, "rb"), 0, max, 0};
     if (!s.fp) {
         *missing = errno == ENOENT;
         snprintf(err, errlen, "%s: %s", path, strerror(errno));
@@ -40,8 +45,7 @@ json_t *jsonin_load(const char *path, int *missing, char *err, size_t errlen)
     fclose(s.fp);
     if (s.over) {
         json_decref(j);
-        snprintf(err, errlen, "%s: larger than %ld bytes, the limit of a run directory's JSON",
-                 path, JSONIN_MAX_BYTES);
+        snprintf(err, errlen, "%s: larger than %zu bytes, the limit of this file", path, max);
         return NULL;
     }
     if (!j) {

@@ -12,5 +12,7 @@
 /* The parsed file, or NULL with "PATH[:LINE]: why" in err and *missing = 1 if it does not
  * exist. */
 json_t *jsonin_load(const char *path, int *missing, char *err, size_t errlen);
+/* The same with another bound (a sweep's sweep.json: chaos/sweep.h). */
+json_t *jsonin_load_max(const char *path, size_t max, int *missing, char *err, size_t errlen);
 
 #endif

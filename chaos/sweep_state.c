@@ -1,4 +1,5 @@
-/* sweep_state.c: DIR/sweep.json, the plan in full (sweep.h), written atomically. */
+/* sweep_state.c: DIR/sweep.json, the plan in full (sweep.h), written atomically; read back
+ * within the spec's bounds (a merge reads directories it did not write). */
 #include <jansson.h>
 #include <math.h>
 #include <stdio.h>
@@ -6,7 +7,9 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "analysis/jsonin.h"
 #include "chaos/sweep.h"
+#include "net/scenario.h"
 #include "version.h"
 
 int sw_state_write(const struct sw_plan *p, const struct sw_shard *sh, const char *dir, char *err,
@@ -78,12 +81,9 @@ int sw_state_read(const char *dir, struct sw_spec *s, struct sw_plan *p, struct 
     memset(s, 0, sizeof *s);
     memset(p, 0, sizeof *p);
     if (access(path, F_OK) != 0) return 1;
-    json_error_t je;
-    json_t *o = json_load_file(path, 0, &je), *x;
-    if (!o) {
-        snprintf(err, len, "%s:%d: %s", path, je.line, je.text);
-        return -1;
-    }
+    int missing;
+    json_t *o = jsonin_load_max(path, (size_t)SW_STATE_MAX_BYTES, &missing, err, len), *x;
+    if (!o) return -1;
     int rc = -1;
     const char *kind = jstr(json_object_get(o, "kind"));
     const char *id = json_string_value(json_object_get(o, "plan"));
@@ -96,25 +96,32 @@ int sw_state_read(const char *dir, struct sw_spec *s, struct sw_plan *p, struct 
     }
     snprintf(p->id, sizeof p->id, "%s", id);
     p->hash = strtoull(id, NULL, 16);
-    snprintf(s->file, sizeof s->file, "%s", json_string_value(json_object_get(o, "spec")));
+    snprintf(s->file, sizeof s->file, "%s", jstr(json_object_get(o, "spec")));
     snprintf(s->scenario, sizeof s->scenario, "%s", jstr(json_object_get(o, "scenario")));
     json_t *shj = json_object_get(o, "shard");
-    sh->i = (int)json_integer_value(json_object_get(shj, "index"));
-    sh->n = (int)json_integer_value(json_object_get(shj, "count"));
-    if (sh->n < 1 || sh->i < 0 || sh->i >= sh->n) {
+    json_int_t shi = json_integer_value(json_object_get(shj, "index")),
+               shn = json_integer_value(json_object_get(shj, "count"));
+    if (shn < 1 || shn > SW_MAX_SHARDS || shi < 0 || shi >= shn) {
         bad(err, len, path, "shard: bad index or count");
         goto out;
     }
+    sh->i = (int)shi;
+    sh->n = (int)shn;
     size_t i;
     p->npoints = 1;
+    if (json_array_size(axes) > SW_MAX_AXES) {
+        bad(err, len, path, "axes: more than 8");
+        goto out;
+    }
     json_array_foreach(axes, i, x)
     {
-        if (i >= SW_MAX_AXES) break;
         struct sw_axis *a = &s->axes[s->naxes++];
         const char *key = jstr(json_object_get(x, "key"));
         json_t *v = json_object_get(x, "values"), *nv = json_object_get(x, "numbers");
         size_t n = json_array_size(v);
-        if (!key || !n || json_array_size(nv) != n) {
+        /* npoints stays <= SW_MAX_POINTS: no product overflows */
+        if (!*key || strlen(key) >= sizeof a->key || !n || json_array_size(nv) != n ||
+            n > SW_MAX_POINTS / p->npoints) {
             bad(err, len, path, "axes: bad entry");
             goto out;
         }
@@ -127,7 +134,12 @@ int sw_state_read(const char *dir, struct sw_spec *s, struct sw_plan *p, struct 
             goto out;
         }
         for (size_t k = 0; k < n; k++) {
-            snprintf(a->text[k], sizeof a->text[k], "%s", json_string_value(json_array_get(v, k)));
+            const char *t = json_string_value(json_array_get(v, k));
+            if (!t || strlen(t) >= sizeof a->text[k]) {
+                bad(err, len, path, "axes: values: expected strings under 64 bytes");
+                goto out;
+            }
+            snprintf(a->text[k], sizeof a->text[k], "%s", t);
             json_t *nk = json_array_get(nv, k);
             a->num[k] = json_is_number(nk) ? json_number_value(nk) : NAN;
         }
@@ -144,11 +156,19 @@ int sw_state_read(const char *dir, struct sw_spec *s, struct sw_plan *p, struct 
         p->engine[p->nengines++] = v;
         s->engines |= v;
     }
-    p->members = (int)json_integer_value(json_object_get(o, "members"));
+    json_int_t members = json_integer_value(json_object_get(o, "members"));
+    if (members < 1 || members > SW_MAX_ENS) {
+        bad(err, len, path, "members: expected 1..1024");
+        goto out;
+    }
+    p->members = (int)members;
     s->ens_size = p->members;
     p->nruns = json_array_size(runs);
-    if (p->members < 1 || !p->nengines ||
-        p->nruns != p->npoints * (size_t)p->nengines * (size_t)p->members) {
+    if (json_array_size(flows) > SC_MAX_FLOWS) {
+        bad(err, len, path, "flows: more than a scenario has");
+        goto out;
+    }
+    if (!p->nengines || p->nruns != p->npoints * (size_t)p->nengines * (size_t)p->members) {
         bad(err, len, path, "runs: not one per point, engine and member");
         goto out;
     }

@@ -137,7 +137,7 @@ int cmd_sweep(int argc, char **argv)
                 snprintf(a, sizeof a, "%.*s", (int)(slash - optarg), optarg);
                 snprintf(b, sizeof b, "%s", slash + 1);
             }
-            if (!slash || parse_int(b, 1, 1 << 20, &o.exec.shard.n) ||
+            if (!slash || parse_int(b, 1, SW_MAX_SHARDS, &o.exec.shard.n) ||
                 parse_int(a, 0, o.exec.shard.n - 1, &o.exec.shard.i)) {
                 fprintf(stderr, "tcpchaos sweep: --shard '%s': expected I/N with 0 <= I < N\n",
                         optarg);

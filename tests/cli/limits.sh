@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # limits.sh: hostile inputs end in exit 2 with a message naming the file (and the line where
-# there is one) and the limit, with no output: scenario files (and sweep specs) beyond the input limits of
-# net/scen_input.h (size, token, joined strings, group members, list entries, nesting, @include,
-# NUL), an over-long --set, and run-directory files for `analyze` and `compare` (a losses.csv
+# there is one) and the limit, with no output: scenario files and sweep specs (each input below
+# is given to both) beyond the input limits of net/scen_input.h (size, line, token, joined
+# strings, group members, list entries, nesting, @include, NUL), an over-long --set, a damaged
+# sweep.json for `sweep merge`, and run-directory files for `analyze` and `compare` (a losses.csv
 # whose header claims many flows over millions of empty lines: memory stays linear; an over-long
 # line; a summary.json beyond 64 MiB). libconfig alone took minutes on some of these; none may
 # now take long, but speed is not asserted here (docs/reliability.md gives the times).
@@ -25,7 +26,12 @@ expect() {
 }
 S=$T/s.cfg
 py() { python3 -c "import sys; sys.stdout.write($1)" >"$S"; }
-run() { expect "$1" "$2" "$TCPCHAOS" run "$S" -q -o "$T/out"; }
+# the same file as a scenario and as a sweep spec (chaos/sweep_spec.c reads it through the
+# scenario's limits): the same message, no run directory, no sweep directory
+run() {
+    expect "$1" "$2" "$TCPCHAOS" run "$S" -q -o "$T/out"
+    expect "sweep spec: $1" "$2" "$TCPCHAOS" sweep "$S" -q -o "$T/out"
+}
 py "'a' * (10 << 20)"
 run "10 MB word" "s.cfg:1: word longer than 4096 bytes"
 py "'s = \"' + 'a' * (3 << 20) + '\";'"
@@ -46,12 +52,8 @@ py "'@include \"/dev/zero\"\n'"
 run "@include" "s.cfg:1: @ directives"
 py "'name = \"x\";\n\0\n'"
 run "NUL byte" "s.cfg:2: NUL byte"
-# a sweep spec has the scenario files' limits (chaos/sweep_spec.c reads it through them)
-py "'a' * (10 << 20)"
-expect "sweep spec: 10 MB word" "s.cfg:1: word longer than 4096 bytes" "$TCPCHAOS" sweep "$S" -o "$T/out"
-py "''.join('a%d = 1;\n' % i for i in range(80000))"
-expect "sweep spec: 80,000 settings" "s.cfg:1025: more than 1024 settings" "$TCPCHAOS" sweep "$S" -o "$T/out"
 expect "/dev/zero as a scenario" "/dev/zero: larger than" "$TCPCHAOS" run /dev/zero -q -o "$T/out"
+expect "/dev/zero as a sweep spec" "/dev/zero: larger than" "$TCPCHAOS" sweep /dev/zero -q -o "$T/out"
 long=$(python3 -c "print('x' * 2000)")
 expect "--set of 2,000 bytes" "longer than 1000 bytes" "$TCPCHAOS" run \
     "$TCPCHAOS_SRC/scenarios/paper-3tcp.cfg" --set "name=$long" -q -o "$T/out"
@@ -78,5 +80,33 @@ import sys; sys.stdout.write('{\"engine\": \"' + 'x' * (65 << 20) + '\"}')" >"$T
 expect "analyze: 65 MB summary.json" "summary.json: larger than 67108864 bytes" \
     "$TCPCHAOS" analyze "$T/bad"
 [ ! -e "$T/bad/analysis" ] || { echo "FAIL: analyze left analysis/"; fails=$((fails + 1)); }
+
+# sweep.json, read back by `sweep merge` (chaos/sweep_state.c): a real one, then damaged copies;
+# each is refused (exit 2) naming the file, and no merged directory appears
+printf 'scenario = "%s";\nduration = 20.0;\nengines = "model";\naxes = ( { key = "seed"; values = [ 1, 2 ]; } );\n' \
+    "$TCPCHAOS_SRC/scenarios/paper-3tcp.cfg" >"$T/sw.cfg"
+"$TCPCHAOS" sweep "$T/sw.cfg" -o "$T/sw" --no-render -q || { echo "FAIL: the good sweep"; fails=$((fails + 1)); }
+"$TCPCHAOS" sweep merge -o "$T/out" "$T/sw" --no-render -q &&
+    [ -e "$T/out/results.csv" ] && echo "ok: merge of the good sweep" ||
+    { echo "FAIL: merge of the good sweep"; fails=$((fails + 1)); }
+rm -rf "$T/out"
+cp "$T/sw/sweep.json" "$T/sweep.json.good"
+damage() { # NAME PYTHON-STATEMENT-ON-j
+    python3 -c "
+import json, sys
+j = json.load(open(sys.argv[1]))
+$2
+json.dump(j, open(sys.argv[2], 'w'))" "$T/sweep.json.good" "$T/sw/sweep.json"
+    expect "sweep merge: $1" "sw/sweep.json: " "$TCPCHAOS" sweep merge -o "$T/out" "$T/sw" --no-render -q
+}
+damage "members 2^40" "j['members'] = 1 << 40"
+damage "members 2^32 + 1 (1 as an int)" "j['members'] = (1 << 32) + 1"
+damage "shard count 2^40" "j['shard']['count'] = 1 << 40"
+damage "9 axes" "j['axes'] = j['axes'] * 9"
+damage "axes of 10^6 x 10^6 points" "j['axes'] = [dict(key='a%d' % i, values=['1'] * 1000, numbers=[1] * 1000) for i in range(3)]"
+damage "an axis value not a string" "j['axes'][0]['values'][0] = None"
+damage "an axis value of 64 bytes" "j['axes'][0]['values'][0] = 'x' * 64"
+damage "65 flows" "j['flows'] = ['f%d' % i for i in range(65)]"
+# (its size limit, 256 MiB, is jsonin_load_max's: tests/test_jsonin.c)
 echo "limits.sh: $fails failed"
 test $fails -eq 0
