@@ -109,7 +109,8 @@ endforeach()
 # every build registers a bounded run of each (tests/fuzz/run.sh H --runs N) against the
 # harnesses of TCPCHAOS_FUZZ_BUILD, which ./run-tests builds; without them the tests skip (77).
 set(TCPCHAOS_FUZZ_BUILD "${CMAKE_SOURCE_DIR}/build-fuzz" CACHE PATH "the TCPCHAOS_FUZZ build")
-foreach(h scenario:1500 losses:20000 summary:20000 rundir:5000 ns2trace:20000)
+foreach(h scenario:1500 losses:20000 summary:20000 rundir:5000 ns2trace:20000 sweep:5000
+          sweepstate:20000)
   string(REPLACE ":" ";" hn ${h})
   list(GET hn 0 hname)
   list(GET hn 1 hruns)

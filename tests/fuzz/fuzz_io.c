@@ -11,8 +11,9 @@ static char dir[256];
 
 static void cleanup(void)
 {
-    static const char *const names[] = {"scenario.cfg",           "losses.csv", "summary.json",
-                                        "analysis/analysis.json", "analysis",   "trace.tr"};
+    static const char *const names[] = {
+        "scenario.cfg", "losses.csv", "summary.json", "analysis/analysis.json",
+        "analysis",     "trace.tr",   "sweep.cfg",    "sweep.json"};
     char p[512];
     for (size_t i = 0; i < sizeof names / sizeof *names; i++) {
         snprintf(p, sizeof p, "%s/%s", dir, names[i]);

@@ -2,9 +2,10 @@
 # tests/fuzz/run.sh HARNESS SECONDS    a fuzzing campaign of SECONDS on one harness
 # tests/fuzz/run.sh HARNESS --runs N   the bounded ctest: every committed input once, then N
 #                                      generated inputs (fixed -seed), under ASan + UBSan
-# HARNESS: scenario, losses, summary, rundir, ns2trace (tests/fuzz/fuzz_HARNESS.c). The
-# harnesses come from the clang build (cmake -B build-fuzz -DCMAKE_C_COMPILER=clang
-# -DTCPCHAOS_FUZZ=ON; cmake --build build-fuzz --target fuzz_harnesses), found in
+# HARNESS: scenario, losses, summary, rundir, ns2trace, sweep, sweepstate
+# (tests/fuzz/fuzz_HARNESS.c). The harnesses come from the clang build (cmake -B build-fuzz
+# -DCMAKE_C_COMPILER=clang -DTCPCHAOS_FUZZ=ON; cmake --build build-fuzz --target
+# fuzz_harnesses), found in
 # $TCPCHAOS_FUZZ_BUILD (default SRC/build-fuzz). Without it: exit 77 (skipped; ./run-tests builds
 # it and fails on a skip). Inputs: tests/fuzz/corpus/HARNESS (seeds) and tests/fuzz/regress/HARNESS
 # (every past finding, committed); a campaign's new corpus goes to a temporary directory; a new
@@ -23,7 +24,7 @@ if [ ! -x "$bin" ]; then
 fi
 [ -d "$here/corpus/$h" ] || { echo "run.sh: no corpus for '$h'" >&2; exit 2; }
 dict=()
-[ "$h" = scenario ] && dict=(-dict="$here/scenario.dict")
+[ -f "$here/$h.dict" ] && dict=(-dict="$here/$h.dict") # scenario, sweep, sweepstate
 work=$(mktemp -d "${TMPDIR:-/tmp}/tcpchaos-fuzz-$h.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 corpus=${TCPCHAOS_FUZZ_CORPUS:-$work/corpus}
