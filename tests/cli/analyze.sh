@@ -2,19 +2,8 @@
 # analyze.sh: `tcpchaos analyze` end to end on small synthetic run directories: outputs,
 # known answers (period 17 after a transient), byte-identical reruns, and bad input (exit 2,
 # message naming file:line:field, no output directory left behind).
-set -u
-TCPCHAOS=${TCPCHAOS:?path of the tcpchaos binary}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fails=0
-pass=0
-# has FILE PATTERN: PATTERN occurs in FILE with all blanks and newlines removed (JSON paths).
-has() { tr -d ' \n' <"$1" | grep -q -- "$2"; }
-check() { # check NAME CONDITION...
-    local name=$1
-    shift
-    if "$@"; then pass=$((pass + 1)); else echo "FAIL: $name"; fails=$((fails + 1)); fi
-}
+. "$(dirname "$0")/../lib.bash"
+tl_tmpdir work analyze
 
 # make_run DIR NFLOWS Q: 300 transient events, then a period-17 pattern, windows on sum w = Q.
 make_run() {
@@ -156,5 +145,4 @@ check "no directory exits 2" test $? -eq 2
 check "--help exits 0" test $? -eq 0
 check "--help lists options" grep -q -- "--fit-eps A:B" "$work/out"
 
-echo "analyze.sh: $pass passed, $fails failed"
-test "$fails" -eq 0
+tl_done

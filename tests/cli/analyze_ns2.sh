@@ -3,12 +3,13 @@
 # A simulator run's loss events are rewritten as an ns-2 trace (drop lines plus the tcpchaos-w
 # window lines an exported script prints), imported with `import-ns2`, and both directories are
 # analysed: every output but the engine name must be the same.
-set -u
-TCPCHAOS=${TCPCHAOS:?path of the tcpchaos binary}
-SRC=${TCPCHAOS_SRC:-.}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
+. "$(dirname "$0")/../lib.bash"
+tl_tmpdir work analyze-ns2
+# the first failure ends the test (each step needs the one before)
+fail() {
+    bad "$*"
+    tl_done
+}
 
 "$TCPCHAOS" run "$SRC/scenarios/paper-3tcp.cfg" --duration 3000 -q -o "$work/sim" >/dev/null ||
     fail "tcpchaos run"
@@ -28,4 +29,5 @@ done
 diff <(grep -v '"engine"' "$work/sim/analysis/analysis.json") \
     <(grep -v '"engine"' "$work/ns2/analysis/analysis.json") >/dev/null ||
     fail "analysis.json differs beyond the engine"
-echo "analyze_ns2.sh: 1 passed, 0 failed"
+ok "every analysis output of the imported run as the simulator's, but the engine"
+tl_done

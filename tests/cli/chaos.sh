@@ -4,19 +4,8 @@
 # orbit (known period of single-loss), Ctrl-C of a pool run (partial, marked incomplete), and
 # bad input (exit 2, message naming the option/file, no output directory); --model runs of
 # butterfly, lyapunov and basin (delta 0, reruns, workers), orbit --model refused.
-set -u
-TCPCHAOS=${TCPCHAOS:?path of the tcpchaos binary}
-SRC=${TCPCHAOS_SRC:-.}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fails=0
-pass=0
-check() { # check NAME CONDITION...
-    local name=$1
-    shift
-    if "$@"; then pass=$((pass + 1)); else echo "FAIL: $name"; fails=$((fails + 1)); fi
-}
-has() { tr -d ' \n' <"$1" | grep -q -- "$2"; }
+. "$(dirname "$0")/../lib.bash"
+tl_tmpdir work chaos
 S3=$SRC/scenarios/paper-3tcp.cfg
 S1=$SRC/scenarios/single-loss.cfg
 
@@ -222,5 +211,4 @@ check "orbit --model no output" test ! -e "$work/bad6"
 check "butterfly --model outside the model's class: exit 2" test $? -eq 2
 check "butterfly --model outside: no output" test ! -e "$work/bad7"
 
-echo "chaos.sh: $pass passed, $fails failed"
-test $fails -eq 0
+tl_done

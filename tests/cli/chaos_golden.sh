@@ -7,16 +7,12 @@
 # All of it was produced by the old code (commit 277e7cf) with
 #   TCPCHAOS=/path/to/old/tcpchaos tests/cli/chaos_golden.sh --generate
 # A deliberate change of an output regenerates it the same way and says so in its commit.
-set -u
-TCPCHAOS=${TCPCHAOS:?path of the tcpchaos binary}
-SRC=$(cd "${TCPCHAOS_SRC:-.}" && pwd)
+. "$(dirname "$0")/../lib.bash"
+SRC=$(cd "$SRC" && pwd)
 G=$SRC/tests/cli/chaos-golden
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+tl_tmpdir work chaos-golden
 gen=0
 [ "${1:-}" = --generate ] && gen=1
-fails=0
-pass=0
 mkdir "$work/out" && cd "$work/out" || exit 1
 while IFS='|' read -r name args; do
     case $name in '#'* | '') continue ;; esac
@@ -38,25 +34,19 @@ if [ $gen = 1 ]; then
     exit 0
 fi
 if sums | diff "$G/SHA256SUMS" - >"$work/sums.diff"; then
-    pass=$((pass + 1))
+    ok "files as the golden checksums"
 else
-    echo "FAIL: files differ from the golden checksums:"
+    bad "files differ from the golden checksums:"
     cat "$work/sums.diff"
-    fails=$((fails + 1))
 fi
 n=0
 while read -r f; do
     n=$((n + 1))
     if [ ! -f "$work/out/$f" ]; then
-        echo "FAIL: $f not written"
-        fails=$((fails + 1))
-    elif python3 "$G/jsoncmp.py" "$G/json/$f" "$work/out/$f"; then
-        pass=$((pass + 1))
+        bad "$f not written"
     else
-        echo "FAIL: $f differs from the golden"
-        fails=$((fails + 1))
+        check "$f as the golden" python3 "$G/jsoncmp.py" "$G/json/$f" "$work/out/$f"
     fi
 done < <(cd "$G/json" && find . -name '*.json' | LC_ALL=C sort)
-[ "$(find . -name '*.json' | wc -l)" -eq "$n" ] || { echo "FAIL: JSON files written that the golden lacks"; fails=$((fails + 1)); }
-echo "chaos_golden.sh: $pass passed, $fails failed"
-test $fails -eq 0
+check "no JSON file the golden lacks" test "$(find . -name '*.json' | wc -l)" -eq "$n"
+tl_done

@@ -4,14 +4,10 @@
 # lines, which an ns-2 trace has whenever a reverse queue overflows) are queue statistics, not
 # loss events (engine/trace.c: "ACK drops are counted per queue, but are not loss events"), so a
 # run and the same run re-imported from ns-2 compare equal.
-set -u
-BIN=${TCPCHAOS:?TCPCHAOS must point to the tcpchaos binary}
-SRC=${TCPCHAOS_SRC:-$(pwd)}
+. "$(dirname "$0")/../lib.bash"
+BIN=$TCPCHAOS
 cd "$SRC" || exit 1
-T=$(mktemp -d "${TMPDIR:-/tmp}/tcpchaos-import.XXXXXX")
-trap 'rm -rf "$T"' EXIT
-FAILS=0
-check() { local what=$1; shift; if "$@"; then printf 'ok    %s\n' "$what"; else printf 'FAIL  %s\n' "$what"; FAILS=$((FAILS + 1)); fi; }
+tl_tmpdir T import
 
 # an ns-2 queue trace in the format ns-2.35 writes (drop lines of both kinds, each followed by
 # the windows line an exported script prints)
@@ -34,5 +30,4 @@ check "losses.csv: 3 data drops, the 2 ACK drops left out ($rows rows)" [ "$rows
 check "losses.csv: no row for the ACK drops at 3.5 s and 4.1 s" awk -F, 'NR > 1 && ($1 + 0 == 3.5 || $1 + 0 == 4.1) { exit 1 }' "$T/imp/losses.csv"
 check "flow 1 drops = 1, flow 2 drops = 2" [ "$(python3 -c 'import json,sys; print([f["drops"] for f in json.load(open(sys.argv[1]))["flows"]])' "$T/imp/summary.json")" = "[1, 2, 0]" ]
 
-echo "import_ns2.sh: $FAILS failure(s)"
-[ $FAILS -eq 0 ]
+tl_done

@@ -4,18 +4,8 @@
 # item 2), or a name cut at its size limit inside a UTF-8 character (it gets U+FFFD, the key
 # is kept). Every command that writes JSON is run: run, model, analyze, compare --json,
 # butterfly (packet and --model), lyapunov, basin, orbit.
-set -u
-TCPCHAOS=${TCPCHAOS:?path of the tcpchaos binary}
-SRC=${TCPCHAOS_SRC:-.}
-work=$(mktemp -d)
-[ -n "${KEEP:-}" ] || trap 'rm -rf "$work"' EXIT
-fails=0
-pass=0
-check() { # check NAME CONDITION...
-    local name=$1
-    shift
-    if "$@"; then pass=$((pass + 1)); else echo "FAIL: $name"; fails=$((fails + 1)); fi
-}
+. "$(dirname "$0")/../lib.bash"
+tl_tmpdir work json-names
 # scenario files with hostile names (libconfig escapes: \" \\ \xNN \n \t)
 python3 - "$SRC" "$work" <<'PY'
 import sys
@@ -73,5 +63,4 @@ check "orbit.json name" py "$work/orb/orbit.json" "j['scenario']['name'] == 's\"
 # a name cut inside a character: the intact characters, then U+FFFD; the key is there
 check "cut name in summary.json" py "$work/long/summary.json" "j['scenario']['name'] == 'é' * 31 + '\\ufffd'"
 check "cut name in butterfly.json" py "$work/bfl/butterfly.json" "j['scenario']['name'] == 'é' * 31 + '\\ufffd'"
-echo "json_names.sh: $pass passed, $fails failed"
-test $fails -eq 0
+tl_done

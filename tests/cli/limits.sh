@@ -7,11 +7,9 @@
 # whose header claims many flows over millions of empty lines: memory stays linear; an over-long
 # line; a summary.json beyond 64 MiB). libconfig alone took minutes on some of these; none may
 # now take long, but speed is not asserted here (docs/reliability.md gives the times).
-set -u
-: "${TCPCHAOS:?}" "${TCPCHAOS_SRC:?}"
-T=$(mktemp -d "${TMPDIR:-/tmp}/tcpchaos-limits.XXXXXX")
-trap 'rm -rf "$T"' EXIT
-fails=0
+. "$(dirname "$0")/../lib.bash"
+: "${TCPCHAOS_SRC:?}"
+tl_tmpdir T limits
 # expect NAME WANT CMD...: exit 2, stderr holds WANT, no $T/out
 expect() {
     local name=$1 want=$2
@@ -21,7 +19,7 @@ expect() {
     [ $rc -eq 2 ] || why="$why exit $rc;"
     grep -qF -- "$want" "$T/stderr" || why="$why no '$want' in: $(head -c 300 "$T/stderr");"
     [ ! -e "$T/out" ] || why="$why output exists;"
-    if [ -z "$why" ]; then echo "ok: $name"; else echo "FAIL: $name:$why"; fails=$((fails + 1)); fi
+    tl_verdict "$name" "$why"
     rm -rf "$T/out"
 }
 S=$T/s.cfg
@@ -59,36 +57,35 @@ expect "--set of 2,000 bytes" "longer than 1000 bytes" "$TCPCHAOS" run \
     "$TCPCHAOS_SRC/scenarios/paper-3tcp.cfg" --set "name=$long" -q -o "$T/out"
 
 # run directories: a real one, then damaged copies
-"$TCPCHAOS" run "$TCPCHAOS_SRC/scenarios/paper-3tcp.cfg" --duration 200 -q -o "$T/good" || fails=$((fails + 1))
+"$TCPCHAOS" run "$TCPCHAOS_SRC/scenarios/paper-3tcp.cfg" --duration 200 -q -o "$T/good" || bad "the good run"
 mk() { rm -rf "$T/bad"; cp -r "$T/good" "$T/bad"; }
 mk
 python3 -c "
 import sys; sys.stdout.write('time,flow,seqno,node,link,' + ','.join('w%d' % i for i in range(1, 65)) + '\n' + '\n' * (20 << 20))" >"$T/bad/losses.csv"
 expect "analyze: 64 flows claimed over 20 M empty lines" "losses.csv:2:" \
     "$TCPCHAOS" analyze "$T/bad"
-[ ! -e "$T/bad/analysis" ] || { echo "FAIL: analyze left analysis/"; fails=$((fails + 1)); }
+[ ! -e "$T/bad/analysis" ] || bad "analyze left analysis/"
 mk
 python3 -c "
 import sys; sys.stdout.write('time,flow,seqno,node,link,w1,w2,w3\n' + '1,1,1,r0,r0-r1,' + '1' * 100000 + ',1,1\n')" >"$T/bad/losses.csv"
 "$TCPCHAOS" compare "$T/good" "$T/bad" >"$T/stdout" 2>"$T/stderr"
 rc=$?
-if [ $rc -eq 2 ] && grep -q 'losses.csv:2: line longer than' "$T/stderr"; then echo "ok: compare: long line"
-else echo "FAIL: compare: long line: exit $rc $(head -c 200 "$T/stderr")"; fails=$((fails + 1)); fi
+if [ $rc -eq 2 ] && grep -q 'losses.csv:2: line longer than' "$T/stderr"; then ok "compare: long line"
+else bad "compare: long line: exit $rc $(head -c 200 "$T/stderr")"; fi
 mk
 python3 -c "
 import sys; sys.stdout.write('{\"engine\": \"' + 'x' * (65 << 20) + '\"}')" >"$T/bad/summary.json"
 expect "analyze: 65 MB summary.json" "summary.json: larger than 67108864 bytes" \
     "$TCPCHAOS" analyze "$T/bad"
-[ ! -e "$T/bad/analysis" ] || { echo "FAIL: analyze left analysis/"; fails=$((fails + 1)); }
+[ ! -e "$T/bad/analysis" ] || bad "analyze left analysis/"
 
 # sweep.json, read back by `sweep merge` (chaos/sweep_state.c): a real one, then damaged copies;
 # each is refused (exit 2) naming the file, and no merged directory appears
 printf 'scenario = "%s";\nduration = 20.0;\nengines = "model";\naxes = ( { key = "seed"; values = [ 1, 2 ]; } );\n' \
     "$TCPCHAOS_SRC/scenarios/paper-3tcp.cfg" >"$T/sw.cfg"
-"$TCPCHAOS" sweep "$T/sw.cfg" -o "$T/sw" --no-render -q || { echo "FAIL: the good sweep"; fails=$((fails + 1)); }
+"$TCPCHAOS" sweep "$T/sw.cfg" -o "$T/sw" --no-render -q || bad "the good sweep"
 "$TCPCHAOS" sweep merge -o "$T/out" "$T/sw" --no-render -q &&
-    [ -e "$T/out/results.csv" ] && echo "ok: merge of the good sweep" ||
-    { echo "FAIL: merge of the good sweep"; fails=$((fails + 1)); }
+    [ -e "$T/out/results.csv" ] && ok "merge of the good sweep" || bad "merge of the good sweep"
 rm -rf "$T/out"
 cp "$T/sw/sweep.json" "$T/sweep.json.good"
 damage() { # NAME PYTHON-STATEMENT-ON-j
@@ -108,5 +105,4 @@ damage "an axis value not a string" "j['axes'][0]['values'][0] = None"
 damage "an axis value of 64 bytes" "j['axes'][0]['values'][0] = 'x' * 64"
 damage "65 flows" "j['flows'] = ['f%d' % i for i in range(65)]"
 # (its size limit, 256 MiB, is jsonin_load_max's: tests/test_jsonin.c)
-echo "limits.sh: $fails failed"
-test $fails -eq 0
+tl_done

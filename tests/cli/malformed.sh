@@ -4,13 +4,11 @@
 # file, the line of the offending setting, the field's path, e.g. links[1].rate) -- for an
 # error with no line in the file (a missing key, a bad --set) FILE and FIELD; and leave no
 # output directory at the -o path and no temporary directory behind.
-set -u
-BIN=${TCPCHAOS:?TCPCHAOS must point to the tcpchaos binary}
-SRC=${TCPCHAOS_SRC:-$(pwd)}
+. "$(dirname "$0")/../lib.bash"
+BIN=$TCPCHAOS
 cd "$SRC" || exit 1
-T=$(mktemp -d "${TMPDIR:-/tmp}/tcpchaos-malformed.XXXXXX")
-trap 'rm -rf "$T"' EXIT
-N=0 FAILS=0
+tl_tmpdir T malformed
+N=0
 ROWS=()
 
 # case NAME LINE FIELD [extra run args...] < scenario
@@ -35,9 +33,10 @@ case_() {
   [ -z "$(ls -A "$dir" | grep -v -e '^scenario.cfg$' -e '^stdout$' -e '^stderr$')" ] || why="$why left: $(ls "$dir" | tr '\n' ' ');"
   [ ! -s "$dir/stdout" ] || why="$why stdout not empty;"
   if [ -z "$why" ]; then
+    pass=$((pass + 1))
     ROWS+=("$(printf '%-3s %-36s %-4s %s' "$N" "$name" ok "${err#tcpchaos run: }")")
   else
-    FAILS=$((FAILS + 1))
+    fails=$((fails + 1))
     ROWS+=("$(printf '%-3s %-36s %-4s %s  [stderr: %s]' "$N" "$name" FAIL "$why" "$err")")
   fi
 }
@@ -599,10 +598,10 @@ CFG
 printf '%s\n' "$GOOD" > "$T/good.cfg"
 "$BIN" run "$T/good.cfg" -o "$T/good" -q; rc=$?
 if [ $rc -ne 0 ] || [ ! -s "$T/good/summary.json" ]; then
-  FAILS=$((FAILS + 1)); ROWS+=("--  the valid base scenario            FAIL exit=$rc")
+  fails=$((fails + 1)); ROWS+=("--  the valid base scenario            FAIL exit=$rc")
 fi
 
 printf '%-3s %-36s %-4s %s\n' "#" "case" "" "message (or what is wrong)"
 printf '%s\n' "${ROWS[@]}"
-echo "malformed.sh: $N cases, $FAILS failure(s)"
-[ "$N" -ge 20 ] && [ $FAILS -eq 0 ]
+[ "$N" -ge 20 ] || bad "only $N cases (the table has at least 20)"
+tl_done "malformed.sh: $N cases"

@@ -2,17 +2,8 @@
 # model.sh: `tcpchaos model` end to end: the run directory (same files as `tcpchaos run`),
 # byte-identical outputs for the same scenario, the model switches through --set and the
 # scenario's `model` group, and refusals (a scenario outside the model's class, bad keys).
-set -u
-TCPCHAOS=${TCPCHAOS:?path of the tcpchaos binary}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fails=0
-pass=0
-check() { # check NAME CONDITION...
-    local name=$1
-    shift
-    if "$@"; then pass=$((pass + 1)); else echo "FAIL: $name"; fails=$((fails + 1)); fi
-}
+. "$(dirname "$0")/../lib.bash"
+tl_tmpdir work model
 untimed() { grep -v -e wall_seconds -e events_per_second "$1"; }
 
 for mode in every 1; do
@@ -72,5 +63,4 @@ check "DelAck sink: exit 2" test $? -eq 2
 check "DelAck sink: says why" grep -q "outside the model's class (TCPSink receivers): flow tcp2's sink is Agent/TCPSink/DelAck" "$work/err"
 check "DelAck sink: no output" test ! -e "$work/z"
 
-echo "model.sh: $pass passed, $fails failed"
-test "$fails" -eq 0
+tl_done

@@ -3,16 +3,10 @@
 # An existing output directory is replaced only when its .tcpchaos manifest lists every entry
 # in it (same type, same size) and it holds no symlink; anything else is refused with exit 2,
 # a message naming the path and how to proceed, and not one byte changed.
-set -u
-BIN=${TCPCHAOS:?TCPCHAOS must point to the tcpchaos binary}
-SRC=${TCPCHAOS_SRC:-$(pwd)}
+. "$(dirname "$0")/../lib.bash"
+BIN=$TCPCHAOS
 cd "$SRC" || exit 1
-T=$(mktemp -d "${TMPDIR:-/tmp}/tcpchaos-outdir.XXXXXX")
-trap 'rm -rf "$T"' EXIT
-FAILS=0
-ok()   { printf 'ok    %s\n' "$1"; }
-bad()  { printf 'FAIL  %s\n' "$1"; FAILS=$((FAILS + 1)); }
-check() { local what=$1; shift; if "$@"; then ok "$what"; else bad "$what"; fi; }
+tl_tmpdir T outdir
 SC=scenarios/paper-3tcp.cfg
 run() { "$BIN" run "$SC" --duration 10 -q -o "$@"; }
 snap() { (cd "$1" && find . -print0 | sort -z | xargs -0 ls -ld --time-style=+%s.%N | awk '{$1=$1};1'; find . -type f -print0 | sort -z | xargs -0 -r md5sum); }
@@ -104,5 +98,4 @@ echo 'precious trace' > "$T/t.tr"
 check "--ns2-trace refuses an existing file (exit $rc)" [ $rc -eq 2 ] && grep -q precious "$T/t.tr" && [ ! -e "$T/tr" ]
 check "no temporaries left at the end" no_temps
 
-echo "outdir.sh: $FAILS failure(s)"
-[ $FAILS -eq 0 ]
+tl_done

@@ -2,9 +2,9 @@
 # (short runs here): the tables name every engine, ns-2.35 columns are filled when present and
 # "n/a" when not, and the packet-level numbers are the run's own (winner, loss events).
 set -euo pipefail
-: "${TCPCHAOS:?}" "${TCPCHAOS_SRC:?}"
-R=$(mktemp -d "${TMPDIR:-/tmp}/tcpchaos-report.XXXXXX")
-trap 'rm -rf "$R"' EXIT
+. "$(dirname "$0")/../lib.bash"
+: "${TCPCHAOS_SRC:?}"
+tl_tmpdir R report
 S=$TCPCHAOS_SRC/scenarios
 "$TCPCHAOS" run "$S/paper-3tcp.cfg" --duration 2000 -o "$R/p3-packet" -q
 "$TCPCHAOS" analyze "$R/p3-packet" --no-render >/dev/null
@@ -15,18 +15,17 @@ S=$TCPCHAOS_SRC/scenarios
 "$TCPCHAOS" run "$S/paper-3tcp.cfg" --duration 2000 -o "$R/p3-b5" -q --set compat=ns-2.1b5
 "$TCPCHAOS" analyze "$R/p3-b5" --no-render >/dev/null
 out=$(python3 "$TCPCHAOS_SRC/scripts/paper-report.py" "$R")
-fail=0
-check() { grep -qF -- "$1" <<<"$out" || { echo "FAIL: report lacks: $1"; fail=1; }; }
+row() { check "report has: $1" grep -qF -- "$1" <<<"$out"; }
 n=$(sed -n 's/^  "losses": \([0-9]*\),/\1/p' "$R/p3-packet/summary.json")
 w=$(sed -n 's/^  "winner": \([0-9]*\),/\1/p' "$R/p3-packet/summary.json")
-check "| quantity | paper | ns-2.35 | tcpchaos | model (paper) | model (best) |"
-check "| loss events | 150,000 | n/a | $n |"
-check "| winner | largest RTT (tcp3) | n/a | tcp$w |"
-check "| K0 | 0.953 ± 0.014"
-check "## Two flows"
+row "| quantity | paper | ns-2.35 | tcpchaos | model (paper) | model (best) |"
+row "| loss events | 150,000 | n/a | $n |"
+row "| winner | largest RTT (tcp3) | n/a | tcp$w |"
+row "| K0 | 0.953 ± 0.014"
+row "## Two flows"
 nb=$(sed -n 's/^  "losses": \([0-9]*\),/\1/p' "$R/p3-b5/summary.json")
-check "| model (best) | tcpchaos, ns-2.1b5 profile (T/2 per link) | tcpchaos, ns-2.1b5 profile (one-way T) |"
-check " | $nb | n/a |"
-grep -q "| K1 | 0.885 ± 0.003; 0.753 ± 0.006 (model) | n/a | 0\.[0-9]* ± " <<<"$out" ||
-    { echo "FAIL: K1 row"; fail=1; }
-[ $fail -eq 0 ] && echo "report.sh: PASS" || { echo "$out"; exit 1; }
+row "| model (best) | tcpchaos, ns-2.1b5 profile (T/2 per link) | tcpchaos, ns-2.1b5 profile (one-way T) |"
+row " | $nb | n/a |"
+check "K1 row" grep -q "| K1 | 0.885 ± 0.003; 0.753 ± 0.006 (model) | n/a | 0\.[0-9]* ± " <<<"$out"
+[ "$fails" -eq 0 ] || echo "$out"
+tl_done

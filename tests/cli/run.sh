@@ -5,16 +5,10 @@
 #  - --duration, --set, --cwnd DT, --cwnd every, --ns2-trace do what they say;
 #  - outputs appear only under their final name (never half-written; no temporaries left);
 #  - statistics in summary.json agree with losses.csv and with each other.
-set -u
-BIN=${TCPCHAOS:?TCPCHAOS must point to the tcpchaos binary}
-SRC=${TCPCHAOS_SRC:-$(pwd)}
+. "$(dirname "$0")/../lib.bash"
+BIN=$TCPCHAOS
 cd "$SRC" || exit 1
-T=$(mktemp -d "${TMPDIR:-/tmp}/tcpchaos-run.XXXXXX")
-trap 'rm -rf "$T"' EXIT
-FAILS=0
-ok()   { printf 'ok    %s\n' "$1"; }
-bad()  { printf 'FAIL  %s\n' "$1"; FAILS=$((FAILS + 1)); }
-check() { local what=$1; shift; if "$@"; then ok "$what"; else bad "$what"; fi; }
+tl_tmpdir T run
 
 # json FILE EXPR: evaluate a python expression on the parsed summary (j)
 json() { python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))' "$1" "$2"; }
@@ -197,5 +191,4 @@ check "unknown option exits 2" [ $rc -eq 2 ]
 "$BIN" run 2>/dev/null; rc=$?
 check "no scenario exits 2" [ $rc -eq 2 ]
 
-echo "run.sh: $FAILS failure(s)"
-[ $FAILS -eq 0 ]
+tl_done

@@ -9,13 +9,13 @@
 # commands (analyze, import-ns2, export-ns2) share these code paths (cli/outdir.c, af_open)
 # and are covered by tests/test_sigclean.c at exact points, since they finish too soon to be
 # caught here reliably. Waiting for the temporary is synchronisation, not a timed assertion.
-set -u
-: "${TCPCHAOS:?}" "${TCPCHAOS_SRC:?}"
-W=$(mktemp -d "${TMPDIR:-/tmp}/tcpchaos-signals.XXXXXX")
+. "$(dirname "$0")/../lib.bash"
+: "${TCPCHAOS_SRC:?}"
+tl_tmpdir W signals
 pids=()
+# this test's own exit trap: its children first (the pids it started), then the directory
 trap 'for p in "${pids[@]}"; do kill "$p" 2>/dev/null; done; rm -rf "$W"' EXIT
 S3=$TCPCHAOS_SRC/scenarios/paper-3tcp.cfg
-fails=0
 num() { case $1 in INT) echo 2 ;; HUP) echo 1 ;; TERM) echo 15 ;; esac; }
 # sig NAME SIG KEEP CMD...: KEEP a file name = the output must remain, that file marked
 # incomplete; 0 = nothing may remain
@@ -50,7 +50,7 @@ sig() {
         grep -q "$want" "$W/err" ||
             why="$why message: $(head -c 200 "$W/err");"
     fi
-    if [ -z "$why" ]; then echo "ok: $name SIG$s ($((SECONDS - t0)) s)"; else echo "FAIL: $name SIG$s:$why"; fails=$((fails + 1)); fi
+    tl_verdict "$name SIG$s ($((SECONDS - t0)) s)" "$why"
 }
 sig run TERM 0 "$TCPCHAOS" run "$S3" -q
 sig run INT 0 "$TCPCHAOS" run "$S3" -q
@@ -73,9 +73,8 @@ kill -TERM $pid
 wait $pid
 rc=$?
 if [ $rc -eq 143 ] && diff -r "$W/before" "$W/out" >/dev/null && ! compgen -G "$W/out.*" >/dev/null; then
-    echo "ok: the earlier output survives"
+    ok "the earlier output survives"
 else
-    echo "FAIL: the earlier output: exit $rc, $(ls -A "$W")"; fails=$((fails + 1))
+    bad "the earlier output: exit $rc, $(ls -A "$W")"
 fi
-echo "signals.sh: $fails failed"
-test $fails -eq 0
+tl_done

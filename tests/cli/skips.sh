@@ -4,12 +4,9 @@
 # this build's own test list (CTestTestfile.cmake, so SKIP_RETURN_CODE as CMakeLists.txt sets
 # it), reports them as skipped; scripts/no-skips.sh rejects that log and accepts one where they
 # passed.
-set -u
-: "${TCPCHAOS:?}" "${TCPCHAOS_SRC:?}" "${TCPCHAOS_BUILD:?}"
-work=$(mktemp -d "${TMPDIR:-/tmp}/tcpchaos-skips.XXXXXX")
-trap 'rm -rf "$work"' EXIT
-fails=0
-check() { if "${@:2}"; then echo "ok: $1"; else echo "FAIL: $1"; fails=$((fails + 1)); fi; }
+. "$(dirname "$0")/../lib.bash"
+: "${TCPCHAOS_SRC:?}" "${TCPCHAOS_BUILD:?}"
+tl_tmpdir work skips
 # this PATH's commands, less ns
 mkdir -p "$work/bin" "$work/ct"
 IFS=: read -ra dirs <<<"$PATH"
@@ -43,5 +40,21 @@ printf '1/2 Test #1: ns2_differential ....   Passed    1.00 sec\n' >"$work/ok.lo
 printf 'The following tests did not run:\n\t 7 - cli_other (Skipped)\n' >>"$work/ok.log"
 "$TCPCHAOS_SRC/scripts/no-skips.sh" "$work/ok.log"
 check "no-skips.sh accepts a log without ns-2 skips" test $? -eq 0
-echo "skips.sh: $fails failed"
-test $fails -eq 0
+# tests/lib.bash itself: tl_skip exits 77 saying SKIP; a failed check fails the script (exit 1)
+# however many passed; a script with no failure exits 0
+lib=$TCPCHAOS_SRC/tests/lib.bash
+bash -c ". '$lib'; ok first; tl_skip no frobnicator; ok never" >"$work/out" 2>&1
+check "lib.bash tl_skip: exit 77" test $? -eq 77
+check "lib.bash tl_skip: says SKIP" grep -qx 'SKIP: no frobnicator' "$work/out"
+bash -c ". '$lib'; check yes true; check no false; check yes2 true; tl_done t" >"$work/out" 2>&1
+check "lib.bash: a failed check fails the script" test $? -eq 1
+check "lib.bash: the failure is named and counted" grep -qx 'FAIL: no' "$work/out"
+check "lib.bash: the summary counts both" grep -qx 't: 2 passed, 1 failed' "$work/out"
+bash -c ". '$lib'; check yes true; tl_verdict v ''; tl_done t" >"$work/out" 2>&1
+check "lib.bash: no failure, exit 0" test $? -eq 0
+bash -c ". '$lib'; tl_verdict v ' exit 3;'; tl_done t" >"$work/out" 2>&1
+check "lib.bash: tl_verdict with a reason fails" test $? -eq 1
+check "lib.bash: tl_verdict names the reason" grep -qx 'FAIL: v: exit 3;' "$work/out"
+bash -c ". '$lib'; tl_tmpdir d skipstest; echo \$d" >"$work/out" 2>&1
+check "lib.bash: tl_tmpdir's directory is removed on exit" test ! -e "$(cat "$work/out")"
+tl_done

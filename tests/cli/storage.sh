@@ -4,9 +4,9 @@
 # (not root), a path through a regular file, and /dev/full as standard output: each gives a
 # message naming the cause, exit 1, and nothing that looks finished (no output directory or
 # file under the final name, no NAME.tmp.PID, an earlier analysis untouched).
-set -u
-: "${TCPCHAOS:?}" "${TCPCHAOS_SRC:?}"
-W=$(mktemp -d "${TMPDIR:-/tmp}/tcpchaos-storage.XXXXXX")
+. "$(dirname "$0")/../lib.bash"
+: "${TCPCHAOS_SRC:?}"
+tl_tmpdir W storage
 mounts=()
 cleanup() {
     for m in "${mounts[@]}"; do umount "$m" 2>/dev/null; done
@@ -15,7 +15,6 @@ cleanup() {
 }
 trap cleanup EXIT
 S3=$TCPCHAOS_SRC/scenarios/paper-3tcp.cfg
-fails=0
 # expect NAME RC WANT DIR CMD...: exit RC, stderr has WANT, DIR holds nothing but what it held
 expect() {
     local name=$1 want_rc=$2 want=$3 dir=$4
@@ -29,14 +28,14 @@ expect() {
     local after
     after=$(ls -A "$dir" 2>/dev/null | sort | tr '\n' ' ')
     [ "$before" = "$after" ] || why="$why $dir changed: [$before] -> [$after];"
-    if [ -z "$why" ]; then echo "ok: $name"; else echo "FAIL: $name:$why"; fails=$((fails + 1)); fi
+    tl_verdict "$name" "$why"
 }
 mnt() { # mnt DIR OPTIONS: 0 if mounted
     mkdir -p "$1"
     [ "$(id -u)" -eq 0 ] && mount -t tmpfs -o "$2" tcpchaos-test "$1" 2>/dev/null && mounts+=("$1")
 }
-"$TCPCHAOS" run "$S3" --duration 2000 -q -o "$W/good" || fails=$((fails + 1))
-"$TCPCHAOS" export-ns2 "$S3" -o "$W/good.tcl" || fails=$((fails + 1))
+"$TCPCHAOS" run "$S3" --duration 2000 -q -o "$W/good" || bad "the good run"
+"$TCPCHAOS" export-ns2 "$S3" -o "$W/good.tcl" || bad "the good export"
 if mnt "$W/full" size=64k; then
     # losses.csv does not fit
     expect "run, full disk (losses.csv)" 1 "No space left on device" "$W/full" \
@@ -89,5 +88,4 @@ expect "export-ns2 > /dev/full" 1 "writing to standard output failed: No space l
     bash -c "'$TCPCHAOS' export-ns2 '$S3' >/dev/full"
 expect "run --ns2-trace - > /dev/full" 1 "No space left" "$W" \
     bash -c "'$TCPCHAOS' run '$S3' --duration 20 --ns2-trace - -o '$W/t' >/dev/full"
-echo "storage.sh: $fails failed"
-test $fails -eq 0
+tl_done

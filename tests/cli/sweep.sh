@@ -4,17 +4,8 @@
 # (byte-identical to an uninterrupted sweep), failed runs recorded and the exit status 3,
 # --shard + merge identical to one run, merge refusing foreign shards, the output-directory
 # guard.
-set -u
-TCPCHAOS=${TCPCHAOS:?path of the tcpchaos binary}
-SRC=${TCPCHAOS_SRC:-$(pwd)}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fails=0 pass=0
-check() { # check NAME CONDITION...
-    local name=$1
-    shift
-    if "$@"; then pass=$((pass + 1)); else echo "FAIL: $name"; fails=$((fails + 1)); fi
-}
+. "$(dirname "$0")/../lib.bash"
+tl_tmpdir work sweep
 same() { cmp -s "$1/results.csv" "$2/results.csv" && cmp -s "$1/results.json" "$2/results.json"; }
 sw() { "$TCPCHAOS" sweep "$@" --no-render; }
 
@@ -119,5 +110,4 @@ sw "$work/a.cfg" -o "$work/a" -q 2>"$work/err"
 check "a sweep dir with a user's file: exit 2" test $? -eq 2
 check "user's file kept" test -f "$work/a/user.txt"
 
-echo "$pass passed, $fails failed"
-[ $fails -eq 0 ]
+tl_done

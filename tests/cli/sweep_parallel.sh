@@ -1,12 +1,9 @@
 #!/usr/bin/env bash
 # tests/cli/sweep_parallel.sh: the GNU parallel one-liner of docs/sweeps.md, run locally: three
 # shards in parallel, then the merge; the merged table equals a single run byte for byte.
-set -u
-TCPCHAOS=${TCPCHAOS:?path of the tcpchaos binary}
-SRC=${TCPCHAOS_SRC:-$(pwd)}
-command -v parallel >/dev/null || { echo "SKIP: GNU parallel not installed (apt-get install parallel)"; exit 77; }
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
+. "$(dirname "$0")/../lib.bash"
+command -v parallel >/dev/null || tl_skip "GNU parallel not installed (apt-get install parallel)"
+tl_tmpdir T sweep-parallel
 cat >"$T/spec.cfg" <<CFG
 scenario = "$SRC/scenarios/paper-2tcp.cfg";
 duration = 1000.0;
@@ -20,11 +17,9 @@ CFG
 parallel --will-cite "$TCPCHAOS" sweep "$T/spec.cfg" -o "$T/shard-{}" --shard {}/3 -j 1 -q \
     --no-render ::: 0 1 2 && "$TCPCHAOS" sweep merge -o "$T/merged" "$T"/shard-* -q --no-render
 rc=$?
-fails=0
-[ $rc -eq 0 ] || { echo "FAIL: parallel + merge exit $rc"; fails=1; }
+check "parallel + merge exit 0 (exit $rc)" test $rc -eq 0
 for f in results.csv results.json; do
-    if cmp -s "$T/one/$f" "$T/merged/$f"; then echo "ok: $f identical"
-    else echo "FAIL: $f differs"; fails=1; fi
+    check "$f identical" cmp -s "$T/one/$f" "$T/merged/$f"
 done
-[ "$(wc -l <"$T/merged/results.csv")" -eq 9 ] || { echo "FAIL: 8 rows expected"; fails=1; }
-exit $fails
+check "8 rows" test "$(wc -l <"$T/merged/results.csv")" -eq 9
+tl_done

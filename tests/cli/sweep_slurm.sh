@@ -5,10 +5,8 @@
 # array of 3 shards and the dependent merge job; the merged table must equal a local run of the
 # same spec byte for byte. Only the daemons this test started are stopped, by pid. When they
 # cannot start here the test says why and exits 77 (ctest: skipped, not passed).
-set -u
-TCPCHAOS=${TCPCHAOS:?path of the tcpchaos binary}
-SRC=${TCPCHAOS_SRC:-$(pwd)}
-skip() { echo "SKIP: $*"; exit 77; }
+. "$(dirname "$0")/../lib.bash"
+skip() { tl_skip "$@"; }
 [ "$(id -u)" -eq 0 ] || skip "needs root to start slurmd (uid $(id -u))"
 for p in munged slurmctld slurmd sbatch squeue scontrol sinfo; do
     command -v $p >/dev/null || skip "$p not installed (apt-get install slurm-wlm munge)"
@@ -87,7 +85,6 @@ if [ $up -eq 0 ]; then
 fi
 echo "slurm up: node $host ($state), port $port"
 
-fails=0
 cat >"$T/spec.cfg" <<CFG
 scenario = "$SRC/scenarios/paper-3tcp.cfg";
 duration = 800.0;
@@ -112,15 +109,13 @@ for _ in $(seq 600); do # at most 120 s
 done
 [ $done_ -eq 1 ] || { squeue; log "$T/slurmctld.log"; echo "FAIL: merge job not finished after 120 s ($st)"; exit 1; }
 for f in "$T"/work/*.out; do echo "--- $(basename "$f")"; cat "$f"; done
-[ "$st" = JobState=COMPLETED ] || { echo "FAIL: merge job $st"; fails=$((fails + 1)); }
+check "merge job completed ($st)" test "$st" = JobState=COMPLETED
 tasks=$(scontrol show job "$array" 2>/dev/null | grep -c 'JobState=COMPLETED')
-[ "$tasks" -eq 3 ] || { echo "FAIL: $tasks of 3 array tasks completed"; fails=$((fails + 1)); }
+check "3 of 3 array tasks completed ($tasks)" test "$tasks" -eq 3
 for s in 0 1 2; do
-    grep -q "\"index\": $s" "$T/out/shard-$s/sweep.json" 2>/dev/null ||
-        { echo "FAIL: shard-$s not written by its array task"; fails=$((fails + 1)); }
+    check "shard-$s written by its array task" grep -q "\"index\": $s" "$T/out/shard-$s/sweep.json"
 done
 for f in results.csv results.json; do
-    if cmp -s "$T/local/$f" "$T/out/merged/$f"; then echo "ok: merged $f == local $f"
-    else echo "FAIL: merged $f differs from the local run"; fails=$((fails + 1)); fi
+    check "merged $f == local $f" cmp -s "$T/local/$f" "$T/out/merged/$f"
 done
-[ $fails -eq 0 ]
+tl_done

@@ -2,13 +2,11 @@
 # tests/cli/sweep_spec.sh: a table of malformed sweep specs (docs/sweeps.md). Each case must exit
 # with status exactly 2 before anything runs, name SPEC:LINE: FIELD on stderr (SPEC and FIELD
 # when the error has no line), and leave no sweep directory behind.
-set -u
-BIN=${TCPCHAOS:?TCPCHAOS must point to the tcpchaos binary}
-SRC=${TCPCHAOS_SRC:-$(pwd)}
+. "$(dirname "$0")/../lib.bash"
+BIN=$TCPCHAOS
 cd "$SRC" || exit 1
-T=$(mktemp -d "${TMPDIR:-/tmp}/tcpchaos-sweepspec.XXXXXX")
-trap 'rm -rf "$T"' EXIT
-N=0 FAILS=0
+tl_tmpdir T sweepspec
+N=0
 SC="$SRC/scenarios/paper-3tcp.cfg"
 
 # case NAME LINE FIELD < spec     (LINE: - when the message has no line)
@@ -28,12 +26,8 @@ case_() {
     grep -qF -- "$field" "$T/stderr" || why="$why field '$field' not named;"
     [ ! -e "$out" ] || why="$why sweep directory created;"
     [ ! -s "$T/stdout" ] || why="$why stdout not empty;"
-    if [ -n "$why" ]; then
-        FAILS=$((FAILS + 1))
-        echo "FAIL $N $name:$why stderr: $(head -c 300 "$T/stderr")"
-    else
-        printf 'ok   %-2s %-28s %s\n' "$N" "$name" "$(head -c 160 "$T/stderr")"
-    fi
+    [ -z "$why" ] || why="$why stderr: $(head -c 300 "$T/stderr")"
+    tl_verdict "$(printf '%-2s %-28s %s' "$N" "$name" "$(head -c 160 "$T/stderr")")" "$why"
 }
 
 case_ "syntax" 2 "syntax" <<'S'
@@ -250,9 +244,12 @@ case_ "65 set entries" 2 "set: at most 64" < <(
 
 # options
 "$BIN" sweep /dev/null -o "$T/x" --shard 2/2 2>"$T/stderr"
-[ $? -eq 2 ] && grep -q -- "--shard '2/2'" "$T/stderr" || { FAILS=$((FAILS + 1)); echo "FAIL --shard 2/2"; }
+rc=$?
+check "--shard 2/2: exit 2" test $rc -eq 2
+check "--shard 2/2: named" grep -q -- "--shard '2/2'" "$T/stderr"
 "$BIN" sweep /dev/null -o "$T/x" -j 0 2>"$T/stderr"
-[ $? -eq 2 ] && grep -q -- "-j '0'" "$T/stderr" || { FAILS=$((FAILS + 1)); echo "FAIL -j 0"; }
+rc=$?
+check "-j 0: exit 2" test $rc -eq 2
+check "-j 0: named" grep -q -- "-j '0'" "$T/stderr"
 
-echo "$N spec cases, $FAILS failures"
-[ $FAILS -eq 0 ]
+tl_done "sweep_spec.sh: $N spec cases"

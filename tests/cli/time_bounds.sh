@@ -3,14 +3,12 @@
 # core/time.h). At the limit a run must work (exit 0; under ./run-tests's UndefinedBehavior-
 # Sanitizer an overflow anywhere would abort it instead); beyond it the input is refused with
 # exit 2 and a message naming the field (or option) and the limit.
-set -u
-BIN=${TCPCHAOS:?TCPCHAOS must point to the tcpchaos binary}
-SRC=${TCPCHAOS_SRC:-$(pwd)}
+. "$(dirname "$0")/../lib.bash"
+BIN=$TCPCHAOS
 cd "$SRC" || exit 1
-T=$(mktemp -d "${TMPDIR:-/tmp}/tcpchaos-tbounds.XXXXXX")
-trap 'rm -rf "$T"' EXIT
+tl_tmpdir T tbounds
 S=scenarios/single-loss.cfg
-N=0 FAILS=0
+N=0
 
 # expect RC FIELD CMD...: exit status RC; for RC 2, stderr names FIELD and the limit (1e+09)
 expect() {
@@ -27,12 +25,8 @@ expect() {
   if [ "$want" -eq 2 ]; then
     case "$field" in *last\ base*) ;; *) grep -qE -- "1e\+09|time limit|at most" "$T/stderr" || why="$why limit not named;";; esac
   fi
-  if [ -n "$why" ]; then
-    FAILS=$((FAILS + 1))
-    printf 'FAIL %-60s %s [stderr: %s]\n' "$*" "$why" "$(head -c 300 "$T/stderr" | tr '\n' ' ')"
-  else
-    printf 'ok   %s\n' "$*"
-  fi
+  [ -z "$why" ] || why="$why [stderr: $(head -c 300 "$T/stderr" | tr '\n' ' ')]"
+  tl_verdict "$*" "$why"
 }
 
 # A run whose end is the time limit: only its last 10 s have traffic.
@@ -73,5 +67,4 @@ expect 2 at butterfly "$S" --at 1e9 --until 1e9
 expect 2 at basin "$S" --at 1e10 --radius 0.01 --grid 2
 expect 2 at basin "$S" --at 1e9 --radius 0.01 --grid 2
 
-echo "time_bounds: $N cases, $FAILS failed"
-[ "$FAILS" -eq 0 ]
+tl_done "time_bounds: $N cases"
