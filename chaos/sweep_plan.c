@@ -76,7 +76,7 @@ int sw_shard_parse(struct sw_shard *sh, const char *text)
         snprintf(b, sizeof b, "%s", slash + 1);
     }
     struct sw_shard x;
-    if (!slash || parse_int(b, 1, 1 << 20, &x.n) || parse_int(a, 0, x.n - 1, &x.i)) return -1;
+    if (!slash || parse_int(b, 1, SW_MAX_SHARDS, &x.n) || parse_int(a, 0, x.n - 1, &x.i)) return -1;
     *sh = x;
     return 0;
 }
@@ -241,7 +241,7 @@ int sw_plan_build(struct sw_plan *p, const struct sw_spec *s, char *err, size_t 
         for (int i = 0; i < s->axes[a].n; i++)
             ph = fnv_str(ph, s->axes[a].text[i]);
     }
-    static char buf[65536];
+    static char buf[SW_SETS_BYTES];
     const char *sets[SW_MAX_SETS + SW_MAX_AXES + 24];
     for (size_t k = 0; k < p->nruns && rc == 0; k++) {
         struct sw_run *r = &p->runs[k];
