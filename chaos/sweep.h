@@ -23,6 +23,7 @@
 #define SW_MAX_SETS 64
 #define SW_MAX_ENS 1024
 #define SW_MAX_POINTS 1000000
+#define SW_MAX_FLOWS (1 << 20) /* results.csv has columns per flow */
 #define SW_MAX_RUNS 1000000     /* points x engines x ensemble members */
 #define SW_MAX_SHARDS (1 << 20) /* --shard I/N: N at most */
 /* sweep.json: 10^6 run ids (22 MB) and up to 1,000,007 axis values of at most 63 printable

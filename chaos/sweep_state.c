@@ -164,7 +164,7 @@ int sw_state_read(const char *dir, struct sw_spec *s, struct sw_plan *p, struct 
     p->members = (int)members;
     s->ens_size = p->members;
     p->nruns = json_array_size(runs);
-    if (json_array_size(flows) > SC_MAX_FLOWS) {
+    if (json_array_size(flows) > SW_MAX_FLOWS) {
         bad(err, len, path, "flows: more than a scenario has");
         goto out;
     }

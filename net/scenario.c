@@ -1171,7 +1171,7 @@ static int parse_list(struct ctx *c, struct scenario *sc, const config_setting_t
         long n = sg_count(c, g, where);
         if (n < 0) return -1;
         c->line_hint = config_setting_source_line(g);
-        if (!links && (long long)sc->nflows + n > 0x3fffffff)
+        if (!links && (long long)sc->nflows + n > SC_FLOWS_MAX)
             return fail(c, g, where, "too many flows");
         for (long k = 0; k < n; k++) {
             config_t scratch;

@@ -14,6 +14,9 @@
 /* Nothing here has a fixed capacity: nodes, links, flows and names are sized from the file
  * (scenario_free releases them). A scenario too large for the memory is refused before anything
  * is allocated, from scenario_estimate (net/scenario_size.c). */
+/* The most flows a scenario can declare (flow ids and word codes are ints); memory runs out first
+ * in practice (net/scenario_size.c estimates it before anything is allocated). */
+#define SC_FLOWS_MAX 0x3fffffff
 #define TCP_PRODUCE_MAX 1073741824 /* ns-2's TCP_MAXSEQ: an FTP `produce` count up to it */
 
 /* The sender classes a scenario can name (`type`): ns-2.35's Agent/TCP (Tahoe),

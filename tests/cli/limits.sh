@@ -103,6 +103,6 @@ damage "9 axes" "j['axes'] = j['axes'] * 9"
 damage "axes of 10^6 x 10^6 points" "j['axes'] = [dict(key='a%d' % i, values=['1'] * 1000, numbers=[1] * 1000) for i in range(3)]"
 damage "an axis value not a string" "j['axes'][0]['values'][0] = None"
 damage "an axis value of 64 bytes" "j['axes'][0]['values'][0] = 'x' * 64"
-damage "65 flows" "j['flows'] = ['f%d' % i for i in range(65)]"
+damage "2^20 + 1 flows" "j['flows'] = ['f%d' % i for i in range((1 << 20) + 1)]"
 # (its size limit, 256 MiB, is jsonin_load_max's: tests/test_jsonin.c)
 tl_done
