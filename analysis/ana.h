@@ -127,6 +127,14 @@ int ana_render(const char *dir, struct ana_result *r);
  * figure); write the plot commands, then ana_gp_end (0, or -1 on a write error). */
 FILE *ana_gp_begin(const char *dir, const char *name, const char *what);
 int ana_gp_end(FILE *fp);
+/* s as a gnuplot string literal, quotes included, in buf; what every figure writer puts a name
+ * (a flow's, a sweep axis's key or value) into a script with. Inside double quotes gnuplot runs
+ * `...` as a shell command and a " or a newline ends the string, so \ " ` are escaped and
+ * control bytes written as octal escapes: any name shows as it is and can neither break nor
+ * extend the script; plain text comes out as "text". A short buf cuts at a whole escape;
+ * ANA_GP_STR_LEN(n) bytes always hold a string of n bytes. */
+const char *ana_gp_str(char *buf, size_t len, const char *s);
+#define ANA_GP_STR_LEN(n) (4 * (n) + 3)
 /* Run `gnuplot NAME.gp` in dir for each of n names ($TCPCHAOS_GNUPLOT overrides the program).
  * 1 all rendered; 0 with a one-line notice (gnuplot missing or failing). */
 int ana_gp_render(const char *dir, const char *const *names, int n, char *notice, size_t len);

@@ -17,13 +17,38 @@ enum { NFIG = sizeof figures / sizeof figures[0], KQ_COL = 10 };
 /* An empty frame for a figure with nothing to show (gnuplot refuses a plot with no points). */
 #define PLACEHOLDER "set xrange [0:1]\nset yrange [0:1]\nplot -1 "
 
+const char *ana_gp_str(char *buf, size_t len, const char *s)
+{
+    size_t o = 0;
+    if (len < 3) {
+        if (len) buf[0] = '\0';
+        return buf;
+    }
+    buf[o++] = '"';
+    for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
+        char e[8];
+        int n = *p == '\\' || *p == '"' || *p == '`' ? snprintf(e, sizeof e, "\\%c", *p)
+                : *p < 0x20 || *p == 0x7f            ? snprintf(e, sizeof e, "\\%03o", *p)
+                                                     : (e[0] = (char)*p, 1);
+        if (o + (size_t)n + 2 > len) break;
+        memcpy(buf + o, e, (size_t)n);
+        o += (size_t)n;
+    }
+    buf[o++] = '"';
+    buf[o] = '\0';
+    return buf;
+}
+
 FILE *ana_gp_begin(const char *dir, const char *name, const char *what)
 {
     char path[4200];
     snprintf(path, sizeof path, "%s/%s.gp", dir, name);
     FILE *fp = fopen(path, "w");
     if (!fp) return NULL;
-    fprintf(fp, "# %s.gp: %s\n# Regenerate in this directory: gnuplot %s.gp\n", name, what, name);
+    fprintf(fp, "# %s.gp: ", name);
+    for (const char *c = what; *c; c++) /* a comment: one line whatever `what` holds */
+        fputc((unsigned char)*c < 0x20 ? ' ' : *c, fp);
+    fprintf(fp, "\n# Regenerate in this directory: gnuplot %s.gp\n", name);
     fprintf(fp, "set datafile separator \",\"\nset datafile missing \"nan\"\n");
     fprintf(fp,
             "do for [fmt in \"png svg\"] {\n"

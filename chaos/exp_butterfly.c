@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "analysis/ana.h"
 #include "core/jstr.h"
 
 void butterfly_defaults(struct butterfly_opts *o)
@@ -221,13 +222,15 @@ int butterfly_write_scripts(const char *dir, const struct scenario *sc,
             "set label 1 \"perturbation\" at %g, graph 0.97 left offset 0.5,0\n",
             o->delta, tc_to_s(o->at), tc_to_s(o->at), tc_to_s(o->at), tc_to_s(o->at));
     fprintf(fp, "plot ");
-    for (int f = 0; f < n; f++)
+    char q[ANA_GP_STR_LEN(SC_NAME_MAX + 16)], qp[sizeof q], text[SC_NAME_MAX + 16];
+    for (int f = 0; f < n; f++) {
+        snprintf(text, sizeof text, "%s (perturbed)", sc->flows[f].name);
         fprintf(fp,
-                "%s\"trajectories.csv\" skip 1 using 1:%d with lines lw 1.5 lc %d title \"%s\", "
-                "\"trajectories.csv\" skip 1 using 1:%d with lines lw 1 dt 2 lc %d title \"%s "
-                "(perturbed)\"",
-                f ? ", " : "", 2 + f, f + 1, sc->flows[f].name, 2 + n + f, f + 1,
-                sc->flows[f].name);
+                "%s\"trajectories.csv\" skip 1 using 1:%d with lines lw 1.5 lc %d title %s, "
+                "\"trajectories.csv\" skip 1 using 1:%d with lines lw 1 dt 2 lc %d title %s",
+                f ? ", " : "", 2 + f, f + 1, ana_gp_str(q, sizeof q, sc->flows[f].name), 2 + n + f,
+                f + 1, ana_gp_str(qp, sizeof qp, text));
+    }
     fputc('\n', fp);
     if (chaos_gp_end(fp) != 0) return -1;
     fp = chaos_gp_begin(dir, "divergence", "distance of the twins' windows, log scale");
@@ -239,11 +242,13 @@ int butterfly_write_scripts(const char *dir, const struct scenario *sc,
                 "set arrow 1 from %.9g, graph 0 to %.9g, graph 1 nohead lc rgb \"#cc0000\" dt 2\n"
                 "set label 1 \"first differing loss\" at %.9g, graph 0.05 left offset 0.5,0\n",
                 t_first, t_first, t_first);
-    if (isfinite(t_depart))
+    if (isfinite(t_depart)) {
+        snprintf(text, sizeof text, "%s departs", sc->flows[dom].name);
         fprintf(fp,
                 "set arrow 2 from %.9g, graph 0 to %.9g, graph 1 nohead lc rgb \"#0000cc\" dt 2\n"
-                "set label 2 \"%s departs\" at %.9g, graph 0.12 left offset 0.5,0\n",
-                t_depart, t_depart, sc->flows[dom].name, t_depart);
+                "set label 2 %s at %.9g, graph 0.12 left offset 0.5,0\n",
+                t_depart, t_depart, ana_gp_str(q, sizeof q, text), t_depart);
+    }
     fprintf(fp, "plot \"divergence.csv\" skip 1 using 1:($2 > 0 ? $2 : 1/0) with lines lw 1.5 "
                 "title \"|dw|\"");
     fprintf(fp,

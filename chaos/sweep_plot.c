@@ -52,8 +52,9 @@ static void tics(FILE *fp, const char *which, const struct sw_axis *a, int force
     if (numeric(a) && !force) return;
     int step = a->n > 12 ? (a->n + 11) / 12 : 1;
     fprintf(fp, "set %stics (", which);
+    char q[ANA_GP_STR_LEN(sizeof a->text[0])];
     for (int i = 0; i < a->n; i += step)
-        fprintf(fp, "%s\"%s\" %d", i ? ", " : "", a->text[i], i);
+        fprintf(fp, "%s%s %d", i ? ", " : "", ana_gp_str(q, sizeof q, a->text[i]), i);
     fprintf(fp, ")\n");
 }
 
@@ -121,8 +122,9 @@ static int one_axis(const struct sw_plan *p, const char *dir)
         "else { set terminal svg size 1200,1100 noenhanced font \"sans,10\" }\n"
         "set output \"invariants.\".fmt\n",
         fp);
-    fputs("set multiplot layout 3,2 title \"", fp);
-    fprintf(fp, "%s\"\nset key top left\nset grid\n", a->key);
+    char key[ANA_GP_STR_LEN(sizeof a->key)];
+    ana_gp_str(key, sizeof key, a->key);
+    fprintf(fp, "set multiplot layout 3,2 title %s\nset key top left\nset grid\n", key);
     int logx = numeric(a) && a->num[0] > 0 && a->num[a->n - 1] / a->num[0] >= 20;
     if (logx) fputs("set logscale x\n", fp);
     double lo = pos(a, 0), hi = pos(a, a->n - 1), pad = logx ? 1.08 : 0;
@@ -136,7 +138,7 @@ static int one_axis(const struct sw_plan *p, const char *dir)
     else if (hi > lo)
         fprintf(fp, "set xrange [%.10g:%.10g]\n", lo - 0.04 * (hi - lo), hi + 0.04 * (hi - lo));
     tics(fp, "x", a, 0);
-    fprintf(fp, "set xlabel \"%s\"\n", a->key);
+    fprintf(fp, "set xlabel %s\n", key);
     for (int k = 0; k < NQN; k++) {
         fprintf(fp, "set ylabel \"%s\"\nplot ", k == NQN - 1 ? "winner's share" : qn[k]);
         for (int e = 0; e < p->nengines; e++)
@@ -156,10 +158,12 @@ static void heat_head(FILE *fp, const struct sw_plan *p)
     const struct sw_spec *s = p->spec;
     tics(fp, "x", &s->axes[0], 1);
     tics(fp, "y", &s->axes[1], 1);
+    char x[ANA_GP_STR_LEN(sizeof s->axes[0].key)], y[sizeof x];
     fprintf(fp,
-            "set xlabel \"%s\"\nset ylabel \"%s\"\nset xrange [-0.5:%d.5]\nset yrange "
+            "set xlabel %s\nset ylabel %s\nset xrange [-0.5:%d.5]\nset yrange "
             "[-0.5:%d.5]\nunset key\n",
-            s->axes[0].key, s->axes[1].key, s->axes[0].n - 1, s->axes[1].n - 1);
+            ana_gp_str(x, sizeof x, s->axes[0].key), ana_gp_str(y, sizeof y, s->axes[1].key),
+            s->axes[0].n - 1, s->axes[1].n - 1);
 }
 
 static int two_axes(const struct sw_plan *p, const char *dir, double relmax, const char **names,
