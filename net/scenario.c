@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/utf8.h"
 #include "net/compat.h"
 #include "net/route.h"
 #include "net/scen_input.h"
@@ -965,7 +966,7 @@ static int interpret(struct ctx *c, struct scenario *sc, config_t *cfg)
     if (allowed_keys(c, root, "", keys)) return -1;
     const char *name;
     if (get_str(c, root, "name", "scenario", 0, &name)) return -1;
-    if (name) snprintf(sc->name, sizeof sc->name, "%s", name);
+    if (name) tc_utf8_copy(sc->name, sizeof sc->name, name); /* not inside a character */
     if (get_time(c, root, "duration", "", 1, 0, &sc->duration)) return -1;
     if (sc->duration <= 0)
         return fail(c, config_setting_get_member(root, "duration"), "duration", "must be > 0");
@@ -1082,7 +1083,9 @@ int scenario_load(struct scenario *sc, const char *file, const char *const *over
     snprintf(sc->file, sizeof sc->file, "%s", file);
     const char *base = strrchr(file, '/');
     base = base ? base + 1 : file;
-    snprintf(sc->name, sizeof sc->name, "%.*s", (int)strcspn(base, "."), base);
+    char stem[sizeof sc->name * 4];
+    snprintf(stem, sizeof stem, "%.*s", (int)strcspn(base, "."), base);
+    tc_utf8_copy(sc->name, sizeof sc->name, stem);
     /* bounds first (net/scen_input.c): libconfig is quadratic in some inputs */
     char *text;
     size_t len;

@@ -65,13 +65,17 @@ check "summary.json flow names" py "$work/run/summary.json" "[f['name'] for f in
 check "model summary name" py "$work/model/summary.json" "j['scenario']['name'] == $N"
 check "analysis.json name" py "$work/run/analysis/analysis.json" "j['scenario'] == $N"
 check "butterfly.json name" py "$work/bf/butterfly.json" "j['scenario']['name'] == $N"
+if command -v gnuplot >/dev/null; then # flow names with a newline and control bytes
+    check "butterfly.gp renders with these flow names" bash -c "cd '$work/bf' && gnuplot butterfly.gp 2>/dev/null && test -s butterfly.svg"
+fi
 check "butterfly.json dominant flow name" py "$work/bf/butterfly.json" "j['dominant_flow']['name'] in ['t\\\\1\\x02', '\\x7f\\n2', 'ß≠😀']"
 check "butterfly --model name" py "$work/bfm/butterfly.json" "j['scenario']['name'] == $N"
 check "lyapunov.json name" py "$work/ly/lyapunov.json" "j['scenario']['name'] == $N"
 check "basin.json name" py "$work/ba/basin.json" "j['scenario']['name'] == $N"
 check "orbit.json name" py "$work/orb/orbit.json" "j['scenario']['name'] == 's\"l\\\\\\x03ö'"
-# a name cut inside a character: the intact characters, then U+FFFD; the key is there
-check "cut name in summary.json" py "$work/long/summary.json" "j['scenario']['name'] == 'é' * 31 + '\\ufffd'"
-check "cut name in butterfly.json" py "$work/bfl/butterfly.json" "j['scenario']['name'] == 'é' * 31 + '\\ufffd'"
+# a name longer than its limit: cut before the character that does not fit (core/utf8.h), so
+# the intact characters and no U+FFFD
+check "cut name in summary.json" py "$work/long/summary.json" "j['scenario']['name'] == 'é' * 31"
+check "cut name in butterfly.json" py "$work/bfl/butterfly.json" "j['scenario']['name'] == 'é' * 31"
 echo "json_names.sh: $pass passed, $fails failed"
 test $fails -eq 0
