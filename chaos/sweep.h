@@ -122,6 +122,12 @@ int sw_execute(const struct sw_plan *p, const char *dir, const struct sw_exec_op
 int sw_run_one(const struct sw_plan *p, const struct sw_run *r, const char *dir,
                volatile sig_atomic_t *stop, char *err, size_t len);
 
+/* Record run r as failed with why (its worker died: pid), as sw_run_one records a failure:
+ * DIR/runs/ID with run.json only; what worker pid left unfinished there is removed. 0, or -1
+ * (err). */
+int sw_run_failed(const struct sw_plan *p, const struct sw_run *r, const char *dir, long pid,
+                  const char *why, char *err, size_t len);
+
 struct sw_totals {
     size_t points, ok, failed, missing; /* runs, counted per point, engine and member */
 };

@@ -1,7 +1,9 @@
 /* sweep_exec.c: run what a sweep directory lacks, over the worker pool (sweep.h). A run is done
  * when DIR/runs/ID/run.json says "ok"; a missing run, or one recorded as failed, is run (again).
  * Runs sharing an address are run once. Workers end cleanly on SIGINT/SIGTERM (sigstop.h):
- * the run in progress leaves nothing behind, every committed run stays. */
+ * the run in progress leaves nothing behind, every committed run stays. A worker that crashes
+ * (killed by a signal, aborted) fails its run only: the parent records it as failed with the
+ * signal, a new worker goes on with the rest, and a rerun runs it again. */
 #include <errno.h>
 #include <jansson.h>
 #include <stdio.h>
@@ -70,13 +72,19 @@ static void line(struct exec_ctx *c, size_t done, size_t total, int final)
     c->line = 1;
 }
 
+/* a task status that is a failed run: the run's own failure, or its worker died */
+static int failed(int status)
+{
+    return status == 1 || status == WP_TASK_DIED;
+}
+
 static void on_progress(void *vctx, size_t done, size_t total)
 {
     struct exec_ctx *c = vctx;
     if (wall() - c->last < 0.2) return;
     c->failed = 0; /* recounted when shown: results arrive in any order */
     for (size_t t = 0; t < c->pool->ntasks; t++)
-        c->failed += c->pool->res[t].done && c->pool->res[t].status == 1;
+        c->failed += c->pool->res[t].done && failed(c->pool->res[t].status);
     line(c, done, total, 0);
 }
 
@@ -159,6 +167,7 @@ int sw_execute(const struct sw_plan *p, const char *dir, const struct sw_exec_op
     struct wp pool;
     struct wp_opts wo = {.workers = o->workers,
                          .signals = 1,
+                         .died_ok = 1, /* a crashed run is a failed point, not a failed sweep */
                          .on_progress = o->progress ? on_progress : NULL,
                          .cb_ctx = &c};
     c.pool = &pool;
@@ -168,7 +177,7 @@ int sw_execute(const struct sw_plan *p, const char *dir, const struct sw_exec_op
     if (c.line) {
         c.failed = 0;
         for (size_t t = 0; t < ntodo; t++)
-            c.failed += pool.res[t].done && pool.res[t].status == 1;
+            c.failed += pool.res[t].done && failed(pool.res[t].status);
         line(&c, pool.ndone, ntodo, 1);
     }
     for (size_t t = 0; t < ntodo; t++) {
@@ -180,6 +189,14 @@ int sw_execute(const struct sw_plan *p, const char *dir, const struct sw_exec_op
         } else if (res->status == 1) {
             st->ran++;
             st->failed++;
+        } else if (res->status == WP_TASK_DIED) { /* recorded here: the worker could not */
+            st->ran++;
+            st->failed++;
+            char why[2048];
+            if (sw_run_failed(p, &p->runs[c.todo[t]], dir, res->pid, (const char *)res->data, why,
+                              sizeof why) != 0 &&
+                !err[0])
+                snprintf(err, len, "%s", why);
         } else if (res->status == 3) {
             st->missing++;
             st->interrupted = 1;

@@ -98,6 +98,25 @@ static int write_run_json(const struct outdir *od, const char *scenario, const s
     return rc;
 }
 
+/* run.json into od (error: the run failed, why), then od committed. 0, or -1 (err). */
+static int commit(struct outdir *od, const char *scenario, const struct sw_run *r,
+                  const char *const *sets, int nsets, const char *error, char *err, size_t len)
+{
+    if (write_run_json(od, scenario, r, sets, nsets, error) == 0 && outdir_commit(od) == 0)
+        return 0;
+    snprintf(err, len, "%s: %s", od->final, od->why[0] ? od->why : "cannot write run.json");
+    outdir_abort(od);
+    return -1;
+}
+
+/* TCPCHAOS_TEST_SWEEP_ABORT=POINT (tests/cli/sweep.sh): every run of that point aborts its
+ * worker midway, its temporary directory left behind, as a crash would. */
+static void test_abort(const struct sw_run *r)
+{
+    const char *e = getenv("TCPCHAOS_TEST_SWEEP_ABORT");
+    if (e && *e && strtoul(e, NULL, 10) == r->point) abort();
+}
+
 static int one(const struct sw_plan *p, const struct sw_run *r, const char *dir,
                volatile sig_atomic_t *stop, struct scenario *sc, char *buf, size_t buflen,
                char *err, size_t len)
@@ -111,6 +130,7 @@ static int one(const struct sw_plan *p, const struct sw_run *r, const char *dir,
         snprintf(err, len, "%s", od.why);
         return -2;
     }
+    test_abort(r);
     int rc = -1;
     if (n < 0) {
         snprintf(why, sizeof why, "too many overrides");
@@ -131,13 +151,9 @@ static int one(const struct sw_plan *p, const struct sw_run *r, const char *dir,
             return -2;
         }
     }
-    if (write_run_json(&od, sw_run_scenario(p, r, file, sizeof file), r, sets, n < 0 ? 0 : n,
-                       rc ? why : NULL) != 0 ||
-        outdir_commit(&od) != 0) {
-        snprintf(err, len, "%s: %s", final, od.why[0] ? od.why : "cannot write run.json");
-        outdir_abort(&od);
+    if (commit(&od, sw_run_scenario(p, r, file, sizeof file), r, sets, n < 0 ? 0 : n,
+               rc ? why : NULL, err, len) != 0)
         return -2;
-    }
     if (rc) snprintf(err, len, "%s", why);
     return rc ? -1 : 0;
 }
@@ -157,5 +173,29 @@ int sw_run_one(const struct sw_plan *p, const struct sw_run *r, const char *dir,
     int rc = one(p, r, dir, stop, sc, buf, BUFLEN, err, len);
     free(buf);
     free(sc);
+    return rc;
+}
+
+int sw_run_failed(const struct sw_plan *p, const struct sw_run *r, const char *dir, long pid,
+                  const char *why, char *err, size_t len)
+{
+    enum { BUFLEN = 65536 };
+    char *buf = malloc(BUFLEN), final[4300], file[1100];
+    const char *sets[SW_MAX_SETS + SW_MAX_AXES + 24];
+    if (!buf) {
+        snprintf(err, len, "out of memory");
+        return -1;
+    }
+    int n = sw_run_sets(p, r, sets, (int)(sizeof sets / sizeof *sets), buf, BUFLEN);
+    snprintf(final, sizeof final, "%s/runs/%s", dir, r->id);
+    outdir_abort_pid(final, pid); /* what the dead worker was writing */
+    struct outdir od;
+    int rc = -1;
+    if (outdir_begin(&od, final) != 0)
+        snprintf(err, len, "%s", od.why);
+    else
+        rc = commit(&od, sw_run_scenario(p, r, file, sizeof file), r, sets, n < 0 ? 0 : n, why, err,
+                    len);
+    free(buf);
     return rc;
 }

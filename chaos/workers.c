@@ -37,6 +37,8 @@ struct wrun {
     ev_signal sigint, sigterm, sighup;
     ev_timer poll;
     double t0, last;
+    wp_task_fn fn; /* for workers started later (died_ok) */
+    void *ctx;
 };
 
 int wp_out_put(struct wp_out *o, const void *p, size_t n)
@@ -171,12 +173,66 @@ static void assign(struct wrun *r, struct worker *w)
     }
 }
 
+static const char *signame(int sig)
+{
+    static const struct {
+        int sig;
+        const char *name;
+    } names[] = {{SIGKILL, "SIGKILL"}, {SIGABRT, "SIGABRT"}, {SIGSEGV, "SIGSEGV"},
+                 {SIGBUS, "SIGBUS"},   {SIGFPE, "SIGFPE"},   {SIGILL, "SIGILL"},
+                 {SIGTERM, "SIGTERM"}, {SIGINT, "SIGINT"},   {SIGHUP, "SIGHUP"},
+                 {SIGPIPE, "SIGPIPE"}, {SIGXCPU, "SIGXCPU"}, {SIGXFSZ, "SIGXFSZ"}};
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
+        if (names[i].sig == sig) return names[i].name;
+    return "?";
+}
+
+static void watch(struct wrun *r, struct worker *w);
+static int spawn(struct wrun *r, int i, wp_task_fn fn, void *ctx);
+
+/* Worker w died during its task (died_ok): the task fails with why, a new worker replaces w.
+ * 0, or -1 when no result can be kept or no worker started (the run then fails). */
+static int bury(struct wrun *r, struct worker *w)
+{
+    char why[160];
+    if (WIFSIGNALED(w->status))
+        snprintf(why, sizeof why, "worker killed by signal %d (%s)", WTERMSIG(w->status),
+                 signame(WTERMSIG(w->status)));
+    else
+        snprintf(why, sizeof why, "worker exited with status %d", WEXITSTATUS(w->status));
+    struct wp_result *res = &r->p->res[w->task];
+    if (!res->done) {
+        if (!(res->data = malloc(strlen(why) + 1))) return -1;
+        memcpy(res->data, why, strlen(why) + 1);
+        res->n = strlen(why) + 1;
+        res->status = WP_TASK_DIED;
+        res->pid = (long)w->pid;
+        res->done = 1;
+        r->p->ndone++;
+    }
+    free(w->buf);
+    int idx = w->idx;
+    *w = (struct worker){.run = r, .idx = idx, .cmd = -1, .res = -1, .task = -1};
+    if (r->next >= r->p->ntasks) return 0; /* nothing left to give a new worker */
+    if (spawn(r, idx, r->fn, r->ctx) != 0) return r->live > 0 ? 0 : -1;
+    r->live++;
+    watch(r, w);
+    return 0;
+}
+
 static void finish(struct wrun *r, struct worker *w)
 {
     if (w->finished || !w->eof || !w->exited) return;
     w->finished = 1;
     r->live--;
-    if (w->task >= 0 && !r->stopping) {
+    if (w->task >= 0 && !r->stopping && r->o->died_ok) {
+        if (bury(r, w) != 0) {
+            snprintf(r->p->err, sizeof r->p->err, "a worker died and no other could start");
+            r->failed = 1;
+            stop_all(r);
+        }
+        progress(r, 0);
+    } else if (w->task >= 0 && !r->stopping) {
         snprintf(r->p->err, sizeof r->p->err,
                  "worker %d (pid %ld) died during task %lld (status %d)", w->idx, (long)w->pid,
                  (long long)w->task, w->status);
@@ -207,6 +263,7 @@ static void take_frames(struct wrun *r, struct worker *w)
             memcpy(res->data, w->buf + sizeof hdr, len);
             res->n = len;
             res->status = (int)(int64_t)hdr[1];
+            res->pid = (long)w->pid;
             res->done = 1;
             r->p->ndone++;
         }
@@ -306,7 +363,8 @@ static int spawn(struct wrun *r, int i, wp_task_fn fn, void *ctx)
         return -1;
     }
     if (pid == 0) {
-        for (int j = 0; j < i; j++) { /* the other workers' pipes: keep their EOFs working */
+        for (int j = 0; j < r->nw; j++) { /* the others' pipes: keep their EOFs working */
+            if (j == i) continue;
             if (r->w[j].cmd >= 0) close(r->w[j].cmd);
             if (r->w[j].res >= 0) close(r->w[j].res);
         }
@@ -326,6 +384,18 @@ static int spawn(struct wrun *r, int i, wp_task_fn fn, void *ctx)
     return 0;
 }
 
+/* Watch a started worker's results and exit, and give it a task. */
+static void watch(struct wrun *r, struct worker *w)
+{
+    ev_io_init(&w->io, on_readable, w->res, EV_READ);
+    w->io.data = w;
+    ev_io_start(r->loop, &w->io);
+    ev_child_init(&w->cw, on_exit_cb, w->pid, 0);
+    w->cw.data = w;
+    ev_child_start(r->loop, &w->cw);
+    assign(r, w);
+}
+
 int wp_run(struct wp *p, size_t ntasks, wp_task_fn fn, void *ctx, const struct wp_opts *o)
 {
     memset(p, 0, sizeof *p);
@@ -335,7 +405,7 @@ int wp_run(struct wp *p, size_t ntasks, wp_task_fn fn, void *ctx, const struct w
         snprintf(p->err, sizeof p->err, "out of memory");
         return WP_FAILED;
     }
-    struct wrun r = {.p = p, .o = o};
+    struct wrun r = {.p = p, .o = o, .fn = fn, .ctx = ctx};
     r.nw = o->workers > 0 ? o->workers : wp_default_workers();
     if ((size_t)r.nw > ntasks) r.nw = ntasks ? (int)ntasks : 1;
     p->workers = r.nw;
@@ -384,16 +454,9 @@ int wp_run(struct wp *p, size_t ntasks, wp_task_fn fn, void *ctx, const struct w
     r.poll.data = &r;
     if (o->cancel) ev_timer_start(r.loop, &r.poll);
     for (int i = 0; i < r.nw; i++) {
-        struct worker *w = &r.w[i];
-        w->run = &r;
-        w->idx = i;
-        ev_io_init(&w->io, on_readable, w->res, EV_READ);
-        w->io.data = w;
-        ev_io_start(r.loop, &w->io);
-        ev_child_init(&w->cw, on_exit_cb, w->pid, 0);
-        w->cw.data = w;
-        ev_child_start(r.loop, &w->cw);
-        assign(&r, w);
+        r.w[i].run = &r;
+        r.w[i].idx = i;
+        watch(&r, &r.w[i]);
     }
     ev_run(r.loop, 0);
     progress(&r, 1);

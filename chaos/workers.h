@@ -29,7 +29,8 @@ typedef int (*wp_task_fn)(void *ctx, size_t task, struct wp_out *out);
 
 struct wp_result {
     int done;   /* a result arrived */
-    int status; /* fn's return value */
+    int status; /* fn's return value, or WP_TASK_DIED */
+    long pid;   /* the worker that ran it */
     unsigned char *data;
     size_t n;
 };
@@ -39,6 +40,11 @@ struct wp_opts {
     int progress;      /* progress bar on stderr */
     const char *label; /* shown in the progress bar */
     int signals;       /* stop cleanly on SIGINT/SIGTERM (handlers restored afterwards) */
+    /* A worker that dies during a task (killed by a signal, aborted, exited): 0, the run fails
+     * (WP_FAILED); 1, that task alone fails: its result is WP_TASK_DIED with a NUL-terminated
+     * "worker killed by signal N (SIGNAME)" as data, and a new worker takes the dead one's
+     * place. */
+    int died_ok;
     /* In the parent: each result that arrives; and polled (every result, and every 50 ms):
      * nonzero stops the run as SIGINT does. Either may be NULL. */
     void (*on_progress)(void *ctx, size_t done, size_t total);
@@ -47,6 +53,7 @@ struct wp_opts {
 };
 
 enum { WP_DONE = 0, WP_INTERRUPTED = 1, WP_FAILED = -1 };
+enum { WP_TASK_DIED = -1000 };
 
 struct wp {
     size_t ntasks, ndone;

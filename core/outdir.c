@@ -249,6 +249,16 @@ void outdir_abort(struct outdir *o)
     sigclean_untrack(o->tmp);
 }
 
+void outdir_abort_pid(const char *final, long pid)
+{
+    char tmp[4200];
+    size_t n = strlen(final);
+    while (n > 1 && final[n - 1] == '/') /* as outdir_begin names it */
+        n--;
+    snprintf(tmp, sizeof tmp, "%.*s.tmp.%ld", (int)n, final, pid);
+    rm_tree(tmp);
+}
+
 /* A single file: replaceable when absent, empty, or starting with `mark` (NULL: never). */
 int af_open(struct afile *f, const char *path, const char *mark)
 {

@@ -24,6 +24,9 @@ const char *outdir_path(const struct outdir *o, const char *name, char *buf, siz
 /* Writes the manifests, checks DIR again and replaces it; -1 with why/refused on failure. */
 int outdir_commit(struct outdir *o);
 void outdir_abort(struct outdir *o); /* removes the temporary directory */
+/* Removes the temporary directory that process pid left for final (outdir_begin in a worker
+ * that died before it could commit or abort). */
+void outdir_abort_pid(const char *final, long pid);
 
 /* A single file written atomically: FILE.tmp.PID renamed to FILE on af_close(ok=1). An
  * existing FILE is replaced only when empty or when it starts with `mark` (what tcpchaos

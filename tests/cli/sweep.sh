@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # tests/cli/sweep.sh: `tcpchaos sweep` end to end on tiny specs: the table's rows, runs shared
 # by identical points, a rerun that runs nothing and writes the same bytes, Ctrl-C and resume
-# (byte-identical to an uninterrupted sweep), failed runs recorded and the exit status 3,
+# (byte-identical to an uninterrupted sweep), failed runs recorded and the exit status 3, a
+# crashed worker a failed point (the sweep goes on; a rerun retries it),
 # --shard + merge identical to one run, merge refusing foreign shards, the output-directory
 # guard.
 set -u
@@ -93,6 +94,27 @@ check "1-D figure: invariants.gp" grep -q 'yerrorlines' "$work/f/figures/invaria
 cp -r "$work/f" "$work/f0"
 sw "$work/f.cfg" -o "$work/f" -q 2>/dev/null
 check "rerun with failures: same bytes" same "$work/f" "$work/f0"
+
+# a crashed worker fails its point only (TCPCHAOS_TEST_SWEEP_ABORT=1: every run of point 1
+# aborts its worker midway): recorded with the signal, a new worker runs the rest (-j 1: the
+# only worker died), exit 3, nothing temporary left; a rerun retries the point and ends with
+# the table of a sweep that never crashed
+cat >"$work/c.cfg" <<CFG
+scenario = "$SRC/scenarios/paper-3tcp.cfg";
+engines = "model";
+duration = 600.0;
+skip = 20.0;
+axes = ( { key = "model.rto"; values = [ 1.0, 1.5, 2.0 ]; } );
+CFG
+sw "$work/c.cfg" -o "$work/c0" -q 2>/dev/null
+TCPCHAOS_TEST_SWEEP_ABORT=1 sw "$work/c.cfg" -o "$work/c" -j 1 -q 2>"$work/err"
+check "crashed worker: exit 3" test $? -eq 3
+check "crash recorded with its signal" grep -q '^1,[^,]*,model,1,0,1,0,.*"worker killed by signal 6 (SIGABRT)"$' "$work/c/results.csv"
+check "the points around it ran" test "$(grep -c '^[02],[^,]*,model,1,1,0,0,' "$work/c/results.csv")" -eq 2
+check "crash: no temporary directories" test -z "$(find "$work/c" -name '*.tmp.*')"
+sw "$work/c.cfg" -o "$work/c" -q 2>"$work/out"
+check "rerun after a crash: exit 0" test $? -eq 0
+check "rerun after a crash: the table of a clean sweep" same "$work/c" "$work/c0"
 
 # shards and merge
 for i in 0 1 2; do sw "$work/a.cfg" -o "$work/s$i" --shard $i/3 -q 2>/dev/null; done
