@@ -163,19 +163,22 @@ static void ana_text(FILE *fp, const struct ana_opts *o)
 /* The run's address from its loaded scenario. -1 out of memory. */
 static int address(const struct sw_spec *s, const struct scenario *sc, int engine, uint64_t *h)
 {
-    static struct scenario blank;
     char *text = NULL;
     size_t n = 0;
-    FILE *fp = open_memstream(&text, &n);
-    if (!fp) return -1;
+    struct scenario *blank = malloc(sizeof *blank); /* large: not on the stack */
+    FILE *fp = blank ? open_memstream(&text, &n) : NULL;
+    if (!fp) {
+        free(blank);
+        return -1;
+    }
     fprintf(fp, "tcpchaos sweep run 1 %s\nengine %s\n", TCPCHAOS_VERSION, sw_engine_names[engine]);
     char why[512];
     if (ns2_export_check(sc, why, sizeof why) == 0) {
-        blank = *sc;
-        blank.file[0] = '\0';
-        blank.hash = 0;
+        *blank = *sc; /* a shallow copy, only read: the file name and the hash blanked */
+        blank->file[0] = '\0';
+        blank->hash = 0;
         struct ns2_export_opts eo = {.trace_path = "-"};
-        ns2_export_write(&blank, &eo, fp);
+        ns2_export_write(blank, &eo, fp);
     } else { /* not exportable: the file's bytes and the overrides in order */
         fprintf(fp, "scenario fnv1a64:%016" PRIx64 " duration %" PRId64 "\n", sc->hash,
                 (int64_t)sc->duration);
@@ -184,6 +187,7 @@ static int address(const struct sw_spec *s, const struct scenario *sc, int engin
         for (int i = 0; i < sc->nmodel; i++)
             fprintf(fp, "model.%s=%s\n", sc->model[i].key, sc->model[i].value);
     ana_text(fp, &s->ana);
+    free(blank);
     if (fclose(fp) != 0) {
         free(text);
         return -1;
@@ -228,9 +232,14 @@ int sw_plan_build(struct sw_plan *p, const struct sw_spec *s, char *err, size_t 
     p->members = s->ens_size;
     p->nruns = p->npoints * (size_t)p->nengines * (size_t)p->members;
     p->runs = calloc(p->nruns, sizeof *p->runs);
+    enum { BUFLEN = 65536 };
     struct scenario *sc = malloc(sizeof *sc);
-    if (!p->runs || !sc) {
+    struct model_setup *su = malloc(sizeof *su);
+    char *buf = malloc(BUFLEN);
+    if (!p->runs || !sc || !su || !buf) {
         free(sc);
+        free(su);
+        free(buf);
         snprintf(err, len, "out of memory planning %zu runs", p->nruns);
         return -1;
     }
@@ -241,14 +250,13 @@ int sw_plan_build(struct sw_plan *p, const struct sw_spec *s, char *err, size_t 
         for (int i = 0; i < s->axes[a].n; i++)
             ph = fnv_str(ph, s->axes[a].text[i]);
     }
-    static char buf[65536];
     const char *sets[SW_MAX_SETS + SW_MAX_AXES + 24];
     for (size_t k = 0; k < p->nruns && rc == 0; k++) {
         struct sw_run *r = &p->runs[k];
         r->member = (int)(k % (size_t)p->members);
         r->engine = p->engine[(k / (size_t)p->members) % (size_t)p->nengines];
         r->point = k / ((size_t)p->members * (size_t)p->nengines);
-        int n = sw_run_sets(p, r, sets, (int)(sizeof sets / sizeof *sets), buf, sizeof buf);
+        int n = sw_run_sets(p, r, sets, (int)(sizeof sets / sizeof *sets), buf, BUFLEN);
         char why[1024];
         if (n < 0) {
             snprintf(err, len, "%s: run %zu: too many overrides", s->file, k);
@@ -263,9 +271,8 @@ int sw_plan_build(struct sw_plan *p, const struct sw_spec *s, char *err, size_t 
         }
         if (r->engine == SW_MODEL) {
             struct model_params mp;
-            static struct model_setup su;
             if (model_params_parse(&mp, sc, why, sizeof why) != 0 ||
-                model_setup(&su, sc, &mp, why, sizeof why) != 0) {
+                model_setup(su, sc, &mp, why, sizeof why) != 0) {
                 blame(p, r, why, err, len);
                 rc = -1;
                 break;
@@ -292,6 +299,8 @@ int sw_plan_build(struct sw_plan *p, const struct sw_spec *s, char *err, size_t 
         ph = fnv_str(ph, r->id);
     }
     free(sc);
+    free(su);
+    free(buf);
     p->hash = ph;
     snprintf(p->id, sizeof p->id, "%016" PRIx64, ph);
     if (rc) sw_plan_free(p);

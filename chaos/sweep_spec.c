@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "chaos/sweep.h"
+#include "core/errmsg.h"
 
 const char *const sw_engine_names[3] = {"", "packet", "model"};
 
@@ -17,18 +18,13 @@ struct sctx {
     size_t len;
 };
 
-static int fail(struct sctx *c, const config_setting_t *s, const char *field, const char *fmt, ...)
+__attribute__((format(printf, 4, 5))) static int fail(struct sctx *c, const config_setting_t *s,
+                                                      const char *field, const char *fmt, ...)
 {
-    char msg[512];
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
+    tc_verr_at(c->err, c->len, c->file, s ? config_setting_source_line(s) : 0, field, fmt, ap);
     va_end(ap);
-    int line = s ? config_setting_source_line(s) : 0;
-    if (line > 0)
-        snprintf(c->err, c->len, "%s:%d: %s: %s", c->file, line, field, msg);
-    else
-        snprintf(c->err, c->len, "%s: %s: %s", c->file, field, msg);
     return -1;
 }
 
