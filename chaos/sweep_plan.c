@@ -76,7 +76,7 @@ int sw_shard_parse(struct sw_shard *sh, const char *text)
         snprintf(b, sizeof b, "%s", slash + 1);
     }
     struct sw_shard x;
-    if (!slash || parse_int(b, 1, 1 << 20, &x.n) || parse_int(a, 0, x.n - 1, &x.i)) return -1;
+    if (!slash || parse_int(b, 1, SW_MAX_SHARDS, &x.n) || parse_int(a, 0, x.n - 1, &x.i)) return -1;
     *sh = x;
     return 0;
 }
@@ -232,7 +232,7 @@ int sw_plan_build(struct sw_plan *p, const struct sw_spec *s, char *err, size_t 
     p->members = s->ens_size;
     p->nruns = p->npoints * (size_t)p->nengines * (size_t)p->members;
     p->runs = calloc(p->nruns, sizeof *p->runs);
-    enum { BUFLEN = 65536 };
+    enum { BUFLEN = SW_SETS_BYTES };
     struct scenario *sc = malloc(sizeof *sc);
     struct model_setup *su = malloc(sizeof *su);
     char *buf = malloc(BUFLEN);

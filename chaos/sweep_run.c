@@ -161,7 +161,7 @@ static int one(const struct sw_plan *p, const struct sw_run *r, const char *dir,
 int sw_run_one(const struct sw_plan *p, const struct sw_run *r, const char *dir,
                volatile sig_atomic_t *stop, char *err, size_t len)
 {
-    enum { BUFLEN = 65536 };
+    enum { BUFLEN = SW_SETS_BYTES };
     char *buf = malloc(BUFLEN);
     struct scenario *sc = malloc(sizeof *sc);
     if (!buf || !sc) {
@@ -179,7 +179,7 @@ int sw_run_one(const struct sw_plan *p, const struct sw_run *r, const char *dir,
 int sw_run_failed(const struct sw_plan *p, const struct sw_run *r, const char *dir, long pid,
                   const char *why, char *err, size_t len)
 {
-    enum { BUFLEN = 65536 };
+    enum { BUFLEN = SW_SETS_BYTES };
     char *buf = malloc(BUFLEN), final[4300], file[1100];
     const char *sets[SW_MAX_SETS + SW_MAX_AXES + 24];
     if (!buf) {
