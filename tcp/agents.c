@@ -9,8 +9,8 @@
 
 static const struct agent_type types[] = {
     {"Agent/TCP/Reno", AGENT_SENDER, &tcp_reno_agent, tcp_agent_init, &tcp_reno},
-    {"Agent/TCP", AGENT_SENDER, &tcp_tahoe_agent, tcp_agent_init, &tcp_tahoe},
-    {"Agent/TCP/Newreno", AGENT_SENDER, &tcp_newreno_agent, tcp_agent_init, &tcp_newreno},
+    {"Agent/TCP", AGENT_SENDER, &tcp_agent, tcp_agent_init, &tcp_tahoe},
+    {"Agent/TCP/Newreno", AGENT_SENDER, &tcp_agent, tcp_agent_init, &tcp_newreno},
     {"Agent/TCPSink", AGENT_RECEIVER, &tcp_sink_agent, sink_agent_init, NULL},
     {"Agent/TCPSink/DelAck", AGENT_RECEIVER, &tcp_delack_agent, delack_agent_init, NULL},
 };

@@ -6,8 +6,8 @@
  * min(ssthresh_, outstanding) (exit_recovery_fix_); during recovery at most 2 packets leave per
  * ACK. Window rules are Reno's (reno_cc), the timeout RenoTcpAgent's. ns-2's defaults:
  * newreno_changes_ 0 (the only value modelled), newreno_changes1_ 1,
- * partial_window_deflation_ 1, exit_recovery_fix_ 0. This file, its tables and one line in
- * tcp/agents.c make the variant. */
+ * partial_window_deflation_ 1, exit_recovery_fix_ 0. This file and one line in tcp/agents.c
+ * make the variant. */
 #include "core/sim.h"
 #include "core/state.h"
 #include "tcp/tcp.h"
@@ -106,19 +106,9 @@ static void newreno_timeout(struct sim *s, struct tcp *t)
     tcp_base_timeout(s, t);
 }
 
-static void newreno_recv(struct sim *s, void *a, int32_t pkt)
+static void newreno_walk(const struct tcp *t, struct state_walk *w)
 {
-    struct tcp *t = a;
-    const struct packet ack = s->pool.pk[pkt];
-    pool_put(&s->pool, pkt);
-    t->nackpack++;
-    newreno_ack(s, t, &ack);
-}
-
-static void newreno_walk(const struct sim *s, const void *a, struct state_walk *w)
-{
-    tcp_agent_walk(s, a, w);
-    state_put_i(w, ((const struct tcp *)a)->firstpartial);
+    state_put_i(w, t->firstpartial);
 }
 
 const struct tcp_variant tcp_newreno = {
@@ -126,21 +116,5 @@ const struct tcp_variant tcp_newreno = {
     .cc = &reno_cc,
     .ack = newreno_ack,
     .timeout = newreno_timeout,
-};
-
-const struct agent_ops tcp_newreno_agent = {
-    .name = "Agent/TCP/Newreno",
-    .size = sizeof(struct tcp),
-    .recv = newreno_recv,
-    .timer = tcp_agent_timer,
-    .start = tcp_agent_start,
-    .stop = tcp_agent_stop,
-    .clone = tcp_agent_clone,
-    .free = tcp_agent_free,
     .walk = newreno_walk,
-    .seq_base = tcp_agent_seq_base,
-    .cwnd = tcp_agent_cwnd,
-    .ssthresh = tcp_agent_ssthresh,
-    .set_cwnd = tcp_agent_set_cwnd,
-    .stats = tcp_agent_stats,
 };

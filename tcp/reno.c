@@ -1,9 +1,8 @@
 /* reno.c: Reno's loss recovery, after ns-2.35's RenoTcpAgent::recv and ::timeout: dupack
  * counting, limited transmit (singledup_), fast retransmit and fast recovery with window
  * inflation (dupwnd_), the "bugFix_" rule against repeated fast retransmits in one window.
- * Its window rules are reno_cc (reno_cc.c); the rest of the sender is tcp_base.c. This file,
- * its struct tcp_variant and its struct agent_ops, and one line in tcp/agents.c make the
- * variant. */
+ * Its window rules are reno_cc (reno_cc.c); the rest of the sender is tcp_base.c. This file
+ * and one line in tcp/agents.c make the variant. */
 #include "core/sim.h"
 #include "tcp/tcp.h"
 
@@ -64,11 +63,8 @@ static void reno_timeout(struct sim *s, struct tcp *t)
  * the whole per-ACK path inlined into it (GCC/Clang `flatten`: 2% fewer instructions per run). */
 __attribute__((flatten)) void tcp_reno_recv(struct sim *s, void *a, int32_t pkt)
 {
-    struct tcp *t = a;
-    const struct packet ack = s->pool.pk[pkt];
-    pool_put(&s->pool, pkt);
-    t->nackpack++;
-    reno_ack(s, t, &ack);
+    const struct packet ack = tcp_take_ack(s, a, pkt);
+    reno_ack(s, a, &ack);
 }
 
 const struct tcp_variant tcp_reno = {
@@ -78,19 +74,4 @@ const struct tcp_variant tcp_reno = {
     .timeout = reno_timeout,
 };
 
-const struct agent_ops tcp_reno_agent = {
-    .name = "Agent/TCP/Reno",
-    .size = sizeof(struct tcp),
-    .recv = tcp_reno_recv,
-    .timer = tcp_agent_timer,
-    .start = tcp_agent_start,
-    .stop = tcp_agent_stop,
-    .clone = tcp_agent_clone,
-    .free = tcp_agent_free,
-    .walk = tcp_agent_walk,
-    .seq_base = tcp_agent_seq_base,
-    .cwnd = tcp_agent_cwnd,
-    .ssthresh = tcp_agent_ssthresh,
-    .set_cwnd = tcp_agent_set_cwnd,
-    .stats = tcp_agent_stats,
-};
+const struct agent_ops tcp_reno_agent = TCP_AGENT_OPS("Agent/TCP/Reno", tcp_reno_recv);

@@ -3,8 +3,8 @@
  * from the first unacknowledged packet (go-back-N) -- with no fast recovery; the "bugFix_" rule
  * against a second fast retransmit in one window; the base timeout (TcpAgent::timeout). As
  * TcpAgent::recv and ::dupack_action, matched deliberately (ecn_, noFastRetrans_ and Quick-Start
- * are not modelled and refused by the scenario parser). This file, its two tables and one line
- * in tcp/agents.c make the variant. */
+ * are not modelled and refused by the scenario parser). This file and one line in
+ * tcp/agents.c make the variant. */
 #include "core/sim.h"
 #include "tcp/tcp.h"
 
@@ -51,35 +51,9 @@ static void tahoe_ack(struct sim *s, struct tcp *t, const struct packet *ack)
     if (ack->seqno >= t->last_ack || t->p.aggressive_maxburst_) tcp_send_much(s, t, t->p.maxburst_);
 }
 
-static void tahoe_recv(struct sim *s, void *a, int32_t pkt)
-{
-    struct tcp *t = a;
-    const struct packet ack = s->pool.pk[pkt];
-    pool_put(&s->pool, pkt);
-    t->nackpack++;
-    tahoe_ack(s, t, &ack);
-}
-
 const struct tcp_variant tcp_tahoe = {
     .name = "Agent/TCP",
     .cc = &tahoe_cc,
     .ack = tahoe_ack,
     .timeout = tcp_base_timeout,
-};
-
-const struct agent_ops tcp_tahoe_agent = {
-    .name = "Agent/TCP",
-    .size = sizeof(struct tcp),
-    .recv = tahoe_recv,
-    .timer = tcp_agent_timer,
-    .start = tcp_agent_start,
-    .stop = tcp_agent_stop,
-    .clone = tcp_agent_clone,
-    .free = tcp_agent_free,
-    .walk = tcp_agent_walk,
-    .seq_base = tcp_agent_seq_base,
-    .cwnd = tcp_agent_cwnd,
-    .ssthresh = tcp_agent_ssthresh,
-    .set_cwnd = tcp_agent_set_cwnd,
-    .stats = tcp_agent_stats,
 };

@@ -10,8 +10,9 @@
  *                   new-ACK bookkeeping, the retransmission timer and RTT estimator
  * (tcp/tcp_base.c, tcp/rtt.c), and the agent table glue (core/agent.h)
  *
- * A new sender variant is one file (its recovery, a struct tcp_variant and its struct
- * agent_ops) and one line in tcp/agents.c. Variable names follow ns-2 (t_seqno_ -> t_seqno,
+ * A new sender variant is one file (its recovery and its struct tcp_variant) and one line in
+ * tcp/agents.c naming tcp_agent (the agent table every variant shares) and the variant. Variable
+ * names follow ns-2 (t_seqno_ -> t_seqno,
  * ...) so the code can be read side by side with it. */
 #ifndef TC_TCP_H
 #define TC_TCP_H
@@ -57,6 +58,11 @@ struct tcp_variant {
     const struct tcp_cc_ops *cc;
     void (*ack)(struct sim *s, struct tcp *t, const struct packet *ack); /* ns-2 recv() */
     void (*timeout)(struct sim *s, struct tcp *t);                       /* ns-2 timeout() */
+    /* its canonical state beyond the base's (core/state.h), or NULL */
+    void (*walk)(const struct tcp *t, struct state_walk *w);
+    /* ns-2's virtual send_much(), where the base calls it (start, stop, timeout); NULL: the
+     * base's tcp_send_much */
+    void (*send_much)(struct sim *s, struct tcp *t, int maxburst);
 };
 
 enum {
@@ -135,8 +141,7 @@ void tcp_newtimer(struct sim *s, struct tcp *t, int32_t ackno);
 void tcp_reset_rtx_timer(struct sim *s, struct tcp *t, int mild, int backoff);
 void tcp_base_timeout(struct sim *s, struct tcp *t); /* TcpAgent::timeout */
 
-/* The agent table entries every sender shares (tcp_base.c); a variant's struct agent_ops
- * names them beside its own recv. */
+/* The agent table entries every sender shares (tcp_base.c). */
 void tcp_agent_timer(struct sim *s, void *a, int ev);
 void tcp_agent_start(struct sim *s, void *a);
 void tcp_agent_stop(struct sim *s, void *a);
@@ -149,15 +154,37 @@ int tcp_agent_ssthresh(const void *a);
 void tcp_agent_set_cwnd(struct sim *s, void *a, double w);
 void tcp_agent_stats(const struct sim *s, const void *a, struct agent_stats *st);
 
+/* A sender's struct agent_ops with recv function RECV (the rest as every sender's). */
+#define TCP_AGENT_OPS(NAME, RECV)                                                                  \
+    {                                                                                              \
+        .name = NAME, .size = sizeof(struct tcp), .recv = RECV, .timer = tcp_agent_timer,          \
+        .start = tcp_agent_start, .stop = tcp_agent_stop, .clone = tcp_agent_clone,                \
+        .free = tcp_agent_free, .walk = tcp_agent_walk, .seq_base = tcp_agent_seq_base,            \
+        .cwnd = tcp_agent_cwnd, .ssthresh = tcp_agent_ssthresh, .set_cwnd = tcp_agent_set_cwnd,    \
+        .stats = tcp_agent_stats,                                                                  \
+    }
+/* The agent table of any variant: ACKs go to its struct tcp_variant's ack (tcp_recv). */
+extern const struct agent_ops tcp_agent;
+
+/* An arriving ACK, taken from the pool (every variant's first step: ns-2 recv() counts it) */
+static inline struct packet tcp_take_ack(struct sim *s, struct tcp *t, int32_t pkt)
+{
+    const struct packet ack = s->pool.pk[pkt];
+    pool_put(&s->pool, pkt);
+    t->nackpack++;
+    return ack;
+}
+
 /* The sender of flow f (every sender agent is a struct tcp). */
 static inline struct tcp *tcp_of(const struct sim *s, int f)
 {
     return (struct tcp *)s->agents[agent_of(f, AGENT_SENDER)].st;
 }
 
-/* the variants: reno.c, tahoe.c, newreno.c */
+/* the variants: reno.c, tahoe.c, newreno.c. Reno has an agent table of its own, whose recv
+ * the engine calls directly on the per-packet path (engine/sim.c); the others use tcp_agent. */
 extern const struct tcp_variant tcp_reno, tcp_tahoe, tcp_newreno;
-extern const struct agent_ops tcp_reno_agent, tcp_tahoe_agent, tcp_newreno_agent;
+extern const struct agent_ops tcp_reno_agent;
 void tcp_reno_recv(struct sim *s, void *a, int32_t pkt); /* tcp_reno_agent.recv */
 
 /* rtt.c: the RFC 2988 estimator in ns-2's fixed-point ticks */

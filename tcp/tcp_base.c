@@ -211,15 +211,22 @@ void tcp_newack(struct sim *s, struct tcp *t, const struct packet *ack)
 
 void tcp_recv(struct sim *s, struct tcp *t, int32_t pkt)
 {
-    const struct packet ack = s->pool.pk[pkt];
-    pool_put(&s->pool, pkt);
-    t->nackpack++;
+    const struct packet ack = tcp_take_ack(s, t, pkt);
     t->v->ack(s, t, &ack);
 }
 
 void tcp_timeout(struct sim *s, struct tcp *t)
 {
     t->v->timeout(s, t);
+}
+
+/* ns-2's send_much() is virtual: where the base calls it, a variant's own (Sack1) */
+static void send_much_v(struct sim *s, struct tcp *t, int maxburst)
+{
+    if (t->v->send_much)
+        t->v->send_much(s, t, maxburst);
+    else
+        tcp_send_much(s, t, maxburst);
 }
 
 void tcp_base_timeout(struct sim *s, struct tcp *t)
@@ -243,7 +250,7 @@ void tcp_base_timeout(struct sim *s, struct tcp *t)
     }
     tcp_reset_rtx_timer(s, t, 0, !(idle && t->p.restart_bugfix_));
     t->last_cwnd_action = CWND_ACTION_TIMEOUT;
-    tcp_send_much(s, t, t->p.maxburst_);
+    send_much_v(s, t, t->p.maxburst_);
 }
 
 void tcp_start(struct sim *s, struct tcp *t)
@@ -254,7 +261,7 @@ void tcp_start(struct sim *s, struct tcp *t)
         t->cwnd_since = s->now;
     }
     if (t->curseq <= TCP_MAXSEQ) t->curseq = TCP_MAXSEQ;
-    tcp_send_much(s, t, t->p.maxburst_);
+    send_much_v(s, t, t->p.maxburst_);
 }
 
 void tcp_produce(struct sim *s, struct tcp *t, int32_t n)
@@ -267,7 +274,7 @@ void tcp_produce(struct sim *s, struct tcp *t, int32_t n)
     /* ns-2 Application/FTP produce n is `advance n`: curseq_ = n, or maxseq_ if n is not past
      * what was sent already (same in ns-2.1b5 tcp.cc:414-420 and ns-2.35) */
     t->curseq = n > t->maxseq ? n : t->maxseq;
-    tcp_send_much(s, t, t->p.maxburst_);
+    send_much_v(s, t, t->p.maxburst_);
 }
 
 void tcp_stop(struct sim *s, struct tcp *t)
@@ -275,7 +282,7 @@ void tcp_stop(struct sim *s, struct tcp *t)
     /* ns-2's Application/FTP stop is `advance 0`: curseq_ = maxseq_, then send_much(). So the
      * highest packet sent is never sent again, even if lost: matched deliberately. */
     t->curseq = t->maxseq;
-    tcp_send_much(s, t, t->p.maxburst_);
+    send_much_v(s, t, t->p.maxburst_);
 }
 
 /* ---- the agent table entries every sender shares (core/agent.h) ---- */
@@ -386,4 +393,12 @@ void tcp_agent_walk(const struct sim *s, const void *a, struct state_walk *w)
         state_put_rel(w, t->rtx_stamp);
         state_key_seq(w, t->rtx_seq);
     }
+    if (t->v->walk) t->v->walk(t, w); /* the variant's own state */
 }
+
+static void agent_recv(struct sim *s, void *a, int32_t pkt)
+{
+    tcp_recv(s, a, pkt);
+}
+
+const struct agent_ops tcp_agent = TCP_AGENT_OPS("Agent/TCP (any variant)", agent_recv);
