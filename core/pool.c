@@ -26,6 +26,7 @@ int pool_init(struct pool *p, int32_t cap)
 void pool_free(struct pool *p)
 {
     free(p->pk);
+    free(p->sack);
     memset(p, 0, sizeof *p);
 }
 
@@ -35,7 +36,29 @@ int pool_clone(struct pool *d, const struct pool *s)
     d->pk = malloc(sizeof *d->pk * (size_t)s->cap);
     if (!d->pk) return -1;
     memcpy(d->pk, s->pk, sizeof *d->pk * (size_t)s->cap);
+    d->sack = NULL;
+    if (s->sack_cap) {
+        d->sack = malloc(sizeof *d->sack * (size_t)s->sack_cap);
+        if (!d->sack) {
+            free(d->pk);
+            d->pk = NULL;
+            return -1;
+        }
+        memcpy(d->sack, s->sack, sizeof *d->sack * (size_t)s->sack_cap);
+    }
     return 0;
+}
+
+struct pkt_sack *pool_sack(struct pool *p, int32_t i)
+{
+    if (i >= p->sack_cap) {
+        struct pkt_sack *t = realloc(p->sack, sizeof *t * (size_t)p->cap);
+        if (!t) return NULL;
+        memset(t + p->sack_cap, 0, sizeof *t * (size_t)(p->cap - p->sack_cap));
+        p->sack = t;
+        p->sack_cap = p->cap;
+    }
+    return &p->sack[i];
 }
 
 int32_t pool_get(struct pool *p)

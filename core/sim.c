@@ -11,6 +11,7 @@ int32_t sim_new_packet(struct sim *s)
     }
     struct packet *p = &s->pool.pk[i];
     p->flags = 0;
+    p->nsack = 0;
     p->uid = s->uid++; /* every other field is set by the sender */
     return i;
 }

@@ -16,7 +16,17 @@ static void walk_packet(struct state_walk *w, const struct sim *s, const struct 
     state_put_i(w, p->size);
     state_put_i(w, p->src);
     state_put_i(w, p->dst);
-    state_put_i(w, p->seqno - seq_base(s, p->flow));
+    int32_t base = seq_base(s, p->flow);
+    state_put_i(w, p->seqno - base);
+    if (!p->nsack) return;
+    /* an ACK's SACK blocks (core/pool.h), relative as its seqno, behind a marker no packet's
+     * type can be (runs without SACK keep their states' encoding) */
+    state_put_i(w, INT64_MIN + p->nsack);
+    for (int i = 0; i < p->nsack; i++) {
+        const struct pkt_sack *b = &s->pool.sack[p - s->pool.pk];
+        state_put_i(w, b->left[i] - base);
+        state_put_i(w, b->right[i] - base);
+    }
 }
 
 static void walk_link(struct state_walk *w, const struct sim *s, const struct linkdir *l)

@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/pool.h" /* PKT_MAXSACK */
 #include "net/compat.h"
 #include "net/route.h"
 #include "net/scen_input.h"
@@ -65,11 +66,13 @@ static const struct tp_desc tp_table[] = {
     TPB_OF(exitedState_, TCP_RENO),
     TPI_OF(newreno_changes_, TCP_NEWRENO), TPB_OF(newreno_changes1_, TCP_NEWRENO),
     TPB_OF(partial_window_deflation_, TCP_NEWRENO), TPB_OF(exit_recovery_fix_, TCP_NEWRENO),
+    TPB_OF(partial_ack_, TCP_SACK1),
 };
 _Static_assert(sizeof tp_table / sizeof tp_table[0] <= 64, "tcp_params.typed_set has 64 bits");
 /* The sender classes (enum tcp_type order), with the short names a scenario may use. */
 static const char *const tcp_classes[TCP_NTYPES][2] = {
     {"Agent/TCP/Reno", "Reno"}, {"Agent/TCP", "Tahoe"}, {"Agent/TCP/Newreno", "Newreno"},
+    {"Agent/TCP/Sack1", "Sack1"},
 };
 static const char *const tp_refused[] = {
     "timestamps_", "ecn_", "old_ecn_", "overhead_", "frto_enabled_", "sfrto_enabled_",
@@ -82,7 +85,16 @@ static const char *const tp_refused[] = {
 static const char *const sink_classes[SINK_NTYPES][2] = {
     {"Agent/TCPSink", "TCPSink"},
     {"Agent/TCPSink/DelAck", "DelAck"},
+    {"Agent/TCPSink/Sack1", "Sack1"},
+    {"Agent/TCPSink/Sack1/DelAck", "Sack1/DelAck"},
 };
+/* which sink classes have DelAck's parameters (typed_set bit 1) and Sack1's (bit 2) */
+static int sink_owns(enum sink_type t, int bits)
+{
+    int has = (t == SINK_DELACK || t == SINK_SACK1_DELACK ? 1 : 0) |
+              (t == SINK_SACK1 || t == SINK_SACK1_DELACK ? 2 : 0);
+    return (bits & has) == bits;
+}
 
 const char *sink_type_class(enum sink_type t)
 {
@@ -95,6 +107,7 @@ static void sink_params_ns2_defaults(struct sink_params *p)
     p->interval_ = 0.1;
     p->RFC2581_immediate_ack_ = 1;
     p->SYN_immediate_ack_ = 1;
+    p->maxSackBlocks_ = 3; /* Agent/TCPSink's, used by the Sack1 sinks only */
 }
 
 const char *tcp_type_class(enum tcp_type t)
@@ -186,8 +199,8 @@ static int get_type(struct ctx *c, const config_setting_t *s, const char *f, enu
     if (config_setting_type(s) != CONFIG_TYPE_STRING ||
         tcp_type_parse(config_setting_get_string(s), t) != 0)
         return fail(c, s, f,
-                    "unknown sender type (Reno, Tahoe, Newreno, or their ns-2 classes "
-                    "Agent/TCP/Reno, Agent/TCP, Agent/TCP/Newreno)");
+                    "unknown sender type (Reno, Tahoe, Newreno, Sack1, or their ns-2 classes "
+                    "Agent/TCP/Reno, Agent/TCP, Agent/TCP/Newreno, Agent/TCP/Sack1)");
     return 0;
 }
 
@@ -599,8 +612,9 @@ static int apply_sink_group(struct ctx *c, const config_setting_t *g, const char
             k++;
         if (k == SINK_NTYPES)
             return fail(c, ts, field,
-                        "unknown sink type (TCPSink, DelAck, or their ns-2 classes Agent/TCPSink,"
-                        " Agent/TCPSink/DelAck)");
+                        "unknown sink type (TCPSink, DelAck, Sack1, Sack1/DelAck, or their ns-2"
+                        " classes Agent/TCPSink, Agent/TCPSink/DelAck, Agent/TCPSink/Sack1,"
+                        " Agent/TCPSink/Sack1/DelAck)");
         p->type = (enum sink_type)k;
     }
     for (int i = 0; i < config_setting_length(g); i++) {
@@ -608,20 +622,28 @@ static int apply_sink_group(struct ctx *c, const config_setting_t *g, const char
         const char *name = config_setting_name(s);
         if (s == ts) continue;
         snprintf(field, sizeof field, "%s.%s", where, name);
-        int isint = strcmp(name, "interval_") != 0;
+        int sack = !strcmp(name, "maxSackBlocks_");
         if (strcmp(name, "interval_") && strcmp(name, "RFC2581_immediate_ack_") &&
-            strcmp(name, "SYN_immediate_ack_"))
+            strcmp(name, "SYN_immediate_ack_") && !sack)
             return fail(c, s, field,
                         "unknown sink parameter (interval_, RFC2581_immediate_ack_,"
-                        " SYN_immediate_ack_; the ACK size is flows[i].sink_packetSize_)");
-        if (p->type != SINK_DELACK)
-            return fail(c, s, field,
-                        "a parameter of Agent/TCPSink/DelAck, not of %s (the type"
-                        " in force here)",
+                        " SYN_immediate_ack_, maxSackBlocks_; the ACK size is"
+                        " flows[i].sink_packetSize_)");
+        if (!sink_owns(p->type, sack ? 2 : 1))
+            return fail(c, s, field, "a parameter of %s, not of %s (the type in force here)",
+                        sack ? "Agent/TCPSink/Sack1 and .../Sack1/DelAck"
+                             : "Agent/TCPSink/DelAck and .../Sack1/DelAck",
                         sink_classes[p->type][0]);
         double v;
         if (get_number(s, &v) != 0) return fail(c, s, field, "must be a number or boolean");
-        if (!isint) {
+        if (sack) {
+            if (!(v >= 0 && v <= PKT_MAXSACK && v == (int)v))
+                return fail(c, s, field,
+                            "must be an integer in [0, %d] (ns-2.35's TCP header holds %d"
+                            " SACK blocks)",
+                            PKT_MAXSACK, PKT_MAXSACK);
+            p->maxSackBlocks_ = (int)v;
+        } else if (!strcmp(name, "interval_")) {
             if (!(v >= 0 && v <= 20))
                 return fail(c, s, field, "must be in [0, 20] s (the simulator's look-ahead)");
             p->interval_ = v;
@@ -629,7 +651,7 @@ static int apply_sink_group(struct ctx *c, const config_setting_t *g, const char
             *(!strcmp(name, "SYN_immediate_ack_") ? &p->SYN_immediate_ack_
                                                   : &p->RFC2581_immediate_ack_) = v != 0;
         }
-        p->typed_set = 1;
+        p->typed_set |= sack ? 2 : 1;
     }
     return 0;
 }
@@ -706,11 +728,12 @@ static int parse_flow(struct ctx *c, struct scenario *sc, const config_setting_t
         if (st && config_setting_is_group(sk) && sbase->typed_set) { /* class changes here */
             struct sink_params probe = *sbase;
             if (apply_sink_group(c, sk, f, &probe)) return -1;
-            if (probe.type != SINK_DELACK)
+            if (!sink_owns(probe.type, sbase->typed_set))
                 return fail(c, st, f,
-                            "%s, but the top-level sink group sets DelAck's parameters"
-                            " for every flow",
-                            sink_classes[probe.type][0]);
+                            "%s, but the top-level sink group sets %s parameters for every"
+                            " flow",
+                            sink_classes[probe.type][0],
+                            sbase->typed_set & 1 ? "DelAck's" : "Sack1's");
         }
         if (apply_sink_group(c, sk, f, &fl->sink)) return -1;
     }
@@ -1055,7 +1078,25 @@ static int interpret(struct ctx *c, struct scenario *sc, config_t *cfg)
                          c->file, sc->flows[i].line, i, sink_type_class(sc->flows[i].sink.type));
                 return -1;
             }
+        for (int i = 0; i < sc->nflows; i++)
+            if (sc->flows[i].tcp.type == TCP_SACK1) { /* tcp/sack1.c: 2.35's scoreboard */
+                snprintf(c->err, (size_t)c->errlen,
+                         "%s:%d: flows[%d].type: Agent/TCP/Sack1 is modelled as ns-2.35's only"
+                         " (compat \"ns-2.35\")",
+                         c->file, sc->flows[i].line, i);
+                return -1;
+            }
     }
+    /* the SACK sinks keep ns-2.35's own growing ring (tcp/sacker.c): no fixed MWS */
+    for (int i = 0; i < sc->nflows; i++)
+        if ((sc->flows[i].sink.type == SINK_SACK1 || sc->flows[i].sink.type == SINK_SACK1_DELACK) &&
+            sc->flows[i].sink_MWS_) {
+            snprintf(c->err, (size_t)c->errlen,
+                     "%s:%d: flows[%d].sink_MWS_: %s has ns-2.35's growing receive ring only"
+                     " (sink_MWS_ 0)",
+                     c->file, sc->flows[i].line, i, sink_type_class(sc->flows[i].sink.type));
+            return -1;
+        }
 
     struct route rt;
     if (route_compute(&rt, sc) != 0) return fail(c, NULL, "routing", "out of memory");

@@ -18,9 +18,9 @@
 #define TCP_PRODUCE_MAX 1073741824 /* ns-2's TCP_MAXSEQ: an FTP `produce` count up to it */
 
 /* The sender classes a scenario can name (`type`): ns-2.35's Agent/TCP (Tahoe),
- * Agent/TCP/Reno and Agent/TCP/Newreno. The engine makes each flow's sender the agent type of
- * that ns-2 class name (tcp/agents.c). */
-enum tcp_type { TCP_RENO = 0, TCP_TAHOE, TCP_NEWRENO, TCP_NTYPES };
+ * Agent/TCP/Reno, Agent/TCP/Newreno and Agent/TCP/Sack1. The engine makes each flow's sender the
+ * agent type of that ns-2 class name (tcp/agents.c). */
+enum tcp_type { TCP_RENO = 0, TCP_TAHOE, TCP_NEWRENO, TCP_SACK1, TCP_NTYPES };
 const char *tcp_type_class(enum tcp_type t); /* "Agent/TCP/Reno", ... */
 
 /* ns-2.35 Agent/TCP parameters we model (names as in ns-default.tcl); the ones of one class
@@ -62,19 +62,23 @@ struct tcp_params {
     int newreno_changes1_;         /* reset the timer on the first partial ACK only */
     int partial_window_deflation_; /* deflate dupwnd_/cwnd_ by the partial ACK's amount */
     int exit_recovery_fix_;        /* on leaving recovery cwnd_ = min(ssthresh_, outstanding) */
+    /* Agent/TCP/Sack1 only */
+    int partial_ack_;   /* a partial ACK sends two holes at once */
     uint64_t typed_set; /* which class-specific parameters were given (bit per tp_table row) */
 };
 
-/* The receiver classes a flow can name (`sink = { type = ...; }`): ns-2.35's Agent/TCPSink and
- * Agent/TCPSink/DelAck, with DelAck's own parameters and ns-2.35's defaults. */
-enum sink_type { SINK_TCPSINK = 0, SINK_DELACK, SINK_NTYPES };
+/* The receiver classes a flow can name (`sink = { type = ...; }`): ns-2.35's Agent/TCPSink,
+ * Agent/TCPSink/DelAck, Agent/TCPSink/Sack1 and Agent/TCPSink/Sack1/DelAck, with their own
+ * parameters and ns-2.35's defaults. */
+enum sink_type { SINK_TCPSINK = 0, SINK_DELACK, SINK_SACK1, SINK_SACK1_DELACK, SINK_NTYPES };
 const char *sink_type_class(enum sink_type t); /* "Agent/TCPSink", ... */
 struct sink_params {
     enum sink_type type;
     double interval_;           /* DelAck: the delay, s (ns-2: 100ms) */
     int RFC2581_immediate_ack_; /* DelAck: acknowledge a gap-filling arrival at once */
     int SYN_immediate_ack_;     /* DelAck: acknowledge seqno 0 at once */
-    int typed_set;              /* DelAck's parameters were given */
+    int maxSackBlocks_;         /* Sack1: SACK blocks per ACK, 0..3 (ns-2: 3) */
+    int typed_set;              /* DelAck's (bit 0) or Sack1's (bit 1) parameters were given */
 };
 
 struct sc_node {
@@ -101,7 +105,7 @@ struct sc_flow {
     int32_t produce;      /* FTP `produce N` at start (N packets, seqnos 0..N-1); 0: `start` */
     int sink_packetSize_; /* ACK size, bytes (ns-2: 40) */
     struct sink_params sink;
-    int sink_MWS_;        /* sink receive ring (ns-2 MWS): 0 = grows (2.35), N = fixed (2.1b5) */
+    int sink_MWS_; /* sink receive ring (ns-2 MWS): 0 = grows (2.35), N = fixed (2.1b5) */
     int line;
 };
 

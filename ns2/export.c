@@ -147,6 +147,8 @@ static void write_tcp(FILE *out, int k, const struct tcp_params *p)
                 p->partial_window_deflation_);
         fprintf(out, "$%s(%d) set exit_recovery_fix_ %d\n", a, k, p->exit_recovery_fix_);
     }
+    if (p->type == TCP_SACK1) /* Agent/TCP/Sack1's own */
+        fprintf(out, "$%s(%d) set partial_ack_ %s\n", a, k, tf(p->partial_ack_));
 }
 
 static void write_header(const struct scenario *sc, const struct ns2_export_opts *o, FILE *out)
@@ -250,7 +252,9 @@ static void write_flows(const struct scenario *sc, const struct ns2_export_opts 
                 f->tcp.syn_ ? 1 : 0);
         fprintf(out, "set sink(%d) [new %s]\n$sink(%d) set packetSize_ %d\n", k,
                 sink_type_class(f->sink.type), k, f->sink_packetSize_);
-        if (f->sink.type == SINK_DELACK)
+        if (f->sink.type == SINK_SACK1 || f->sink.type == SINK_SACK1_DELACK)
+            fprintf(out, "$sink(%d) set maxSackBlocks_ %d\n", k, f->sink.maxSackBlocks_);
+        if (f->sink.type == SINK_DELACK || f->sink.type == SINK_SACK1_DELACK)
             fprintf(out,
                     "$sink(%d) set interval_ %.17g\n$sink(%d) set RFC2581_immediate_ack_ %s\n"
                     "$sink(%d) set SYN_immediate_ack_ %s\n",

@@ -28,14 +28,18 @@ void sink_free(struct sink *k)
 {
     free(k->seen);
     k->seen = NULL;
+    sacker_free(k->sack);
+    k->sack = NULL;
 }
 
 int sink_clone(struct sink *d, const struct sink *s)
 {
     *d = *s;
+    d->sack = NULL;
     d->seen = malloc(s->mask + 1);
     if (!d->seen) return -1;
     memcpy(d->seen, s->seen, s->mask + 1);
+    if (s->sack && !(d->sack = sacker_clone(s->sack))) return -1;
     return 0;
 }
 
@@ -61,6 +65,10 @@ int sink_update(struct sim *s, struct sink *k, const struct packet *p)
 {
     int32_t seq = p->seqno;
     k->received++;
+    if (k->sack && sacker_update(k->sack, seq) != 0) {
+        s->stopped = -1; /* out of memory: end the run, reported by the caller */
+        return -1;
+    }
     if (k->mws && seq - k->next >= k->mws - 1) {
         /* ns-2.1b5 Acker::update (tcp-sink.cc:76): a seqno MWM = MWS - 1 or more past next_ is
          * not recorded at all ("the missing ACK will ultimately cause sender timeout"); the
@@ -90,11 +98,24 @@ int sink_update(struct sim *s, struct sink *k, const struct packet *p)
 void sink_ack(struct sim *s, struct sink *k, int32_t pkt)
 {
     struct packet *p = &s->pool.pk[pkt];
+    int nsack = 0;
+    if (k->sack) { /* ns-2 Sacker::append_ack: the blocks, 8 bytes each on the wire */
+        struct pkt_sack blk;
+        nsack = sacker_append(k->sack, p->seqno, &blk);
+        struct pkt_sack *e = nsack ? pool_sack(&s->pool, pkt) : NULL;
+        if (e)
+            *e = blk;
+        else if (nsack) {
+            s->stopped = -1; /* out of memory: end the run, reported by the caller */
+            nsack = 0;
+        }
+    }
     /* reuse the data packet as its ACK (ns-2 allocates one now: its uid is the next) */
     p->type = PKT_ACK;
     p->flags = 0;
     p->seqno = k->next - 1;
-    p->size = k->ack_size;
+    p->nsack = (int8_t)nsack;
+    p->size = k->ack_size + 8 * nsack;
     p->src = (int16_t)k->node;
     p->dst = (int16_t)k->peer;
     p->ts = s->now;
@@ -146,6 +167,7 @@ void sink_walk(const struct sim *s, const struct sink *k, struct state_walk *w)
     state_put_i(w, k->maxseen - base);
     for (int32_t i = k->next; i <= k->maxseen; i++)
         state_put_i(w, k->seen[(uint32_t)i & k->mask]);
+    if (k->sack) sacker_walk(k->sack, base, w);
 }
 
 static void a_walk(const struct sim *s, const void *a, struct state_walk *w)

@@ -16,7 +16,8 @@ struct sink {
     uint32_t mask;
     int mws; /* ns-2 MWS: 0 = unbounded (2.35 grows its ring); N = ns-2.1b5's fixed ring */
     uint64_t received, dups;
-    uint64_t bytes; /* wire bytes of every distinct data packet received */
+    uint64_t bytes;      /* wire bytes of every distinct data packet received */
+    struct sacker *sack; /* the SACK option (tcp/sacker.c), NULL for a plain sink */
 };
 
 int sink_init(struct sink *k, int flow, int node, int peer, int ack_size);
@@ -40,6 +41,20 @@ int delack_agent_init(struct sim *s, void *a, int f, const struct sc_flow *fl, d
                       const void *arg);
 int sink_agent_init(struct sim *s, void *a, int f, const struct sc_flow *fl, double boot,
                     const void *arg);
+/* sacker.c: the SACK option (ns-2 Sacker) of Agent/TCPSink/Sack1 and .../Sack1/DelAck */
+struct sacker;
+struct pkt_sack;
+int sacker_attach(struct sink *k, int nblocks); /* -1 on OOM */
+void sacker_free(struct sacker *a);
+struct sacker *sacker_clone(const struct sacker *a); /* NULL on OOM */
+int sacker_update(struct sacker *a, int32_t seq);    /* a data packet arrived; -1 on OOM */
+int sacker_append(struct sacker *a, int32_t old, struct pkt_sack *out); /* blocks for its ACK */
+void sacker_walk(const struct sacker *a, int32_t base, struct state_walk *w);
+int sack1_sink_agent_init(struct sim *s, void *a, int f, const struct sc_flow *fl, double boot,
+                          const void *arg);
+int sack1_delack_agent_init(struct sim *s, void *a, int f, const struct sc_flow *fl, double boot,
+                            const void *arg);
+
 /* The receiver of flow f (every receiver agent's state begins with a struct sink). */
 static inline struct sink *sink_of(const struct sim *s, int f)
 {

@@ -56,8 +56,9 @@ void tcp_cc_on_idle_timeout(struct sim *s, struct tcp *t);
 struct tcp_variant {
     const char *name; /* ns-2 class, e.g. "Agent/TCP/Reno" */
     const struct tcp_cc_ops *cc;
-    void (*ack)(struct sim *s, struct tcp *t, const struct packet *ack); /* ns-2 recv() */
-    void (*timeout)(struct sim *s, struct tcp *t);                       /* ns-2 timeout() */
+    /* ns-2 recv() (tcp_recv calls it; NULL if the variant's agent table has its own recv) */
+    void (*ack)(struct sim *s, struct tcp *t, const struct packet *ack);
+    void (*timeout)(struct sim *s, struct tcp *t); /* ns-2 timeout() */
     /* its canonical state beyond the base's (core/state.h), or NULL */
     void (*walk)(const struct tcp *t, struct state_walk *w);
     /* ns-2's virtual send_much(), where the base calls it (start, stop, timeout); NULL: the
@@ -181,11 +182,16 @@ static inline struct tcp *tcp_of(const struct sim *s, int f)
     return (struct tcp *)s->agents[agent_of(f, AGENT_SENDER)].st;
 }
 
-/* the variants: reno.c, tahoe.c, newreno.c. Reno has an agent table of its own, whose recv
+/* the variants: reno.c, tahoe.c, newreno.c, sack1.c. Reno has an agent table of its own, whose recv
  * the engine calls directly on the per-packet path (engine/sim.c); the others use tcp_agent. */
 extern const struct tcp_variant tcp_reno, tcp_tahoe, tcp_newreno;
 extern const struct agent_ops tcp_reno_agent;
 void tcp_reno_recv(struct sim *s, void *a, int32_t pkt); /* tcp_reno_agent.recv */
+/* sack1.c: Agent/TCP/Sack1, with a scoreboard of its own (its agent table and init) */
+extern const struct tcp_variant tcp_sack1;
+extern const struct agent_ops tcp_sack1_agent;
+int tcp_sack1_init(struct sim *s, void *a, int f, const struct sc_flow *fl, double boot,
+                   const void *variant);
 
 /* rtt.c: the RFC 2988 estimator in ns-2's fixed-point ticks */
 void rtt_init(struct tcp *t);

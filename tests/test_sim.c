@@ -351,17 +351,18 @@ static void test_queue_table(void **state)
 }
 
 /* types[f]: flow f's sender class (every class clones, and serialises, through its table);
- * red: Queue/RED on the bottleneck (its state and the RNG it draws from clone too) */
-static void clone_check_q(const enum tcp_type *types, int red)
+ * red: Queue/RED on the bottleneck (its state and the RNG it draws from clone too); sink: every
+ * flow's receiver class (DelAck's timers and held packets, SACK state, clone and serialise) */
+static void clone_check_qs(const enum tcp_type *types, int red, enum sink_type sink)
 {
     load("scenarios/paper-3tcp.cfg");
     sc.duration = 200 * TC_S;
     for (int f = 0; f < sc.nflows; f++)
         sc.flows[f].tcp.type = types[f];
     if (red) queue_conf_defaults(&sc.links[0].queue[0], &red_ops);
-    if (red > 1) /* and DelAck receivers: their timers and held packets clone and serialise */
-        for (int f = 0; f < sc.nflows; f++)
-            sc.flows[f].sink.type = SINK_DELACK, sc.flows[f].sink.interval_ = 0.1;
+    for (int f = 0; f < sc.nflows; f++)
+        sc.flows[f].sink.type = sink, sc.flows[f].sink.interval_ = 0.1,
+        sc.flows[f].sink.maxSackBlocks_ = 3;
     static struct sim s0, s1, s2;
     static struct drops ref, r1, r2;
     uint64_t ev;
@@ -424,6 +425,11 @@ static void clone_check_q(const enum tcp_type *types, int red)
     drops_reset(&ref);
 }
 
+static void clone_check_q(const enum tcp_type *types, int red)
+{
+    clone_check_qs(types, red > 0, red > 1 ? SINK_DELACK : SINK_TCPSINK);
+}
+
 static void clone_check(const enum tcp_type *types)
 {
     clone_check_q(types, 0);
@@ -455,6 +461,18 @@ static void test_clone_other_senders(void **state)
     clone_check(tahoe);
     clone_check(newreno);
     clone_check(mixed);
+}
+
+/* Sack1 senders: the scoreboard, the receivers' SACK state and the ACKs' SACK blocks in
+ * flight clone and serialise; with plain sinks too (no SACK blocks at all) */
+static void test_clone_sack(void **state)
+{
+    (void)state;
+    static const enum tcp_type sack[] = {TCP_SACK1, TCP_SACK1, TCP_SACK1};
+    static const enum tcp_type mixed[] = {TCP_SACK1, TCP_NEWRENO, TCP_RENO};
+    clone_check_qs(sack, 0, SINK_SACK1);
+    clone_check_qs(sack, 0, SINK_TCPSINK);
+    clone_check_qs(mixed, 1, SINK_SACK1_DELACK);
 }
 
 /* Static shortest-path routing with link costs: a diamond a-b-d / a-c-d. */
@@ -572,6 +590,7 @@ int main(void)
         cmocka_unit_test(test_clone_continues_identically),
         cmocka_unit_test(test_clone_other_senders),
         cmocka_unit_test(test_clone_red),
+        cmocka_unit_test(test_clone_sack),
         cmocka_unit_test(test_routes),
         cmocka_unit_test(test_seed),
         cmocka_unit_test(test_integer_clock_no_drift),

@@ -571,7 +571,7 @@ case_ "RED adaptive_ 1 (not modelled)" - "links[0].red.adaptive_" --set links.a-
 case_ "RED drop_front_ (not modelled)" - "links[0].red.drop_front_" --set links.a-b.queue=RED --set links.a-b.red.drop_front_=true <<<"$GOOD"
 case_ "RED state variable ave_" - "links[0].red.ave_" --set links.a-b.queue=RED --set links.a-b.red.ave_=1 <<<"$GOOD"
 # receiver classes (issue 11): Agent/TCPSink/DelAck
-case_ "unknown sink type" - "sink.type" --set sink.type=Sack1 <<<"$GOOD"
+case_ "unknown sink type" - "sink.type" --set sink.type=Vegas <<<"$GOOD"
 case_ "a DelAck parameter on TCPSink" - "sink.interval_" --set sink.interval_=0.2 <<<"$GOOD"
 case_ "DelAck interval_ 100 s" - "sink.interval_" --set sink.type=DelAck --set sink.interval_=100 <<<"$GOOD"
 case_ "unknown sink parameter" - "flows[0].sink.ackSize_" --set flows.f1.sink.ackSize_=1 <<<"$GOOD"
@@ -584,6 +584,25 @@ sink = { type = "DelAck"; interval_ = 0.2; };
 flows = (
   { name = "f0"; from = "a"; to = "c"; },
   { name = "f1"; from = "a"; to = "c"; sink = { type = "TCPSink"; }; }
+);
+CFG
+# Agent/TCP/Sack1 and the SACK sinks (issue 11)
+case_ "a Sack1 parameter on Reno" - "tcp.partial_ack_" --set tcp.partial_ack_=true <<<"$GOOD"
+case_ "a SACK sink parameter on TCPSink" - "sink.maxSackBlocks_" --set sink.maxSackBlocks_=2 <<<"$GOOD"
+case_ "a SACK sink parameter on DelAck" - "sink.maxSackBlocks_" --set sink.type=DelAck --set sink.maxSackBlocks_=2 <<<"$GOOD"
+case_ "a DelAck parameter on Sack1" - "sink.interval_" --set sink.type=Sack1 --set sink.interval_=0.2 <<<"$GOOD"
+case_ "maxSackBlocks_ 4 (ns-2's header holds 3)" - "sink.maxSackBlocks_" --set sink.type=Sack1 --set sink.maxSackBlocks_=4 <<<"$GOOD"
+case_ "Sack1 sinks with sink_MWS_" - "flows[0].sink_MWS_" --set sink.type=Sack1 --set sink_MWS_=64 <<<"$GOOD"
+case_ "Sack1 under compat ns-2.1b5" - "flows[0].type" --set tcp.type=Sack1 --set compat=ns-2.1b5 <<<"$GOOD"
+case_ "SACK sink parameters, flow DelAck" 8 "flows[1].sink" <<'CFG'
+name = "m";
+duration = 10.0;
+links = ( { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; },
+          { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; } );
+sink = { type = "Sack1"; maxSackBlocks_ = 2; };
+flows = (
+  { name = "f0"; from = "a"; to = "c"; },
+  { name = "f1"; from = "a"; to = "c"; sink = { type = "DelAck"; }; }
 );
 CFG
 case_ "newreno_changes_ 1 (not modelled)" 5 "tcp.newreno_changes_" <<'CFG'

@@ -71,6 +71,13 @@ check "RED queue: no output" test ! -e "$work/z"
 check "DelAck sink: exit 2" test $? -eq 2
 check "DelAck sink: says why" grep -q "outside the model's class (TCPSink receivers): flow tcp2's sink is Agent/TCPSink/DelAck" "$work/err"
 check "DelAck sink: no output" test ! -e "$work/z"
+"$TCPCHAOS" model scenarios/paper-3tcp.cfg --set flows.tcp3.type=Sack1 -o "$work/z" 2>"$work/err"
+check "Sack1 sender: exit 2" test $? -eq 2
+check "Sack1 sender: says why" grep -q "outside the model's class (Reno senders): flow tcp3 is Agent/TCP/Sack1" "$work/err"
+check "Sack1 sender: no output" test ! -e "$work/z"
+"$TCPCHAOS" model scenarios/paper-3tcp.cfg --set flows.tcp1.sink.type=Sack1 -o "$work/z" 2>"$work/err"
+check "SACK sink: exit 2" test $? -eq 2
+check "SACK sink: says why" grep -q "outside the model's class (TCPSink receivers): flow tcp1's sink is Agent/TCPSink/Sack1" "$work/err"
 
 echo "model.sh: $pass passed, $fails failed"
 test "$fails" -eq 0

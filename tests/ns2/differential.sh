@@ -157,6 +157,24 @@ case_ "paper-3tcp DelAck over RED"        $P duration=1000 sink.type=DelAck $R
 case_ "test-many DelAck (10 flows)"       scenarios/test-many.cfg sink.type=DelAck
 case_ "test-twoway DelAck"                scenarios/test-twoway.cfg sink.type=DelAck
 case_ "test-rnd33 DelAck (random topology)" scenarios/test-rnd33.cfg sink.type=DelAck
+# Agent/TCP/Sack1 with Agent/TCPSink/Sack1 (issue 11): single flow, every flow, mixed with
+# Reno and Newreno, with a plain TCPSink (no SACK blocks: ns-2's Sack1 then never fast
+# retransmits), partial_ack_, fewer SACK blocks, the Sack1/DelAck sink, over RED, many flows,
+# two-way traffic, a random topology
+S="tcp.type=Sack1 sink.type=Sack1"
+case_ "single-loss Sack1"                 scenarios/single-loss.cfg $S
+case_ "single-loss Sack1, plain TCPSink"  scenarios/single-loss.cfg tcp.type=Sack1
+case_ "paper-3tcp all Sack1 1000 s"       $P duration=1000 $S
+case_ "paper-3tcp Sack1+Newreno+Reno"     $P duration=1000 flows.tcp1.type=Sack1 flows.tcp1.sink.type=Sack1 flows.tcp2.type=Newreno
+case_ "paper-3tcp Sack1, plain TCPSinks"  $P duration=500 tcp.type=Sack1
+case_ "paper-3tcp Sack1 partial_ack_"     $P duration=1000 $S tcp.partial_ack_=true
+case_ "paper-3tcp Sack1 maxSackBlocks_ 1" $P duration=1000 $S sink.maxSackBlocks_=1
+case_ "paper-3tcp Sack1 limit 10, bugFix_ false" $P duration=500 $S links.r0-r1.limit=10 tcp.bugFix_=false
+case_ "paper-3tcp Sack1, Sack1/DelAck sinks" $P duration=1000 tcp.type=Sack1 sink.type=Sack1/DelAck
+case_ "paper-3tcp Sack1 over RED"         $P duration=1000 $S $R
+case_ "test-many Sack1 (10 flows)"        scenarios/test-many.cfg $S
+case_ "test-twoway Sack1"                 scenarios/test-twoway.cfg $S
+case_ "test-rnd33 Sack1 (random topology)" scenarios/test-rnd33.cfg $S
 
 # Full queue traces: `tcpchaos run --ns2-trace` against ns-2's own `$ns trace-all` of the same
 # script (`export-ns2 --trace-all`), byte for byte: every + - r d event, in order, with ns-2's
@@ -193,6 +211,7 @@ trace_case_ "full trace: paper-3tcp Newreno 60 s" $P duration=60 tcp.type=Newren
 trace_case_ "full trace: paper-3tcp Tahoe 60 s" $P duration=60 tcp.type=Tahoe links.r0-r1.limit=10
 trace_case_ "full trace: paper-3tcp RED 60 s" $P duration=60 $R links.r0-r1.limit=30
 trace_case_ "full trace: test-red-rnd 40 s" scenarios/test-red-rnd.cfg duration=40
+trace_case_ "full trace: paper-3tcp Sack1 60 s (SACK-sized ACKs)" $P duration=60 $S links.r0-r1.limit=10
 trace_case_ "full trace: paper-3tcp DelAck 60 s" $P duration=60 sink.type=DelAck links.r0-r1.limit=10 flows.tcp3.sink.interval_=0.05
 
 # The two engines' summary.json must mean the same thing by the same field: on the first case
