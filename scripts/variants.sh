@@ -18,13 +18,15 @@ variants=(
   "NewReno|tcp.type=Newreno"
   "Reno, DelAck sinks|sink.type=DelAck"
   "Reno over RED|links.r0-r1.queue=RED"
+  "SACK|tcp.type=Sack1 sink.type=Sack1"
+  "Sack1, plain TCPSinks|tcp.type=Sack1"
 )
 i=0
 for v in "${variants[@]}"; do
   i=$((i + 1))
   name=${v%%|*} sets=${v#*|}
   args=(--set "duration=$DUR")
-  [ -n "$sets" ] && args+=(--set "$sets")
+  for kv in $sets; do args+=(--set "$kv"); done
   "$BIN" run "$S" "${args[@]}" -q -o "$work/r$i"
   "$BIN" analyze "$work/r$i" --skip 100 --no-render > /dev/null 2>&1
   "$BIN" butterfly "$S" "${args[@]}" --at 120 --delta 0.01 --until 2000 -o "$work/b$i" \

@@ -197,7 +197,7 @@ static void sack1_walk(const struct tcp *t, struct state_walk *w)
     state_put_i(w, t->firstpartial);
     state_put_i(w, k->fastrecov);
     state_put_i(w, k->timedout);
-    state_put_i(w, k->pipe);
+    state_put_i(w, k->fastrecov ? k->pipe : 0); /* read in recovery only; set on entering it */
     /* next_pkt_ is raised to highest_ack_ + 1 before use: any value at or below base is one */
     state_put_i(w, k->next_pkt <= base ? 0 : (int64_t)k->next_pkt - base);
     sb_walk(&k->sb, base, w);
@@ -230,6 +230,7 @@ const struct tcp_variant tcp_sack1 = {
     .timeout = sack1_timeout,
     .walk = sack1_walk,
     .send_much = sack1_send_much,
+    .recover_zeroed = 1,
 };
 
 const struct agent_ops tcp_sack1_agent = {

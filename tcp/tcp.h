@@ -64,6 +64,10 @@ struct tcp_variant {
     /* ns-2's virtual send_much(), where the base calls it (start, stop, timeout); NULL: the
      * base's tcp_send_much */
     void (*send_much)(struct sim *s, struct tcp *t, int maxburst);
+    /* 1: leaving recovery sets recover_ = 0, a value the variant tests for (Sack1's
+     * "recover_ > 0"): in the canonical state recover_ 0 is then a token of its own, not a
+     * seqno relative to the highest ACK (which would grow with it) */
+    int recover_zeroed;
 };
 
 enum {

@@ -368,7 +368,7 @@ void tcp_agent_walk(const struct sim *s, const void *a, struct state_walk *w)
     state_put_i(w, t->t_seqno - base);
     state_put_i(w, t->last_ack - base);
     state_put_i(w, t->maxseq - base);
-    state_put_i(w, t->recover - base);
+    state_put_i(w, t->v->recover_zeroed && t->recover == 0 ? INT64_MIN : t->recover - base);
     state_put_i(w, t->dupacks);
     state_put_i(w, t->dupwnd);
     state_put_d(w, t->cwnd);

@@ -149,6 +149,15 @@ check "orbit independent of ic" has "$work/orb/orbit.json" '"period_independent_
 "$TCPCHAOS" orbit "$S1" --ics 1 --hash-bits 10 --keep-states -o "$work/orb10" --no-render >/dev/null 2>&1
 check "orbit with collisions: same period" has "$work/orb10/orbit.json" '"period":{"losses":3125'
 check "orbit collisions counted" has "$work/orb10/orbit.json" '"hash_collisions":[1-9]'
+# Sack1 (issue 11): its scoreboard, the sinks' SACK state and the ACKs' blocks are in the
+# hashed state, canonically (pipe_ outside recovery, recover_ 0): single-loss recurs, with
+# period 3125/5 cycles; so it does with plain TCPSinks (timeouts only)
+"$TCPCHAOS" orbit "$S1" --set tcp.type=Sack1 --set sink.type=Sack1 --ics 1 -o "$work/orbs" --no-render >/dev/null 2>&1
+check "orbit Sack1: period 625" has "$work/orbs/orbit.json" '"period":{"losses":625,"instants":625,"seconds":2482.76'
+check "orbit Sack1: confirmed" has "$work/orbs/orbit.json" '"found":true,"confirmed":true'
+# RED draws from the RNG, whose state is part of the state: no recurrence (docs/variants.md)
+"$TCPCHAOS" orbit "$S1" --set links.r-d.queue=RED --ics 1 --max-events 3000 -o "$work/orbr" --no-render >/dev/null 2>&1
+check "orbit under RED: no period in 3000 losses" has "$work/orbr/orbit.json" '"found":false,"confirmed":false,"loss_events":3000'
 
 # Ctrl-C: a long basin run interrupted keeps what finished and says it is incomplete
 "$TCPCHAOS" basin "$S3" --at 120 --radius 0.01 --grid 9 --workers 2 -o "$work/bi" --no-render >/dev/null 2>&1 &
