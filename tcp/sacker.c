@@ -79,7 +79,7 @@ static int grow(struct sacker *a)
 }
 
 /* Acker::update for data packet seq; -1 on OOM */
-int sacker_update(struct sacker *a, int32_t seq)
+__attribute__((noinline)) int sacker_update(struct sacker *a, int32_t seq)
 {
     a->is_dup = 0;
     while ((int64_t)seq + 1 - a->next >= (int64_t)a->mask)
@@ -178,6 +178,20 @@ int sacker_append(struct sacker *a, int32_t old, struct pkt_sack *out)
         k++;
     }
     if (old > seqno) stack_push(a, left, right);
+    return n;
+}
+
+__attribute__((noinline)) int sacker_ack(struct sim *s, struct sacker *a, int32_t pkt)
+{
+    struct pkt_sack blk;
+    int n = sacker_append(a, s->pool.pk[pkt].seqno, &blk);
+    if (!n) return 0;
+    struct pkt_sack *e = pool_sack(&s->pool, pkt);
+    if (!e) {
+        s->stopped = -1; /* out of memory: end the run, reported by the caller */
+        return 0;
+    }
+    *e = blk;
     return n;
 }
 

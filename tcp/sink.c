@@ -65,7 +65,7 @@ int sink_update(struct sim *s, struct sink *k, const struct packet *p)
 {
     int32_t seq = p->seqno;
     k->received++;
-    if (k->sack && sacker_update(k->sack, seq) != 0) {
+    if (__builtin_expect(k->sack != NULL, 0) && sacker_update(k->sack, seq) != 0) {
         s->stopped = -1; /* out of memory: end the run, reported by the caller */
         return -1;
     }
@@ -98,18 +98,8 @@ int sink_update(struct sim *s, struct sink *k, const struct packet *p)
 void sink_ack(struct sim *s, struct sink *k, int32_t pkt)
 {
     struct packet *p = &s->pool.pk[pkt];
-    int nsack = 0;
-    if (k->sack) { /* ns-2 Sacker::append_ack: the blocks, 8 bytes each on the wire */
-        struct pkt_sack blk;
-        nsack = sacker_append(k->sack, p->seqno, &blk);
-        struct pkt_sack *e = nsack ? pool_sack(&s->pool, pkt) : NULL;
-        if (e)
-            *e = blk;
-        else if (nsack) {
-            s->stopped = -1; /* out of memory: end the run, reported by the caller */
-            nsack = 0;
-        }
-    }
+    /* ns-2 Sacker::append_ack: the blocks (out of line: the plain sink's path stays short) */
+    int nsack = __builtin_expect(k->sack != NULL, 0) ? sacker_ack(s, k->sack, pkt) : 0;
     /* reuse the data packet as its ACK (ns-2 allocates one now: its uid is the next) */
     p->type = PKT_ACK;
     p->flags = 0;
@@ -123,7 +113,9 @@ void sink_ack(struct sim *s, struct sink *k, int32_t pkt)
     node_recv(s, k->node, pkt);
 }
 
-void sink_recv(struct sim *s, struct sink *k, int32_t pkt)
+/* The engine calls this directly for a plain TCPSink (engine/sim.c); its whole path inlined
+ * into it, as tcp_reno_recv's (the SACK option's functions stay out of line) */
+__attribute__((flatten)) void sink_recv(struct sim *s, struct sink *k, int32_t pkt)
 {
     if (sink_update(s, k, &s->pool.pk[pkt]) != 0) {
         pool_put(&s->pool, pkt);

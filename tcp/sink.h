@@ -49,6 +49,9 @@ void sacker_free(struct sacker *a);
 struct sacker *sacker_clone(const struct sacker *a); /* NULL on OOM */
 int sacker_update(struct sacker *a, int32_t seq);    /* a data packet arrived; -1 on OOM */
 int sacker_append(struct sacker *a, int32_t old, struct pkt_sack *out); /* blocks for its ACK */
+/* the blocks of the ACK that packet pkt (still the data packet) becomes, into the pool's side
+ * table; their number (0 on OOM, the run stopped) */
+int sacker_ack(struct sim *s, struct sacker *a, int32_t pkt);
 void sacker_walk(const struct sacker *a, int32_t base, struct state_walk *w);
 int sack1_sink_agent_init(struct sim *s, void *a, int f, const struct sc_flow *fl, double boot,
                           const void *arg);
