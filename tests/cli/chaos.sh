@@ -155,9 +155,10 @@ check "orbit collisions counted" has "$work/orb10/orbit.json" '"hash_collisions"
 "$TCPCHAOS" orbit "$S1" --set tcp.type=Sack1 --set sink.type=Sack1 --ics 1 -o "$work/orbs" --no-render >/dev/null 2>&1
 check "orbit Sack1: period 625" has "$work/orbs/orbit.json" '"period":{"losses":625,"instants":625,"seconds":2482.76'
 check "orbit Sack1: confirmed" has "$work/orbs/orbit.json" '"found":true,"confirmed":true'
-# RED draws from the RNG, whose state is part of the state: no recurrence (docs/variants.md)
-"$TCPCHAOS" orbit "$S1" --set links.r-d.queue=RED --ics 1 --max-events 3000 -o "$work/orbr" --no-render >/dev/null 2>&1
-check "orbit under RED: no period in 3000 losses" has "$work/orbr/orbit.json" '"found":false,"confirmed":false,"loss_events":3000'
+# RED draws from the RNG, whose state is part of the state: no recurrence (docs/variants.md),
+# where over drop-tail the same network recurs after 49 + 625 losses
+"$TCPCHAOS" orbit "$S1" --set tcp.type=Sack1 --set sink.type=Sack1 --set links.r-d.queue=RED --ics 1 --max-events 1500 -o "$work/orbr" --no-render >/dev/null 2>&1
+check "orbit under RED: no period in 1500 losses" has "$work/orbr/orbit.json" '"found":false,"confirmed":false,"loss_events":1500'
 
 # Ctrl-C: a long basin run interrupted keeps what finished and says it is incomplete
 "$TCPCHAOS" basin "$S3" --at 120 --radius 0.01 --grid 9 --workers 2 -o "$work/bi" --no-render >/dev/null 2>&1 &
