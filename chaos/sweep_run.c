@@ -145,7 +145,7 @@ static int one(const struct sw_plan *p, const struct sw_run *r, const char *dir,
 int sw_run_one(const struct sw_plan *p, const struct sw_run *r, const char *dir,
                volatile sig_atomic_t *stop, char *err, size_t len)
 {
-    enum { BUFLEN = 65536 };
+    enum { BUFLEN = SW_SETS_BYTES };
     char *buf = malloc(BUFLEN);
     struct scenario *sc = malloc(sizeof *sc);
     if (!buf || !sc) {
