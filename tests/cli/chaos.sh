@@ -4,19 +4,8 @@
 # orbit (known period of single-loss), Ctrl-C of a pool run (partial, marked incomplete), and
 # bad input (exit 2, message naming the option/file, no output directory); --model runs of
 # butterfly, lyapunov and basin (delta 0, reruns, workers), orbit --model refused.
-set -u
-TCPCHAOS=${TCPCHAOS:?path of the tcpchaos binary}
-SRC=${TCPCHAOS_SRC:-.}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fails=0
-pass=0
-check() { # check NAME CONDITION...
-    local name=$1
-    shift
-    if "$@"; then pass=$((pass + 1)); else echo "FAIL: $name"; fails=$((fails + 1)); fi
-}
-has() { tr -d ' \n' <"$1" | grep -q -- "$2"; }
+. "$(dirname "$0")/../lib.bash"
+tl_tmpdir work chaos
 S3=$SRC/scenarios/paper-3tcp.cfg
 S1=$SRC/scenarios/single-loss.cfg
 
@@ -149,6 +138,16 @@ check "orbit independent of ic" has "$work/orb/orbit.json" '"period_independent_
 "$TCPCHAOS" orbit "$S1" --ics 1 --hash-bits 10 --keep-states -o "$work/orb10" --no-render >/dev/null 2>&1
 check "orbit with collisions: same period" has "$work/orb10/orbit.json" '"period":{"losses":3125'
 check "orbit collisions counted" has "$work/orb10/orbit.json" '"hash_collisions":[1-9]'
+# Sack1 (issue 11): its scoreboard, the sinks' SACK state and the ACKs' blocks are in the
+# hashed state, canonically (pipe_ outside recovery, recover_ 0): single-loss recurs, with
+# period 3125/5 cycles; so it does with plain TCPSinks (timeouts only)
+"$TCPCHAOS" orbit "$S1" --set tcp.type=Sack1 --set sink.type=Sack1 --ics 1 -o "$work/orbs" --no-render >/dev/null 2>&1
+check "orbit Sack1: period 625" has "$work/orbs/orbit.json" '"period":{"losses":625,"instants":625,"seconds":2482.76'
+check "orbit Sack1: confirmed" has "$work/orbs/orbit.json" '"found":true,"confirmed":true'
+# RED draws from the RNG, whose state is part of the state: no recurrence (docs/variants.md),
+# where over drop-tail the same network recurs after 49 + 625 losses
+"$TCPCHAOS" orbit "$S1" --set tcp.type=Sack1 --set sink.type=Sack1 --set links.r-d.queue=RED --ics 1 --max-events 1500 -o "$work/orbr" --no-render >/dev/null 2>&1
+check "orbit under RED: no period in 1500 losses" has "$work/orbr/orbit.json" '"found":false,"confirmed":false,"loss_events":1500'
 
 # Ctrl-C: a long basin run interrupted keeps what finished and says it is incomplete
 "$TCPCHAOS" basin "$S3" --at 120 --radius 0.01 --grid 9 --workers 2 -o "$work/bi" --no-render >/dev/null 2>&1 &
@@ -222,5 +221,4 @@ check "orbit --model no output" test ! -e "$work/bad6"
 check "butterfly --model outside the model's class: exit 2" test $? -eq 2
 check "butterfly --model outside: no output" test ! -e "$work/bad7"
 
-echo "chaos.sh: $pass passed, $fails failed"
-test $fails -eq 0
+tl_done

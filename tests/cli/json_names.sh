@@ -1,21 +1,11 @@
 #!/usr/bin/env bash
 # json_names.sh: every JSON output stays valid JSON, and carries the names unchanged, when
 # scenario and flow names hold quotes, backslashes, control characters and non-ASCII (issue 15
-# item 2), or a name cut at its size limit inside a UTF-8 character (it gets U+FFFD, the key
-# is kept). Every command that writes JSON is run: run, model, analyze, compare --json,
+# item 2), or a name longer than its size limit (cut before the UTF-8 character that does not
+# fit, the key is kept). Every command that writes JSON is run: run, model, analyze, compare --json,
 # butterfly (packet and --model), lyapunov, basin, orbit.
-set -u
-TCPCHAOS=${TCPCHAOS:?path of the tcpchaos binary}
-SRC=${TCPCHAOS_SRC:-.}
-work=$(mktemp -d)
-[ -n "${KEEP:-}" ] || trap 'rm -rf "$work"' EXIT
-fails=0
-pass=0
-check() { # check NAME CONDITION...
-    local name=$1
-    shift
-    if "$@"; then pass=$((pass + 1)); else echo "FAIL: $name"; fails=$((fails + 1)); fi
-}
+. "$(dirname "$0")/../lib.bash"
+tl_tmpdir work json-names
 # scenario files with hostile names (libconfig escapes: \" \\ \xNN \n \t)
 python3 - "$SRC" "$work" <<'PY'
 import sys
@@ -77,5 +67,4 @@ check "orbit.json name" py "$work/orb/orbit.json" "j['scenario']['name'] == 's\"
 # the intact characters and no U+FFFD
 check "cut name in summary.json" py "$work/long/summary.json" "j['scenario']['name'] == 'é' * 31"
 check "cut name in butterfly.json" py "$work/bfl/butterfly.json" "j['scenario']['name'] == 'é' * 31"
-echo "json_names.sh: $pass passed, $fails failed"
-test $fails -eq 0
+tl_done

@@ -5,18 +5,8 @@
 # quote them (analysis/ana_plot.c ana_gp_str), gnuplot succeeds, nothing is run. A scenario
 # name longer than its 63-byte limit is cut at a character boundary, so summary.json carries
 # the whole characters that fit and no U+FFFD.
-set -u
-TCPCHAOS=${TCPCHAOS:?path of the tcpchaos binary}
-SRC=${TCPCHAOS_SRC:-.}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fails=0 pass=0
-check() { # check NAME CONDITION...
-    local name=$1
-    shift
-    if "$@"; then pass=$((pass + 1)); else echo "FAIL: $name"; fails=$((fails + 1)); fi
-}
-
+. "$(dirname "$0")/../lib.bash"
+tl_tmpdir work names
 # the paper's scenario with three awkward flow names (libconfig: "\\" is one backslash)
 sed -e 's/name = "tcp1"/name = "it'"'"'s"/' -e 's/name = "tcp2"/name = "back\\\\slash"/' \
     -e 's/name = "tcp3"/name = "q`touch${IFS}INJECTED`q"/' \
@@ -70,5 +60,4 @@ sed '/^name = /d' "$SRC/scenarios/paper-3tcp.cfg" >"$long.x.cfg"
 "$TCPCHAOS" run "$long.x.cfg" --duration 20 -q 2>err
 check "default run dir named by whole characters" test -s "runs/$want/summary.json"
 
-echo "names: $pass passed, $fails failed"
-[ "$fails" -eq 0 ]
+tl_done names
