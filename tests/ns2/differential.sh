@@ -175,6 +175,8 @@ case_ "paper-3tcp Sack1 over RED"         $P duration=1000 $S $R
 case_ "test-many Sack1 (10 flows)"        scenarios/test-many.cfg $S
 case_ "test-twoway Sack1"                 scenarios/test-twoway.cfg $S
 case_ "test-rnd33 Sack1 (random topology)" scenarios/test-rnd33.cfg $S
+case_ "test-red-rnd Sack1 (RED everywhere)" scenarios/test-red-rnd.cfg $S
+case_ "paper-3tcp Sack1 senders, DelAck sinks" $P duration=500 tcp.type=Sack1 sink.type=DelAck
 
 # Full queue traces: `tcpchaos run --ns2-trace` against ns-2's own `$ns trace-all` of the same
 # script (`export-ns2 --trace-all`), byte for byte: every + - r d event, in order, with ns-2's
@@ -212,6 +214,7 @@ trace_case_ "full trace: paper-3tcp Tahoe 60 s" $P duration=60 tcp.type=Tahoe li
 trace_case_ "full trace: paper-3tcp RED 60 s" $P duration=60 $R links.r0-r1.limit=30
 trace_case_ "full trace: test-red-rnd 40 s" scenarios/test-red-rnd.cfg duration=40
 trace_case_ "full trace: paper-3tcp Sack1 60 s (SACK-sized ACKs)" $P duration=60 $S links.r0-r1.limit=10
+trace_case_ "full trace: paper-3tcp Sack1/DelAck, RED, partial_ack_" $P duration=60 tcp.type=Sack1 sink.type=Sack1/DelAck $R links.r0-r1.limit=30 tcp.partial_ack_=true
 trace_case_ "full trace: paper-3tcp DelAck 60 s" $P duration=60 sink.type=DelAck links.r0-r1.limit=10 flows.tcp3.sink.interval_=0.05
 
 # The two engines' summary.json must mean the same thing by the same field: on the first case
