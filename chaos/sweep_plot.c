@@ -58,10 +58,14 @@ static void tics(FILE *fp, const char *which, const struct sw_axis *a, int force
     fprintf(fp, ")\n");
 }
 
-/* data.csv: point, x[, y], then per engine and quantity mean and error bar */
-static int write_data(const struct sw_plan *p, json_t *res, const char *dir, double *relmax)
+/* data.csv: point, x[, y], then per engine and quantity mean and error bar (the ensemble's sd,
+ * else the fit's se, else 0 for a mean without either) */
+static int write_data(const struct sw_plan *p, json_t *res, const char *dir, double *relmax,
+                      int *have)
 {
     *relmax = 0;
+    for (int k = 0; k < NQN; k++)
+        have[k] = 0;
     char path[4300];
     snprintf(path, sizeof path, "%s/data.csv", dir);
     FILE *fp = fopen(path, "w");
@@ -88,9 +92,13 @@ static int write_data(const struct sw_plan *p, json_t *res, const char *dir, dou
             json_t *r = json_object_get(eng, sw_engine_names[p->engine[e]]);
             for (int k = 0; k < NQN; k++) {
                 json_t *q = json_object_get(r, qn[k]);
-                double sd = num(json_object_get(q, "sd"));
-                cell(fp, num(json_object_get(q, "mean")));
-                cell(fp, isfinite(sd) ? sd : num(json_object_get(q, "se")));
+                double sd = num(json_object_get(q, "sd")), se = num(json_object_get(q, "se"));
+                double mean = num(json_object_get(q, "mean"));
+                cell(fp, mean);
+                have[k] |= isfinite(mean);
+                /* a value without a known error (one member, no fit: the winner's share) has a
+                 * bar of 0: a NaN bar would make gnuplot drop the point */
+                cell(fp, isfinite(sd) ? sd : isfinite(se) ? se : isfinite(mean) ? 0 : NAN);
             }
         }
         json_t *vs = json_object_get(json_object_get(eng, "model"), "vs_packet");
@@ -110,7 +118,8 @@ static int col(int e, int k)
     return 4 + 2 * (e * NQN + k);
 }
 
-static int one_axis(const struct sw_plan *p, const char *dir)
+/* have[k]: quantity k has a value at some point, for some engine */
+static int one_axis(const struct sw_plan *p, const char *dir, const int *have)
 {
     const struct sw_axis *a = &p->spec->axes[0];
     FILE *fp = ana_gp_begin(dir, "invariants",
@@ -140,7 +149,13 @@ static int one_axis(const struct sw_plan *p, const char *dir)
     tics(fp, "x", a, 0);
     fprintf(fp, "set xlabel %s\n", key);
     for (int k = 0; k < NQN; k++) {
-        fprintf(fp, "set ylabel \"%s\"\nplot ", k == NQN - 1 ? "winner's share" : qn[k]);
+        fprintf(fp, "set ylabel \"%s\"\n", k == NQN - 1 ? "winner's share" : qn[k]);
+        if (!have[k]) { /* nothing measured (e.g. D0 of short runs): an empty frame, since a
+                         * plot without a single point would abort the whole script */
+            fputs("set yrange [0:1]\nplot -1 notitle\nset autoscale y\n", fp);
+            continue;
+        }
+        fputs("plot ", fp);
         for (int e = 0; e < p->nengines; e++)
             fprintf(fp,
                     "%s\"data.csv\" skip 1 using 2:%d:%d with yerrorlines pt %d lc %d title "
@@ -228,10 +243,11 @@ int sw_plot(const struct sw_plan *p, const char *dir, int render, char *notice, 
     }
     const char *names[4];
     double relmax;
-    int n = 0, rc = write_data(p, res, od.tmp, &relmax);
+    int have[NQN];
+    int n = 0, rc = write_data(p, res, od.tmp, &relmax, have);
     json_decref(res);
     if (rc == 0 && s->naxes == 1) {
-        rc = one_axis(p, od.tmp);
+        rc = one_axis(p, od.tmp, have);
         names[n++] = "invariants";
     } else if (rc == 0) {
         rc = two_axes(p, od.tmp, relmax, names, &n);

@@ -82,6 +82,9 @@ check "some failed: exit 3" test $? -eq 3
 check "failure recorded with its error" grep -q '^0,"10",model,1,0,1,0,.*"analysis: 0 loss events after the 20 s transient: need at least 2"$' "$work/f/results.csv"
 check "the other point ran" grep -q '^1,"600",model,1,1,0,0,"tcp3"' "$work/f/results.csv"
 check "1-D figure: invariants.gp" grep -q 'yerrorlines' "$work/f/figures/invariants.gp"
+if command -v gnuplot >/dev/null; then # one member: the winner's share has no error bar
+    check "1-D figure of one member renders" bash -c "cd '$work/f/figures' && gnuplot invariants.gp 2>/dev/null && test -s invariants.svg"
+fi
 cp -r "$work/f" "$work/f0"
 sw "$work/f.cfg" -o "$work/f" -q 2>/dev/null
 check "rerun with failures: same bytes" same "$work/f" "$work/f0"
