@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "analysis/ana.h"
 #include "core/jstr.h"
 
 void butterfly_defaults(struct butterfly_opts *o)
@@ -161,6 +162,23 @@ void butterfly_free(struct butterfly_result *r)
     memset(r, 0, sizeof *r);
 }
 
+/* NAME SUFFIX as a gnuplot string (ana_gp_str), sized from the name: names have any length.
+ * NULL out of memory; the caller frees. */
+static char *gp_quote(const char *name, const char *suffix)
+{
+    size_t len = strlen(name) + strlen(suffix) + 1;
+    char *text = malloc(len), *q = malloc(ANA_GP_STR_LEN(len));
+    if (text && q) {
+        snprintf(text, len, "%s%s", name, suffix);
+        ana_gp_str(q, ANA_GP_STR_LEN(len), text);
+    } else {
+        free(q);
+        q = NULL;
+    }
+    free(text);
+    return q;
+}
+
 static int close_ok(FILE *fp)
 {
     int bad = ferror(fp);
@@ -221,13 +239,21 @@ int butterfly_write_scripts(const char *dir, const struct scenario *sc,
             "set label 1 \"perturbation\" at %g, graph 0.97 left offset 0.5,0\n",
             o->delta, tc_to_s(o->at), tc_to_s(o->at), tc_to_s(o->at), tc_to_s(o->at));
     fprintf(fp, "plot ");
-    for (int f = 0; f < n; f++)
-        fprintf(fp,
-                "%s\"trajectories.csv\" skip 1 using 1:%d with lines lw 1.5 lc %d title \"%s\", "
-                "\"trajectories.csv\" skip 1 using 1:%d with lines lw 1 dt 2 lc %d title \"%s "
-                "(perturbed)\"",
-                f ? ", " : "", 2 + f, f + 1, sc->flows[f].name, 2 + n + f, f + 1,
-                sc->flows[f].name);
+    for (int f = 0; f < n; f++) {
+        char *q = gp_quote(sc->flows[f].name, ""),
+             *qp = gp_quote(sc->flows[f].name, " (perturbed)");
+        if (q && qp)
+            fprintf(fp,
+                    "%s\"trajectories.csv\" skip 1 using 1:%d with lines lw 1.5 lc %d title %s, "
+                    "\"trajectories.csv\" skip 1 using 1:%d with lines lw 1 dt 2 lc %d title %s",
+                    f ? ", " : "", 2 + f, f + 1, q, 2 + n + f, f + 1, qp);
+        free(q);
+        free(qp);
+        if (!q || !qp) {
+            fclose(fp);
+            return -1;
+        }
+    }
     fputc('\n', fp);
     if (chaos_gp_end(fp) != 0) return -1;
     fp = chaos_gp_begin(dir, "divergence", "distance of the twins' windows, log scale");
@@ -239,11 +265,18 @@ int butterfly_write_scripts(const char *dir, const struct scenario *sc,
                 "set arrow 1 from %.9g, graph 0 to %.9g, graph 1 nohead lc rgb \"#cc0000\" dt 2\n"
                 "set label 1 \"first differing loss\" at %.9g, graph 0.05 left offset 0.5,0\n",
                 t_first, t_first, t_first);
-    if (isfinite(t_depart))
+    if (isfinite(t_depart)) {
+        char *q = gp_quote(sc->flows[dom].name, " departs");
+        if (!q) {
+            fclose(fp);
+            return -1;
+        }
         fprintf(fp,
                 "set arrow 2 from %.9g, graph 0 to %.9g, graph 1 nohead lc rgb \"#0000cc\" dt 2\n"
-                "set label 2 \"%s departs\" at %.9g, graph 0.12 left offset 0.5,0\n",
-                t_depart, t_depart, sc->flows[dom].name, t_depart);
+                "set label 2 %s at %.9g, graph 0.12 left offset 0.5,0\n",
+                t_depart, t_depart, q, t_depart);
+        free(q);
+    }
     fprintf(fp, "plot \"divergence.csv\" skip 1 using 1:($2 > 0 ? $2 : 1/0) with lines lw 1.5 "
                 "title \"|dw|\"");
     fprintf(fp,

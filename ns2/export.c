@@ -149,6 +149,8 @@ static void write_tcp(FILE *out, const char *k, const struct tcp_params *p)
                 p->partial_window_deflation_);
         fprintf(out, "$%s(%s) set exit_recovery_fix_ %d\n", a, k, p->exit_recovery_fix_);
     }
+    if (p->type == TCP_SACK1) /* Agent/TCP/Sack1's own */
+        fprintf(out, "$%s(%s) set partial_ack_ %s\n", a, k, tf(p->partial_ack_));
 }
 
 static void write_header(const struct scenario *sc, const struct ns2_export_opts *o, FILE *out)
@@ -309,7 +311,9 @@ static void flow_body(FILE *out, const struct ns2_export_opts *o, const struct s
             k, name, f->tcp.packetSize_, k, k, start, f->tcp.syn_ ? 1 : 0);
     fprintf(out, "set sink(%s) [new %s]\n$sink(%s) set packetSize_ %d\n", k,
             sink_type_class(f->sink.type), k, f->sink_packetSize_);
-    if (f->sink.type == SINK_DELACK)
+    if (f->sink.type == SINK_SACK1 || f->sink.type == SINK_SACK1_DELACK)
+        fprintf(out, "$sink(%s) set maxSackBlocks_ %d\n", k, f->sink.maxSackBlocks_);
+    if (f->sink.type == SINK_DELACK || f->sink.type == SINK_SACK1_DELACK)
         fprintf(out,
                 "$sink(%s) set interval_ %.17g\n$sink(%s) set RFC2581_immediate_ack_ %s\n"
                 "$sink(%s) set SYN_immediate_ack_ %s\n",
@@ -337,7 +341,8 @@ static int same_params(const struct sc_flow *a, const struct sc_flow *b)
            a->produce == b->produce && a->sink_MWS_ == b->sink_MWS_ &&
            a->sink.type == b->sink.type && a->sink.interval_ == b->sink.interval_ &&
            a->sink.RFC2581_immediate_ack_ == b->sink.RFC2581_immediate_ack_ &&
-           a->sink.SYN_immediate_ack_ == b->sink.SYN_immediate_ack_;
+           a->sink.SYN_immediate_ack_ == b->sink.SYN_immediate_ack_ &&
+           a->sink.maxSackBlocks_ == b->sink.maxSackBlocks_;
 }
 
 static void write_flows(const struct scenario *sc, const struct ns2_export_opts *o, FILE *out)
