@@ -5,6 +5,7 @@
 #include <errno.h>
 #include <ftw.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -47,6 +48,63 @@ int exp_engine(const struct exp_ctl *ctl, const struct scenario *sc, struct chao
     if (rc == 0) return EXP_OK;
     snprintf(err, len, "%s: %s", sc->name, why);
     return rc == -1 ? EXP_BADINPUT : EXP_FAIL;
+}
+
+int exp_check_bases(const struct scenario *sc, long bases, tc_time skip, tc_time spacing, char *err,
+                    size_t len)
+{
+    if ((bases > 1 && spacing > (INT64_MAX - skip) / (bases - 1)) ||
+        skip + (tc_time)(bases - 1) * spacing >= sc->duration) {
+        double last = tc_to_s(skip) + (double)(bases - 1) * tc_to_s(spacing);
+        snprintf(err, len,
+                 "the last base point (%g s = --skip + (--bases - 1) * --spacing) is not before "
+                 "the end of the run (%g s)",
+                 last, tc_to_s(sc->duration));
+        return EXP_BADINPUT;
+    }
+    return EXP_OK;
+}
+
+int exp_reference(const struct exp_ctl *ctl, const struct scenario *sc, tc_time skip,
+                  tc_time spacing, long nbases, struct chaos_rec *rec, struct chaos_engine *bases,
+                  const char **engine, char *err, size_t len)
+{
+    struct chaos_engine ref;
+    int rc = exp_engine(ctl, sc, &ref, err, len);
+    if (rc) return rc;
+    *engine = ref.ops->name;
+    ref.ops->attach(&ref, rec);
+    long nb = 0;
+    for (; nb < nbases; nb++) {
+        ref.ops->run(&ref, skip + (tc_time)nb * spacing);
+        if (ref.ops->clone(&bases[nb], &ref) != 0) break;
+    }
+    ref.ops->run(&ref, sc->duration);
+    ref.ops->free(&ref);
+    if (nb == nbases && !rec->oom) return EXP_OK;
+    for (long i = 0; i < nb; i++)
+        bases[i].ops->free(&bases[i]);
+    snprintf(err, len, "out of memory");
+    return EXP_FAIL;
+}
+
+int exp_entropies(const struct scenario *sc, const struct chaos_rec *rec, tc_time skip,
+                  const char *anadir, int render, struct chaos_entropies *ent, char *err,
+                  size_t len)
+{
+    size_t first = 0;
+    while (first < rec->n && rec->t[first] < skip)
+        first++;
+    char dir[4200], why[512] = "";
+    int rc = exp_anadir(anadir, "analysis", dir, sizeof dir);
+    if (rc == 0)
+        rc = chaos_entropies(rec, first, rec->n, sc->name, dir, render, ent, why, sizeof why);
+    else
+        snprintf(why, sizeof why, "cannot create a directory for it");
+    if (!anadir) exp_tmpdir_remove(dir);
+    if (rc == 0) return EXP_OK;
+    snprintf(err, len, "analysis: %s", why);
+    return EXP_FAIL;
 }
 
 int exp_write_losses(const char *path, const struct scenario *sc, const struct chaos_rec *r,

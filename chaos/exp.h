@@ -16,6 +16,7 @@
 #include <stddef.h>
 
 #include "chaos/chaos.h"
+#include "chaos/chaos_ana.h"
 #include "chaos/chaos_engine.h"
 #include "net/scenario.h"
 
@@ -45,6 +46,24 @@ void exp_pool_opts(const struct exp_ctl *ctl, const char *label, struct wp_opts 
  * with err "SCENARIO: why". */
 int exp_engine(const struct exp_ctl *ctl, const struct scenario *sc, struct chaos_engine *e,
                char *err, size_t len);
+
+/* The base points of lyapunov and lyapunov --fsle: "skip + (bases - 1) * spacing" must not
+ * overflow and must lie before the end of the run. EXP_OK, or EXP_BADINPUT with err. */
+int exp_check_bases(const struct scenario *sc, long bases, tc_time skip, tc_time spacing, char *err,
+                    size_t len);
+/* Their reference: one run of the whole scenario on ctl's engine with its losses recorded into
+ * rec (initialised by the caller), cloned into bases[i] at skip + i spacing, i < nbases.
+ * *engine: the engine's name. EXP_OK (bases[] to free by the caller), or EXP_BADINPUT /
+ * EXP_FAIL with err (nothing left allocated but rec). */
+int exp_reference(const struct exp_ctl *ctl, const struct scenario *sc, tc_time skip,
+                  tc_time spacing, long nbases, struct chaos_rec *rec, struct chaos_engine *bases,
+                  const char **engine, char *err, size_t len);
+/* K1 (and K0, K2) of rec's losses from `skip` on, by the analysis toolkit exactly as
+ * `tcpchaos analyze`, its outputs in anadir/analysis (anadir NULL: a temporary directory,
+ * removed afterwards). EXP_OK, or EXP_FAIL with err. */
+int exp_entropies(const struct scenario *sc, const struct chaos_rec *rec, tc_time skip,
+                  const char *anadir, int render, struct chaos_entropies *ent, char *err,
+                  size_t len);
 
 /* Loss events [from, to) of r as losses.csv (docs/formats.md). 0, or -1 on a write error. */
 int exp_write_losses(const char *path, const struct scenario *sc, const struct chaos_rec *r,

@@ -105,17 +105,7 @@ static int check(const struct scenario *sc, const struct lyapunov_opts *o, char 
         snprintf(err, len, "bases, horizon, spacing, delta and saturate must be positive");
         return EXP_BADINPUT;
     }
-    /* skip + (bases - 1) * spacing, checked: it must not overflow, and must be in the run */
-    if ((o->bases > 1 && o->spacing > (INT64_MAX - o->skip) / (o->bases - 1)) ||
-        o->skip + (tc_time)(o->bases - 1) * o->spacing >= sc->duration) {
-        double last = tc_to_s(o->skip) + (double)(o->bases - 1) * tc_to_s(o->spacing);
-        snprintf(err, len,
-                 "the last base point (%g s = --skip + (--bases - 1) * --spacing) is not before "
-                 "the end of the run (%g s)",
-                 last, tc_to_s(sc->duration));
-        return EXP_BADINPUT;
-    }
-    return EXP_OK;
+    return exp_check_bases(sc, o->bases, o->skip, o->spacing, err, len);
 }
 
 /* Per base point, and the ensemble (a saturated base point keeps its saturated value: no
@@ -198,30 +188,6 @@ static int statistics(const struct lyapunov_opts *o, const struct wp *pool,
     return EXP_OK;
 }
 
-/* K1 of the reference, after the same start-up skip. */
-static int entropies(const struct scenario *sc, const struct lyapunov_opts *o,
-                     struct lyapunov_result *r, char *err, size_t len)
-{
-    size_t first = 0;
-    while (first < r->rec.n && r->rec.t[first] < o->skip)
-        first++;
-    char dir[4200], why[512] = "";
-    int rc = exp_anadir(o->anadir, "analysis", dir, sizeof dir);
-    if (rc == 0)
-        rc = chaos_entropies(&r->rec, first, r->rec.n, sc->name, dir, o->anarender, &r->ent, why,
-                             sizeof why);
-    else
-        snprintf(why, sizeof why, "cannot create a directory for it");
-    if (!o->anadir) exp_tmpdir_remove(dir);
-    if (rc != 0) {
-        snprintf(err, len, "analysis: %s", why);
-        return EXP_FAIL;
-    }
-    r->K1 = r->ent.ok[1] ? r->ent.K[1] : NAN;
-    r->K1_se = r->ent.ok[1] ? r->ent.se[1] : NAN;
-    return EXP_OK;
-}
-
 int lyapunov_run(const struct scenario *sc, const struct lyapunov_opts *o,
                  const struct exp_ctl *ctl, struct lyapunov_result *r, char *err, size_t len)
 {
@@ -230,38 +196,31 @@ int lyapunov_run(const struct scenario *sc, const struct lyapunov_opts *o,
     r->duration = sc->duration;
     int rc = check(sc, o, err, len);
     if (rc) return rc;
-    struct chaos_engine ref;
-    if ((rc = exp_engine(ctl, sc, &ref, err, len)) != 0) return rc;
-    r->engine = ref.ops->name;
     r->nbases = o->bases;
     r->base = calloc((size_t)o->bases, sizeof *r->base);
     struct chaos_engine *bases = calloc((size_t)o->bases, sizeof *bases);
     if (!bases || !r->base) {
         free(bases);
-        ref.ops->free(&ref);
         snprintf(err, len, "out of memory");
         return EXP_FAIL;
     }
     /* the reference: one run, cloned at every base point */
-    ref.ops->attach(&ref, &r->rec);
-    long nb = 0;
-    for (; nb < o->bases; nb++) {
-        ref.ops->run(&ref, o->skip + (tc_time)nb * o->spacing);
-        if (ref.ops->clone(&bases[nb], &ref) != 0) break;
+    rc =
+        exp_reference(ctl, sc, o->skip, o->spacing, o->bases, &r->rec, bases, &r->engine, err, len);
+    if (rc) {
+        free(bases);
+        return rc;
     }
-    ref.ops->run(&ref, sc->duration);
-    int fail = nb < o->bases || r->rec.oom;
     struct job job = {o, bases};
     struct wp pool = {0};
     struct wp_opts wo;
     exp_pool_opts(ctl, "lyapunov", &wo);
-    int prc = fail ? WP_FAILED : wp_run(&pool, (size_t)o->bases, task, &job, &wo);
-    for (long i = 0; i < nb; i++)
+    int prc = wp_run(&pool, (size_t)o->bases, task, &job, &wo);
+    for (long i = 0; i < o->bases; i++)
         bases[i].ops->free(&bases[i]);
     free(bases);
-    ref.ops->free(&ref);
     if (prc == WP_FAILED) {
-        snprintf(err, len, "%s", fail ? "out of memory" : pool.err);
+        snprintf(err, len, "%s", pool.err);
         wp_free(&pool);
         return EXP_FAIL;
     }
@@ -272,7 +231,11 @@ int lyapunov_run(const struct scenario *sc, const struct lyapunov_opts *o,
         snprintf(err, len, "out of memory");
         return rc;
     }
-    return entropies(sc, o, r, err, len);
+    rc = exp_entropies(sc, &r->rec, o->skip, o->anadir, o->anarender, &r->ent, err, len);
+    if (rc) return rc;
+    r->K1 = r->ent.ok[1] ? r->ent.K[1] : NAN;
+    r->K1_se = r->ent.ok[1] ? r->ent.se[1] : NAN;
+    return EXP_OK;
 }
 
 void lyapunov_free(struct lyapunov_result *r)
