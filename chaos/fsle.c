@@ -100,25 +100,32 @@ void fsle_estimate(const struct fsle_grid *g, const struct fsle_acc *acc, int m,
     e->lambda = T > 0 ? lnr / T : INFINITY; /* every crossing in one step */
     e->lambda_g = T > 0 ? G / T : NAN;
     /* the spread over the groups of their own estimates, as the standard error of the pooled
-     * one: groups weighted equally (each is one stretch of the reference) */
-    double s = 0, s2 = 0, sg = 0, sg2 = 0, st = 0, st2 = 0;
+     * one: groups weighted equally (each is one stretch of the reference); two passes, so
+     * that equal groups give 0 and not rounding noise */
+    double mean[3] = {0, 0, 0}, ss[3] = {0, 0, 0};
     int n = 0;
-    for (int i = 0; i < m; i++) {
-        double Ti = group_tau(&acc[i], lo, hi, seconds, &ok), Gi = 0;
-        if (!ok || !(Ti > 0)) continue;
-        for (int k = lo; k <= hi; k++)
-            Gi += acc[i].growth[k] / acc[i].grown[k];
-        double li = lnr / Ti, gi = Gi / Ti;
-        s += li, s2 += li * li, sg += gi, sg2 += gi * gi, st += Ti, st2 += Ti * Ti;
-        n++;
+    for (int pass = 0; pass < 2; pass++) {
+        for (int i = 0; i < m; i++) {
+            double Ti = group_tau(&acc[i], lo, hi, seconds, &ok), Gi = 0;
+            if (!ok || !(Ti > 0)) continue;
+            for (int k = lo; k <= hi; k++)
+                Gi += acc[i].growth[k] / acc[i].grown[k];
+            double v[3] = {lnr / Ti, Gi / Ti, Ti};
+            for (int q = 0; q < 3; q++)
+                if (pass == 0)
+                    mean[q] += v[q];
+                else
+                    ss[q] += (v[q] - mean[q]) * (v[q] - mean[q]);
+            n += pass == 0;
+        }
+        if (n < 2) return;
+        for (int q = 0; pass == 0 && q < 3; q++)
+            mean[q] /= n;
     }
-    if (n < 2) return;
-    double dn = (double)n;
-#define SE(a, a2) sqrt(fmax(0, ((a2) - (a) * (a) / dn) / (dn - 1)) / dn)
-    e->se = SE(s, s2);
-    e->se_g = SE(sg, sg2);
-    e->tau_se = SE(st, st2);
-#undef SE
+    double se[3];
+    for (int q = 0; q < 3; q++)
+        se[q] = sqrt(ss[q] / (n - 1) / n);
+    e->se = se[0], e->se_g = se[1], e->tau_se = se[2];
 }
 
 int fsle_map(double (*f)(double), double x0, double lo, double hi, const struct fsle_grid *g,
