@@ -194,9 +194,12 @@ static int check(const struct scenario *sc, const struct fsle_opts *o, tc_time s
         snprintf(err, len, "bases, spacing, horizon and max-events must be positive");
         return EXP_BADINPUT;
     }
-    if (!(g->delta0 > 0) || !(g->ratio > 1) || g->n < 1 || g->n >= FSLE_MAX ||
-        !isfinite(fsle_delta(g, g->n))) {
-        snprintf(err, len, "--delta0 > 0, --ratio > 1 and 1 <= --thresholds <= %d", FSLE_MAX - 1);
+    if (!(g->delta0 > 0) || !(g->ratio > 1)) {
+        snprintf(err, len, "--delta0 must be positive and --ratio above 1");
+        return EXP_BADINPUT;
+    }
+    if (g->n < 1 || g->n >= FSLE_MAX || !isfinite(fsle_delta(g, g->n))) {
+        snprintf(err, len, "--thresholds: N in 1..%d with delta0 ratio^N finite", FSLE_MAX - 1);
         return EXP_BADINPUT;
     }
     if (o->plateau_lo < 0 || o->plateau_hi < 0 ||
@@ -269,12 +272,12 @@ static void statistics(const struct fsle_opts *o, struct fsle_result *r, struct 
     /* the whole cycle from delta_kR, its restart included */
     fsle_estimate(g, acc, m, r->kR, g->n - 1, 0, &r->cycle);
     /* the plateau: from one ratio above the cell, and never the interval right after a
-     * renormalisation (where the twin starts as a fresh perturbation and waits), to a quarter
-     * of the attractor's size; or the user's scales */
+     * renormalisation (where the twin starts as a fresh perturbation and waits), to a tenth of
+     * the attractor's size (growth saturates above); or the user's scales */
     int user = o->plateau_hi > 0;
     double lo = user ? o->plateau_lo
                      : fmax(isfinite(r->cell) ? r->cell * g->ratio : 0, fsle_delta(g, r->kR + 1));
-    double hi = user ? o->plateau_hi : r->attractor / 4;
+    double hi = user ? o->plateau_hi : r->attractor / 10;
     r->plo = r->phi = -1;
     for (int k = r->kR; k < g->n; k++)
         if (fsle_delta(g, k) >= lo * (1 - 1e-12) && fsle_delta(g, k + 1) <= hi * (1 + 1e-12)) {
@@ -425,12 +428,12 @@ static int write_script(const char *dir, const struct fsle_opts *o, const struct
     if (!fp) return -1;
     double top = 0;
     for (int k = 0; k < o->grid.n; k++)
-        if (isfinite(r->est[k].lambda) && r->est[k].lambda > top) top = r->est[k].lambda;
+        if (isfinite(r->est[k].lambda_g) && r->est[k].lambda_g > top) top = r->est[k].lambda_g;
     if (isfinite(r->K1) && r->K1 > top) top = r->K1;
     fprintf(fp,
             "set title \"finite-size Lyapunov exponent of the loss map\"\n"
             "set xlabel \"separation delta (packets)\"\nset ylabel \"lambda(delta) per loss "
-            "event\"\nset logscale x\nset key top left\nset xrange [%.10g:%.10g]\n"
+            "event\"\nset logscale x\nset key top right\nset xrange [%.10g:%.10g]\n"
             "set yrange [0:%.10g]\nset y2label \"fraction collapsing into the cell\"\n"
             "set y2range [0:1]\nset y2tics\nset ytics nomirror\n",
             o->grid.delta0 / o->grid.ratio, fsle_delta(&o->grid, o->grid.n) * o->grid.ratio,
@@ -443,14 +446,15 @@ static int write_script(const char *dir, const struct fsle_opts *o, const struct
     if (isfinite(r->attractor))
         fprintf(fp,
                 "set arrow 2 from %.10g, graph 0 to %.10g, graph 1 nohead lc rgb \"#0000cc\" dt 2\n"
-                "set label 2 \"attractor %.3g\" at %.10g, graph 0.88 right offset -0.5,0\n",
+                "set label 2 \"attractor %.3g\" at %.10g, graph 0.05 right offset -0.5,0\n",
                 r->attractor, r->attractor, r->attractor, r->attractor);
     /* each interval drawn at the geometric middle of its two thresholds */
     double mid = sqrt(o->grid.ratio);
     fprintf(fp,
-            "plot \"fsle.csv\" skip 1 using ($2*%.10g):10:11 with yerrorbars pt 7 ps 0.7 title "
-            "\"ln r / <tau>\", \"fsle.csv\" skip 1 using ($2*%.10g):12:13 with yerrorbars pt 6 "
-            "ps 0.7 title \"<ln(d'/d)> / <tau>\", \"fsle.csv\" skip 1 using ($2*%.10g):20 with "
+            "plot \"fsle.csv\" skip 1 using ($2*%.10g):12:13 with yerrorbars pt 7 ps 0.7 title "
+            "\"lambda(delta) = <ln(d'/d)> / <tau>\", \"fsle.csv\" skip 1 using ($2*%.10g):10:11 "
+            "with yerrorbars pt 6 ps 0.7 title \"ln r / <tau> (clipped)\", \"fsle.csv\" skip 1 "
+            "using ($2*%.10g):20 with "
             "points pt 4 ps 0.7 title \"fresh perturbations: ln r / <tau>\", \"fsle.csv\" skip 1 "
             "using 2:18 axes x1y2 with linespoints lc rgb \"#888888\" dt 3 title \"fresh "
             "perturbations collapsing (right axis)\"",
@@ -458,12 +462,12 @@ static int write_script(const char *dir, const struct fsle_opts *o, const struct
     if (isfinite(r->K1))
         fprintf(fp, ", %.10g with lines lw 1.5 dt 2 lc rgb \"#000000\" title \"K1 = %.3f\"", r->K1,
                 r->K1);
-    if (isfinite(r->plateau.lambda))
+    if (isfinite(r->plateau.lambda_g))
         fprintf(fp,
                 ", (x >= %.10g && x <= %.10g ? %.10g : 1/0) with lines lw 2 title "
                 "\"plateau %.3f\"",
-                fsle_delta(&o->grid, r->plo), fsle_delta(&o->grid, r->phi + 1), r->plateau.lambda,
-                r->plateau.lambda);
+                fsle_delta(&o->grid, r->plo), fsle_delta(&o->grid, r->phi + 1), r->plateau.lambda_g,
+                r->plateau.lambda_g);
     fputc('\n', fp);
     return chaos_gp_end(fp);
 }
@@ -540,7 +544,7 @@ static int write_json(const char *path, const struct scenario *sc, const struct 
                                   exp_jreal(r->K1_se), "fit_n", r->ent.lo[1], r->ent.hi[1],
                                   "symbols", (json_int_t)r->ent.symbols, "from",
                                   "reference, losses after --skip (analysis/)"));
-    json_object_set_new(j, "plateau_minus_K1", exp_jreal(r->plateau.lambda - r->K1));
+    json_object_set_new(j, "plateau_minus_K1", exp_jreal(r->plateau.lambda_g - r->K1));
     json_object_set_new(j, "figures", exp_jfigures(rendered, notice));
     json_object_set_new(j, "complete", json_boolean(r->complete));
     return exp_json_write(path, j);

@@ -63,12 +63,12 @@ static void report_fsle(const struct scenario *sc, const struct fsle_opts *o,
     printf("%.0f cycles from %g (%.0f reached %g): %.4f +- %.4f per loss event over the whole "
            "cycle\n",
            r->all.cycles, fsle_delta(&o->grid, r->kR), r->all.complete,
-           fsle_delta(&o->grid, o->grid.n), r->cycle.lambda, r->cycle.se);
+           fsle_delta(&o->grid, o->grid.n), r->cycle.lambda_g, r->cycle.se_g);
     if (r->plo >= 0)
-        printf("plateau delta %g..%g: lambda = %.4f +- %.4f per loss event (ln r/<tau>), %.4f +- "
-               "%.4f (<ln(d'/d)>/<tau>); K1 = %.4f +- %.4f\n",
-               fsle_delta(&o->grid, r->plo), fsle_delta(&o->grid, r->phi + 1), r->plateau.lambda,
-               r->plateau.se, r->plateau.lambda_g, r->plateau.se_g, r->K1, r->K1_se);
+        printf("plateau delta %g..%g: lambda = %.4f +- %.4f per loss event (<ln(d'/d)>/<tau>; "
+               "ln r/<tau> %.4f +- %.4f); K1 = %.4f +- %.4f\n",
+               fsle_delta(&o->grid, r->plo), fsle_delta(&o->grid, r->phi + 1), r->plateau.lambda_g,
+               r->plateau.se_g, r->plateau.lambda, r->plateau.se, r->K1, r->K1_se);
     else
         printf("plateau: no threshold between the cell and the attractor; K1 = %.4f +- %.4f\n",
                r->K1, r->K1_se);
