@@ -151,6 +151,20 @@ json_t *exp_jfigures(int rendered, const char *notice)
     return json_pack("{s:b, s:s}", "rendered", rendered, "notice", rendered ? "" : notice);
 }
 
+json_t *exp_jK1(const struct chaos_entropies *ent)
+{
+    return json_pack(
+        "{s:o, s:o, s:[i, i], s:I, s:s}", "K1", exp_jreal(ent->ok[1] ? ent->K[1] : NAN), "se",
+        exp_jreal(ent->ok[1] ? ent->se[1] : NAN), "fit_n", ent->lo[1], ent->hi[1], "symbols",
+        (json_int_t)ent->symbols, "from", "reference, losses after --skip (analysis/)");
+}
+
+int exp_close(FILE *fp)
+{
+    int bad = ferror(fp);
+    return fclose(fp) != 0 || bad ? -1 : 0;
+}
+
 int exp_json_write(const char *path, json_t *root)
 {
     if (!root) return -1;

@@ -77,6 +77,10 @@ json_t *exp_json_head(const char *command, const char *engine, const struct scen
 json_t *exp_jreal(double v);
 
 json_t *exp_jfigures(int rendered, const char *notice);
+/* K1 of the reference as lyapunov and lyapunov --fsle report it (value, se, window, symbols). */
+json_t *exp_jK1(const struct chaos_entropies *ent);
+/* fclose with the stream's error state: 0, or -1 if anything failed. */
+int exp_close(FILE *fp);
 int exp_json_write(const char *path, json_t *root);
 
 /* Render the gnuplot scripts names (NULL-terminated) in dir if render; rendered: 1 or 0 with

@@ -233,12 +233,6 @@ void basin_free(struct basin_result *r)
     memset(r, 0, sizeof *r);
 }
 
-static int close_ok(FILE *fp)
-{
-    int bad = ferror(fp);
-    return fclose(fp) != 0 || bad ? -1 : 0;
-}
-
 int basin_write_cells(const char *path, const struct basin_opts *o, const struct basin_result *r)
 {
     FILE *fp = fopen(path, "w");
@@ -262,7 +256,7 @@ int basin_write_cells(const char *path, const struct basin_opts *o, const struct
         fprintf(fp, ",%.17g,%.17g,%d,%.9f,%.17g\n", sqrt(nrm), inf, oc->converged, oc->t_compare,
                 oc->dist);
     }
-    return close_ok(fp);
+    return exp_close(fp);
 }
 
 int basin_write_fraction(const char *path, const struct basin_result *r)
@@ -274,7 +268,7 @@ int basin_write_fraction(const char *path, const struct basin_result *r)
         fprintf(fp, "%.10g,%.10g,%ld,%ld,%.10g\n", r->rmax * b / BASIN_NBINS,
                 r->rmax * (b + 1) / BASIN_NBINS, r->bin_n[b], r->bin_c[b],
                 r->bin_n[b] ? (double)r->bin_c[b] / (double)r->bin_n[b] : NAN);
-    return close_ok(fp);
+    return exp_close(fp);
 }
 
 int basin_write_trajectory(const char *path, const struct basin_result *r)
@@ -292,7 +286,7 @@ int basin_write_trajectory(const char *path, const struct basin_result *r)
             fprintf(fp, ",%.17g", r->traj_w[k * n + f]);
         fputc('\n', fp);
     }
-    return close_ok(fp);
+    return exp_close(fp);
 }
 
 int basin_write_script(const char *dir, const struct scenario *sc, const struct basin_opts *o,

@@ -161,12 +161,6 @@ void butterfly_free(struct butterfly_result *r)
     memset(r, 0, sizeof *r);
 }
 
-static int close_ok(FILE *fp)
-{
-    int bad = ferror(fp);
-    return fclose(fp) != 0 || bad ? -1 : 0;
-}
-
 int butterfly_write_trajectories(const char *path, const struct butterfly_result *r)
 {
     FILE *fp = fopen(path, "w");
@@ -186,7 +180,7 @@ int butterfly_write_trajectories(const char *path, const struct butterfly_result
             fprintf(fp, ",%.17g", r->w_twin[k * N + f]);
         fputc('\n', fp);
     }
-    return close_ok(fp);
+    return exp_close(fp);
 }
 
 int butterfly_write_divergence(const char *path, const struct butterfly_result *r)
@@ -204,7 +198,7 @@ int butterfly_write_divergence(const char *path, const struct butterfly_result *
             fprintf(fp, ",%.17g", r->dw[k * N + f]);
         fputc('\n', fp);
     }
-    return close_ok(fp);
+    return exp_close(fp);
 }
 
 int butterfly_write_scripts(const char *dir, const struct scenario *sc,

@@ -379,12 +379,6 @@ void fsle_free(struct fsle_result *r)
     memset(r, 0, sizeof *r);
 }
 
-static int close_ok(FILE *fp)
-{
-    int bad = ferror(fp);
-    return fclose(fp) != 0 || bad ? -1 : 0;
-}
-
 static int write_curve(const char *path, const struct fsle_opts *o, const struct fsle_result *r)
 {
     FILE *fp = fopen(path, "w");
@@ -403,7 +397,7 @@ static int write_curve(const char *path, const struct fsle_opts *o, const struct
                 e->se_g, es->tau, es->lambda, es->se, r->probe.n[k], r->pcollapse[k],
                 r->probe.escaped[k], r->fresh[k]);
     }
-    return close_ok(fp);
+    return exp_close(fp);
 }
 
 static int write_bases(const char *path, const struct fsle_result *r)
@@ -419,7 +413,7 @@ static int write_bases(const char *path, const struct fsle_result *r)
         fprintf(fp, "%ld,%.9f,%d,%.0f,%.0f,%.0f,%.0f,%.0f\n", i, b->t0, b->done, b->acc.steps,
                 b->acc.cycles, b->acc.complete, col, tr);
     }
-    return close_ok(fp);
+    return exp_close(fp);
 }
 
 static int write_script(const char *dir, const struct fsle_opts *o, const struct fsle_result *r)
@@ -539,11 +533,7 @@ static int write_json(const char *path, const struct scenario *sc, const struct 
     json_object_set_new(pl, "automatic", json_boolean(!(o->plateau_hi > 0)));
     json_object_set_new(pl, "per_s", jest(&r->plateau_s));
     json_object_set_new(j, "plateau", pl);
-    json_object_set_new(j, "K1",
-                        json_pack("{s:o, s:o, s:[i, i], s:I, s:s}", "K1", exp_jreal(r->K1), "se",
-                                  exp_jreal(r->K1_se), "fit_n", r->ent.lo[1], r->ent.hi[1],
-                                  "symbols", (json_int_t)r->ent.symbols, "from",
-                                  "reference, losses after --skip (analysis/)"));
+    json_object_set_new(j, "K1", exp_jK1(&r->ent));
     json_object_set_new(j, "plateau_minus_K1", exp_jreal(r->plateau.lambda_g - r->K1));
     json_object_set_new(j, "figures", exp_jfigures(rendered, notice));
     json_object_set_new(j, "complete", json_boolean(r->complete));

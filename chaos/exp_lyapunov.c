@@ -248,12 +248,6 @@ void lyapunov_free(struct lyapunov_result *r)
     memset(r, 0, sizeof *r);
 }
 
-static int close_ok(FILE *fp)
-{
-    int bad = ferror(fp);
-    return fclose(fp) != 0 || bad ? -1 : 0;
-}
-
 int lyapunov_write_curve(const char *path, const struct lyapunov_result *r)
 {
     FILE *fp = fopen(path, "w");
@@ -261,7 +255,7 @@ int lyapunov_write_curve(const char *path, const struct lyapunov_result *r)
     fprintf(fp, "k,mean_ln_growth,se,bases\n0,0,0,%ld\n", r->measured);
     for (size_t k = 1; k < r->nk; k++)
         fprintf(fp, "%zu,%.10g,%.10g,%ld\n", k, r->mean[k], r->se[k], r->cnt[k]);
-    return close_ok(fp);
+    return exp_close(fp);
 }
 
 int lyapunov_write_bases(const char *path, const struct lyapunov_opts *o,
@@ -275,7 +269,7 @@ int lyapunov_write_bases(const char *path, const struct lyapunov_opts *o,
         fprintf(fp, "%ld,%.9f,%d,%d,%d,%ld,%.10g\n", i, tc_to_s(o->skip + i * o->spacing), b->done,
                 b->converged, b->saturated, b->n, b->lambda);
     }
-    return close_ok(fp);
+    return exp_close(fp);
 }
 
 int lyapunov_write_script(const char *dir, const struct lyapunov_opts *o,
@@ -336,11 +330,7 @@ int lyapunov_write_json(const char *path, const struct scenario *sc, const struc
                   exp_jreal(r->lambda_fit_se), "k", 0, (json_int_t)r->kfit, "definition",
                   "slope of <ln(|dw_k|/|dw_0|)> (a saturated base point held at its value) vs "
                   "k, below half of ln(saturate/delta)"));
-    json_object_set_new(j, "K1",
-                        json_pack("{s:o, s:o, s:[i, i], s:I, s:s}", "K1", exp_jreal(r->K1), "se",
-                                  exp_jreal(r->K1_se), "fit_n", r->ent.lo[1], r->ent.hi[1],
-                                  "symbols", (json_int_t)r->ent.symbols, "from",
-                                  "reference, losses after --skip (analysis/)"));
+    json_object_set_new(j, "K1", exp_jK1(&r->ent));
     json_object_set_new(j, "lambda_minus_K1", exp_jreal(r->lambda - r->K1));
     json_object_set_new(j, "figures", exp_jfigures(rendered, notice));
     json_object_set_new(j, "complete", json_boolean(r->complete));

@@ -242,12 +242,6 @@ void orbit_exp_free(struct orbit_exp_result *r)
     memset(r, 0, sizeof *r);
 }
 
-static int close_ok(FILE *fp)
-{
-    int bad = ferror(fp);
-    return fclose(fp) != 0 || bad ? -1 : 0;
-}
-
 int orbit_exp_write_tables(const char *orbits, const char *words, const struct orbit_exp_result *r)
 {
     FILE *fc = fopen(orbits, "w");
@@ -272,8 +266,8 @@ int orbit_exp_write_tables(const char *orbits, const char *words, const struct o
             fputc('\n', fw);
         }
     }
-    if (fc) bad |= close_ok(fc) != 0;
-    if (fw) bad |= close_ok(fw) != 0;
+    if (fc) bad |= exp_close(fc) != 0;
+    if (fw) bad |= exp_close(fw) != 0;
     return bad ? -1 : 0;
 }
 
@@ -293,7 +287,7 @@ int orbit_exp_write_section(const char *path, const struct orbit_ic *ic)
             fprintf(fp, ",%.17g", r->w[i * (size_t)r->nflows + (size_t)f]);
         fprintf(fp, ",%d\n", ic->found && i >= ic->transient);
     }
-    return close_ok(fp);
+    return exp_close(fp);
 }
 
 int orbit_exp_write_script(const char *dir, const struct orbit_ic *ic)
