@@ -4,18 +4,8 @@
 # plateau, K1, cell and probe numbers, the gnuplot script), the bookkeeping adds up (a cycle that
 # grew out of an interval entered the next), cells at small scales and none at large ones,
 # byte-identical outputs with 1 and 2 workers; bad options exit 2 naming the option, no output.
-set -u
-TCPCHAOS=${TCPCHAOS:?path of the tcpchaos binary}
-SRC=${TCPCHAOS_SRC:-.}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fails=0
-pass=0
-check() { # check NAME CONDITION...
-    local name=$1
-    shift
-    if "$@"; then pass=$((pass + 1)); else echo "FAIL: $name"; fails=$((fails + 1)); fi
-}
+. "$(dirname "$0")/../lib.bash"
+tl_tmpdir work fsle
 S3=$SRC/scenarios/paper-3tcp.cfg
 RUN=(--fsle --duration 1500 --skip 100 --bases 3 --thresholds 10 --delta0 0.001 --no-render)
 HEAD=k,delta,delta_next,entered,grown,collapsed,truncated,tau_events,tau_events_se,lambda,lambda_se,lambda_growth,lambda_growth_se,tau_s,lambda_per_s,lambda_per_s_se,probes,probe_collapse_fraction,probe_escaped,probe_lambda
@@ -82,7 +72,7 @@ check "fsle --model exits 0" test $? -eq 0
 check "fsle --model outputs well formed" wellformed "$work/m" model
 
 # bad options: exit 2, the option named, no output directory
-bad() { # NAME PATTERN ARGS...
+refused() { # NAME PATTERN ARGS...
     local name=$1 pat=$2
     shift 2
     "$TCPCHAOS" lyapunov "$S3" "$@" -o "$work/bad" >/dev/null 2>"$work/err"
@@ -90,16 +80,15 @@ bad() { # NAME PATTERN ARGS...
     check "$name: names the option" grep -q -- "$pat" "$work/err"
     check "$name: no output" test ! -e "$work/bad"
 }
-bad "--ratio 1" "--ratio" --fsle --ratio 1
-bad "--thresholds 0" "--thresholds" --fsle --thresholds 0
-bad "--thresholds 64" "--thresholds" --fsle --thresholds 64
-bad "--delta0 -1" "--delta0" --fsle --delta0 -1
-bad "--plateau 3:1" "--plateau" --fsle --plateau 3:1
-bad "--plateau x" "--plateau" --fsle --plateau x
-bad "--probes 0" "--probes" --fsle --probes 0
-bad "--delta with --fsle" "--delta: not an option of --fsle" --fsle --delta 0.01
-bad "--ratio without --fsle" "--ratio: needs --fsle" --ratio 2
-bad "thresholds overflow" "--thresholds" --fsle --delta0 1e6 --ratio 1e6 --thresholds 60
+refused "--ratio 1" "--ratio" --fsle --ratio 1
+refused "--thresholds 0" "--thresholds" --fsle --thresholds 0
+refused "--thresholds 64" "--thresholds" --fsle --thresholds 64
+refused "--delta0 -1" "--delta0" --fsle --delta0 -1
+refused "--plateau 3:1" "--plateau" --fsle --plateau 3:1
+refused "--plateau x" "--plateau" --fsle --plateau x
+refused "--probes 0" "--probes" --fsle --probes 0
+refused "--delta with --fsle" "--delta: not an option of --fsle" --fsle --delta 0.01
+refused "--ratio without --fsle" "--ratio: needs --fsle" --ratio 2
+refused "thresholds overflow" "--thresholds" --fsle --delta0 1e6 --ratio 1e6 --thresholds 60
 
-echo "fsle.sh: $pass passed, $fails failed"
-test $fails -eq 0
+tl_done
