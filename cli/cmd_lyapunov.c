@@ -23,7 +23,7 @@ static void usage(FILE *fp)
           "  --saturate X    |dw| at which growth stops being measured, packets (default "
           "10)\n\n"
           "  --fsle          the finite-size Lyapunov exponent lambda(delta) instead:\n"
-          "  --delta0 D      smallest threshold and |dw| after renormalisation (default 1e-4)\n"
+          "  --delta0 D      smallest threshold, packets (default 1e-4)\n"
           "  --ratio R       thresholds delta_k = D R^k (default 2)\n"
           "  --thresholds N  k = 0..N (default 18)\n"
           "  --spacing S     (fsle) the stretch of the reference per base point (default: the\n"
@@ -34,7 +34,7 @@ static void usage(FILE *fp)
           "                  at most 10 % of fresh perturbations collapse into the cell)\n"
           "  --probes M      fresh perturbations per base point and threshold (default 2)\n"
           "  --plateau LO:HI scales of the plateau estimate (default: automatic)\n"
-          "  --seed N        of the random directions after a collapse (default 1)\n" CC_HELP
+          "  --seed N        of the random directions (probes, restarts; default 1)\n" CC_HELP
           "  -h, --help      this help\n\n"
           "Outputs in DIR: lyapunov.json, lyapunov.csv (mean ln(|dw_k|/|dw0|) per loss event k),\n"
           "bases.csv, losses.csv (reference), analysis/ (K1), lyapunov.gp/.png/.svg.\n"
