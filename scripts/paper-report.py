@@ -156,6 +156,13 @@ if ly:
     w(f"| Lyapunov exponent per loss event vs K1 | K1 = ⟨λ⟩ | λ = {ly['lambda']['mean']:.3f} ± {ly['lambda']['se']:.3f} "
       f"(ensemble slope {ly['lambda_ensemble_fit']['slope']:.3f} ± {ly['lambda_ensemble_fit']['se']:.3f}); K1 = {ly['K1']['K1']:.3f} ± {ly['K1']['se']:.3f} | "
       + " | ".join("not run" for _ in B5) + " |")
+fs = load("fsle", "fsle.json")
+if fs:
+    p = fs["plateau"]
+    w(f"| finite-size Lyapunov exponent λ(δ), plateau vs K1 | K1 = ⟨λ⟩ | δ {p['from_delta']:.3g}..{p['to_delta']:.3g}: "
+      f"{p['lambda_growth']:.3f} ± {p['growth_se']:.3f} (ln r/⟨τ⟩ {p['lambda']:.3f} ± {p['se']:.3f}), whole cycle "
+      f"{fs['cycle']['lambda_growth']:.3f} ± {fs['cycle']['growth_se']:.3f}; cell {fs['cell']:.2g}; K1 = {fs['K1']['K1']:.3f} ± "
+      f"{fs['K1']['se']:.3f} | " + " | ".join("not run" for _ in B5) + " |")
 w("| basin: perturbations that converge back (radius 0.005) | cell ~0.001³ | " + " | ".join(basin(x) for x in chaos) + " |")
 w("")
 w("Figures: each run directory's analysis/*.png (Poincaré section, topological and KS entropy,")

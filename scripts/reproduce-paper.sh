@@ -40,9 +40,10 @@ $T analyze $R/p2-packet --skip 1000 >/dev/null
 step "paper-2tcp, model (best), $D2 s"
 $T model scenarios/paper-2tcp.cfg --duration $D2 -o $R/p2-model-best -q
 $T analyze $R/p2-model-best --skip 1000 >/dev/null
-step "butterfly (Fig. 2b), Lyapunov exponent, basin (Fig. 8) on paper-3tcp"
+step "butterfly (Fig. 2b), Lyapunov exponent, finite-size Lyapunov exponent, basin (Fig. 8) on paper-3tcp"
 $T butterfly scenarios/paper-3tcp.cfg --at 120 --delta 0.01 --until 400 -o $R/butterfly -q
 $T lyapunov scenarios/paper-3tcp.cfg -o $R/lyapunov -q
+$T lyapunov scenarios/paper-3tcp.cfg --fsle --duration 200000 --bases 100 -o $R/fsle -q
 $T basin scenarios/paper-3tcp.cfg --at 120 --radius 0.005 --grid 11 -o $R/basin -q
 step "periodic orbits of paper-2tcp, $ICS initial conditions"
 $T orbit scenarios/paper-2tcp.cfg --ics $ICS -o $R/orbit -q
