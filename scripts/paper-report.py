@@ -158,11 +158,12 @@ if ly:
       + " | ".join("not run" for _ in B5) + " |")
 fs = load("fsle", "fsle.json")
 if fs:
-    p = fs["plateau"]
-    w(f"| finite-size Lyapunov exponent λ(δ), plateau vs K1 | K1 = ⟨λ⟩ | δ {p['from_delta']:.3g}..{p['to_delta']:.3g}: "
-      f"{p['lambda_growth']:.3f} ± {p['growth_se']:.3f} (ln r/⟨τ⟩ {p['lambda']:.3f} ± {p['se']:.3f}), whole cycle "
-      f"{fs['cycle']['lambda_growth']:.3f} ± {fs['cycle']['growth_se']:.3f}; cell {fs['cell']:.2g}; K1 = {fs['K1']['K1']:.3f} ± "
-      f"{fs['K1']['se']:.3f} | " + " | ".join("not run" for _ in B5) + " |")
+    p, c = fs["plateau"], fs["cycle"]
+    f = lambda v, spec: "n/a" if v is None else format(v, spec)  # JSON null: not measured
+    w(f"| finite-size Lyapunov exponent λ(δ), plateau vs K1 | K1 = ⟨λ⟩ | δ {f(p['from_delta'], '.3g')}..{f(p['to_delta'], '.3g')}: "
+      f"{f(p['lambda_growth'], '.3f')} ± {f(p['growth_se'], '.3f')} (ln r/⟨τ⟩ {f(p['lambda'], '.3f')} ± {f(p['se'], '.3f')}), "
+      f"whole cycle {f(c['lambda_growth'], '.3f')} ± {f(c['growth_se'], '.3f')}; cell {f(fs['cell'], '.2g')}; "
+      f"K1 = {f(fs['K1']['K1'], '.3f')} ± {f(fs['K1']['se'], '.3f')} | " + " | ".join("not run" for _ in B5) + " |")
 w("| basin: perturbations that converge back (radius 0.005) | cell ~0.001³ | " + " | ".join(basin(x) for x in chaos) + " |")
 w("")
 w("Figures: each run directory's analysis/*.png (Poincaré section, topological and KS entropy,")

@@ -14,6 +14,8 @@ S=$TCPCHAOS_SRC/scenarios
 "$TCPCHAOS" analyze "$R/p2-packet" --no-render >/dev/null
 "$TCPCHAOS" run "$S/paper-3tcp.cfg" --duration 2000 -o "$R/p3-b5" -q --set compat=ns-2.1b5
 "$TCPCHAOS" analyze "$R/p3-b5" --no-render >/dev/null
+"$TCPCHAOS" lyapunov "$S/paper-3tcp.cfg" --fsle --model --duration 1500 --skip 100 --bases 2 \
+    --thresholds 8 --delta0 0.001 -o "$R/fsle" -q --no-render
 out=$(python3 "$TCPCHAOS_SRC/scripts/paper-report.py" "$R")
 row() { check "report has: $1" grep -qF -- "$1" <<<"$out"; }
 n=$(sed -n 's/^  "losses": \([0-9]*\),/\1/p' "$R/p3-packet/summary.json")
@@ -26,6 +28,9 @@ row "## Two flows"
 nb=$(sed -n 's/^  "losses": \([0-9]*\),/\1/p' "$R/p3-b5/summary.json")
 row "| model (best) | tcpchaos, ns-2.1b5 profile (T/2 per link) | tcpchaos, ns-2.1b5 profile (one-way T) |"
 row " | $nb | n/a |"
+pl=$(python3 -c "import json,sys; print('%.3f' % json.load(open(sys.argv[1]))['plateau']['lambda_growth'])" "$R/fsle/fsle.json")
+row "| finite-size Lyapunov exponent λ(δ), plateau vs K1 | K1 = ⟨λ⟩ | δ "
+check "FSLE row: the run's plateau" grep -q "| finite-size .*: $pl ± " <<<"$out"
 check "K1 row" grep -q "| K1 | 0.885 ± 0.003; 0.753 ± 0.006 (model) | n/a | 0\.[0-9]* ± " <<<"$out"
 [ "$fails" -eq 0 ] || echo "$out"
 tl_done
