@@ -1,6 +1,7 @@
 # scripts/paper-report.py: the paper-vs-engines report is assembled from real run directories
 # (short runs here): the tables name every engine, ns-2.35 columns are filled when present and
-# "n/a" when not, and the packet-level numbers are the run's own (winner, loss events); the FSLE row carries its run's plateau.
+# "n/a" when not, and the packet-level numbers are the run's own (winner, loss events); the
+# FSLE row carries its run's plateau.
 set -euo pipefail
 . "$(dirname "$0")/../lib.bash"
 : "${TCPCHAOS_SRC:?}"
