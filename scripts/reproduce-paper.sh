@@ -4,8 +4,9 @@
 # tcpchaos under the ns-2.1b5 profile (docs/ns2-2.1b5.md) with the shipped delays (each link T/2)
 # and with one-way delays T (the paper leaves the interpretation open).
 # Writes runs/reproduce/ (every run directory, with analysis/ and figures) and
-# runs/reproduce/report.md, and prints the report. About 5 minutes on 2 cores, plus the two
-# profile columns (their orbit searches and basins were not timed on an idle machine).
+# runs/reproduce/report.md, and prints the report. About 5 minutes on 2 cores (the FSLE run: 50 s
+# of CPU), plus the two profile columns (their orbit searches did not finish within an hour on
+# a loaded machine; their basins were not timed).
 #   scripts/reproduce-paper.sh [--quick]     (--quick: shorter runs, for a look in ~1 minute)
 set -euo pipefail
 cd "$(dirname "$0")/.."
