@@ -52,15 +52,20 @@ static void tics(FILE *fp, const char *which, const struct sw_axis *a, int force
     if (numeric(a) && !force) return;
     int step = a->n > 12 ? (a->n + 11) / 12 : 1;
     fprintf(fp, "set %stics (", which);
+    char q[ANA_GP_STR_LEN(sizeof a->text[0])];
     for (int i = 0; i < a->n; i += step)
-        fprintf(fp, "%s\"%s\" %d", i ? ", " : "", a->text[i], i);
+        fprintf(fp, "%s%s %d", i ? ", " : "", ana_gp_str(q, sizeof q, a->text[i]), i);
     fprintf(fp, ")\n");
 }
 
-/* data.csv: point, x[, y], then per engine and quantity mean and error bar */
-static int write_data(const struct sw_plan *p, json_t *res, const char *dir, double *relmax)
+/* data.csv: point, x[, y], then per engine and quantity mean and error bar (the ensemble's sd,
+ * else the fit's se, else 0 for a mean without either) */
+static int write_data(const struct sw_plan *p, json_t *res, const char *dir, double *relmax,
+                      int *have)
 {
     *relmax = 0;
+    for (int k = 0; k < NQN; k++)
+        have[k] = 0;
     char path[4300];
     snprintf(path, sizeof path, "%s/data.csv", dir);
     FILE *fp = fopen(path, "w");
@@ -87,9 +92,13 @@ static int write_data(const struct sw_plan *p, json_t *res, const char *dir, dou
             json_t *r = json_object_get(eng, sw_engine_names[p->engine[e]]);
             for (int k = 0; k < NQN; k++) {
                 json_t *q = json_object_get(r, qn[k]);
-                double sd = num(json_object_get(q, "sd"));
-                cell(fp, num(json_object_get(q, "mean")));
-                cell(fp, isfinite(sd) ? sd : num(json_object_get(q, "se")));
+                double sd = num(json_object_get(q, "sd")), se = num(json_object_get(q, "se"));
+                double mean = num(json_object_get(q, "mean"));
+                cell(fp, mean);
+                have[k] |= isfinite(mean);
+                /* a value without a known error (one member, no fit: the winner's share) has a
+                 * bar of 0: a NaN bar would make gnuplot drop the point */
+                cell(fp, isfinite(sd) ? sd : isfinite(se) ? se : isfinite(mean) ? 0 : NAN);
             }
         }
         json_t *vs = json_object_get(json_object_get(eng, "model"), "vs_packet");
@@ -109,7 +118,8 @@ static int col(int e, int k)
     return 4 + 2 * (e * NQN + k);
 }
 
-static int one_axis(const struct sw_plan *p, const char *dir)
+/* have[k]: quantity k has a value at some point, for some engine */
+static int one_axis(const struct sw_plan *p, const char *dir, const int *have)
 {
     const struct sw_axis *a = &p->spec->axes[0];
     FILE *fp = ana_gp_begin(dir, "invariants",
@@ -121,8 +131,9 @@ static int one_axis(const struct sw_plan *p, const char *dir)
         "else { set terminal svg size 1200,1100 noenhanced font \"sans,10\" }\n"
         "set output \"invariants.\".fmt\n",
         fp);
-    fputs("set multiplot layout 3,2 title \"", fp);
-    fprintf(fp, "%s\"\nset key top left\nset grid\n", a->key);
+    char key[ANA_GP_STR_LEN(sizeof a->key)];
+    ana_gp_str(key, sizeof key, a->key);
+    fprintf(fp, "set multiplot layout 3,2 title %s\nset key top left\nset grid\n", key);
     int logx = numeric(a) && a->num[0] > 0 && a->num[a->n - 1] / a->num[0] >= 20;
     if (logx) fputs("set logscale x\n", fp);
     double lo = pos(a, 0), hi = pos(a, a->n - 1), pad = logx ? 1.08 : 0;
@@ -136,9 +147,15 @@ static int one_axis(const struct sw_plan *p, const char *dir)
     else if (hi > lo)
         fprintf(fp, "set xrange [%.10g:%.10g]\n", lo - 0.04 * (hi - lo), hi + 0.04 * (hi - lo));
     tics(fp, "x", a, 0);
-    fprintf(fp, "set xlabel \"%s\"\n", a->key);
+    fprintf(fp, "set xlabel %s\n", key);
     for (int k = 0; k < NQN; k++) {
-        fprintf(fp, "set ylabel \"%s\"\nplot ", k == NQN - 1 ? "winner's share" : qn[k]);
+        fprintf(fp, "set ylabel \"%s\"\n", k == NQN - 1 ? "winner's share" : qn[k]);
+        if (!have[k]) { /* nothing measured (e.g. D0 of short runs): an empty frame, since a
+                         * plot without a single point would abort the whole script */
+            fputs("set yrange [0:1]\nplot -1 notitle\nset autoscale y\n", fp);
+            continue;
+        }
+        fputs("plot ", fp);
         for (int e = 0; e < p->nengines; e++)
             fprintf(fp,
                     "%s\"data.csv\" skip 1 using 2:%d:%d with yerrorlines pt %d lc %d title "
@@ -156,10 +173,12 @@ static void heat_head(FILE *fp, const struct sw_plan *p)
     const struct sw_spec *s = p->spec;
     tics(fp, "x", &s->axes[0], 1);
     tics(fp, "y", &s->axes[1], 1);
+    char x[ANA_GP_STR_LEN(sizeof s->axes[0].key)], y[sizeof x];
     fprintf(fp,
-            "set xlabel \"%s\"\nset ylabel \"%s\"\nset xrange [-0.5:%d.5]\nset yrange "
+            "set xlabel %s\nset ylabel %s\nset xrange [-0.5:%d.5]\nset yrange "
             "[-0.5:%d.5]\nunset key\n",
-            s->axes[0].key, s->axes[1].key, s->axes[0].n - 1, s->axes[1].n - 1);
+            ana_gp_str(x, sizeof x, s->axes[0].key), ana_gp_str(y, sizeof y, s->axes[1].key),
+            s->axes[0].n - 1, s->axes[1].n - 1);
 }
 
 static int two_axes(const struct sw_plan *p, const char *dir, double relmax, const char **names,
@@ -224,10 +243,11 @@ int sw_plot(const struct sw_plan *p, const char *dir, int render, char *notice, 
     }
     const char *names[4];
     double relmax;
-    int n = 0, rc = write_data(p, res, od.tmp, &relmax);
+    int have[NQN];
+    int n = 0, rc = write_data(p, res, od.tmp, &relmax, have);
     json_decref(res);
     if (rc == 0 && s->naxes == 1) {
-        rc = one_axis(p, od.tmp);
+        rc = one_axis(p, od.tmp, have);
         names[n++] = "invariants";
     } else if (rc == 0) {
         rc = two_axes(p, od.tmp, relmax, names, &n);
