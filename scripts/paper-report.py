@@ -106,6 +106,8 @@ def period(d):
     o = load(d, "orbit.json")
     if not o:
         return "n/a", None
+    if not o.get("complete", True):
+        return "n/a (interrupted)", None
     found = [c for c in o["ics"] if c.get("confirmed")]
     periods = sorted({c["period"]["losses"] for c in found})
     trans = [c["transient"]["losses"] for c in found]
@@ -120,7 +122,8 @@ w("| period (loss events) | 1744, independent of initial conditions | " + pc["or
 cells = []
 for d in ["orbit", None] + ["orbit-" + v for _, v in B5]:
     g = pc[d][1] if d else None
-    cells.append(f"{g['N']:.2g} (K0/K2 = {g['K0']:.3f}/{g['K2']:.3f})" if g else "—")
+    ok = g and all(g.get(k) is not None for k in ("N", "K0", "K2"))  # an interrupted search: nulls
+    cells.append(f"{g['N']:.2g} (K0/K2 = {g['K0']:.3f}/{g['K2']:.3f})" if ok else "—")
 w("| GOY cell count N | ~3e9 (K0/K2 = 0.54/0.39) | " + " | ".join(cells) + " |")
 w("")
 w("## Chaos experiments on paper-3tcp\n")

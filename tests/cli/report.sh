@@ -1,7 +1,7 @@
 # scripts/paper-report.py: the paper-vs-engines report is assembled from real run directories
 # (short runs here): the tables name every engine, ns-2.35 columns are filled when present and
 # "n/a" when not, and the packet-level numbers are the run's own (winner, loss events); the
-# FSLE row carries its run's plateau.
+# FSLE row carries its run's plateau; an interrupted orbit search reads n/a.
 set -euo pipefail
 . "$(dirname "$0")/../lib.bash"
 : "${TCPCHAOS_SRC:?}"
@@ -17,6 +17,10 @@ S=$TCPCHAOS_SRC/scenarios
 "$TCPCHAOS" analyze "$R/p3-b5" --no-render >/dev/null
 "$TCPCHAOS" lyapunov "$S/paper-3tcp.cfg" --fsle --model --duration 1500 --skip 100 --bases 2 \
     --thresholds 8 --delta0 0.001 -o "$R/fsle" -q --no-render
+# an orbit search stopped by a signal writes complete: false and null cell counts
+mkdir "$R/orbit-b5"
+echo '{"ics": [], "cells_goy": {"N": null, "K0": null, "K2": null}, "complete": false}' \
+    >"$R/orbit-b5/orbit.json"
 out=$(python3 "$TCPCHAOS_SRC/scripts/paper-report.py" "$R")
 row() { check "report has: $1" grep -qF -- "$1" <<<"$out"; }
 n=$(sed -n 's/^  "losses": \([0-9]*\),/\1/p' "$R/p3-packet/summary.json")
@@ -31,6 +35,7 @@ row "| model (best) | tcpchaos, ns-2.1b5 profile (T/2 per link) | tcpchaos, ns-2
 row " | $nb | n/a |"
 pl=$(python3 -c "import json,sys; print('%.3f' % json.load(open(sys.argv[1]))['plateau']['lambda_growth'])" "$R/fsle/fsle.json")
 row "| finite-size Lyapunov exponent λ(δ), plateau vs K1 | K1 = ⟨λ⟩ | δ "
+row "| refused (real-valued windows never recur) | n/a (interrupted) | n/a |"
 check "FSLE row: the run's plateau" grep -q "| finite-size .*: $pl ± " <<<"$out"
 check "K1 row" grep -q "| K1 | 0.885 ± 0.003; 0.753 ± 0.006 (model) | n/a | 0\.[0-9]* ± " <<<"$out"
 [ "$fails" -eq 0 ] || echo "$out"
