@@ -1,4 +1,4 @@
-/* api_experiment.c: the four experiments behind one call (include/tcpchaos.h): "key=value"
+/* api_experiment.c: the experiments behind one call (include/tcpchaos.h): "key=value"
  * options parsed into chaos/exp_*.h's options structs, the run, every output written into a
  * directory (the caller's, or a temporary one) and the experiment's JSON read back. */
 #include <errno.h>
@@ -10,6 +10,7 @@
 #include "api/api_impl.h"
 #include "chaos/exp_basin.h"
 #include "chaos/exp_butterfly.h"
+#include "chaos/exp_fsle.h"
 #include "chaos/exp_lyapunov.h"
 #include "chaos/exp_orbit.h"
 
@@ -26,6 +27,7 @@ struct key {
 #define LY(f) offsetof(struct lyapunov_opts, f)
 #define BA(f) offsetof(struct basin_opts, f)
 #define OR(f) offsetof(struct orbit_exp_opts, f)
+#define FS(f) offsetof(struct fsle_opts, f)
 /* the CLI's ranges (cli/cmd_*.c) */
 static const struct key bf_keys[] = {{"at", K_TIME, BF(at), 0, 0},
                                      {"until", K_TIME, BF(until), 0, 0},
@@ -39,6 +41,18 @@ static const struct key ly_keys[] = {{"bases", K_LONG, LY(bases), 1, 1000000},
                                      {"spacing", K_TIME, LY(spacing), 0, 0},
                                      {"delta", K_DOUBLE, LY(delta), 1e-300, 1e6},
                                      {"saturate", K_DOUBLE, LY(saturate), 1e-300, 1e9},
+                                     {NULL, 0, 0, 0, 0}};
+static const struct key fs_keys[] = {{"bases", K_LONG, FS(bases), 1, 1000000},
+                                     {"skip", K_TIME, FS(skip), 0, 0},
+                                     {"spacing", K_TIME, FS(spacing), 0, 0},
+                                     {"horizon", K_LONG, FS(horizon), 1, 100000},
+                                     {"delta0", K_DOUBLE, FS(grid.delta0), 1e-300, 1e6},
+                                     {"ratio", K_DOUBLE, FS(grid.ratio), 1.01, 1e6},
+                                     {"thresholds", K_INT, FS(grid.n), 1, FSLE_MAX - 1},
+                                     {"max_events", K_LONG, FS(max_events), 1, 1000000000},
+                                     {"renorm", K_DOUBLE, FS(renorm), 1e-300, 1e9},
+                                     {"probes", K_LONG, FS(probes), 1, 10000},
+                                     {"seed", K_U64, FS(seed), 0, 2147483647},
                                      {NULL, 0, 0, 0, 0}};
 static const struct key ba_keys[] = {{"at", K_TIME, BA(at), 0, 0},
                                      {"radius", K_DOUBLE, BA(radius), 0, 1e6},
@@ -93,7 +107,8 @@ static int set_key(const struct key *k, void *opts, const char *name, const char
     return TC_OK;
 }
 
-/* Options the tables cannot express: butterfly flows=1,3; orbit clock=integer|ns2. */
+/* Options the tables cannot express: butterfly flows=1,3; orbit clock=integer|ns2; fsle
+ * plateau=LO:HI. */
 static int special(const char *exp, void *opts, const char *name, const char *v, int nflows,
                    tc_error *err)
 {
@@ -111,6 +126,17 @@ static int special(const char *exp, void *opts, const char *name, const char *v,
             o->dw[f - 1] = 1; /* scaled by delta once every option is read */
             s = *end ? end + 1 : end;
         }
+        return TC_OK;
+    }
+    if (!strcmp(exp, "fsle") && !strcmp(name, "plateau")) {
+        struct fsle_opts *o = opts;
+        char *end, *end2;
+        o->plateau_lo = strtod(v, &end);
+        o->plateau_hi = *end == ':' ? strtod(end + 1, &end2) : 0;
+        if (end == v || *end != ':' || *end2 || !(o->plateau_lo > 0) ||
+            !(o->plateau_hi > o->plateau_lo) || !isfinite(o->plateau_hi))
+            return api_fail(err, TC_EINPUT, "plateau: expected LO:HI with 0 < LO < HI, got '%s'",
+                            v);
         return TC_OK;
     }
     if (!strcmp(exp, "orbit") && !strcmp(name, "clock")) {
@@ -178,6 +204,17 @@ static int run(const struct scenario *sc, const char *name, const char *const *o
         if (!rc) wbad = lyapunov_write(dir, sc, &o, &r, render, notice, sizeof notice);
         complete = r.complete;
         lyapunov_free(&r);
+    } else if (!strcmp(name, "fsle")) {
+        struct fsle_opts o;
+        fsle_defaults(&o);
+        if ((rc = parse(name, fs_keys, &o, options, sc->nflows, err)) != 0) return rc;
+        o.anadir = dir;
+        o.anarender = render;
+        struct fsle_result r;
+        rc = fsle_run(sc, &o, ctl, &r, why, sizeof why);
+        if (!rc) wbad = fsle_write(dir, sc, &o, &r, render, notice, sizeof notice);
+        complete = r.complete;
+        fsle_free(&r);
     } else if (!strcmp(name, "basin")) {
         struct basin_opts o;
         basin_defaults(&o);
@@ -210,7 +247,7 @@ static int run(const struct scenario *sc, const char *name, const char *const *o
         free(copy);
     } else {
         return api_fail(err, TC_EINPUT,
-                        "unknown experiment '%s' (butterfly, lyapunov, basin, orbit)", name);
+                        "unknown experiment '%s' (butterfly, lyapunov, fsle, basin, orbit)", name);
     }
     if (rc) return api_fail(err, status(rc), "%s: %s", name, why);
     if (wbad) return api_fail(err, TC_EFAIL, "%s: writing %s failed", name, dir);

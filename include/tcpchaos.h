@@ -153,9 +153,11 @@ TC_API int tc_run_dir(const tc_scenario *sc, int engine, const char *dir, tc_err
 TC_API char *tc_compare(const char *dir_a, const char *dir_b, int json, tc_error *err);
 
 /* ---- Experiments --------------------------------------------------------------------------
- * "butterfly", "lyapunov", "basin" or "orbit" (docs/experiments.md) with the CLI's options
- * as "key=value" strings (NULL-terminated list, or NULL): butterfly at until dt delta depart
- * flows("1,3"); lyapunov bases skip spacing delta horizon saturate; basin at radius grid
+ * "butterfly", "lyapunov", "fsle" (`lyapunov --fsle`), "basin" or "orbit"
+ * (docs/experiments.md) with the CLI's options as "key=value" strings (NULL-terminated list,
+ * or NULL): butterfly at until dt delta depart flows("1,3"); lyapunov bases skip spacing delta
+ * horizon saturate; fsle bases skip spacing horizon delta0 ratio thresholds max_events renorm
+ * probes seed plateau("LO:HI"); basin at radius grid
  * samples seed halvings; orbit ics max_events clock("integer"|"ns2") hash_bits keep_states.
  * Returns the text of the experiment's JSON (butterfly.json, ...; tc_free it), NULL on error
  * (err->code TC_ECANCELLED: cancelled, nothing returned). outdir: also write every output

@@ -305,7 +305,7 @@ def compare(dir_a, dir_b, *, as_json=True):
 
 def experiment(name, scenario, *, outdir=None, engine="packet", workers=0, render=False,
                progress=None, cancel=None, duration=None, sets=(), **options):
-    """Run experiment `name` ("butterfly", "lyapunov", "basin", "orbit") with the CLI's
+    """Run experiment `name` ("butterfly", "lyapunov", "fsle", "basin", "orbit") with the CLI's
     options as keywords (at=120, delta=0.01, flows="1,3", ...); its JSON as a dict. progress:
     fn(done, total); cancel: fn() -> True to stop (raises TcpChaosError, code 5)."""
     sc = _scenario(scenario, duration, sets)

@@ -114,6 +114,15 @@ def test_experiments_are_the_cli_experiments(tmp_path):
         got = tcpchaos.experiment(name, S3, workers=2, **kw)
         want["figures"] = got["figures"] = None
         assert got == want, name
+    # lyapunov --fsle is the API's "fsle"
+    fs = ["--duration", "1500", "--skip", "100", "--bases", "2", "--thresholds", "8", "--delta0", "0.001"]
+    cli("lyapunov", S3, "--fsle", "--model", *fs, "--plateau", "0.004:0.5", "-o", str(tmp_path / "f"),
+        "--no-render", "-q", "--workers", "2")
+    want = json.load(open(tmp_path / "f" / "fsle.json"))
+    got = tcpchaos.experiment("fsle", S3, engine="model", workers=2, duration=1500, skip=100, bases=2,
+                              thresholds=8, delta0=0.001, plateau="0.004:0.5")
+    want["figures"] = got["figures"] = None
+    assert got == want and got["plateau"]["automatic"] is False
     cli("orbit", S1, "--ics", "1", "--max-events", "500", "-o", str(tmp_path / "o"), "--no-render", "-q")
     want = json.load(open(tmp_path / "o" / "orbit.json"))
     got = tcpchaos.orbit(S1, ics=1, max_events=500)
