@@ -179,12 +179,6 @@ static char *gp_quote(const char *name, const char *suffix)
     return q;
 }
 
-static int close_ok(FILE *fp)
-{
-    int bad = ferror(fp);
-    return fclose(fp) != 0 || bad ? -1 : 0;
-}
-
 int butterfly_write_trajectories(const char *path, const struct butterfly_result *r)
 {
     FILE *fp = fopen(path, "w");
@@ -204,7 +198,7 @@ int butterfly_write_trajectories(const char *path, const struct butterfly_result
             fprintf(fp, ",%.17g", r->w_twin[k * N + f]);
         fputc('\n', fp);
     }
-    return close_ok(fp);
+    return exp_close(fp);
 }
 
 int butterfly_write_divergence(const char *path, const struct butterfly_result *r)
@@ -222,7 +216,7 @@ int butterfly_write_divergence(const char *path, const struct butterfly_result *
             fprintf(fp, ",%.17g", r->dw[k * N + f]);
         fputc('\n', fp);
     }
-    return close_ok(fp);
+    return exp_close(fp);
 }
 
 int butterfly_write_scripts(const char *dir, const struct scenario *sc,
