@@ -66,11 +66,18 @@ void summary_release(struct run_stats *st)
     st->flows = NULL;
 }
 
-static double share(const struct run_stats *st, int f)
+static double total_bps(const struct run_stats *st)
 {
     double tot = 0;
     for (int i = 0; i < st->nflows; i++)
         tot += st->flows[i].throughput_bps;
+    return tot;
+}
+
+/* tot: total_bps(st), summed once (per flow it made summary_write O(n^2): 9M additions at
+ * 3,000 flows) */
+static double share(const struct run_stats *st, int f, double tot)
+{
     return tot > 0 ? st->flows[f].throughput_bps / tot : 0;
 }
 
@@ -115,6 +122,7 @@ int summary_write(const char *path, const struct scenario *sc, const struct run_
         json_object_set_new(root, "loss_surface", json_null());
     }
     json_t *flows = json_array();
+    double tot = total_bps(st);
     for (int f = 0; f < st->nflows; f++) {
         const struct flow_stats *fs = &st->flows[f];
         json_t *o = json_object();
@@ -128,7 +136,7 @@ int summary_write(const char *path, const struct scenario *sc, const struct run_
         json_object_set_new(o, "fast_retransmits", json_integer((json_int_t)fs->fast_retransmits));
         json_object_set_new(o, "mean_cwnd", json_real(fs->mean_cwnd));
         json_object_set_new(o, "throughput_bps", json_real(fs->throughput_bps));
-        json_object_set_new(o, "throughput_share", json_real(share(st, f)));
+        json_object_set_new(o, "throughput_share", json_real(share(st, f, tot)));
         json_object_set_new(o, "loss_rate",
                             json_real(fs->sent ? (double)fs->drops / (double)fs->sent : 0));
         json_array_append_new(flows, o);
@@ -168,6 +176,7 @@ void summary_print(FILE *fp, const struct scenario *sc, const struct run_stats *
      * the rest is */
     enum { SHOW = 32 };
     int w = winner(st);
+    double tot = total_bps(st);
     for (int f = 0; f < st->nflows; f++) {
         if (st->nflows > SHOW + 8 && f >= SHOW && f != w) {
             if (f == SHOW) fprintf(fp, "... (%d more flows in summary.json)\n", st->nflows - SHOW);
@@ -178,7 +187,7 @@ void summary_print(FILE *fp, const struct scenario *sc, const struct run_stats *
                 sc->flows[f].name, (unsigned long long)fs->sent,
                 (unsigned long long)fs->retransmits, (unsigned long long)fs->drops,
                 (unsigned long long)fs->timeouts, (unsigned long long)fs->fast_retransmits,
-                fs->mean_cwnd, fs->throughput_bps / 1e3, 100 * share(st, f));
+                fs->mean_cwnd, fs->throughput_bps / 1e3, 100 * share(st, f, tot));
     }
     fprintf(fp, "winner: %s\n", sc->flows[winner(st)].name);
 }
