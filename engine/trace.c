@@ -7,9 +7,64 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* The digits of v, backwards from end; returns the first. */
+static char *put_u64(char *end, uint64_t v)
+{
+    do
+        *--end = (char)('0' + v % 10);
+    while (v /= 10);
+    return end;
+}
+
+/* v in decimal into buf (room for 20 characters); its length. */
+static size_t fmt_i64(char *buf, int64_t v)
+{
+    char tmp[24], *end = tmp + sizeof tmp, *p = put_u64(end, v < 0 ? 0 - (uint64_t)v : (uint64_t)v);
+    if (v < 0) *--p = '-';
+    memcpy(buf, p, (size_t)(end - p));
+    return (size_t)(end - p);
+}
+
+/* printf's %.17g, which reads back exactly. A whole number below 10^15 prints as its digits
+ * under %.17g (no exponent below 10^17, no point, no trailing zeros), and most windows at a
+ * loss are whole: those skip printf's float formatting, the costliest part of a loss row. */
+static size_t fmt_g17(char *buf, size_t len, double v)
+{
+    if (v >= 0 && v < 1e15 && !signbit(v) && v == (double)(int64_t)v)
+        return fmt_i64(buf, (int64_t)v);
+    int n = snprintf(buf, len, "%.17g", v);
+    return n < 0 ? 0 : (size_t)n;
+}
+
+/* Integer ns as seconds with 9 decimals ("%" PRId64 ".%09" PRId64); its length. */
+static size_t fmt_time(char *buf, size_t len, tc_time t)
+{
+    if (t < 0) {
+        int n = snprintf(buf, len, "%" PRId64 ".%09" PRId64, t / TC_S, t % TC_S);
+        return n < 0 ? 0 : (size_t)n;
+    }
+    size_t n = fmt_i64(buf, t / TC_S);
+    char frac[9];
+    int64_t r = t % TC_S;
+    for (int i = 8; i >= 0; i--, r /= 10)
+        frac[i] = (char)('0' + r % 10);
+    buf[n++] = '.';
+    memcpy(buf + n, frac, 9);
+    return n + 9;
+}
+
 static void put_time(FILE *fp, tc_time t)
 {
-    fprintf(fp, "%" PRId64 ".%09" PRId64, t / TC_S, t % TC_S);
+    char buf[48];
+    fwrite(buf, 1, fmt_time(buf, sizeof buf, t), fp);
+}
+
+/* ",%.17g" of v */
+static void put_g17(FILE *fp, double v)
+{
+    char buf[40];
+    buf[0] = ',';
+    fwrite(buf, 1, 1 + fmt_g17(buf + 1, sizeof buf - 1, v), fp);
 }
 
 void trace_headers(struct tracer *tr)
@@ -36,13 +91,24 @@ static void put_loss(struct tracer *tr, tc_time t, int flow, long seqno, const c
                      const char *to, const double *w, double cwnd)
 {
     FILE *fp = tr->losses;
-    put_time(fp, t);
-    fprintf(fp, ",%d,%ld,%s,%s-%s", flow + 1, seqno, from, from, to);
+    char buf[128];
+    size_t n = fmt_time(buf, sizeof buf, t);
+    buf[n++] = ',';
+    n += fmt_i64(buf + n, flow + 1);
+    buf[n++] = ',';
+    n += fmt_i64(buf + n, seqno);
+    buf[n++] = ',';
+    fwrite(buf, 1, n, fp);
+    fputs(from, fp);
+    fputc(',', fp);
+    fputs(from, fp);
+    fputc('-', fp);
+    fputs(to, fp);
     if (w)
         for (int f = 0; f < tr->sc->nflows; f++)
-            fprintf(fp, ",%.17g", w[f]);
+            put_g17(fp, w[f]);
     else
-        fprintf(fp, ",%.17g", cwnd);
+        put_g17(fp, cwnd);
     if (fputc('\n', fp) == EOF) tr->failed = 1;
     tr->nlosses++;
 }
@@ -56,14 +122,16 @@ void trace_loss(struct tracer *tr, tc_time t, int flow, long seqno, const char *
 void trace_cwnd_change(struct tracer *tr, tc_time t, int flow, double cwnd, int ssthresh)
 {
     put_time(tr->cwnd, t);
-    fprintf(tr->cwnd, ",%d,%.17g,%d\n", flow + 1, cwnd, ssthresh);
+    fprintf(tr->cwnd, ",%d", flow + 1);
+    put_g17(tr->cwnd, cwnd);
+    fprintf(tr->cwnd, ",%d\n", ssthresh);
 }
 
 void trace_cwnd_sample(struct tracer *tr, tc_time t, const double *w)
 {
     put_time(tr->cwnd, t);
     for (int f = 0; f < tr->sc->nflows; f++)
-        fprintf(tr->cwnd, ",%.17g", w[f]);
+        put_g17(tr->cwnd, w[f]);
     fputc('\n', tr->cwnd);
 }
 
