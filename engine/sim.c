@@ -235,13 +235,13 @@ void sim_sample_every(struct sim *s, tc_time dt)
  * through the agent's table. The two agent types of the paper's runs are called directly when
  * they are the ones in the table (as Linux's INDIRECT_CALL_2): the same function, a direct
  * call the compiler can inline on the per-packet path; any other type takes the table. */
-static inline void arrive(struct sim *s, int n, int32_t pkt)
+static inline void arrive(struct sim *s, int n, int32_t pkt, int dst, int32_t size)
 {
-    const struct packet *p = &s->pool.pk[pkt];
-    if (p->dst != n) {
-        node_recv(s, n, pkt);
+    if (dst != n) { /* forwarded by the node's route (net/node.h), the packet left unread */
+        link_forward(s, route_next(s->route, n, dst), pkt, dst, size);
         return;
     }
+    const struct packet *p = &s->pool.pk[pkt];
     const struct agent *a =
         &s->agents[agent_of(p->flow, p->type == PKT_DATA ? AGENT_RECEIVER : AGENT_SENDER)];
     if (a->ops == &tcp_sink_agent)
@@ -256,8 +256,10 @@ static void dispatch(struct sim *s, const struct event *e, int id)
 {
     switch (e->kind) {
     case EV_DELIVER: {
-        int32_t pkt = link_deliver(s, e->owner);
-        arrive(s, s->dirs[e->owner].to, pkt);
+        int dst;
+        int32_t size;
+        int32_t pkt = link_deliver(s, e->owner, &dst, &size);
+        arrive(s, s->dirs[e->owner].to, pkt, dst, size);
         break;
     }
     case EV_TIMER: {

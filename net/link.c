@@ -14,6 +14,13 @@
 
 #include "core/sim.h"
 
+/* A ring of cap entries, each in one cache line (struct lentry is 64 bytes). */
+static struct lentry *ring_alloc(uint32_t cap)
+{
+    _Static_assert(sizeof(struct lentry) == 64, "a ring entry is one cache line");
+    return aligned_alloc(64, sizeof(struct lentry) * cap);
+}
+
 int link_init(struct linkdir *l, int from, int to, int64_t rate, tc_time delay, int limit,
               const struct queue_conf *qc)
 {
@@ -29,7 +36,7 @@ int link_init(struct linkdir *l, int from, int to, int64_t rate, tc_time delay, 
     l->delay_clk = tc_to_s(delay);
     l->limit = limit;
     l->mask = 7; /* grows by doubling; small, for networks of many idle links */
-    l->ring = malloc(sizeof *l->ring * (l->mask + 1));
+    l->ring = ring_alloc(l->mask + 1);
     if (!l->ring) return -1;
     return q->init ? q->init(l->qst, qc, l) : 0;
 }
@@ -47,7 +54,7 @@ int link_clone(struct linkdir *d, const struct linkdir *s)
 {
     *d = *s;
     d->qst = NULL;
-    d->ring = malloc(sizeof *d->ring * (s->mask + 1));
+    d->ring = ring_alloc(s->mask + 1);
     if (!d->ring) return -1;
     memcpy(d->ring, s->ring, sizeof *d->ring * (s->mask + 1));
     if (s->qst) {
@@ -65,7 +72,7 @@ int link_clone(struct linkdir *d, const struct linkdir *s)
 static int grow(struct linkdir *l)
 {
     uint32_t cap = l->mask + 1, ncap = cap * 2;
-    struct lentry *r = malloc(sizeof *r * ncap);
+    struct lentry *r = ring_alloc(ncap);
     if (!r) return -1;
     for (uint32_t i = l->head; i != l->tail; i++)
         r[i & (ncap - 1)] = l->ring[i & l->mask];
@@ -188,6 +195,13 @@ int link_busy(const struct sim *s, const struct linkdir *l)
 
 int link_accept(struct sim *s, int d, int32_t pkt)
 {
+    const struct packet *p = &s->pool.pk[pkt];
+    return link_forward(s, d, pkt, p->dst, p->size);
+}
+
+/* (p is only dereferenced off the DropTail fast path: drops, other disciplines, traces) */
+int link_forward(struct sim *s, int d, int32_t pkt, int dst, int32_t size)
+{
     struct linkdir *l = &s->dirs[d];
     struct packet *p = &s->pool.pk[pkt];
     l->arrivals++;
@@ -217,6 +231,8 @@ int link_accept(struct sim *s, int d, int32_t pkt)
     }
     struct lentry e;
     e.pkt = pkt;
+    e.dst = (int16_t)dst;
+    e.size = size;
     e.queued = 0;
     e.start = now;
     e.start_clk = s->now_clk;
@@ -231,11 +247,11 @@ int link_accept(struct sim *s, int d, int32_t pkt)
             e.start_clk = last->end_clk;
         }
     }
-    if (p->size != l->tx_size) {
-        l->tx_size = p->size;
-        l->tx_clk = 8. * p->size / (double)l->rate_bps;
+    if (size != l->tx_size) {
+        l->tx_size = size;
+        l->tx_clk = 8. * size / (double)l->rate_bps;
         /* exact when div makes it whole (engine/sim.c), else the nearest tick */
-        __int128 num = (__int128)p->size * 8 * 1000000000 * s->sched.div;
+        __int128 num = (__int128)size * 8 * 1000000000 * s->sched.div;
         l->tx_ticks = (int64_t)((num + l->rate_bps / 2) / l->rate_bps);
     }
     e.end = e.start + l->tx_ticks;
@@ -283,10 +299,13 @@ void link_free_line(struct sim *s, int d)
     if (s->hooks.queue) s->hooks.queue(s->hooks.ctx, s, '-', d, &s->pool.pk[e->pkt]);
 }
 
-int32_t link_deliver(struct sim *s, int d)
+int32_t link_deliver(struct sim *s, int d, int *dst, int32_t *size)
 {
     struct linkdir *l = &s->dirs[d];
-    int32_t pkt = entry(l, l->head)->pkt;
+    const struct lentry *h = entry(l, l->head);
+    int32_t pkt = h->pkt;
+    *dst = h->dst;
+    *size = h->size;
     l->head++;
     l->departures++;
     if (l->wait - l->head > l->tail - l->head) /* wait fell behind head */

@@ -30,13 +30,18 @@
 #include "core/time.h"
 #include "net/queue.h"
 
+/* One accepted packet; 64 bytes, one cache line (the ring is line-aligned). It carries the
+ * packet's destination and size, so a router forwards it without reading the packet itself
+ * (at 3,000 flows the packets do not fit in the caches: engine/sim.c arrive()). */
 struct lentry {
     int32_t pkt;
     int8_t queued; /* it waited, and the previous packet's line-free event dequeues it */
     int8_t ready;  /* dequeued: its delivery is scheduled, with key (end+delay, .., start, seq) */
+    int16_t dst;   /* the packet's dst and size, copied at acceptance */
     int64_t start, end; /* exact times in ticks (ns * sched.div); delivery is end + delay */
     double start_clk, end_clk, deliver_clk; /* the same instants in ns-2's double clock */
     uint64_t seq; /* scheduling order of its delivery (assigned when it is dequeued) */
+    int32_t size;
 };
 
 struct linkdir {
@@ -72,9 +77,11 @@ void link_free(struct linkdir *l);
 int link_clone(struct linkdir *dst, const struct linkdir *src);
 /* Offer packet pkt to direction d at the current time: 1 accepted, 0 dropped (pkt freed). */
 int link_accept(struct sim *s, int d, int32_t pkt);
+/* The same for a packet whose dst and size the caller knows (a router: link_deliver's). */
+int link_forward(struct sim *s, int d, int32_t pkt, int dst, int32_t size);
 /* The delivery event of direction d fired: its head packet leaves the line; returns it, for
- * the caller to hand to node l->to (engine/sim.c; net/node.h). */
-int32_t link_deliver(struct sim *s, int d);
+ * the caller to hand to node l->to (engine/sim.c; net/node.h), with its dst and size. */
+int32_t link_deliver(struct sim *s, int d, int *dst, int32_t *size);
 /* Run direction d's pending line-free instant (the simulation's now is its time). */
 void link_free_line(struct sim *s, int d);
 /* Is a packet on the line at the current time, in ns-2's event order (its line-free event has
