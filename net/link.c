@@ -310,7 +310,14 @@ int32_t link_deliver(struct sim *s, int d, int *dst, int32_t *size)
     l->departures++;
     if (l->wait - l->head > l->tail - l->head) /* wait fell behind head */
         l->wait = l->head;
-    if (l->head != l->tail && entry(l, l->head)->ready) arm_delivery(s, l, entry(l, l->head));
+    if (l->head != l->tail) {
+        const struct lentry *next = entry(l, l->head);
+        if (next->ready) arm_delivery(s, l, next);
+        /* Fetch ahead what the next delivery reads (the entry after, and the packet if it is
+         * for an agent here): written long ago, at 3,000 flows they are out of the caches. */
+        __builtin_prefetch(entry(l, l->head + 1));
+        if (next->dst == l->to) __builtin_prefetch(&s->pool.pk[next->pkt]);
+    }
     if (s->hooks.queue) s->hooks.queue(s->hooks.ctx, s, 'r', d, &s->pool.pk[pkt]);
     return pkt;
 }
