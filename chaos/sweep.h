@@ -23,6 +23,16 @@
 #define SW_MAX_SETS 64
 #define SW_MAX_ENS 1024
 #define SW_MAX_POINTS 1000000
+#define SW_MAX_FLOWS (1 << 20) /* results.csv has columns per flow */
+#define SW_MAX_RUNS 1000000     /* points x engines x ensemble members */
+#define SW_MAX_SHARDS (1 << 20) /* --shard I/N: N at most */
+/* sweep.json: 10^6 run ids (22 MB) and up to 1,000,007 axis values of at most 63 printable
+ * bytes, each at most doubled by escapes (160 MB) */
+#define SW_STATE_MAX_BYTES (256L << 20)
+/* text of one run's overrides (sw_run_sets): SW_MAX_SETS of up to 1,000 bytes (the --set
+ * limit), 8 axes of key and value, 16 ensemble starts, seed, duration */
+#define SW_SETS_BYTES (1 << 17)
+#define SW_MAX_INT_END 9007199254740992.0 /* 2^53: integer range ends, exact in a double */
 
 enum { SW_PACKET = 1, SW_MODEL = 2 };
 extern const char *const sw_engine_names[3]; /* [SW_PACKET], [SW_MODEL] */
@@ -121,6 +131,12 @@ int sw_execute(const struct sw_plan *p, const char *dir, const struct sw_exec_op
  * the run's run.json); -2 could not even record (err). stop: polled, nonzero aborts. */
 int sw_run_one(const struct sw_plan *p, const struct sw_run *r, const char *dir,
                volatile sig_atomic_t *stop, char *err, size_t len);
+
+/* Record run r as failed with why (its worker died: pid), as sw_run_one records a failure:
+ * DIR/runs/ID with run.json only; what worker pid left unfinished there is removed. 0, or -1
+ * (err). */
+int sw_run_failed(const struct sw_plan *p, const struct sw_run *r, const char *dir, long pid,
+                  const char *why, char *err, size_t len);
 
 struct sw_totals {
     size_t points, ok, failed, missing; /* runs, counted per point, engine and member */

@@ -2,19 +2,8 @@
 # analyze.sh: `tcpchaos analyze` end to end on small synthetic run directories: outputs,
 # known answers (period 17 after a transient), byte-identical reruns, and bad input (exit 2,
 # message naming file:line:field, no output directory left behind).
-set -u
-TCPCHAOS=${TCPCHAOS:?path of the tcpchaos binary}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fails=0
-pass=0
-# has FILE PATTERN: PATTERN occurs in FILE with all blanks and newlines removed (JSON paths).
-has() { tr -d ' \n' <"$1" | grep -q -- "$2"; }
-check() { # check NAME CONDITION...
-    local name=$1
-    shift
-    if "$@"; then pass=$((pass + 1)); else echo "FAIL: $name"; fails=$((fails + 1)); fi
-}
+. "$(dirname "$0")/../lib.bash"
+tl_tmpdir work analyze
 
 # make_run DIR NFLOWS Q: 300 transient events, then a period-17 pattern, windows on sum w = Q.
 make_run() {
@@ -144,7 +133,7 @@ check "summary message names line" grep -q "summary.json:2:" "$work/err"
 check "missing losses.csv exits 2" test $? -eq 2
 check "missing names the file" grep -q "missing/losses.csv" "$work/err"
 
-for opt in "--boot 1" "--boot-block 0" "--estimator mean" "--nmax 0" "--fit-n 5:2" "--fit-eps 0:1" "--q 1,x" "--Q -3" "--bogus" "--scales 99"; do
+for opt in "--boot 1" "--boot-block 0" "--estimator mean" "--nmax 0" "--fit-n 5:2" "--fit-n 1:1e300" "--fit-n 1:65" "--fit-eps 0:1" "--q 1,x" "--Q -3" "--bogus" "--scales 99"; do
     # shellcheck disable=SC2086
     "$TCPCHAOS" analyze "$work/r3" $opt >/dev/null 2>"$work/err"
     check "bad option '$opt' exits 2" test $? -eq 2
@@ -156,5 +145,4 @@ check "no directory exits 2" test $? -eq 2
 check "--help exits 0" test $? -eq 0
 check "--help lists options" grep -q -- "--fit-eps A:B" "$work/out"
 
-echo "analyze.sh: $pass passed, $fails failed"
-test "$fails" -eq 0
+tl_done
