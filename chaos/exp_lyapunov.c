@@ -105,17 +105,7 @@ static int check(const struct scenario *sc, const struct lyapunov_opts *o, char 
         snprintf(err, len, "bases, horizon, spacing, delta and saturate must be positive");
         return EXP_BADINPUT;
     }
-    /* skip + (bases - 1) * spacing, checked: it must not overflow, and must be in the run */
-    if ((o->bases > 1 && o->spacing > (INT64_MAX - o->skip) / (o->bases - 1)) ||
-        o->skip + (tc_time)(o->bases - 1) * o->spacing >= sc->duration) {
-        double last = tc_to_s(o->skip) + (double)(o->bases - 1) * tc_to_s(o->spacing);
-        snprintf(err, len,
-                 "the last base point (%g s = --skip + (--bases - 1) * --spacing) is not before "
-                 "the end of the run (%g s)",
-                 last, tc_to_s(sc->duration));
-        return EXP_BADINPUT;
-    }
-    return EXP_OK;
+    return exp_check_bases(sc, o->bases, o->skip, o->spacing, err, len);
 }
 
 /* Per base point, and the ensemble (a saturated base point keeps its saturated value: no
@@ -198,30 +188,6 @@ static int statistics(const struct lyapunov_opts *o, const struct wp *pool,
     return EXP_OK;
 }
 
-/* K1 of the reference, after the same start-up skip. */
-static int entropies(const struct scenario *sc, const struct lyapunov_opts *o,
-                     struct lyapunov_result *r, char *err, size_t len)
-{
-    size_t first = 0;
-    while (first < r->rec.n && r->rec.t[first] < o->skip)
-        first++;
-    char dir[4200], why[512] = "";
-    int rc = exp_anadir(o->anadir, "analysis", dir, sizeof dir);
-    if (rc == 0)
-        rc = chaos_entropies(&r->rec, first, r->rec.n, sc->name, dir, o->anarender, &r->ent, why,
-                             sizeof why);
-    else
-        snprintf(why, sizeof why, "cannot create a directory for it");
-    if (!o->anadir) exp_tmpdir_remove(dir);
-    if (rc != 0) {
-        snprintf(err, len, "analysis: %s", why);
-        return EXP_FAIL;
-    }
-    r->K1 = r->ent.ok[1] ? r->ent.K[1] : NAN;
-    r->K1_se = r->ent.ok[1] ? r->ent.se[1] : NAN;
-    return EXP_OK;
-}
-
 int lyapunov_run(const struct scenario *sc, const struct lyapunov_opts *o,
                  const struct exp_ctl *ctl, struct lyapunov_result *r, char *err, size_t len)
 {
@@ -230,38 +196,31 @@ int lyapunov_run(const struct scenario *sc, const struct lyapunov_opts *o,
     r->duration = sc->duration;
     int rc = check(sc, o, err, len);
     if (rc) return rc;
-    struct chaos_engine ref;
-    if ((rc = exp_engine(ctl, sc, &ref, err, len)) != 0) return rc;
-    r->engine = ref.ops->name;
     r->nbases = o->bases;
     r->base = calloc((size_t)o->bases, sizeof *r->base);
     struct chaos_engine *bases = calloc((size_t)o->bases, sizeof *bases);
     if (!bases || !r->base) {
         free(bases);
-        ref.ops->free(&ref);
         snprintf(err, len, "out of memory");
         return EXP_FAIL;
     }
     /* the reference: one run, cloned at every base point */
-    ref.ops->attach(&ref, &r->rec);
-    long nb = 0;
-    for (; nb < o->bases; nb++) {
-        ref.ops->run(&ref, o->skip + (tc_time)nb * o->spacing);
-        if (ref.ops->clone(&bases[nb], &ref) != 0) break;
+    rc =
+        exp_reference(ctl, sc, o->skip, o->spacing, o->bases, &r->rec, bases, &r->engine, err, len);
+    if (rc) {
+        free(bases);
+        return rc;
     }
-    ref.ops->run(&ref, sc->duration);
-    int fail = nb < o->bases || r->rec.oom;
     struct job job = {o, bases};
     struct wp pool = {0};
     struct wp_opts wo;
     exp_pool_opts(ctl, "lyapunov", &wo);
-    int prc = fail ? WP_FAILED : wp_run(&pool, (size_t)o->bases, task, &job, &wo);
-    for (long i = 0; i < nb; i++)
+    int prc = wp_run(&pool, (size_t)o->bases, task, &job, &wo);
+    for (long i = 0; i < o->bases; i++)
         bases[i].ops->free(&bases[i]);
     free(bases);
-    ref.ops->free(&ref);
     if (prc == WP_FAILED) {
-        snprintf(err, len, "%s", fail ? "out of memory" : pool.err);
+        snprintf(err, len, "%s", pool.err);
         wp_free(&pool);
         return EXP_FAIL;
     }
@@ -272,7 +231,11 @@ int lyapunov_run(const struct scenario *sc, const struct lyapunov_opts *o,
         snprintf(err, len, "out of memory");
         return rc;
     }
-    return entropies(sc, o, r, err, len);
+    rc = exp_entropies(sc, &r->rec, o->skip, o->anadir, o->anarender, &r->ent, err, len);
+    if (rc) return rc;
+    r->K1 = r->ent.ok[1] ? r->ent.K[1] : NAN;
+    r->K1_se = r->ent.ok[1] ? r->ent.se[1] : NAN;
+    return EXP_OK;
 }
 
 void lyapunov_free(struct lyapunov_result *r)
@@ -285,12 +248,6 @@ void lyapunov_free(struct lyapunov_result *r)
     memset(r, 0, sizeof *r);
 }
 
-static int close_ok(FILE *fp)
-{
-    int bad = ferror(fp);
-    return fclose(fp) != 0 || bad ? -1 : 0;
-}
-
 int lyapunov_write_curve(const char *path, const struct lyapunov_result *r)
 {
     FILE *fp = fopen(path, "w");
@@ -298,7 +255,7 @@ int lyapunov_write_curve(const char *path, const struct lyapunov_result *r)
     fprintf(fp, "k,mean_ln_growth,se,bases\n0,0,0,%ld\n", r->measured);
     for (size_t k = 1; k < r->nk; k++)
         fprintf(fp, "%zu,%.10g,%.10g,%ld\n", k, r->mean[k], r->se[k], r->cnt[k]);
-    return close_ok(fp);
+    return exp_close(fp);
 }
 
 int lyapunov_write_bases(const char *path, const struct lyapunov_opts *o,
@@ -312,7 +269,7 @@ int lyapunov_write_bases(const char *path, const struct lyapunov_opts *o,
         fprintf(fp, "%ld,%.9f,%d,%d,%d,%ld,%.10g\n", i, tc_to_s(o->skip + i * o->spacing), b->done,
                 b->converged, b->saturated, b->n, b->lambda);
     }
-    return close_ok(fp);
+    return exp_close(fp);
 }
 
 int lyapunov_write_script(const char *dir, const struct lyapunov_opts *o,
@@ -373,11 +330,7 @@ int lyapunov_write_json(const char *path, const struct scenario *sc, const struc
                   exp_jreal(r->lambda_fit_se), "k", 0, (json_int_t)r->kfit, "definition",
                   "slope of <ln(|dw_k|/|dw_0|)> (a saturated base point held at its value) vs "
                   "k, below half of ln(saturate/delta)"));
-    json_object_set_new(j, "K1",
-                        json_pack("{s:o, s:o, s:[i, i], s:I, s:s}", "K1", exp_jreal(r->K1), "se",
-                                  exp_jreal(r->K1_se), "fit_n", r->ent.lo[1], r->ent.hi[1],
-                                  "symbols", (json_int_t)r->ent.symbols, "from",
-                                  "reference, losses after --skip (analysis/)"));
+    json_object_set_new(j, "K1", exp_jK1(&r->ent));
     json_object_set_new(j, "lambda_minus_K1", exp_jreal(r->lambda - r->K1));
     json_object_set_new(j, "figures", exp_jfigures(rendered, notice));
     json_object_set_new(j, "complete", json_boolean(r->complete));

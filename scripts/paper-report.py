@@ -106,6 +106,8 @@ def period(d):
     o = load(d, "orbit.json")
     if not o:
         return "n/a", None
+    if not o.get("complete", True):
+        return "n/a (interrupted)", None
     found = [c for c in o["ics"] if c.get("confirmed")]
     periods = sorted({c["period"]["losses"] for c in found})
     trans = [c["transient"]["losses"] for c in found]
@@ -120,7 +122,8 @@ w("| period (loss events) | 1744, independent of initial conditions | " + pc["or
 cells = []
 for d in ["orbit", None] + ["orbit-" + v for _, v in B5]:
     g = pc[d][1] if d else None
-    cells.append(f"{g['N']:.2g} (K0/K2 = {g['K0']:.3f}/{g['K2']:.3f})" if g else "—")
+    ok = g and all(g.get(k) is not None for k in ("N", "K0", "K2"))  # an interrupted search: nulls
+    cells.append(f"{g['N']:.2g} (K0/K2 = {g['K0']:.3f}/{g['K2']:.3f})" if ok else "—")
 w("| GOY cell count N | ~3e9 (K0/K2 = 0.54/0.39) | " + " | ".join(cells) + " |")
 w("")
 w("## Chaos experiments on paper-3tcp\n")
@@ -156,6 +159,14 @@ if ly:
     w(f"| Lyapunov exponent per loss event vs K1 | K1 = ⟨λ⟩ | λ = {ly['lambda']['mean']:.3f} ± {ly['lambda']['se']:.3f} "
       f"(ensemble slope {ly['lambda_ensemble_fit']['slope']:.3f} ± {ly['lambda_ensemble_fit']['se']:.3f}); K1 = {ly['K1']['K1']:.3f} ± {ly['K1']['se']:.3f} | "
       + " | ".join("not run" for _ in B5) + " |")
+fs = load("fsle", "fsle.json")
+if fs:
+    p, c = fs["plateau"], fs["cycle"]
+    f = lambda v, spec: "n/a" if v is None else format(v, spec)  # JSON null: not measured
+    w(f"| finite-size Lyapunov exponent λ(δ), plateau vs K1 | K1 = ⟨λ⟩ | δ {f(p['from_delta'], '.3g')}..{f(p['to_delta'], '.3g')}: "
+      f"{f(p['lambda_growth'], '.3f')} ± {f(p['growth_se'], '.3f')} (ln r/⟨τ⟩ {f(p['lambda'], '.3f')} ± {f(p['se'], '.3f')}), "
+      f"whole cycle {f(c['lambda_growth'], '.3f')} ± {f(c['growth_se'], '.3f')}; cell {f(fs['cell'], '.2g')}; "
+      f"K1 = {f(fs['K1']['K1'], '.3f')} ± {f(fs['K1']['se'], '.3f')} | " + " | ".join("not run" for _ in B5) + " |")
 w("| basin: perturbations that converge back (radius 0.005) | cell ~0.001³ | " + " | ".join(basin(x) for x in chaos) + " |")
 w("")
 w("Figures: each run directory's analysis/*.png (Poincaré section, topological and KS entropy,")

@@ -4,8 +4,9 @@
 # tcpchaos under the ns-2.1b5 profile (docs/ns2-2.1b5.md) with the shipped delays (each link T/2)
 # and with one-way delays T (the paper leaves the interpretation open).
 # Writes runs/reproduce/ (every run directory, with analysis/ and figures) and
-# runs/reproduce/report.md, and prints the report. About 5 minutes on 2 cores, plus the two
-# profile columns (their orbit searches and basins were not timed on an idle machine).
+# runs/reproduce/report.md, and prints the report. About 5 minutes on 2 cores (the FSLE run: 50 s
+# of CPU), plus the two profile columns (their orbit searches did not finish within an hour on
+# a loaded machine; their basins were not timed).
 #   scripts/reproduce-paper.sh [--quick]     (--quick: shorter runs, for a look in ~1 minute)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -40,9 +41,10 @@ $T analyze $R/p2-packet --skip 1000 >/dev/null
 step "paper-2tcp, model (best), $D2 s"
 $T model scenarios/paper-2tcp.cfg --duration $D2 -o $R/p2-model-best -q
 $T analyze $R/p2-model-best --skip 1000 >/dev/null
-step "butterfly (Fig. 2b), Lyapunov exponent, basin (Fig. 8) on paper-3tcp"
+step "butterfly (Fig. 2b), Lyapunov exponent, finite-size Lyapunov exponent, basin (Fig. 8) on paper-3tcp"
 $T butterfly scenarios/paper-3tcp.cfg --at 120 --delta 0.01 --until 400 -o $R/butterfly -q
 $T lyapunov scenarios/paper-3tcp.cfg -o $R/lyapunov -q
+$T lyapunov scenarios/paper-3tcp.cfg --fsle --duration 200000 --bases 100 -o $R/fsle -q
 $T basin scenarios/paper-3tcp.cfg --at 120 --radius 0.005 --grid 11 -o $R/basin -q
 step "periodic orbits of paper-2tcp, $ICS initial conditions"
 $T orbit scenarios/paper-2tcp.cfg --ics $ICS -o $R/orbit -q
