@@ -5,6 +5,7 @@
 
 #include <errno.h>
 #include <libconfig.h>
+#include <limits.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -1018,16 +1019,22 @@ int sc_override_at(struct sc_ctx *c, config_setting_t *cur, const char *path, co
     }
     free(buf);
     if (rc) return rc;
-    int t = config_setting_type(cur);
-    if ((t == CONFIG_TYPE_INT || t == CONFIG_TYPE_INT64) &&
-        infer_type(value) == CONFIG_TYPE_FLOAT && config_setting_parent(cur) &&
+    int t = config_setting_type(cur), vt = infer_type(value);
+    long long iv = vt == CONFIG_TYPE_INT64 ? strtoll(value, NULL, 10) : 0;
+    /* `duration = 10;` --set duration=2.5: a number is a number; `seed = 1;` --set
+     * seed=4294967297: an integer beyond 32 bits stays that integer (libconfig's int would
+     * store 0), so the range check names the value given */
+    int retype = (t == CONFIG_TYPE_INT || t == CONFIG_TYPE_INT64) && vt == CONFIG_TYPE_FLOAT
+                     ? CONFIG_TYPE_FLOAT
+                 : t == CONFIG_TYPE_INT && (iv > INT_MAX || iv < INT_MIN) ? CONFIG_TYPE_INT64
+                                                                          : 0;
+    if (retype && config_setting_parent(cur) &&
         config_setting_is_group(config_setting_parent(cur))) {
-        /* `duration = 10;` --set duration=2.5: a number is a number */
         config_setting_t *parent = config_setting_parent(cur);
         char *name = strdup(config_setting_name(cur));
         if (!name) return -1;
         config_setting_remove(parent, name);
-        cur = config_setting_add(parent, name, CONFIG_TYPE_FLOAT);
+        cur = config_setting_add(parent, name, retype);
         free(name);
     }
     if (!cur || set_value(cur, value) != 0) {

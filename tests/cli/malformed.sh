@@ -475,6 +475,21 @@ flows = (
 );
 CFG
 
+# an integer beyond 32 bits over an int setting: the message names the value given (libconfig's
+# int would have stored 0: "got 0")
+case_ "--set seed=2^32+1 over seed = 1" - "seed: must be in 1..2147483646, got 4294967297" --set seed=4294967297 <<'CFG'
+name = "m";
+duration = 10.0;
+seed = 1;
+links = (
+  { from = "a"; to = "b"; rate = "1Mb"; delay = "10ms"; limit = 20; },
+  { from = "b"; to = "c"; rate = "10Mb"; delay = "5ms"; }
+);
+flows = (
+  { name = "f1"; from = "a"; to = "c"; start = 0.0; }
+);
+CFG
+
 case_ "seed 2^31-1 (ns-2 RNG: 1 <= S < 2^31-1)" 3 "seed" <<'CFG'
 name = "m";
 duration = 10.0;
