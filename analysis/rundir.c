@@ -88,21 +88,43 @@ static int row(struct rundir *r, char *line, long ln, const char *path, char **f
 #define RD_MAX_HEADER ((size_t)1 << 23) /* w1..wN for a million flows */
 #define RD_MAX_FIELD 64
 
+/* Line 1 as fgets(line, RD_MAX_HEADER, fp) reads it (through '\n', at most RD_MAX_HEADER - 1
+ * bytes), into a buffer that grows only as far as the header does: an 8 MB buffer for every file
+ * costs more than the read under ASan. *cap: the buffer's size. 1: nothing read; -1: no memory. */
+static int read_header(FILE *fp, char **line, size_t *cap)
+{
+    size_t n = 0;
+    int c = 0;
+    *cap = 4096;
+    if (!(*line = malloc(*cap))) return -1;
+    while (n < RD_MAX_HEADER - 1 && c != '\n' && (c = getc(fp)) != EOF) {
+        if (n + 1 == *cap) {
+            char *l2 = realloc(*line, *cap *= 2);
+            if (!l2) return -1;
+            *line = l2;
+        }
+        (*line)[n++] = (char)c;
+    }
+    (*line)[n] = '\0';
+    return n ? 0 : 1;
+}
+
 static int load_losses(struct rundir *r, char *err, int errlen)
 {
     char path[4200], **f = NULL;
     snprintf(path, sizeof path, "%s/losses.csv", r->path);
     FILE *fp = fopen(path, "r");
     if (!fp) return fail(err, errlen, "%s: %s", path, strerror(errno));
-    size_t cap_line = RD_MAX_HEADER;
-    char *line = malloc(cap_line);
+    size_t cap_line;
+    char *line = NULL;
     int rc = 0;
-    if (!line)
+    int got = read_header(fp, &line, &cap_line);
+    if (got < 0)
         rc = fail(err, errlen, "out of memory");
-    else if (!fgets(line, (int)cap_line, fp))
+    else if (got > 0)
         rc = fail(err, errlen, "%s:1: empty file", path);
     else if (!strchr(line, '\n') && !feof(fp))
-        rc = fail(err, errlen, "%s:1: line longer than %zu bytes", path, cap_line - 2);
+        rc = fail(err, errlen, "%s:1: line longer than %zu bytes", path, RD_MAX_HEADER - 2);
     else
         rc = header(r, line, path, err, errlen);
     if (rc == 0) {
@@ -120,7 +142,7 @@ static int load_losses(struct rundir *r, char *err, int errlen)
             break;
         }
         if (r->nloss == cap) {
-            cap = cap ? 2 * cap : 4096;
+            cap = cap ? 2 * cap : 256; /* small first: the window rows are nflows wide */
             void *a = realloc(r->loss, sizeof *r->loss * (size_t)cap);
             if (a) r->loss = a;
             void *b =
