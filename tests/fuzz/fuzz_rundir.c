@@ -1,6 +1,7 @@
-/* fuzz_rundir.c: libFuzzer harness of `tcpchaos compare`'s run-directory reader (analysis/rundir.c):
- * losses.csv, summary.json and analysis/analysis.json. The input is the three files separated
- * by lines "%%%%" (missing parts: the file is absent). */
+/* fuzz_rundir.c: libFuzzer harness of `tcpchaos compare`'s run-directory reader
+ * (analysis/rundir.c): losses.csv, summary.json and analysis/analysis.json. The input is the three
+ * files separated by lines "%%%%" (missing parts: the file is absent). */
+#define _GNU_SOURCE /* memmem */
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -23,12 +24,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t n)
             fz_remove(names[k]);
             continue;
         }
-        size_t to = n;
-        for (size_t i = from; i + sizeof sep - 1 <= n; i++)
-            if (!memcmp(data + i, sep, sizeof sep - 1)) {
-                to = i;
-                break;
-            }
+        /* one memmem, not a memcmp per byte (libFuzzer hooks both: the separator is learnt) */
+        const uint8_t *at = memmem(data + from, n - from, sep, sizeof sep - 1);
+        size_t to = at ? (size_t)(at - data) : n;
         fz_write(k, names[k], data + from, to - from);
         from = to + sizeof sep - 1;
     }

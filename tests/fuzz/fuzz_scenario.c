@@ -1,6 +1,7 @@
 /* fuzz_scenario.c: libFuzzer harness of the scenario parser (net/scen_input.c + libconfig +
  * net/scenario.c) with --set overrides. The input is the scenario file, then optionally a line
  * "\n%%set\n" after which each line is one --set KEY=VALUE. */
+#define _GNU_SOURCE /* memmem */
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,12 +12,9 @@
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t n)
 {
     static const char mark[] = "\n%%set\n";
-    size_t cut = n;
-    for (size_t i = 0; i + sizeof mark - 1 <= n; i++)
-        if (!memcmp(data + i, mark, sizeof mark - 1)) {
-            cut = i + 1;
-            break;
-        }
+    /* one memmem, not a memcmp per byte (libFuzzer hooks both: the mark is learnt) */
+    const uint8_t *at = memmem(data, n, mark, sizeof mark - 1);
+    size_t cut = at ? (size_t)(at - data) + 1 : n;
     const char *path = fz_write(0, "scenario.cfg", data, cut);
     enum { MAXOV = 16 };
     char *ov[MAXOV];
@@ -33,8 +31,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t n)
     }
     struct scenario *sc = malloc(sizeof *sc);
     char err[512];
+    fz_cfg_begin();
     if (scenario_load(sc, path, (const char *const *)ov, nov, err, sizeof err) == 0)
         scenario_free(sc); /* a failed load frees what it built itself */
+    fz_cfg_end();
     free(sc);
     for (int i = 0; i < nov; i++)
         free(ov[i]);

@@ -11,6 +11,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t n)
     static struct sw_spec s; /* large (file names): not on the stack */
     char err[1024];
     const char *path = fz_write(0, "sweep.cfg", data, n);
+    fz_cfg_begin();
     if (sw_spec_load(&s, path, err, sizeof err) == 0) sw_spec_free(&s);
+    fz_cfg_end();
     return 0;
 }
