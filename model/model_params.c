@@ -32,8 +32,12 @@ void model_params_preset(struct model_params *p, int paper)
 static int bad(const struct scenario *sc, const struct sc_setting *k, char *err, int len,
                const char *what)
 {
-    snprintf(err, (size_t)len, "%s:%d: model.%s: %s (got \"%s\")", sc->file, k->line, k->key, what,
-             k->value);
+    if (k->line > 0)
+        snprintf(err, (size_t)len, "%s:%d: model.%s: %s (got \"%s\")", sc->file, k->line, k->key,
+                 what, k->value);
+    else /* from --set: no line of the file (it printed ":0:") */
+        snprintf(err, (size_t)len, "%s: model.%s: %s (got \"%s\")", sc->file, k->key, what,
+                 k->value);
     return -1;
 }
 

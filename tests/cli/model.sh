@@ -38,6 +38,15 @@ check "unknown model key: exit 2" test $? -eq 2
 check "unknown model key: message" grep -q 'model.bogus: unknown key' "$work/err"
 "$TCPCHAOS" model scenarios/paper-3tcp.cfg --set model.winner=tcp1,tcp1,tcp2 -o "$work/x" 2>"$work/err"
 check "bad order: exit 2" test $? -eq 2
+# a bad value from --set names the file and no line (it said "paper-3tcp.cfg:0:"); from the
+# file, the file and its line
+check "bad value from --set: file, no line" grep -q '^tcpchaos model: scenarios/paper-3tcp.cfg: model.winner: expected' "$work/err"
+sed 's/^duration = 20000.0;/duration = 500.0;\nmodel = { winner = "sideways"; };/' \
+    scenarios/paper-3tcp.cfg >"$work/w.cfg"
+wl=$(grep -n 'winner = "sideways"' "$work/w.cfg" | cut -d: -f1)
+"$TCPCHAOS" model "$work/w.cfg" -o "$work/x" 2>"$work/err"
+check "bad value in the file: exit 2" test $? -eq 2
+check "bad value in the file: file and line" grep -qF "$work/w.cfg:$wl: model.winner: expected" "$work/err"
 check "no output dir on error" test ! -e "$work/x"
 
 cat >"$work/apart.cfg" <<'CFG'
