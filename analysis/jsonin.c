@@ -2,8 +2,10 @@
 #include "analysis/jsonin.h"
 
 #include <errno.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/stat.h>
 
 struct src {
     FILE *fp;
@@ -37,6 +39,14 @@ json_t *jsonin_load_max(const char *path, size_t max, int *missing, char *err, s
     if (!s.fp) {
         *missing = errno == ENOENT;
         snprintf(err, errlen, "%s: %s", path, strerror(errno));
+        return NULL;
+    }
+    /* a regular file beyond the bound is refused before parsing (jansson reads a 64 MiB string
+     * in 2 s); the counting reader stays for pipes and files that grow while read */
+    struct stat st;
+    if (fstat(fileno(s.fp), &st) == 0 && S_ISREG(st.st_mode) && (uintmax_t)st.st_size > max) {
+        fclose(s.fp);
+        snprintf(err, errlen, "%s: larger than %zu bytes, the limit of this file", path, max);
         return NULL;
     }
     json_error_t je;
