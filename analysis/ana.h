@@ -36,6 +36,11 @@ int ana_read_losses(const char *path, struct ana_input *in, char *err, size_t er
 /* 0 read, 1 no such file (err says so), -1 malformed. */
 int ana_read_summary(const char *path, struct ana_input *in, char *err, size_t errlen);
 void ana_input_free(struct ana_input *in);
+/* A run directory's DIR/losses.csv and DIR/summary.json (optional: *no_summary = 1 when it is
+ * absent). 0; or -1 with the file's message in err (bad input: exit status 2). */
+int ana_read_dir(const char *dir, struct ana_input *in, int *no_summary, char *err, size_t errlen);
+/* Loss events at or after time skip: the symbols an analysis with --skip skip has. */
+size_t ana_input_count_from(const struct ana_input *in, double skip);
 
 struct ana_opts {
     double skip;       /* seconds of transient dropped */

@@ -230,6 +230,26 @@ out:
     return rc;
 }
 
+int ana_read_dir(const char *dir, struct ana_input *in, int *no_summary, char *err, size_t errlen)
+{
+    char path[4200];
+    snprintf(path, sizeof path, "%s/losses.csv", dir);
+    if (ana_read_losses(path, in, err, errlen) != 0) return -1;
+    snprintf(path, sizeof path, "%s/summary.json", dir);
+    int rc = ana_read_summary(path, in, err, errlen);
+    if (rc < 0) return -1;
+    *no_summary = rc > 0;
+    return 0;
+}
+
+size_t ana_input_count_from(const struct ana_input *in, double skip)
+{
+    size_t used = 0;
+    for (size_t i = 0; i < in->n; i++)
+        used += in->time[i] >= skip;
+    return used;
+}
+
 void ana_input_free(struct ana_input *in)
 {
     free(in->time);

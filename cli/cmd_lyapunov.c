@@ -9,7 +9,7 @@
 #include "cli/chaos_cli.h"
 #include "cli/cli.h"
 #include "cli/cmd_fsle.h"
-#include "core/sigclean.h"
+#include "cli/lyapunov_cli.h"
 
 static void usage(FILE *fp)
 {
@@ -32,16 +32,6 @@ static void usage(FILE *fp)
           "losses.csv, analysis/ (K1), fsle.gp/.png/.svg.\n"
           "Exit status: 0 done, 1 failure, 2 bad input, 128+N on signal N (partial, marked).\n",
           fp);
-}
-
-static void report(const struct scenario *sc, const struct lyapunov_result *r, const char *dir)
-{
-    printf("%s: %ld base points (%ld converged to the reference, %ld measured, %ld saturated)\n",
-           sc->name, r->done, r->converged, r->measured, r->saturated);
-    printf("lambda = %.4f +- %.4f per loss event (ensemble-mean slope %.4f +- %.4f, k <= %zu); "
-           "K1 = %.4f +- %.4f\n",
-           r->lambda, r->lambda_se, r->lambda_fit, r->lambda_fit_se, r->kfit, r->K1, r->K1_se);
-    printf("outputs: %s/\n", dir);
 }
 
 /* Options that belong to one mode only, given in the other: named and refused. */
@@ -137,29 +127,14 @@ int cmd_lyapunov(int argc, char **argv)
         usage(stderr);
         return EXIT_BADINPUT;
     }
-    static struct scenario sc;
+    struct scenario sc;
     int rc = cc_load(&cc, argv[optind], &sc);
     if (rc) return rc;
-    char dbuf[512], err[1200], notice[256];
+    char dbuf[512];
     const char *dir = cc_outdir(&cc, &sc, dbuf, sizeof dbuf);
-    if (!dir) return EXIT_FAIL;
-    if (fsle) return fsle_cli_run(&cc, &sc, &f, dir);
-    struct exp_ctl ctl;
-    cc_ctl(&cc, &ctl);
-    struct outdir od;
-    if ((rc = cc_out_begin(&cc, dir, &od)) != 0) return rc;
-    o.anadir = od.tmp; /* K1's analysis/ goes into the output directory */
-    o.anarender = cc.render;
-    struct lyapunov_result r;
-    rc = cc_status(&cc, lyapunov_run(&sc, &o, &ctl, &r, err, sizeof err), err);
-    if (rc) {
-        outdir_abort(&od);
-    } else {
-        int wbad = lyapunov_write(od.tmp, &sc, &o, &r, cc.render, notice, sizeof notice);
-        rc = cc_out_end(&cc, &od, wbad, dir, notice);
-    }
-    if (!rc && !cc.quiet) report(&sc, &r, dir);
-    if (!rc && !r.complete) rc = sigclean_status(); /* 128 + the signal */
-    lyapunov_free(&r);
+    rc = !dir   ? EXIT_FAIL
+         : fsle ? fsle_cli_run(&cc, &sc, &f, dir)
+                : lyapunov_cli_run(&cc, &sc, &o, dir);
+    scenario_free(&sc);
     return rc;
 }
