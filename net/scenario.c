@@ -41,19 +41,12 @@ int sc_fail(struct sc_ctx *c, const config_setting_t *s, const char *field, cons
 
 /* ---- TCP parameters: the ns-2 names we model, and the ones we knowingly refuse ---- */
 
-enum tp_type { TP_INT, TP_DBL, TP_BOOL };
-struct tp_desc {
-    const char *name;
-    enum tp_type type;
-    size_t off;
-    int owner; /* -1: every Agent/TCP class; else the one enum tcp_type that has it */
-};
 /* clang-format off */
-#define TPI(n) {#n, TP_INT, offsetof(struct tcp_params, n), -1}
-#define TPD(n) {#n, TP_DBL, offsetof(struct tcp_params, n), -1}
-#define TPB(n) {#n, TP_BOOL, offsetof(struct tcp_params, n), -1}
-#define TPI_OF(n, t) {#n, TP_INT, offsetof(struct tcp_params, n), t}
-#define TPB_OF(n, t) {#n, TP_BOOL, offsetof(struct tcp_params, n), t}
+#define TP(n, ty, own, ns2) {#n, ty, offsetof(struct tcp_params, n), own, ns2}
+#define TPI(n) TP(n, TP_INT, -1, 1)
+#define TPD(n) TP(n, TP_DBL, -1, 1)
+#define TPB(n) TP(n, TP_BOOL, -1, 1)
+#define TPF(n) TP(n, TP_FLAG, -1, 1)
 static const struct tp_desc tp_table[] = {
     TPI(packetSize_),  TPD(window_),        TPD(windowInit_),     TPI(windowInitOption_),
     TPB(syn_),         TPB(delay_growth_),  TPD(tcpTick_),        TPD(minrto_),
@@ -63,13 +56,22 @@ static const struct tp_desc tp_table[] = {
     TPI(singledup_),   TPB(exitFastRetrans_), TPI(maxburst_),     TPI(maxcwnd_),
     TPD(decrease_num_), TPD(increase_num_), TPI(windowOption_),   TPB(restart_bugfix_),
     TPB(slow_start_restart_), TPI(tcpip_base_hdr_size_), TPB(useHeaders_), TPB(timerfix_),
-    TPB(aggressive_maxburst_), TPI(max_ssthresh_), TPD(boot_time_), TPB(newtimerMaxseq_),
-    TPB_OF(exitedState_, TCP_RENO),
-    TPI_OF(newreno_changes_, TCP_NEWRENO), TPB_OF(newreno_changes1_, TCP_NEWRENO),
-    TPB_OF(partial_window_deflation_, TCP_NEWRENO), TPB_OF(exit_recovery_fix_, TCP_NEWRENO),
-    TPB_OF(partial_ack_, TCP_SACK1),
+    TPF(aggressive_maxburst_), TPI(max_ssthresh_),
+    TP(boot_time_, TP_DBL, -1, 0),        /* ns-2 draws it when the agent resets */
+    TP(newtimerMaxseq_, TP_BOOL, -1, 0),  /* tcpchaos's switches (ns-2.1b5 profile) */
+    TP(exitedState_, TP_BOOL, TCP_RENO, 0),
+    TP(newreno_changes_, TP_INT, TCP_NEWRENO, 1), TP(newreno_changes1_, TP_FLAG, TCP_NEWRENO, 1),
+    TP(partial_window_deflation_, TP_FLAG, TCP_NEWRENO, 1),
+    TP(exit_recovery_fix_, TP_FLAG, TCP_NEWRENO, 1),
+    TP(partial_ack_, TP_BOOL, TCP_SACK1, 1),
 };
 _Static_assert(sizeof tp_table / sizeof tp_table[0] <= 64, "tcp_params.typed_set has 64 bits");
+
+const struct tp_desc *tcp_param_table(size_t *n)
+{
+    *n = sizeof tp_table / sizeof tp_table[0];
+    return tp_table;
+}
 /* The sender classes (enum tcp_type order), with the short names a scenario may use. */
 static const char *const tcp_classes[TCP_NTYPES][2] = {
     {"Agent/TCP/Reno", "Reno"}, {"Agent/TCP", "Tahoe"}, {"Agent/TCP/Newreno", "Newreno"},
@@ -243,7 +245,7 @@ static int apply_tcp_group(struct ctx *c, const config_setting_t *g, const char 
         }
         double v;
         if (get_number(s, &v) != 0)
-            return fail(c, s, field, "must be a number%s", d->type == TP_BOOL ? " or boolean" : "");
+            return fail(c, s, field, "must be a number%s", d->type >= TP_BOOL ? " or boolean" : "");
         char *base = (char *)p + d->off;
         if (d->type == TP_DBL) {
             *(double *)base = v;

@@ -69,6 +69,18 @@ struct tcp_params {
     uint64_t typed_set; /* which class-specific parameters were given (bit per tp_table row) */
 };
 
+/* The modelled Agent/TCP parameters, one row each in struct order (net/scenario.c): the scenario
+ * parser reads them by name, export-ns2 writes back the ns-2.35 ones as ns-2's Tcl binds them. */
+enum tp_type { TP_INT, TP_DBL, TP_BOOL, TP_FLAG }; /* FLAG: a boolean that ns-2 binds as an int */
+struct tp_desc {
+    const char *name;
+    enum tp_type type;
+    size_t off; /* in struct tcp_params: an int, or a double for TP_DBL */
+    int owner;  /* -1: every Agent/TCP class; else the one enum tcp_type that has it */
+    int ns2;    /* 1: an ns-2.35 parameter; 0: tcpchaos's own, or one ns-2 draws itself */
+};
+const struct tp_desc *tcp_param_table(size_t *n);
+
 /* The receiver classes a flow can name (`sink = { type = ...; }`): ns-2.35's Agent/TCPSink,
  * Agent/TCPSink/DelAck, Agent/TCPSink/Sack1 and Agent/TCPSink/Sack1/DelAck, with their own
  * parameters and ns-2.35's defaults. */

@@ -105,52 +105,22 @@ static const char *tf(int v)
     return v ? "true" : "false";
 }
 
+/* Every ns-2.35 parameter of the flow's class, in the scenario table's order. */
 static void write_tcp(FILE *out, const char *k, const struct tcp_params *p)
 {
-    const char *a = "tcp";
-    fprintf(out, "$%s(%s) set packetSize_ %d\n", a, k, p->packetSize_);
-    fprintf(out, "$%s(%s) set window_ %.17g\n", a, k, p->window_);
-    fprintf(out, "$%s(%s) set windowInit_ %.17g\n", a, k, p->windowInit_);
-    fprintf(out, "$%s(%s) set windowInitOption_ %d\n", a, k, p->windowInitOption_);
-    fprintf(out, "$%s(%s) set syn_ %s\n", a, k, tf(p->syn_));
-    fprintf(out, "$%s(%s) set delay_growth_ %s\n", a, k, tf(p->delay_growth_));
-    fprintf(out, "$%s(%s) set tcpTick_ %.17g\n", a, k, p->tcpTick_);
-    fprintf(out, "$%s(%s) set minrto_ %.17g\n", a, k, p->minrto_);
-    fprintf(out, "$%s(%s) set maxrto_ %.17g\n", a, k, p->maxrto_);
-    fprintf(out, "$%s(%s) set rtxcur_init_ %.17g\n", a, k, p->rtxcur_init_);
-    fprintf(out, "$%s(%s) set srtt_init_ %d\n", a, k, p->srtt_init_);
-    fprintf(out, "$%s(%s) set rttvar_init_ %d\n", a, k, p->rttvar_init_);
-    fprintf(out, "$%s(%s) set T_SRTT_BITS %d\n", a, k, p->T_SRTT_BITS);
-    fprintf(out, "$%s(%s) set T_RTTVAR_BITS %d\n", a, k, p->T_RTTVAR_BITS);
-    fprintf(out, "$%s(%s) set rttvar_exp_ %d\n", a, k, p->rttvar_exp_);
-    fprintf(out, "$%s(%s) set numdupacks_ %d\n", a, k, p->numdupacks_);
-    fprintf(out, "$%s(%s) set bugFix_ %s\n", a, k, tf(p->bugFix_));
-    fprintf(out, "$%s(%s) set bugfix_ss_ %d\n", a, k, p->bugfix_ss_);
-    fprintf(out, "$%s(%s) set precisionReduce_ %s\n", a, k, tf(p->precisionReduce_));
-    fprintf(out, "$%s(%s) set rfc2988_ %s\n", a, k, tf(p->rfc2988_));
-    fprintf(out, "$%s(%s) set singledup_ %d\n", a, k, p->singledup_);
-    fprintf(out, "$%s(%s) set exitFastRetrans_ %s\n", a, k, tf(p->exitFastRetrans_));
-    fprintf(out, "$%s(%s) set maxburst_ %d\n", a, k, p->maxburst_);
-    fprintf(out, "$%s(%s) set maxcwnd_ %d\n", a, k, p->maxcwnd_);
-    fprintf(out, "$%s(%s) set decrease_num_ %.17g\n", a, k, p->decrease_num_);
-    fprintf(out, "$%s(%s) set increase_num_ %.17g\n", a, k, p->increase_num_);
-    fprintf(out, "$%s(%s) set windowOption_ %d\n", a, k, p->windowOption_);
-    fprintf(out, "$%s(%s) set restart_bugfix_ %s\n", a, k, tf(p->restart_bugfix_));
-    fprintf(out, "$%s(%s) set slow_start_restart_ %s\n", a, k, tf(p->slow_start_restart_));
-    fprintf(out, "$%s(%s) set tcpip_base_hdr_size_ %d\n", a, k, p->tcpip_base_hdr_size_);
-    fprintf(out, "$%s(%s) set useHeaders_ %s\n", a, k, tf(p->useHeaders_));
-    fprintf(out, "$%s(%s) set timerfix_ %s\n", a, k, tf(p->timerfix_));
-    fprintf(out, "$%s(%s) set aggressive_maxburst_ %d\n", a, k, p->aggressive_maxburst_);
-    fprintf(out, "$%s(%s) set max_ssthresh_ %d\n", a, k, p->max_ssthresh_);
-    if (p->type == TCP_NEWRENO) { /* Agent/TCP/Newreno's own */
-        fprintf(out, "$%s(%s) set newreno_changes_ %d\n", a, k, p->newreno_changes_);
-        fprintf(out, "$%s(%s) set newreno_changes1_ %d\n", a, k, p->newreno_changes1_);
-        fprintf(out, "$%s(%s) set partial_window_deflation_ %d\n", a, k,
-                p->partial_window_deflation_);
-        fprintf(out, "$%s(%s) set exit_recovery_fix_ %d\n", a, k, p->exit_recovery_fix_);
+    size_t n;
+    const struct tp_desc *d = tcp_param_table(&n);
+    for (size_t i = 0; i < n; i++) {
+        if (!d[i].ns2 || (d[i].owner >= 0 && d[i].owner != (int)p->type)) continue;
+        const char *at = (const char *)p + d[i].off;
+        fprintf(out, "$tcp(%s) set %s ", k, d[i].name);
+        if (d[i].type == TP_DBL)
+            fprintf(out, "%.17g\n", *(const double *)at);
+        else if (d[i].type == TP_BOOL)
+            fprintf(out, "%s\n", tf(*(const int *)at));
+        else
+            fprintf(out, "%d\n", *(const int *)at);
     }
-    if (p->type == TCP_SACK1) /* Agent/TCP/Sack1's own */
-        fprintf(out, "$%s(%s) set partial_ack_ %s\n", a, k, tf(p->partial_ack_));
 }
 
 static void write_header(const struct scenario *sc, const struct ns2_export_opts *o, FILE *out)
