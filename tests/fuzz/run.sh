@@ -13,6 +13,7 @@
 # (fuzz_HARNESS -minimize_crash=1 FILE), fix the bug, commit the input under regress/HARNESS/.
 # TCPCHAOS_FUZZ_CORPUS=DIR keeps a campaign's generated corpus in DIR (created; reused when it
 # exists, so campaigns can be continued) instead of a temporary directory.
+# TCPCHAOS_FUZZ_RUNS=N ends a campaign after N executions if SECONDS have not passed first.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 src=$(cd "$here/../.." && pwd)
@@ -48,8 +49,10 @@ if [ "${2:-}" = --runs ]; then
         "${inputs[@]}" >"$work/log" 2>&1 || rc=1; }
 else
     secs=${2:?SECONDS}
-    "$bin" "${opts[@]}" "${dict[@]}" -max_total_time="$secs" "$corpus" "${inputs[@]}" \
-        >"$work/log" 2>&1 || rc=1
+    runs=()
+    [ -n "${TCPCHAOS_FUZZ_RUNS:-}" ] && runs=(-runs="$TCPCHAOS_FUZZ_RUNS")
+    "$bin" "${opts[@]}" "${dict[@]}" "${runs[@]}" -max_total_time="$secs" "$corpus" \
+        "${inputs[@]}" >"$work/log" 2>&1 || rc=1
 fi
 if [ -f "$work/log" ]; then
     grep -E '^stat::number_of_executed_units|^stat::peak_rss_mb|^Done [0-9]+ runs' "$work/log" || true
