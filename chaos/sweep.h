@@ -23,7 +23,7 @@
 #define SW_MAX_SETS 64
 #define SW_MAX_ENS 1024
 #define SW_MAX_POINTS 1000000
-#define SW_MAX_FLOWS (1 << 20) /* results.csv has columns per flow */
+#define SW_MAX_FLOWS (1 << 20)  /* results.csv has columns per flow */
 #define SW_MAX_RUNS 1000000     /* points x engines x ensemble members */
 #define SW_MAX_SHARDS (1 << 20) /* --shard I/N: N at most */
 /* sweep.json: 10^6 run ids (22 MB) and up to 1,000,007 axis values of at most 63 printable
@@ -86,8 +86,8 @@ struct sw_plan {
     char id[17];
     uint64_t seed0; /* the base scenario's seed and ensemble flows' starts (s) */
     double start0[16];
-    int maxflows;     /* largest flow count over the plan */
-    char (*flow)[64]; /* names of flows 1..maxflows (of the first point that has them) */
+    int maxflows; /* largest flow count over the plan */
+    char **flow;  /* names of flows 1..maxflows (of the first point that has them), owned */
 };
 
 /* The scenario file of run r: the spec's, or the value of the "scenario" axis. */
@@ -102,6 +102,11 @@ int sw_run_sets(const struct sw_plan *p, const struct sw_run *r, const char **ou
 /* Resolve every run (load its scenario; for the model, check it is in the model's class) and
  * hash it. 0, or -1 with "SPEC:LINE: axes[i] (KEY): VALUE: why" in err (bad input). */
 int sw_plan_build(struct sw_plan *p, const struct sw_spec *s, char *err, size_t len);
+/* The same, calling progress(ctx, done, nruns) after each resolved run (a plan of 10^6 runs
+ * takes most of an hour to resolve); progress may be NULL. */
+int sw_plan_build_cb(struct sw_plan *p, const struct sw_spec *s,
+                     void (*progress)(void *ctx, size_t done, size_t total), void *ctx, char *err,
+                     size_t len);
 void sw_plan_free(struct sw_plan *p);
 
 /* Shard I of N: the points with point % N == I. */

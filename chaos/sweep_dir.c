@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "chaos/sweep.h"
@@ -105,6 +106,31 @@ int sw_sweep(const struct sw_plan *p, const char *dir, const struct sw_opts *o,
     return rep->tot.failed || rep->tot.missing ? SW_SOME_FAILED : SW_OK;
 }
 
+static double wall(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+struct plan_line {
+    double t0, last;
+};
+
+/* "sweep: planning runs 1200/40000, 4 s, ETA 129 s" on stderr, at most 5 times a second, and
+ * once more, with a newline, when every run is resolved */
+static void plan_line(void *vctx, size_t done, size_t total)
+{
+    struct plan_line *c = vctx;
+    double now = wall();
+    if (done < total && now - c->last < 0.2) return;
+    c->last = now;
+    double el = now - c->t0, eta = el * (double)(total - done) / (double)done;
+    fprintf(stderr, "\rsweep: planning runs %zu/%zu, %.0f s, ETA %.0f s   %s", done, total, el, eta,
+            done == total ? "\n" : "");
+    fflush(stderr);
+}
+
 int sw_sweep_spec(const char *spec, const char *dir, const struct sw_opts *o, struct sw_report *rep,
                   char *err, size_t len)
 {
@@ -114,7 +140,9 @@ int sw_sweep_spec(const char *spec, const char *dir, const struct sw_opts *o, st
     int rc = SW_FAIL;
     if (!s || !p) {
         snprintf(err, len, "out of memory");
-    } else if (sw_spec_load(s, spec, err, len) || sw_plan_build(p, s, err, len)) {
+    } else if (sw_spec_load(s, spec, err, len) ||
+               sw_plan_build_cb(p, s, o->exec.progress ? plan_line : NULL,
+                                &(struct plan_line){wall(), wall()}, err, len)) {
         rc = SW_REFUSED;
     } else {
         rc = sw_sweep(p, dir, o, rep, err, len);

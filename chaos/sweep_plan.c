@@ -220,7 +220,26 @@ static void blame(const struct sw_plan *p, const struct sw_run *r, const char *w
     }
 }
 
+/* The names of sc's flows beyond the plan's maxflows, copied whole (names have no length
+ * limit). 0, or -1 out of memory (the plan stays consistent for sw_plan_free). */
+static int more_flows(struct sw_plan *p, const struct scenario *sc)
+{
+    char **fl = realloc(p->flow, (size_t)sc->nflows * sizeof *fl);
+    if (!fl) return -1;
+    p->flow = fl;
+    for (; p->maxflows < sc->nflows; p->maxflows++)
+        if (!(p->flow[p->maxflows] = strdup(sc->flows[p->maxflows].name))) return -1;
+    return 0;
+}
+
 int sw_plan_build(struct sw_plan *p, const struct sw_spec *s, char *err, size_t len)
+{
+    return sw_plan_build_cb(p, s, NULL, NULL, err, len);
+}
+
+int sw_plan_build_cb(struct sw_plan *p, const struct sw_spec *s,
+                     void (*progress)(void *ctx, size_t done, size_t total), void *ctx, char *err,
+                     size_t len)
 {
     memset(p, 0, sizeof *p);
     p->spec = s;
@@ -279,17 +298,10 @@ int sw_plan_build(struct sw_plan *p, const struct sw_spec *s, char *err, size_t 
                 break;
             }
         }
-        if (sc->nflows > p->maxflows) {
-            char(*fl)[64] = realloc(p->flow, (size_t)sc->nflows * sizeof *fl);
-            if (!fl) {
-                snprintf(err, len, "out of memory");
-                rc = -1;
-                break;
-            }
-            p->flow = fl;
-            for (int f = p->maxflows; f < sc->nflows; f++)
-                snprintf(p->flow[f], sizeof p->flow[f], "%s", sc->flows[f].name);
-            p->maxflows = sc->nflows;
+        if (sc->nflows > p->maxflows && more_flows(p, sc)) {
+            snprintf(err, len, "out of memory");
+            rc = -1;
+            break;
         }
         if (address(s, sc, r->engine, &r->hash) != 0) {
             snprintf(err, len, "out of memory hashing run %zu", k);
@@ -298,6 +310,7 @@ int sw_plan_build(struct sw_plan *p, const struct sw_spec *s, char *err, size_t 
         }
         snprintf(r->id, sizeof r->id, "%016" PRIx64, r->hash);
         ph = fnv_str(ph, r->id);
+        if (progress) progress(ctx, k + 1, p->nruns);
     }
     scenario_free(sc);
     free(sc);
@@ -312,7 +325,10 @@ int sw_plan_build(struct sw_plan *p, const struct sw_spec *s, char *err, size_t 
 void sw_plan_free(struct sw_plan *p)
 {
     free(p->runs);
+    for (int i = 0; p->flow && i < p->maxflows; i++)
+        free(p->flow[i]);
     free(p->flow);
+    p->maxflows = 0;
     p->runs = NULL;
     p->flow = NULL;
     p->nruns = 0;

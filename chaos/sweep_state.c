@@ -172,14 +172,20 @@ int sw_state_read(const char *dir, struct sw_spec *s, struct sw_plan *p, struct 
         bad(err, len, path, "runs: not one per point, engine and member");
         goto out;
     }
-    p->maxflows = (int)json_array_size(flows);
     p->runs = calloc(p->nruns, sizeof *p->runs);
-    p->flow = calloc((size_t)(p->maxflows ? p->maxflows : 1), sizeof *p->flow);
+    p->flow = calloc(json_array_size(flows) + 1, sizeof *p->flow);
     if (!p->runs || !p->flow) {
         bad(err, len, path, "out of memory");
         goto out;
     }
-    json_array_foreach(flows, i, x) snprintf(p->flow[i], sizeof p->flow[i], "%s", jstr(x));
+    json_array_foreach(flows, i, x)
+    {
+        if (!(p->flow[i] = strdup(jstr(x)))) {
+            bad(err, len, path, "out of memory");
+            goto out;
+        }
+        p->maxflows++;
+    }
     json_array_foreach(runs, i, x)
     {
         struct sw_run *r = &p->runs[i];

@@ -188,6 +188,23 @@ static void cstr(FILE *fp, const char *s)
     fputc('"', fp);
 }
 
+/* ",PREFIXNAMESUFFIX" as one RFC 4180 field: quoted, quotes doubled, when it holds a comma,
+ * a quote, CR or LF (a flow name may, from a merge's sweep.json; libconfig strings may hold
+ * newlines), else bare, or always quoted when quote is set (the winner column). */
+static void cname(FILE *fp, const char *prefix, const char *name, const char *suffix, int quote)
+{
+    quote |= strpbrk(name, ",\"\r\n") != NULL;
+    fputc(',', fp);
+    if (quote) fputc('"', fp);
+    fputs(prefix, fp);
+    for (const char *c = name; *c; c++) {
+        if (*c == '"') fputc('"', fp);
+        fputc(*c, fp);
+    }
+    fputs(suffix, fp);
+    if (quote) fputc('"', fp);
+}
+
 static void csv_header(FILE *fp, const struct sw_plan *p)
 {
     const struct sw_spec *s = p->spec;
@@ -198,8 +215,12 @@ static void csv_header(FILE *fp, const struct sw_plan *p)
     for (int k = 0; k < NQ; k++)
         fprintf(fp, ",%s,%s_se,%s_sd", qname[k], qname[k], qname[k]);
     for (int i = 0; i < p->maxflows; i++)
-        for (int k = 0; k < NF; k++)
-            fprintf(fp, ",%s_%s,%s_%s_sd", fname[k], p->flow[i], fname[k], p->flow[i]);
+        for (int k = 0; k < NF; k++) {
+            char pre[32];
+            snprintf(pre, sizeof pre, "%s_", fname[k]);
+            cname(fp, pre, p->flow[i], "", 0);
+            cname(fp, pre, p->flow[i], "_sd", 0);
+        }
     if (p->nengines == 2) {
         for (int k = 0; k < NQ; k++)
             fprintf(fp, ",rel_%s", qname[k]);
@@ -217,7 +238,10 @@ static void csv_row(FILE *fp, const struct sw_plan *p, size_t pt, int engine, co
         cstr(fp, s->axes[a].text[sw_point_index(p, pt, a)]);
     fprintf(fp, ",%s,%d,%d,%d,%d", sw_engine_names[engine], w->members, w->ok, w->failed,
             w->missing);
-    cstr(fp, w->winner ? p->flow[w->winner - 1] : NULL);
+    if (w->winner)
+        cname(fp, "", p->flow[w->winner - 1], "", 1);
+    else
+        fputc(',', fp);
     fprintf(fp, ",%d", w->winner_runs);
     cnum(fp, mean(&w->wshare));
     cnum(fp, sd(&w->wshare));
