@@ -38,6 +38,27 @@ static void report(const struct scenario *sc, const struct basin_opts *o,
     printf("outputs: %s/\n", dir);
 }
 
+/* The experiment on the loaded scenario into its directory, and the report. */
+static int run(struct cc_common *cc, const struct scenario *sc, const struct basin_opts *o)
+{
+    char dbuf[512], err[1200], notice[256];
+    const char *dir = cc_outdir(cc, sc, dbuf, sizeof dbuf);
+    if (!dir) return EXIT_FAIL;
+    struct exp_ctl ctl;
+    cc_ctl(cc, &ctl);
+    struct basin_result r;
+    int rc = cc_status(cc, basin_run(sc, o, &ctl, &r, err, sizeof err), err);
+    struct outdir od;
+    if (!rc && !(rc = cc_out_begin(cc, dir, &od))) {
+        int wbad = basin_write(od.tmp, sc, o, &r, cc->render, notice, sizeof notice);
+        rc = cc_out_end(cc, &od, wbad, dir, notice);
+    }
+    if (!rc && !cc->quiet) report(sc, o, &r, dir);
+    if (!rc && !r.complete) rc = sigclean_status(); /* 128 + the signal */
+    basin_free(&r);
+    return rc;
+}
+
 int cmd_basin(int argc, char **argv)
 {
     static const struct option opts[] = {{"at", required_argument, 0, 'a'},
@@ -99,23 +120,10 @@ int cmd_basin(int argc, char **argv)
         return EXIT_BADINPUT;
     }
     o.seed = (uint64_t)seed;
-    static struct scenario sc;
+    struct scenario sc;
     int rc = cc_load(&cc, argv[optind], &sc);
     if (rc) return rc;
-    char dbuf[512], err[1200], notice[256];
-    const char *dir = cc_outdir(&cc, &sc, dbuf, sizeof dbuf);
-    if (!dir) return EXIT_FAIL;
-    struct exp_ctl ctl;
-    cc_ctl(&cc, &ctl);
-    struct basin_result r;
-    rc = cc_status(&cc, basin_run(&sc, &o, &ctl, &r, err, sizeof err), err);
-    struct outdir od;
-    if (!rc && !(rc = cc_out_begin(&cc, dir, &od))) {
-        int wbad = basin_write(od.tmp, &sc, &o, &r, cc.render, notice, sizeof notice);
-        rc = cc_out_end(&cc, &od, wbad, dir, notice);
-    }
-    if (!rc && !cc.quiet) report(&sc, &o, &r, dir);
-    if (!rc && !r.complete) rc = sigclean_status(); /* 128 + the signal */
-    basin_free(&r);
+    rc = run(&cc, &sc, &o);
+    scenario_free(&sc);
     return rc;
 }

@@ -61,6 +61,28 @@ static void report(const struct scenario *sc, const struct butterfly_opts *o,
     printf("outputs: %s/\n", dir);
 }
 
+/* The experiment on the loaded scenario into its directory, and the report. */
+static int run(struct cc_common *cc, const struct scenario *sc, struct butterfly_opts *o,
+               const char *flows)
+{
+    if (flows && parse_flows(cc, flows, sc->nflows, o) != 0) return EXIT_BADINPUT;
+    char dbuf[512], err[1200], notice[256];
+    const char *dir = cc_outdir(cc, sc, dbuf, sizeof dbuf);
+    if (!dir) return EXIT_FAIL;
+    struct exp_ctl ctl;
+    cc_ctl(cc, &ctl);
+    struct butterfly_result r;
+    int rc = cc_status(cc, butterfly_run(sc, o, &ctl, &r, err, sizeof err), err);
+    struct outdir od;
+    if (!rc && !(rc = cc_out_begin(cc, dir, &od))) {
+        int wbad = butterfly_write(od.tmp, sc, o, &r, cc->render, notice, sizeof notice);
+        rc = cc_out_end(cc, &od, wbad, dir, notice);
+    }
+    if (!rc && !cc->quiet) report(sc, o, &r, dir);
+    butterfly_free(&r);
+    return rc;
+}
+
 int cmd_butterfly(int argc, char **argv)
 {
     static const struct option opts[] = {{"at", required_argument, 0, 'a'},
@@ -117,23 +139,10 @@ int cmd_butterfly(int argc, char **argv)
         usage(stderr);
         return EXIT_BADINPUT;
     }
-    static struct scenario sc;
+    struct scenario sc;
     int rc = cc_load(&cc, argv[optind], &sc);
     if (rc) return rc;
-    if (flows && parse_flows(&cc, flows, sc.nflows, &o) != 0) return EXIT_BADINPUT;
-    char dbuf[512], err[1200], notice[256];
-    const char *dir = cc_outdir(&cc, &sc, dbuf, sizeof dbuf);
-    if (!dir) return EXIT_FAIL;
-    struct exp_ctl ctl;
-    cc_ctl(&cc, &ctl);
-    struct butterfly_result r;
-    rc = cc_status(&cc, butterfly_run(&sc, &o, &ctl, &r, err, sizeof err), err);
-    struct outdir od;
-    if (!rc && !(rc = cc_out_begin(&cc, dir, &od))) {
-        int wbad = butterfly_write(od.tmp, &sc, &o, &r, cc.render, notice, sizeof notice);
-        rc = cc_out_end(&cc, &od, wbad, dir, notice);
-    }
-    if (!rc && !cc.quiet) report(&sc, &o, &r, dir);
-    butterfly_free(&r);
+    rc = run(&cc, &sc, &o, flows);
+    scenario_free(&sc);
     return rc;
 }

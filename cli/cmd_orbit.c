@@ -7,7 +7,7 @@
 #include "chaos/exp_orbit.h"
 #include "cli/chaos_cli.h"
 #include "cli/cli.h"
-#include "core/sigclean.h"
+#include "cli/orbit_cli.h"
 
 static void usage(FILE *fp)
 {
@@ -26,30 +26,6 @@ static void usage(FILE *fp)
         "section.csv + orbit.gp/.png/.svg, analysis/ (entropies for the GOY estimate).\n"
         "Exit status: 0 done, 1 failure, 2 bad input, 128+N on signal N (partial, marked).\n",
         fp);
-}
-
-static void report(const struct scenario *sc, const struct orbit_exp_opts *o,
-                   const struct orbit_exp_result *r, const char *dir)
-{
-    printf("%s: %d/%ld initial conditions periodic (clock %s)\n", sc->name, r->nfound, r->nics,
-           o->find.int_clock ? "integer" : "ns2");
-    printf("  ic  transient(losses)  transient(s)  period(losses)  period(s)  confirmed  cycle\n");
-    for (long k = 0; k < r->nics; k++) {
-        const struct orbit_ic *w = &r->ic[k];
-        if (w->found)
-            printf("  %2ld  %17zu  %12.3f  %14zu  %9.3f  %9s  %5d\n", k, w->transient,
-                   tc_to_s(w->t_first), w->period, tc_to_s(w->t_period),
-                   w->confirmed ? "yes" : "NO", w->cls);
-        else
-            printf("  %2ld  no recurrence within %zu loss events\n", k, w->n);
-    }
-    const struct chaos_entropies *e = &r->ent;
-    if (r->have_ent)
-        printf("GOY: l = %.1f, K0 = %.4f (n %d..%d), K2 = %.4f (n %d..%d): N = (8/pi l^2)^(K0/K2) "
-               "= %.3g; with K0 over K2's window (%.4f): N = %.3g\n",
-               r->l_mean, e->K[0], e->lo[0], e->hi[0], e->K[2], e->lo[2], e->hi[2], r->N, e->K0w,
-               r->N_w);
-    printf("outputs: %s/\n", dir);
 }
 
 int cmd_orbit(int argc, char **argv)
@@ -113,37 +89,18 @@ int cmd_orbit(int argc, char **argv)
     o.find.hash_bits = (int)bits;
     struct exp_ctl ctl;
     cc_ctl(&cc, &ctl);
-    char err[1200], notice[256], dbuf[512];
+    char err[1200];
     if (cc.model) /* refused before the scenario is read */
         return cc_status(&cc, orbit_exp_run(NULL, &o, &ctl, NULL, err, sizeof err), err);
     int has_dur = 0;
     for (int i = 0; i < cc.nsets; i++)
         has_dur |= !strncmp(cc.sets[i], "duration=", 9);
-    static struct scenario sc;
+    struct scenario sc;
     int rc = cc_load(&cc, argv[optind], &sc);
     if (rc) return rc;
     if (!has_dur) /* the run must not end before the orbit is found (--max-events bounds it) */
         sc.duration = (tc_time)1000000000 * TC_S;
-    const char *dir = cc_outdir(&cc, &sc, dbuf, sizeof dbuf);
-    if (!dir) return EXIT_FAIL;
-    struct outdir od;
-    if ((rc = cc_out_begin(&cc, dir, &od)) != 0) return rc;
-    o.anadir = od.tmp;
-    o.anarender = cc.render;
-    struct orbit_exp_result r;
-    rc = cc_status(&cc, orbit_exp_run(&sc, &o, &ctl, &r, err, sizeof err), err);
-    if (rc) {
-        outdir_abort(&od);
-    } else {
-        for (long k = 0; k < r.nics; k++)
-            if (r.ic[k].failed)
-                fprintf(stderr, "tcpchaos orbit: condition %ld failed (out of memory?)\n", k);
-        if (r.ana_err[0]) fprintf(stderr, "tcpchaos orbit: analysis: %s\n", r.ana_err);
-        int wbad = orbit_exp_write(od.tmp, &sc, &o, &r, cc.render, notice, sizeof notice);
-        rc = cc_out_end(&cc, &od, wbad, dir, notice);
-    }
-    if (!rc && !cc.quiet) report(&sc, &o, &r, dir);
-    if (!rc && !r.complete) rc = sigclean_status(); /* 128 + the signal */
-    orbit_exp_free(&r);
+    rc = orbit_cli_run(&cc, &sc, &o, &ctl);
+    scenario_free(&sc);
     return rc;
 }

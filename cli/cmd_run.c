@@ -69,7 +69,7 @@ int cmd_run(int argc, char **argv)
     struct scen_opts o;
     int rc = scen_opts_parse(&o, "run", argc, argv, 1, run_usage);
     if (rc >= 0) return rc;
-    static struct scenario sc; /* large; one per process */
+    struct scenario sc;
     if ((rc = scen_opts_load(&o, &sc)) != 0) return rc;
     char dflt[256];
     const char *out = scen_opts_outdir(&o, &sc, "", dflt, sizeof dflt);
