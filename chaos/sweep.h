@@ -23,7 +23,7 @@
 #define SW_MAX_SETS 64
 #define SW_MAX_ENS 1024
 #define SW_MAX_POINTS 1000000
-#define SW_MAX_FLOWS (1 << 20) /* results.csv has columns per flow */
+#define SW_MAX_FLOWS (1 << 20)  /* results.csv has columns per flow */
 #define SW_MAX_RUNS 1000000     /* points x engines x ensemble members */
 #define SW_MAX_SHARDS (1 << 20) /* --shard I/N: N at most */
 /* sweep.json: 10^6 run ids (22 MB) and up to 1,000,007 axis values of at most 63 printable
@@ -115,7 +115,14 @@ int sw_shard_parse(struct sw_shard *sh, const char *text);
 struct sw_exec_opts {
     int workers;  /* 0: one per CPU */
     int progress; /* progress line on stderr */
+    int signals;  /* SIGINT/SIGTERM/SIGHUP stop the sweep cleanly (the CLI); 0: left alone */
     struct sw_shard shard;
+    /* In the calling process, as runs finish: done of total, the shard's distinct runs (done
+     * counts those finished before); and polled: nonzero stops the sweep as SIGINT does
+     * (what finished is kept, sw_execute returns 1). Either may be NULL. */
+    void (*on_progress)(void *ctx, size_t done, size_t total);
+    int (*cancel)(void *ctx);
+    void *cb_ctx;
 };
 struct sw_exec_stats {
     size_t runs, done_before, ran, failed, missing; /* of the shard */

@@ -1,9 +1,10 @@
 /* sweep_exec.c: run what a sweep directory lacks, over the worker pool (sweep.h). A run is done
  * when DIR/runs/ID/run.json says "ok"; a missing run, or one recorded as failed, is run (again).
  * Runs sharing an address are run once. Workers end cleanly on SIGINT/SIGTERM (sigstop.h):
- * the run in progress leaves nothing behind, every committed run stays. A worker that crashes
- * (killed by a signal, aborted) fails its run only: the parent records it as failed with the
- * signal, a new worker goes on with the rest, and a rerun runs it again. */
+ * the run in progress leaves nothing behind, every committed run stays; the parent stops on them
+ * only when asked to (o->signals: the CLI), else on the cancel callback (the C API). A worker that
+ * crashes (killed by a signal, aborted) fails its run only: the parent records it as failed with
+ * the signal, a new worker goes on with the rest, and a rerun runs it again. */
 #include <errno.h>
 #include <jansson.h>
 #include <stdio.h>
@@ -36,6 +37,7 @@ struct exec_ctx {
     size_t *todo; /* indices into p->runs */
     /* the parent's progress line */
     const struct wp *pool;
+    const struct sw_exec_opts *o;
     size_t failed, before;
     double t0, last;
     int line;
@@ -81,11 +83,18 @@ static int failed(int status)
 static void on_progress(void *vctx, size_t done, size_t total)
 {
     struct exec_ctx *c = vctx;
-    if (wall() - c->last < 0.2) return;
+    if (c->o->on_progress) c->o->on_progress(c->o->cb_ctx, c->before + done, c->before + total);
+    if (!c->o->progress || wall() - c->last < 0.2) return;
     c->failed = 0; /* recounted when shown: results arrive in any order */
     for (size_t t = 0; t < c->pool->ntasks; t++)
         c->failed += c->pool->res[t].done && failed(c->pool->res[t].status);
     line(c, done, total, 0);
+}
+
+static int on_cancel(void *vctx)
+{
+    const struct exec_ctx *c = vctx;
+    return c->o->cancel(c->o->cb_ctx);
 }
 
 /* DIR/runs/, with its manifest (it lists nothing: each run directory carries its own). */
@@ -133,7 +142,7 @@ int sw_execute(const struct sw_plan *p, const char *dir, const struct sw_exec_op
     double t0 = wall();
     if (runs_dir(dir, err, len)) return -1;
     struct exec_ctx c = {
-        .p = p, .dir = dir, .todo = malloc((p->nruns ? p->nruns : 1) * sizeof(size_t))};
+        .p = p, .dir = dir, .o = o, .todo = malloc((p->nruns ? p->nruns : 1) * sizeof(size_t))};
     if (!c.todo) {
         snprintf(err, len, "out of memory");
         return -1;
@@ -166,9 +175,10 @@ int sw_execute(const struct sw_plan *p, const char *dir, const struct sw_exec_op
     free(u);
     struct wp pool;
     struct wp_opts wo = {.workers = o->workers,
-                         .signals = 1,
+                         .signals = o->signals,
                          .died_ok = 1, /* a crashed run is a failed point, not a failed sweep */
-                         .on_progress = o->progress ? on_progress : NULL,
+                         .on_progress = o->progress || o->on_progress ? on_progress : NULL,
+                         .cancel = o->cancel ? on_cancel : NULL,
                          .cb_ctx = &c};
     c.pool = &pool;
     c.before = st->done_before;

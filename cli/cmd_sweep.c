@@ -90,7 +90,8 @@ static int parse(int argc, char **argv, int merge, struct args *a)
                                              {"quiet", 0, 0, 'q'},
                                              {"help", 0, 0, 'h'},
                                              {0, 0, 0, 0}};
-    *a = (struct args){.o = {.figures = 1, .exec = {.shard = {0, 1}, .progress = isatty(2)}}};
+    *a = (struct args){
+        .o = {.figures = 1, .exec = {.shard = {0, 1}, .progress = isatty(2), .signals = 1}}};
     optind = 1;
     for (int c; (c = getopt_long(argc, argv, merge ? "o:qh" : "o:j:qh", merge ? merge_lo : lo,
                                  NULL)) != -1;) {

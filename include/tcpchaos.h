@@ -175,6 +175,34 @@ typedef struct tc_run_ctl {
 TC_API char *tc_experiment(const tc_scenario *sc, const char *name, const char *const *options,
                            const tc_run_ctl *ctl, const char *outdir, tc_error *err);
 
+/* ---- Sweeps -------------------------------------------------------------------------------
+ * `tcpchaos sweep SPEC -o DIR` (docs/sweeps.md): every run of the spec's plan (axes x
+ * ensemble x engines) that DIR lacks, over worker processes, then DIR/results.csv,
+ * results.json and figures/ (scripts; rendered with ctl->render). DIR is made, or resumed when
+ * it is a sweep directory tcpchaos wrote (else TC_EINPUT, nothing touched); a bad spec is
+ * TC_EINPUT before anything runs. ctl: workers, render, progress (done, total: the plan's
+ * distinct runs, those finished earlier included) and cancel as for the experiments; engine
+ * is ignored (the spec names the engines); NULL: one worker per CPU, no callbacks.
+ * Returns TC_OK when the sweep finished (runs that failed are counted in rep->failed and named
+ * in results.csv); TC_ECANCELLED when cancel stopped it: the finished runs are kept in
+ * DIR/runs and the table holds them; calling again with the same spec and DIR runs only the
+ * rest, and the final table is byte for byte that of an uninterrupted sweep. rep may be NULL.
+ * Signals: the library installs no handler in the calling process (its forked workers stop
+ * cleanly on SIGINT/SIGTERM); to stop on Ctrl-C, raise a flag in your handler and return it
+ * from cancel (polled every 50 ms). */
+typedef struct tc_sweep_report {
+    size_t runs;        /* distinct runs of the plan */
+    size_t done_before; /* found finished in DIR (a resumed sweep) */
+    size_t ran;         /* run by this call; ran_failed of them failed */
+    size_t ran_failed;
+    size_t not_run;             /* left for a later call (cancelled) */
+    size_t points;              /* the table's rows */
+    size_t ok, failed, missing; /* the table's runs: per point, engine and member */
+    char notice[512];           /* figures not rendered: why ("" when they were) */
+} tc_sweep_report;
+TC_API int tc_sweep(const char *spec, const char *dir, const tc_run_ctl *ctl, tc_sweep_report *rep,
+                    tc_error *err);
+
 #ifdef __cplusplus
 }
 #endif

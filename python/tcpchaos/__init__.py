@@ -344,3 +344,45 @@ def basin(scenario, **kw):
 
 def orbit(scenario, **kw):
     return experiment("orbit", scenario, **kw)
+
+
+_SWEEP_REPORT = ("runs", "done_before", "ran", "ran_failed", "not_run", "points", "ok", "failed",
+                 "missing")
+
+
+def sweep(spec, outdir, *, workers=0, render=False, progress=None, cancel=None):
+    """`tcpchaos sweep SPEC -o OUTDIR` (docs/sweeps.md): run what OUTDIR lacks and write its
+    table. Returns a dict: "complete" (False when cancelled: call again to finish), "report"
+    (runs, done_before, ran, ran_failed, not_run, points, ok, failed, missing, notice) and
+    "results" (results.json). progress: fn(done, total); cancel: fn() -> True to stop. Ctrl-C
+    stops the sweep cleanly (finished runs kept), then raises KeyboardInterrupt."""
+    ctl = _ffi.new("tc_run_ctl *")
+    ctl.workers = workers
+    ctl.render = 1 if render else 0
+    interrupted = []
+
+    def stopped(exc, value, tb):  # cffi's onerror: a raise in a callback stops the sweep
+        interrupted.append(value)
+
+    def on_cancel(ctx):  # polled every 50 ms: a pending Ctrl-C is raised here
+        return 1 if interrupted or (cancel and cancel()) else 0
+
+    keep = [_ffi.callback("int(void *)", on_cancel, onerror=lambda *a: stopped(*a) or 1)]
+    ctl.cancel = keep[0]
+    if progress:
+        keep.append(_ffi.callback("void(void *, size_t, size_t)",
+                                  lambda ctx, d, t: progress(d, t), onerror=stopped))
+        ctl.progress = keep[-1]
+    rep = _ffi.new("tc_sweep_report *")
+    err = _ffi.new("tc_error *")
+    code = _lib.tc_sweep(os.fsencode(spec), os.fsencode(outdir), ctl, rep, err)
+    if interrupted:  # Ctrl-C (or cancel raised) while it ran: stopped cleanly, now re-raised
+        raise interrupted[0]
+    if code not in (0, 5):
+        _check(err)
+    report = {k: getattr(rep, k) for k in _SWEEP_REPORT}
+    report["notice"] = _ffi.string(rep.notice).decode("utf-8", "replace")
+    with open(os.path.join(outdir, "results.json")) as f:
+        results = json.load(f)
+    return {"complete": code == 0, "report": report, "results": results}
+

@@ -57,4 +57,17 @@ typedef struct tc_run_ctl {
 char *tc_experiment(const tc_scenario *sc, const char *name, const char *const *options,
                     const tc_run_ctl *ctl, const char *outdir, tc_error *err);
 
+typedef struct tc_sweep_report {
+    size_t runs;
+    size_t done_before;
+    size_t ran;
+    size_t ran_failed;
+    size_t not_run;
+    size_t points;
+    size_t ok, failed, missing;
+    char notice[512];
+} tc_sweep_report;
+int tc_sweep(const char *spec, const char *dir, const tc_run_ctl *ctl, tc_sweep_report *rep,
+             tc_error *err);
+
 """

@@ -3,6 +3,7 @@ Run by ctest (python_pytest) with TCPCHAOS (the CLI) and TCPCHAOS_LIB (libtcpcha
 import json
 import os
 import re
+import signal
 import subprocess
 import sys
 
@@ -216,3 +217,39 @@ def test_run_dir_and_compare_are_the_cli(tmp_path):
     with pytest.raises(tcpchaos.TcpChaosError) as e:
         tcpchaos.run_dir(S3, str(tmp_path / "mine"), duration=10)
     assert e.value.code == 2 and (tmp_path / "mine" / "notes.txt").read_text() == "user data"
+
+
+def test_sweep_is_the_cli_and_resumes_after_cancel(tmp_path):
+    spec = tmp_path / "s.cfg"
+    spec.write_text(f'scenario = "{S3}";\nduration = 300.0;\nskip = 20.0;\nengines = "packet";\n'
+                    'axes = ( { key = "links.r0-r1.limit"; values = [ 30, 60 ]; } );\n'
+                    'ensemble = { size = 2; flows = [ "tcp2" ]; start = [ 0.01, 0.2 ]; };\n')
+    cli("sweep", str(spec), "-o", str(tmp_path / "cli"), "-j", "1", "--no-render")
+    seen = []
+    whole = tcpchaos.sweep(spec, tmp_path / "whole", workers=2,
+                           progress=lambda d, t: seen.append((d, t)))
+    assert whole["complete"] and whole["report"]["ran"] == 4 and whole["report"]["ok"] == 4
+    assert seen[-1] == (4, 4) and len(seen) == 4
+    assert [p["engines"]["packet"]["members"] for p in whole["results"]["points"]] == [2, 2]
+    for f in ("results.csv", "results.json"):
+        assert (tmp_path / "whole" / f).read_bytes() == (tmp_path / "cli" / f).read_bytes()
+    cut = tcpchaos.sweep(spec, tmp_path / "cut", workers=1, cancel=lambda: True)
+    assert not cut["complete"] and cut["report"]["ran"] < 4 and cut["report"]["not_run"] > 0
+    rest = tcpchaos.sweep(spec, tmp_path / "cut", workers=1)
+    assert rest["complete"] and rest["report"]["done_before"] == cut["report"]["ran"]
+    for f in ("results.csv", "results.json"):
+        assert (tmp_path / "cut" / f).read_bytes() == (tmp_path / "cli" / f).read_bytes()
+    # Ctrl-C during the sweep: it stops cleanly, keeps what finished, then KeyboardInterrupt
+    def ctrl_c(done, total):
+        os.kill(os.getpid(), signal.SIGINT)
+
+    with pytest.raises(KeyboardInterrupt):
+        tcpchaos.sweep(spec, tmp_path / "int", workers=1, progress=ctrl_c)
+    kept = [d for d in os.listdir(tmp_path / "int" / "runs") if not d.startswith(".")]
+    assert 1 <= len(kept) < 4 and not [d for d in kept if ".tmp." in d]
+    rest = tcpchaos.sweep(spec, tmp_path / "int", workers=1)
+    assert rest["complete"] and rest["report"]["done_before"] == len(kept)
+    assert (tmp_path / "int" / "results.csv").read_bytes() == (tmp_path / "cli" / "results.csv").read_bytes()
+    with pytest.raises(tcpchaos.TcpChaosError) as e:
+        tcpchaos.sweep(tmp_path / "none.cfg", tmp_path / "x")
+    assert e.value.code == 2 and "none.cfg" in str(e.value)
