@@ -37,9 +37,8 @@ static char *analyze_stream(int nflows, size_t n, const double *time, const int 
                             const double *w, double Q, const char *engine, const char *name,
                             const char *outdir, tc_error *err)
 {
-    if (nflows < 1 || nflows > CHAOS_MAX_FLOWS || (n && (!time || !flow)))
-        return api_fail(err, TC_EINPUT, "nflows must be 1..%d, time and flow given",
-                        CHAOS_MAX_FLOWS),
+    if (nflows < 1 || nflows > SYM_MAX_L || (n && (!time || !flow))) /* the symbols' alphabet */
+        return api_fail(err, TC_EINPUT, "nflows must be 1..%d, time and flow given", SYM_MAX_L),
                NULL;
     struct ana_input in = {.nflows = nflows, .n = n, .has_Q = isfinite(Q), .Q = Q};
     snprintf(in.engine, sizeof in.engine, "%s", engine);

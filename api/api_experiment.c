@@ -116,7 +116,7 @@ static int special(const char *exp, void *opts, const char *name, const char *v,
     if (!strcmp(exp, "butterfly") && !strcmp(name, "flows")) {
         struct butterfly_opts *o = opts;
         o->nflows_set = 1;
-        memset(o->dw, 0, sizeof o->dw);
+        memset(o->dw, 0, (size_t)nflows * sizeof *o->dw);
         for (const char *s = v; *s;) {
             char *end;
             long f = strtol(s, &end, 10);
@@ -183,20 +183,23 @@ static int run(const struct scenario *sc, const char *name, const char *const *o
 {
     char why[1200] = "", notice[256];
     int rc, complete = 1, wbad = 0;
-    if (sc->nflows > CHAOS_MAX_FLOWS) /* as chaos_cli: the experiments keep windows in arrays */
-        return api_fail(err, TC_EINPUT, "%s: at most %d flows (the scenario has %d)", name,
-                        CHAOS_MAX_FLOWS, sc->nflows);
     if (!strcmp(name, "butterfly")) {
         struct butterfly_opts o;
         butterfly_defaults(&o);
-        if ((rc = parse(name, bf_keys, &o, options, sc->nflows, err)) != 0) return rc;
-        for (int f = 0; f < CHAOS_MAX_FLOWS && o.nflows_set; f++)
+        if (!(o.dw = malloc((size_t)sc->nflows * sizeof *o.dw + 1)))
+            return api_fail(err, TC_ENOMEM, "out of memory");
+        if ((rc = parse(name, bf_keys, &o, options, sc->nflows, err)) != 0) {
+            free(o.dw);
+            return rc;
+        }
+        for (int f = 0; f < sc->nflows && o.nflows_set; f++)
             o.dw[f] *= o.delta;
         struct butterfly_result r;
         rc = butterfly_run(sc, &o, ctl, &r, why, sizeof why);
         if (!rc) wbad = butterfly_write(dir, sc, &o, &r, render, notice, sizeof notice);
         complete = r.complete;
         butterfly_free(&r);
+        free(o.dw);
     } else if (!strcmp(name, "lyapunov")) {
         struct lyapunov_opts o;
         lyapunov_defaults(&o);

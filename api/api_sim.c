@@ -175,9 +175,11 @@ int tc_sim_perturb(tc_sim *s, const double *dw)
 int tc_sim_perturb_flow(tc_sim *s, int flow, double dw)
 {
     if (flow < 1 || flow > s->e.nflows || !isfinite(dw)) return TC_EINPUT;
-    double v[CHAOS_MAX_FLOWS] = {0};
+    double *v = calloc((size_t)s->e.nflows, sizeof *v);
+    if (!v) return TC_ENOMEM;
     v[flow - 1] = dw;
     s->e.ops->perturb(&s->e, v);
+    free(v);
     return TC_OK;
 }
 

@@ -10,17 +10,13 @@
 
 #include "engine/sim.h"
 
-/* The chaos experiments perturb and compare every window of a few flows; like the fluid model
- * they keep them in fixed arrays (chaos_cli refuses more flows). The packet engine has no limit. */
-#define CHAOS_MAX_FLOWS 64
-
 /* Every data-packet drop of one simulation: time, losing flow, seqno, all windows. */
 struct chaos_rec {
     int nflows;
     size_t n, cap;
     tc_time *t;
-    int16_t *flow; /* 0-based */
-    int16_t *dir;  /* link direction that dropped it */
+    int32_t *flow; /* 0-based */
+    int32_t *dir;  /* link direction that dropped it */
     int32_t *seqno;
     double *w; /* n * nflows */
     int oom;
@@ -32,6 +28,9 @@ void chaos_rec_attach(struct chaos_rec *r, struct sim *s);
 int chaos_rec_copy(struct chaos_rec *dst, const struct chaos_rec *src);
 /* Append one loss event (w: every flow's window); sets oom instead on ENOMEM. */
 void chaos_rec_push(struct chaos_rec *r, tc_time t, int flow, int dir, long seqno, const double *w);
+/* The same, returning the new event's row of nflows windows for the caller to fill; NULL (oom
+ * set) on ENOMEM. */
+double *chaos_rec_add(struct chaos_rec *r, tc_time t, int flow, int dir, long seqno);
 
 /* Run every event of the next instant (the earliest pending time). 1: the run ended. */
 int chaos_step(struct sim *s);

@@ -1,6 +1,7 @@
 /* chaos_engine.c: engine construction and the engine-independent helpers (chaos_engine.h). */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 
 #include "chaos/chaos_engine.h"
 
@@ -15,7 +16,8 @@ int chaos_eng_open(struct chaos_engine *e, const struct scenario *sc, int model,
 
 double chaos_eng_distance(const struct chaos_engine *a, const struct chaos_engine *b, double *d)
 {
-    double wa[CHAOS_MAX_FLOWS], wb[CHAOS_MAX_FLOWS], sum = 0;
+    double *wa = malloc((2 * (size_t)a->nflows + 1) * sizeof *wa), *wb = wa + a->nflows, sum = 0;
+    if (!wa) return NAN;
     a->ops->windows(a, wa);
     b->ops->windows(b, wb);
     for (int f = 0; f < a->nflows; f++) {
@@ -23,5 +25,6 @@ double chaos_eng_distance(const struct chaos_engine *a, const struct chaos_engin
         if (d) d[f] = x;
         sum += x * x;
     }
+    free(wa);
     return sqrt(sum);
 }

@@ -29,9 +29,9 @@ static int rec_grow(struct chaos_rec *r, size_t need)
         c *= 2;
     tc_time *t = realloc(r->t, c * sizeof *t);
     if (t) r->t = t;
-    int16_t *f = realloc(r->flow, c * sizeof *f);
+    int32_t *f = realloc(r->flow, c * sizeof *f);
     if (f) r->flow = f;
-    int16_t *dd = realloc(r->dir, c * sizeof *dd);
+    int32_t *dd = realloc(r->dir, c * sizeof *dd);
     if (dd) r->dir = dd;
     int32_t *q = realloc(r->seqno, c * sizeof *q);
     if (q) r->seqno = q;
@@ -42,29 +42,33 @@ static int rec_grow(struct chaos_rec *r, size_t need)
     return 0;
 }
 
-void chaos_rec_push(struct chaos_rec *r, tc_time t, int flow, int dir, long seqno, const double *w)
+double *chaos_rec_add(struct chaos_rec *r, tc_time t, int flow, int dir, long seqno)
 {
-    if (r->oom) return;
+    if (r->oom) return NULL;
     if (rec_grow(r, r->n + 1) != 0) {
         r->oom = 1;
-        return;
+        return NULL;
     }
     r->t[r->n] = t;
-    r->flow[r->n] = (int16_t)flow;
-    r->dir[r->n] = (int16_t)dir;
+    r->flow[r->n] = flow;
+    r->dir[r->n] = dir;
     r->seqno[r->n] = (int32_t)seqno;
-    memcpy(r->w + r->n * (size_t)r->nflows, w, (size_t)r->nflows * sizeof *w);
-    r->n++;
+    return r->w + r->n++ * (size_t)r->nflows;
+}
+
+void chaos_rec_push(struct chaos_rec *r, tc_time t, int flow, int dir, long seqno, const double *w)
+{
+    double *row = chaos_rec_add(r, t, flow, dir, seqno);
+    if (row) memcpy(row, w, (size_t)r->nflows * sizeof *w);
 }
 
 static void on_drop(void *ctx, const struct sim *s, int d, const struct packet *p)
 {
     struct chaos_rec *r = ctx;
     if (p->type != PKT_DATA) return;
-    double w[CHAOS_MAX_FLOWS];
-    for (int f = 0; f < r->nflows; f++)
+    double *w = chaos_rec_add(r, s->now, p->flow, d, p->seqno);
+    for (int f = 0; w && f < r->nflows; f++)
         w[f] = sim_cwnd(s, f);
-    chaos_rec_push(r, s->now, p->flow, d, p->seqno, w);
 }
 
 void chaos_rec_attach(struct chaos_rec *r, struct sim *s)

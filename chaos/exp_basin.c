@@ -71,12 +71,20 @@ static int task(void *ctx, size_t i, struct wp_out *out)
         ref.ops->free(&ref);
         return -1;
     }
-    uint64_t h0[CHAOS_MAX_FLOWS];
+    uint64_t *h0 = malloc((size_t)ref.nflows * sizeof *h0 + 1);
+    double *dw = malloc((size_t)ref.nflows * sizeof *dw + 1);
+    if (!h0 || !dw) {
+        free(h0);
+        free(dw);
+        ref.ops->free(&ref);
+        twin.ops->free(&twin);
+        return -1;
+    }
     for (int f = 0; f < ref.nflows; f++)
         h0[f] = ref.ops->halvings(&ref, f);
-    double dw[CHAOS_MAX_FLOWS];
     basin_perturbation(j->o, j->nflows, i, dw);
     twin.ops->perturb(&twin, dw);
+    free(dw);
     /* step both in lockstep, instant by instant, until each has halved every window */
     while (!(all_halved(&ref, h0, j->o->halvings) && all_halved(&twin, h0, j->o->halvings))) {
         tc_time ta = ref.ops->next_time(&ref), tb = twin.ops->next_time(&twin);
@@ -91,6 +99,7 @@ static int task(void *ctx, size_t i, struct wp_out *out)
     oc.t_compare = tc_to_s(ref.ops->now(&ref));
     oc.dist = chaos_eng_distance(&ref, &twin, NULL);
     if (!oc.ended) oc.converged = ref.ops->same(&ref, &twin);
+    free(h0);
     ref.ops->free(&ref);
     twin.ops->free(&twin);
     return wp_out_put(out, &oc, sizeof oc) ? -1 : 0;
@@ -101,8 +110,11 @@ static int trajectory(const struct chaos_engine *base, tc_time until, struct bas
 {
     struct chaos_engine e;
     size_t n = (size_t)base->nflows, cap = 0;
-    if (base->ops->clone(&e, base) != 0) return -1;
-    double last[CHAOS_MAX_FLOWS], w[CHAOS_MAX_FLOWS];
+    double *last = malloc((2 * n + 1) * sizeof *last), *w = last + n;
+    if (!last || base->ops->clone(&e, base) != 0) {
+        free(last);
+        return -1;
+    }
     e.ops->windows(&e, last);
     tc_time t = e.ops->now(&e);
     int rc = 0;
@@ -131,10 +143,12 @@ static int trajectory(const struct chaos_engine *base, tc_time until, struct bas
         memcpy(last, w, n * sizeof *w);
     }
     e.ops->free(&e);
+    free(last);
     return rc;
 }
 
-static void statistics(const struct basin_opts *o, const struct wp *pool, struct basin_result *r)
+static void statistics(const struct basin_opts *o, const struct wp *pool, struct basin_result *r,
+                       double *dw)
 {
     int n = r->nflows;
     r->rmax = o->radius * sqrt((double)n);
@@ -146,7 +160,7 @@ static void statistics(const struct basin_opts *o, const struct wp *pool, struct
         struct basin_outcome *oc = &r->out[i];
         memcpy(oc, res->data, sizeof *oc);
         r->done[i] = 1;
-        double dw[CHAOS_MAX_FLOWS], nrm = 0, inf = 0;
+        double nrm = 0, inf = 0;
         basin_perturbation(o, n, i, dw);
         for (int f = 0; f < n; f++) {
             nrm += dw[f] * dw[f];
@@ -200,6 +214,12 @@ int basin_run(const struct scenario *sc, const struct basin_opts *o, const struc
     if (rc) return rc;
     r->engine = base.ops->name;
     base.ops->run(&base, o->at);
+    r->w0 = malloc((size_t)sc->nflows * sizeof *r->w0 + 1);
+    if (!r->w0) {
+        base.ops->free(&base);
+        snprintf(err, len, "out of memory");
+        return EXP_FAIL;
+    }
     base.ops->windows(&base, r->w0);
     struct job job = {o, &base, sc->nflows};
     struct wp pool;
@@ -208,17 +228,19 @@ int basin_run(const struct scenario *sc, const struct basin_opts *o, const struc
     int prc = wp_run(&pool, r->ntasks, task, &job, &wo);
     r->done = calloc(r->ntasks, sizeof *r->done);
     r->out = calloc(r->ntasks, sizeof *r->out);
+    double *dw = malloc((size_t)sc->nflows * sizeof *dw + 1); /* statistics' scratch */
     tc_time tw = o->at + 2 * TC_S < sc->duration ? o->at + 2 * TC_S : sc->duration;
     if (prc == WP_FAILED) {
         snprintf(err, len, "%s", pool.err);
         rc = EXP_FAIL;
-    } else if (!r->done || !r->out || trajectory(&base, tw, r) != 0) {
+    } else if (!r->done || !r->out || !dw || trajectory(&base, tw, r) != 0) {
         snprintf(err, len, "out of memory");
         rc = EXP_FAIL;
     } else {
         r->complete = prc == WP_DONE;
-        statistics(o, &pool, r);
+        statistics(o, &pool, r, dw);
     }
+    free(dw);
     wp_free(&pool);
     base.ops->free(&base);
     return rc;
@@ -226,6 +248,7 @@ int basin_run(const struct scenario *sc, const struct basin_opts *o, const struc
 
 void basin_free(struct basin_result *r)
 {
+    free(r->w0);
     free(r->done);
     free(r->out);
     free(r->traj_t);
@@ -238,6 +261,11 @@ int basin_write_cells(const char *path, const struct basin_opts *o, const struct
     FILE *fp = fopen(path, "w");
     if (!fp) return -1;
     int n = r->nflows;
+    double *dw = malloc((size_t)n * sizeof *dw + 1);
+    if (!dw) {
+        fclose(fp);
+        return -1;
+    }
     fprintf(fp, "task");
     for (int f = 0; f < n; f++)
         fprintf(fp, ",dw%d", f + 1);
@@ -245,7 +273,7 @@ int basin_write_cells(const char *path, const struct basin_opts *o, const struct
     for (size_t i = 0; i < r->ntasks; i++) {
         if (!r->done[i]) continue;
         const struct basin_outcome *oc = &r->out[i];
-        double dw[CHAOS_MAX_FLOWS], nrm = 0, inf = 0;
+        double nrm = 0, inf = 0;
         basin_perturbation(o, n, i, dw);
         fprintf(fp, "%zu", i);
         for (int f = 0; f < n; f++) {
@@ -256,6 +284,7 @@ int basin_write_cells(const char *path, const struct basin_opts *o, const struct
         fprintf(fp, ",%.17g,%.17g,%d,%.9f,%.17g\n", sqrt(nrm), inf, oc->converged, oc->t_compare,
                 oc->dist);
     }
+    free(dw);
     return exp_close(fp);
 }
 

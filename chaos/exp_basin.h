@@ -29,7 +29,7 @@ struct basin_outcome {
 struct basin_result {
     const char *engine;
     int nflows;
-    double w0[CHAOS_MAX_FLOWS]; /* the windows at `at` */
+    double *w0; /* nflows: the windows at `at` */
     size_t ntasks;
     int *done;                 /* ntasks: the task's result arrived */
     struct basin_outcome *out; /* ntasks */

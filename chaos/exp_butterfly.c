@@ -54,13 +54,12 @@ static int check(const struct scenario *sc, const struct butterfly_opts *o, tc_t
     return EXP_OK;
 }
 
-static int sample_all(const struct butterfly_opts *o, const struct exp_ctl *ctl,
-                      struct chaos_engine *ref, struct butterfly_result *r)
+/* sample_all with its per-flow scratch: dw the perturbation, mean the reference's sums. */
+static int scan(const struct butterfly_opts *o, const struct exp_ctl *ctl, struct chaos_engine *ref,
+                struct butterfly_result *r, const double *dw, double *mean)
 {
     struct chaos_engine twin;
     int n = r->nflows, have_twin = 0;
-    double dw[CHAOS_MAX_FLOWS], mean[CHAOS_MAX_FLOWS] = {0};
-    effective_dw(o, n, dw);
     size_t cap = (size_t)(r->until / o->dt) + 2, N = (size_t)n;
     r->t = malloc(cap * sizeof *r->t);
     r->w_ref = malloc(cap * N * sizeof *r->w_ref);
@@ -128,6 +127,20 @@ static int sample_all(const struct butterfly_opts *o, const struct exp_ctl *ctl,
         r->t_first = tc_to_s(a < b ? a : b);
     }
     return r->ref.oom || r->twin.oom ? EXP_FAIL : EXP_OK;
+}
+
+static int sample_all(const struct butterfly_opts *o, const struct exp_ctl *ctl,
+                      struct chaos_engine *ref, struct butterfly_result *r)
+{
+    int n = r->nflows;
+    double *dw = malloc(2 * (size_t)n * sizeof *dw + 1), *mean = dw + n;
+    if (!dw) return EXP_FAIL;
+    effective_dw(o, n, dw);
+    for (int f = 0; f < n; f++)
+        mean[f] = 0;
+    int rc = scan(o, ctl, ref, r, dw, mean);
+    free(dw);
+    return rc;
 }
 
 int butterfly_run(const struct scenario *sc, const struct butterfly_opts *o,
@@ -296,11 +309,11 @@ int butterfly_write_json(const char *path, const struct scenario *sc,
     json_object_set_new(j, "until_s", json_real(tc_to_s(r->until)));
     json_object_set_new(j, "dt_s", json_real(tc_to_s(o->dt)));
     json_object_set_new(j, "delta", json_real(o->delta));
-    double dw[CHAOS_MAX_FLOWS];
-    effective_dw(o, r->nflows, dw);
     json_t *pf = json_array();
-    for (int f = 0; f < r->nflows; f++)
-        if (dw[f] != 0 || o->delta == 0) json_array_append_new(pf, json_integer(f + 1));
+    for (int f = 0; f < r->nflows; f++) {
+        double dw = o->nflows_set ? o->dw[f] : o->delta; /* as effective_dw */
+        if (dw != 0 || o->delta == 0) json_array_append_new(pf, json_integer(f + 1));
+    }
     json_object_set_new(j, "perturbed_flows", pf);
     json_object_set_new(j, "losses_before_perturbation",
                         json_integer((json_int_t)r->losses_before));

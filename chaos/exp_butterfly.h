@@ -12,7 +12,7 @@ struct butterfly_opts {
     double delta;          /* packets added to each perturbed window */
     double depart;         /* the dominant flow departs when |dw_f| > depart */
     int nflows_set;        /* 0: every flow gets +delta; else dw[] as given */
-    double dw[CHAOS_MAX_FLOWS];
+    double *dw;            /* with nflows_set: one per flow of the scenario (the caller's) */
 };
 
 struct butterfly_result {

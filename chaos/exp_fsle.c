@@ -55,11 +55,11 @@ static void random_direction(const struct fsle_opts *o, size_t base, long restar
         u[f] /= sqrt(s2);
 }
 
-/* twin := a fresh clone of ref displaced by delta0 u; the measured |dw| into *d. */
+/* twin := a fresh clone of ref displaced by delta0 u; the measured |dw| into *d. dw: room for
+ * nflows. */
 static int restart_twin(struct chaos_engine *twin, const struct chaos_engine *ref, double delta0,
-                        const double *u, double *d)
+                        const double *u, double *d, double *dw)
 {
-    double dw[CHAOS_MAX_FLOWS];
     twin->ops->free(twin);
     if (ref->ops->clone(twin, ref) != 0) return -1;
     for (int f = 0; f < ref->nflows; f++)
@@ -69,12 +69,12 @@ static int restart_twin(struct chaos_engine *twin, const struct chaos_engine *re
     return 0;
 }
 
-/* The cell probe at ref's present state (fsle_probe). */
+/* The cell probe at ref's present state (fsle_probe); u: room for 2 nflows. */
 static int probe(const struct fsle_opts *o, size_t base, const struct chaos_engine *ref,
-                 struct fsle_probe *p)
+                 struct fsle_probe *p, double *u)
 {
     const struct fsle_grid *g = &o->grid;
-    double u[CHAOS_MAX_FLOWS], d;
+    double d;
     for (long j = 0; j < o->probes; j++)
         for (int k = 0; k < g->n; k++) {
             struct chaos_engine pr, tw = {0};
@@ -82,7 +82,7 @@ static int probe(const struct fsle_opts *o, size_t base, const struct chaos_engi
             if (ref->ops->clone(&pr, ref) != 0) return -1;
             tw.ops = ref->ops;
             random_direction(o, base, 1000000000L + j * FSLE_MAX + k, ref->nflows, u);
-            if (restart_twin(&tw, &pr, fsle_delta(g, k), u, &d) != 0) {
+            if (restart_twin(&tw, &pr, fsle_delta(g, k), u, &d, u + ref->nflows) != 0) {
                 pr.ops->free(&pr);
                 return -1;
             }
@@ -116,8 +116,9 @@ static int probe(const struct fsle_opts *o, size_t base, const struct chaos_engi
     return 0;
 }
 
-/* One base point over its stretch of the reference (the chain), into acc. */
-static int chain(const struct job *j, size_t i, struct fsle_acc *acc)
+/* One base point over its stretch of the reference (the chain), into acc; u: room for 3
+ * nflows. */
+static int chain(const struct job *j, size_t i, struct fsle_acc *acc, double *u)
 {
     const struct fsle_opts *o = j->o;
     const struct fsle_grid *g = &o->grid;
@@ -126,7 +127,7 @@ static int chain(const struct job *j, size_t i, struct fsle_acc *acc)
     struct chaos_engine ref, twin;
     struct chaos_rec rr;
     struct fsle_cycle c;
-    double u[CHAOS_MAX_FLOWS], dv[CHAOS_MAX_FLOWS], d;
+    double *dv = u + b->nflows, *dw = dv + b->nflows, d;
     if (b->ops->clone(&ref, b) != 0) return -1;
     if (b->ops->clone(&twin, b) != 0) {
         ref.ops->free(&ref);
@@ -138,7 +139,7 @@ static int chain(const struct job *j, size_t i, struct fsle_acc *acc)
     if (end > j->duration) end = j->duration;
     long restarts = 0;
     random_direction(o, i, restarts++, ref.nflows, u);
-    int bad = restart_twin(&twin, &ref, dR, u, &d);
+    int bad = restart_twin(&twin, &ref, dR, u, &d, dw);
     fsle_begin(&c, acc, j->kR, 0, 0, d);
     while (!bad && rr.n < (size_t)o->max_events) {
         if (ref.ops->next_loss(&ref, &rr, end)) break;
@@ -165,7 +166,7 @@ static int chain(const struct job *j, size_t i, struct fsle_acc *acc)
             again = 1;
         }
         if (again) {
-            bad = restart_twin(&twin, &ref, dR, u, &d);
+            bad = restart_twin(&twin, &ref, dR, u, &d, dw);
             fsle_begin(&c, acc, j->kR, t, s, d);
         }
     }
@@ -182,7 +183,10 @@ static int task(void *ctx, size_t i, struct wp_out *out)
     const struct job *j = ctx;
     struct payload res;
     memset(&res, 0, sizeof res);
-    int bad = j->chain ? chain(j, i, &res.acc) : probe(j->o, i, &j->base[i], &res.probe);
+    double *u = malloc((3 * (size_t)j->base[i].nflows + 1) * sizeof *u); /* their windows */
+    int bad =
+        !u || (j->chain ? chain(j, i, &res.acc, u) : probe(j->o, i, &j->base[i], &res.probe, u));
+    free(u);
     return bad || wp_out_put(out, &res, sizeof res) ? -1 : 0;
 }
 

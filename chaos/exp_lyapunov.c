@@ -35,15 +35,22 @@ static int task(void *ctx, size_t i, struct wp_out *out)
     const struct chaos_engine *b = &j->base[i];
     struct chaos_engine ref, twin;
     struct chaos_rec rr, rt;
-    double dw[CHAOS_MAX_FLOWS], *d = malloc(((size_t)o->horizon + 1) * sizeof *d);
-    if (!d) return -1;
+    double *d = malloc(((size_t)o->horizon + 1) * sizeof *d);
+    double *dw = malloc((size_t)b->nflows * sizeof *dw + 1);
+    if (!d || !dw) {
+        free(d);
+        free(dw);
+        return -1;
+    }
     if (b->ops->clone(&ref, b) != 0) {
         free(d);
+        free(dw);
         return -1;
     }
     if (b->ops->clone(&twin, b) != 0) {
         ref.ops->free(&ref);
         free(d);
+        free(dw);
         return -1;
     }
     chaos_rec_init(&rr, ref.nflows);
@@ -53,6 +60,7 @@ static int task(void *ctx, size_t i, struct wp_out *out)
     for (int f = 0; f < ref.nflows; f++)
         dw[f] = o->delta / sqrt((double)ref.nflows);
     twin.ops->perturb(&twin, dw);
+    free(dw);
     d[0] = chaos_eng_distance(&ref, &twin, NULL);
     for (long k = 1; k <= o->horizon; k++)
         d[k] = -1;

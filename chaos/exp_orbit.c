@@ -77,7 +77,9 @@ static int unpack(const struct wp_result *res, struct orbit_ic *ic)
     if (!res->done || res->status != 0 || res->n < sizeof w) return -1;
     memcpy(&w, res->data, sizeof w);
     size_t n = w.n, nf = (size_t)w.nflows;
-    size_t need = sizeof w + n * (8 + 2 + 2 + 4 + 8 * nf);
+    const struct chaos_rec *z = &ic->rec; /* the record's element sizes (put_rec's layout) */
+    size_t sf = sizeof *z->flow, sd = sizeof *z->dir;
+    size_t need = sizeof w + n * (8 + sf + sd + 4 + 8 * nf);
     if (res->n != need) return -1;
     ic->found = w.found;
     ic->confirmed = w.confirmed;
@@ -93,14 +95,14 @@ static int unpack(const struct wp_result *res, struct orbit_ic *ic)
     const unsigned char *p = res->data + sizeof w;
     chaos_rec_init(&ic->rec, (int)nf);
     ic->rec.t = malloc((n ? n : 1) * 8);
-    ic->rec.flow = malloc((n ? n : 1) * 2);
-    ic->rec.dir = malloc((n ? n : 1) * 2);
+    ic->rec.flow = malloc((n ? n : 1) * sf);
+    ic->rec.dir = malloc((n ? n : 1) * sd);
     ic->rec.seqno = malloc((n ? n : 1) * 4);
     ic->rec.w = malloc((n ? n : 1) * 8 * nf);
     if (!ic->rec.t || !ic->rec.flow || !ic->rec.dir || !ic->rec.seqno || !ic->rec.w) return -1;
     memcpy(ic->rec.t, p, n * 8), p += n * 8;
-    memcpy(ic->rec.flow, p, n * 2), p += n * 2;
-    memcpy(ic->rec.dir, p, n * 2), p += n * 2;
+    memcpy(ic->rec.flow, p, n * sf), p += n * sf;
+    memcpy(ic->rec.dir, p, n * sd), p += n * sd;
     memcpy(ic->rec.seqno, p, n * 4), p += n * 4;
     memcpy(ic->rec.w, p, n * 8 * nf);
     ic->rec.n = ic->rec.cap = n;
@@ -111,7 +113,7 @@ static int same_word(const struct orbit_ic *a, const struct orbit_ic *b)
 {
     if (!a->found || !b->found || a->period != b->period) return 0;
     size_t l = a->period;
-    const int16_t *x = a->rec.flow + a->transient, *y = b->rec.flow + b->transient;
+    const int32_t *x = a->rec.flow + a->transient, *y = b->rec.flow + b->transient;
     for (size_t k = 0; k < l; k++)
         if (x[(a->rot + k) % l] != y[(b->rot + k) % l]) return 0;
     return 1;

@@ -15,12 +15,6 @@ int cc_load(struct cc_common *o, const char *file, struct scenario *sc)
         fprintf(stderr, "tcpchaos %s: %s\n", o->cmd, err);
         return EXIT_BADINPUT;
     }
-    if (sc->nflows > CHAOS_MAX_FLOWS) {
-        fprintf(stderr, "tcpchaos %s: %s: the chaos experiments take at most %d flows, it has %d\n",
-                o->cmd, file, CHAOS_MAX_FLOWS, sc->nflows);
-        scenario_free(sc);
-        return EXIT_BADINPUT;
-    }
     return 0;
 }
 

@@ -65,10 +65,20 @@ static void report(const struct scenario *sc, const struct butterfly_opts *o,
 static int run(struct cc_common *cc, const struct scenario *sc, struct butterfly_opts *o,
                const char *flows)
 {
-    if (flows && parse_flows(cc, flows, sc->nflows, o) != 0) return EXIT_BADINPUT;
+    double *dw = NULL; /* --flows: the perturbation of each of the scenario's flows */
+    if (flows) {
+        if (!(o->dw = dw = calloc((size_t)sc->nflows, sizeof *dw))) return EXIT_FAIL;
+        if (parse_flows(cc, flows, sc->nflows, o) != 0) {
+            free(dw);
+            return EXIT_BADINPUT;
+        }
+    }
     char dbuf[512], err[1200], notice[256];
     const char *dir = cc_outdir(cc, sc, dbuf, sizeof dbuf);
-    if (!dir) return EXIT_FAIL;
+    if (!dir) {
+        free(dw);
+        return EXIT_FAIL;
+    }
     struct exp_ctl ctl;
     cc_ctl(cc, &ctl);
     struct butterfly_result r;
@@ -80,6 +90,7 @@ static int run(struct cc_common *cc, const struct scenario *sc, struct butterfly
     }
     if (!rc && !cc->quiet) report(sc, o, &r, dir);
     butterfly_free(&r);
+    free(dw);
     return rc;
 }
 

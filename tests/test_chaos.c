@@ -21,6 +21,8 @@
 #include "engine/trace.h"
 #include "tcp/tcp.h"
 
+#define TEST_FLOWS 64 /* room for the windows of the small scenarios used here */
+
 static struct scenario *load(const char *file, const char *dur)
 {
     static struct scenario sc;
@@ -84,7 +86,7 @@ static void zero_perturbation(void **st)
     assert_int_equal(sim_init(&a, sc), 0);
     sim_run(&a, 120 * TC_S);
     assert_int_equal(sim_clone(&b, &a), 0);
-    double zero[CHAOS_MAX_FLOWS] = {0};
+    double zero[TEST_FLOWS] = {0};
     chaos_perturb(&b, zero);
     for (int f = 0; f < b.nflows; f++) /* also through tcp_set_cwnd itself */
         sim_set_cwnd(&b, f, sim_cwnd(&b, f) + 0.0);
@@ -220,11 +222,11 @@ static int sim_task(void *ctx, size_t i, struct wp_out *out)
     const struct sim *base = ctx;
     struct sim s;
     if (sim_clone(&s, base) != 0) return -1;
-    double dw[CHAOS_MAX_FLOWS] = {0};
+    double dw[TEST_FLOWS] = {0};
     dw[i % (size_t)s.nflows] = 0.01 * (double)(i + 1);
     chaos_perturb(&s, dw);
     sim_run(&s, s.now + 20 * TC_S);
-    double w[CHAOS_MAX_FLOWS];
+    double w[TEST_FLOWS];
     for (int f = 0; f < s.nflows; f++)
         w[f] = tcp_of(&s, f)->cwnd;
     int rc = wp_out_put(out, w, sizeof w[0] * (size_t)s.nflows);

@@ -15,6 +15,8 @@
 
 #include "chaos/chaos_engine.h"
 
+#define TEST_FLOWS 64 /* room for the windows of the small scenarios used here */
+
 static struct scenario *load(const char *file, const char *dur)
 {
     static struct scenario sc;
@@ -75,7 +77,7 @@ static void model_clone_identity(void **st)
     struct chaos_engine e;
     open_at(&e, "400", 1, 120 * TC_S + 12345);
     assert_string_equal(e.ops->name, "model");
-    double zero[CHAOS_MAX_FLOWS] = {0};
+    double zero[TEST_FLOWS] = {0};
     size_t n;
     int same;
     assert_int_equal(twins(&e, zero, 400 * TC_S, &n, &same), -1);
@@ -90,7 +92,7 @@ static void model_zero_perturbation(void **st)
     struct chaos_engine e, t;
     open_at(&e, "400", 1, 120 * TC_S);
     assert_int_equal(e.ops->clone(&t, &e), 0);
-    double zero[CHAOS_MAX_FLOWS] = {0};
+    double zero[TEST_FLOWS] = {0};
     t.ops->perturb(&t, zero);
     assert_true(e.ops->same(&e, &t));
     assert_true(chaos_eng_distance(&e, &t, NULL) == 0);
@@ -132,7 +134,7 @@ static void model_butterfly(void **st)
     (void)st;
     struct chaos_engine e, t;
     open_at(&e, "400", 1, 120 * TC_S);
-    double dw[CHAOS_MAX_FLOWS] = {0.01, 0.01, 0.01};
+    double dw[TEST_FLOWS] = {0.01, 0.01, 0.01};
     assert_int_equal(e.ops->clone(&t, &e), 0);
     t.ops->perturb(&t, dw);
     assert_true(fabs(chaos_eng_distance(&e, &t, NULL) - 0.01 * sqrt(3)) < 1e-12);
@@ -153,7 +155,7 @@ static void packet_engine_clone(void **st)
     struct chaos_engine e;
     open_at(&e, "200", 0, 120 * TC_S + 999);
     assert_string_equal(e.ops->name, "packet");
-    double zero[CHAOS_MAX_FLOWS] = {0};
+    double zero[TEST_FLOWS] = {0};
     size_t n;
     int same;
     assert_int_equal(twins(&e, zero, 200 * TC_S, &n, &same), -1);
