@@ -91,12 +91,14 @@ int scen_opts_load(struct scen_opts *o, struct scenario *sc)
                     "tcpchaos %s: --cwnd: expected 'every', 'off' or an interval of at least "
                     "1us and at most %g s (the time limit), got '%s'\n",
                     o->cmd, TC_TIME_INPUT_MAX_S, o->cwnd);
+            scenario_free(sc);
             return EXIT_BADINPUT;
         }
     }
     if (o->windows && scenario_windows_mode(o->windows, &sc->windows)) {
         fprintf(stderr, "tcpchaos %s: --windows: expected 'auto', 'all' or 'loser', got '%s'\n",
                 o->cmd, o->windows);
+        scenario_free(sc);
         return EXIT_BADINPUT;
     }
     if (o->ns2) snprintf(sc->ns2_trace, sizeof sc->ns2_trace, "%s", o->ns2);

@@ -23,8 +23,8 @@ struct scen_opts {
  * (0 after --help, EXIT_BADINPUT after a usage message). with_ns2: accept --ns2-trace. */
 int scen_opts_parse(struct scen_opts *o, const char *cmd, int argc, char **argv, int with_ns2,
                     void (*usage)(FILE *));
-/* Load the scenario with the overrides, then apply --cwnd and --ns2-trace. 0 or EXIT_BADINPUT
- * (message printed). */
+/* Load the scenario with the overrides, then apply --cwnd and --ns2-trace. 0 (sc to be freed
+ * with scenario_free) or EXIT_BADINPUT (message printed, nothing left to free). */
 int scen_opts_load(struct scen_opts *o, struct scenario *sc);
 /* -o, or runs/NAME<suffix> (runs/ created). NULL on failure (message printed). */
 const char *scen_opts_outdir(const struct scen_opts *o, const struct scenario *sc,
