@@ -32,7 +32,8 @@ corpus=${TCPCHAOS_FUZZ_CORPUS:-$work/corpus}
 mkdir -p "$corpus" "$work/art"
 # -timeout: an input that takes 5 s is a finding (a hang or a super-linear reader);
 # -rss_limit_mb: so is one that needs 2 GB
-opts=(-timeout=5 -rss_limit_mb=2048 -max_len=65536 -artifact_prefix="$work/art/" -print_final_stats=1)
+opts=(-timeout=5 -rss_limit_mb=2048 -max_len=65536 -artifact_prefix="$work/art/"
+    -print_final_stats=1)
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$here/lsan.supp:print_suppressions=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
@@ -55,7 +56,8 @@ else
         "${inputs[@]}" >"$work/log" 2>&1 || rc=1
 fi
 if [ -f "$work/log" ]; then
-    grep -E '^stat::number_of_executed_units|^stat::peak_rss_mb|^Done [0-9]+ runs' "$work/log" || true
+    grep -E '^stat::number_of_executed_units|^stat::peak_rss_mb|^Done [0-9]+ runs' "$work/log" ||
+        true
     grep -E '^#[0-9]+.*(DONE|cov:)' "$work/log" | tail -1 || true
 fi
 if [ -n "$(ls -A "$work/art")" ]; then
