@@ -2,6 +2,8 @@
  * times from integer ns with 9 decimals, windows with %.17g. */
 #include "engine/trace.h"
 
+#include "engine/g17.h"
+
 #include <inttypes.h>
 #include <math.h>
 #include <stdlib.h>
@@ -27,13 +29,12 @@ static size_t fmt_i64(char *buf, int64_t v)
 
 /* printf's %.17g, which reads back exactly. A whole number below 10^15 prints as its digits
  * under %.17g (no exponent below 10^17, no point, no trailing zeros), and most windows at a
- * loss are whole: those skip printf's float formatting, the costliest part of a loss row. */
+ * loss are whole; the others are engine/g17.c's, the same bytes without printf. */
 static size_t fmt_g17(char *buf, size_t len, double v)
 {
     if (v >= 0 && v < 1e15 && !signbit(v) && v == (double)(int64_t)v)
         return fmt_i64(buf, (int64_t)v);
-    int n = snprintf(buf, len, "%.17g", v);
-    return n < 0 ? 0 : (size_t)n;
+    return g17_format(buf, len, v);
 }
 
 /* Integer ns as seconds with 9 decimals ("%" PRId64 ".%09" PRId64); its length. */
@@ -91,13 +92,32 @@ static void put_loss(struct tracer *tr, tc_time t, int flow, long seqno, const c
                      const char *to, const double *w, double cwnd)
 {
     FILE *fp = tr->losses;
-    char buf[128];
+    char buf[512];
     size_t n = fmt_time(buf, sizeof buf, t);
     buf[n++] = ',';
     n += fmt_i64(buf + n, flow + 1);
     buf[n++] = ',';
     n += fmt_i64(buf + n, seqno);
     buf[n++] = ',';
+    size_t lf = strlen(from), lt = strlen(to), nw = w ? (size_t)tr->sc->nflows : 1;
+    if (n + 2 * lf + lt + 3 + 40 * nw < sizeof buf) { /* the whole row, one fwrite */
+        memcpy(buf + n, from, lf);
+        n += lf;
+        buf[n++] = ',';
+        memcpy(buf + n, from, lf);
+        n += lf;
+        buf[n++] = '-';
+        memcpy(buf + n, to, lt);
+        n += lt;
+        for (size_t f = 0; f < nw; f++) {
+            buf[n++] = ',';
+            n += fmt_g17(buf + n, 39, w ? w[f] : cwnd);
+        }
+        buf[n++] = '\n';
+        if (fwrite(buf, 1, n, fp) != n) tr->failed = 1;
+        tr->nlosses++;
+        return;
+    }
     fwrite(buf, 1, n, fp);
     fputs(from, fp);
     fputc(',', fp);

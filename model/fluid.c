@@ -3,10 +3,16 @@
 
 #include <math.h>
 
-double fluid_inflight(const struct model *m, int i, double w)
+/* inline in this file's loops: they run tens of thousands of times per simulated hour */
+static inline double inflight(const struct model *m, int i, double w)
 {
     enum model_mode md = m->f[i].mode;
     return (md == MF_OFF || md == MF_STALL) ? 0.0 : w;
+}
+
+double fluid_inflight(const struct model *m, int i, double w)
+{
+    return inflight(m, i, w);
 }
 
 static double backlog_from(const struct model *m, const double *w, double lo);
@@ -23,7 +29,7 @@ static double backlog_from(const struct model *m, const double *w, double lo)
     if (m->p.rtt == MR_PAPER) {
         double s = 0;
         for (int i = 0; i < su->n; i++)
-            s += fluid_inflight(m, i, w[i]);
+            s += inflight(m, i, w[i]);
         s -= su->K;
         return s < 0 ? 0.0 : s > su->B ? su->B : s;
     }
@@ -32,19 +38,19 @@ static double backlog_from(const struct model *m, const double *w, double lo)
      * mean of d. Newton from that lower bound climbs monotonically to the root (two or three
      * steps), so the iteration count and the result are a function of w alone; an iterate past
      * B proves the root is too, and the callers only need b clamped to [0, B]. */
-    double X = 0, xd = 0;
+    double X = 0, xd = 0, x[MODEL_MAX_FLOWS];
     for (int i = 0; i < su->n; i++) {
-        double x = fluid_inflight(m, i, w[i]);
-        X += x;
-        xd += x * su->D[i] / su->tau;
+        x[i] = inflight(m, i, w[i]);
+        X += x[i];
+        xd += x[i] * su->D[i] / su->tau;
     }
     if (X <= 0) return 0;
     double b = X - xd / X > lo ? X - xd / X : lo;
     for (int it = 0; it < 100 && b < su->B; it++) {
         double g = -1, dg = 0;
         for (int i = 0; i < su->n; i++) {
-            double x = fluid_inflight(m, i, w[i]);
-            double r = 1 / (su->D[i] / su->tau + b), q = x * r;
+            /* m->d[i] is D[i]/tau computed once: the same double, one division fewer */
+            double r = 1 / (m->d[i] + b), q = x[i] * r;
             g += q;
             dg -= q * r;
         }
@@ -64,12 +70,12 @@ int fluid_at_least(const struct model *m, const double *w, double level)
     if (m->p.rtt == MR_PAPER) {
         double s = 0;
         for (int i = 0; i < su->n; i++)
-            s += fluid_inflight(m, i, w[i]);
+            s += inflight(m, i, w[i]);
         return s - su->K >= level;
     }
     double g = 0; /* the rate the windows would send with a backlog of `level`, per slot */
     for (int i = 0; i < su->n; i++)
-        g += fluid_inflight(m, i, w[i]) / (su->D[i] / su->tau + level);
+        g += inflight(m, i, w[i]) / (m->d[i] + level);
     return g >= 1;
 }
 
@@ -106,16 +112,27 @@ void fluid_rhs(const struct model *m, const double *w, double *dw)
     rhs_from(m, w, dw, 0);
 }
 
+double fluid_rhs_b(const struct model *m, const double *w, double *dw)
+{
+    return rhs_from(m, w, dw, 0);
+}
+
 void fluid_advance(const struct model *m, const double *w0, double h, double *w, double *dw0)
 {
+    double k1[MODEL_MAX_FLOWS];
+    double b0 = rhs_from(m, w0, k1, 0);
+    for (int i = 0; i < m->su.n && dw0; i++)
+        dw0[i] = k1[i];
+    fluid_step(m, w0, k1, b0, h, w);
+}
+
+void fluid_step(const struct model *m, const double *w0, const double *k1, double b0, double h,
+                double *w)
+{
     int n = m->su.n;
-    double k1[MODEL_MAX_FLOWS], k2[MODEL_MAX_FLOWS], k3[MODEL_MAX_FLOWS], k4[MODEL_MAX_FLOWS],
-        y[MODEL_MAX_FLOWS] = {0};
+    double k2[MODEL_MAX_FLOWS], k3[MODEL_MAX_FLOWS], k4[MODEL_MAX_FLOWS], y[MODEL_MAX_FLOWS] = {0};
     /* Windows only grow within a step, so the backlog at w0 bounds every stage's from below:
      * Newton starts there (fewer iterations, same monotone climb, still a function of w0). */
-    double b0 = rhs_from(m, w0, k1, 0);
-    for (int i = 0; i < n && dw0; i++)
-        dw0[i] = k1[i];
     for (int i = 0; i < n; i++)
         y[i] = w0[i] + 0.5 * h * k1[i];
     rhs_from(m, y, k2, b0);

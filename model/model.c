@@ -21,16 +21,52 @@ void model_init(struct model *m, const struct model_setup *su, const struct mode
         f->notify = f->leave = f->timeout = f->last_timeout = -1;
         f->backoff = 1;
         m->wn[i] = 0;
+        m->d[i] = su->D[i] / su->tau;
     }
     model_node(m);
     model_schedule(m);
 }
 
+/* The memo's entry k holds f(w) under the current modes. */
+static int memo_has(const struct model *m, int k, const double *w)
+{
+    const struct model_slope *s = &m->memo[k];
+    if (!s->ok) return 0;
+    for (int i = 0; i < m->su.n; i++)
+        if (s->md[i] != m->f[i].mode || memcmp(&s->w[i], &w[i], sizeof w[i]) != 0) return 0;
+    return 1;
+}
+
+static void memo_put(struct model *m, int k, const double *w, const double *dw, double b)
+{
+    struct model_slope *s = &m->memo[k];
+    s->ok = 1;
+    for (int i = 0; i < m->su.n; i++) {
+        s->md[i] = m->f[i].mode;
+        s->w[i] = w[i];
+        s->dw[i] = dw[i];
+    }
+    s->b = b;
+}
+
+/* The node's cubic over h slots. Most nodes start where the last Runge-Kutta step ended (the
+ * cubic's end reproduces the step's to the bit: 65% of them in paper-3tcp), and a node
+ * shortened at a kink is built twice from the same windows: their first stage, f(wn) with
+ * its Newton solve for the backlog, is the memo's, bit for bit the value it would compute. */
 static void build(struct model *m, double h)
 {
-    double w1[MODEL_MAX_FLOWS], d0[MODEL_MAX_FLOWS], d1[MODEL_MAX_FLOWS];
-    fluid_advance(m, m->wn, h * m->su.tau, w1, d0); /* d0: its first stage, f(wn) */
-    fluid_rhs(m, w1, d1);
+    double w1[MODEL_MAX_FLOWS], d0[MODEL_MAX_FLOWS], d1[MODEL_MAX_FLOWS], b0;
+    int k = memo_has(m, 0, m->wn) ? 0 : memo_has(m, 1, m->wn) ? 1 : -1;
+    if (k >= 0) {
+        memcpy(d0, m->memo[k].dw, sizeof d0);
+        b0 = m->memo[k].b;
+    } else {
+        b0 = fluid_rhs_b(m, m->wn, d0);
+    }
+    if (k != 1) memo_put(m, 1, m->wn, d0, b0);
+    fluid_step(m, m->wn, d0, b0, h * m->su.tau, w1); /* d0: its first stage, f(wn) */
+    double b1 = fluid_rhs_b(m, w1, d1);
+    memo_put(m, 0, w1, d1, b1);
     for (int i = 0; i < m->su.n; i++) {
         double a = d0[i] * m->su.tau, b = d1[i] * m->su.tau, dp = w1[i] - m->wn[i];
         m->c[0][i] = m->wn[i];

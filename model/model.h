@@ -46,6 +46,13 @@ struct model_hooks {
     void (*sample)(void *ctx, tc_time t, const double *w);
 };
 
+/* A slope f(w) of the window ODE and the backlog solved for it (model.c's memo). */
+struct model_slope {
+    int ok;
+    enum model_mode md[MODEL_MAX_FLOWS];
+    double w[MODEL_MAX_FLOWS], dw[MODEL_MAX_FLOWS], b;
+};
+
 struct model {
     struct model_setup su;
     struct model_params p;
@@ -62,6 +69,10 @@ struct model {
     int64_t span; /* slots to the next node (macro, or less at a kink) */
     int stale;    /* windows jumped since the zone test: test again */
     struct model_flow f[MODEL_MAX_FLOWS];
+    double d[MODEL_MAX_FLOWS]; /* su.D[i] / su.tau (set by model_init): the queue solver's */
+    /* f at the last Runge-Kutta step's far end [0] and at the last node [1]: a pure cache,
+     * keyed by the windows' bits and the modes (su and p are fixed after model_init) */
+    struct model_slope memo[2];
     uint64_t losses, slots_stepped, nodes;
     int qon;              /* the discrete queue of the near-full zone is running (switch queue) */
     int64_t qlen;         /* its packets waiting */

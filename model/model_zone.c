@@ -4,17 +4,39 @@
  * the first slot that needs more (a drop or the end of the stretch), untouched. */
 #include "model/model_impl.h"
 
+/* A congestion-avoidance window's integer band [fl, fl + 1) and the count before it: a window
+ * grows by a few thousandths of a packet per slot, so most slots stay in the band, where
+ * model_attr_count() is base + (int64_t)((w - fl) * fl), the same operations on the same
+ * values. A window below 1 (counted as 1) is left to model_attr_count(). */
+struct band {
+    double fl;
+    int64_t base;
+};
+
+static inline int64_t count(enum model_mode md, double w, struct band *b)
+{
+    if (md == MF_CA && w >= b->fl && w < b->fl + 1) return b->base + (int64_t)((w - b->fl) * b->fl);
+    if (md == MF_CA && w >= 1) {
+        int64_t k = (int64_t)w;
+        b->fl = (double)k;
+        b->base = (k - 1) * (k + 2) / 2;
+    }
+    return model_attr_count(md, w);
+}
+
 int64_t model_zone_run(struct model *m, int64_t to)
 {
     int n = m->su.n;
     int64_t s = m->n, q = m->qlen, B = (int64_t)m->su.B;
     int64_t bufa[MODEL_MAX_FLOWS], bufb[MODEL_MAX_FLOWS], *prev = bufa, *cur = bufb;
     enum model_mode md[MODEL_MAX_FLOWS];
+    struct band band[MODEL_MAX_FLOWS];
     for (int i = 0; i < n; i++) {
         md[i] = m->f[i].mode;
         double u = (double)(s - m->node);
         double w = m->c[0][i] + u * (m->c[1][i] + u * (m->c[2][i] + u * m->c[3][i]));
-        prev[i] = (md[i] == MF_CA || md[i] == MF_SS) ? model_attr_count(md[i], w) : 0;
+        band[i] = (struct band){0, 0}; /* [0, 1) counts 0, as model_attr_count() does */
+        prev[i] = (md[i] == MF_CA || md[i] == MF_SS) ? count(md[i], w, &band[i]) : 0;
         if (md[i] == MF_SS && w >= m->f[i].ssthresh)
             return s; /* the exit is due in this very slot */
     }
@@ -30,7 +52,7 @@ int64_t model_zone_run(struct model *m, int64_t to)
             double w = m->c[0][i] + u * (m->c[1][i] + u * (m->c[2][i] + u * m->c[3][i]));
             /* a slow-start exit at slot s + 1 is one_slot()'s: stop after this slot */
             ss_exit |= md[i] == MF_SS && w >= m->f[i].ssthresh;
-            cur[i] = model_attr_count(md[i], w);
+            cur[i] = count(md[i], w, &band[i]);
             int64_t d = cur[i] - prev[i];
             total += d > 0 ? d : 0;
         }

@@ -1,0 +1,134 @@
+/* test_g17.c: engine/g17.c against glibc's snprintf("%.17g"), the definition it replaces,
+ * byte for byte: random bit patterns over the whole range (most go to the fallback, which
+ * must still agree), random windows and times as the engines print them, halves, quarters and
+ * 1/64ths (decimal expansions that end early), ties at the 18th digit (to even), both sides
+ * of every power of ten, integers near 2^53, the subnormal and special values. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <cmocka.h>
+
+#include <float.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "engine/g17.h"
+
+/* xorshift64*: the test's own reproducible numbers */
+static uint64_t next(uint64_t *s)
+{
+    *s ^= *s >> 12;
+    *s ^= *s << 25;
+    *s ^= *s >> 27;
+    return *s * 2685821657736338717ULL;
+}
+
+static double unit(uint64_t *s)
+{
+    return (double)(next(s) >> 11) / 9007199254740992.0;
+}
+
+static long checked, mismatches;
+
+static void same(double v)
+{
+    char want[64], got[64];
+    int n = snprintf(want, sizeof want, "%.17g", v);
+    memset(got, 'x', sizeof got);
+    size_t k = g17_format(got, sizeof got, v);
+    checked++;
+    if ((size_t)n != k || memcmp(want, got, k) != 0) {
+        if (mismatches++ < 10)
+            print_error("%a: snprintf \"%s\", g17 \"%.*s\"\n", v, want, (int)k, got);
+    }
+}
+
+static void both_signs(double v)
+{
+    same(v);
+    same(-v);
+}
+
+static void test_special(void **state)
+{
+    (void)state;
+    double v[] = {0.0,       -0.0,      1.0,        0.5,
+                  0.1,       1e-4,      9.99999e-5, 1e-5,
+                  1e-15,     1e-16,     1e16,       1e17,
+                  1e18,      DBL_MAX,   DBL_MIN,    5e-324,
+                  INFINITY,  -INFINITY, NAN,        123.456,
+                  2.5,       1.5,       0.3,        2.0 / 3.0,
+                  1.0 / 3.0, 100.0,     1e15,       99999999999999999.0,
+                  0.0001,    0.00012,   12345678.9, 9007199254740993.0};
+    for (size_t i = 0; i < sizeof v / sizeof *v; i++)
+        both_signs(v[i]);
+    assert_int_equal(mismatches, 0);
+}
+
+static void test_powers_of_ten(void **state)
+{
+    (void)state;
+    for (int e = -20; e <= 20; e++) {
+        double p = pow(10, e);
+        double x = p;
+        for (int k = 0; k < 40; k++)
+            x = nextafter(x, 0);
+        for (int k = 0; k < 80; k++, x = nextafter(x, INFINITY))
+            both_signs(x);
+    }
+    assert_int_equal(mismatches, 0);
+}
+
+static void test_ties(void **state)
+{
+    (void)state;
+    uint64_t s = 42;
+    /* I + f with I of 16 digits and f in quarters: 18 significant digits ending in 5 (a tie
+     * at the 17th) for .25 and .75, exact ones for .5 */
+    for (int k = 0; k < 200000; k++) {
+        double I = (double)(1000000000000000ULL + next(&s) % 1250000000000000ULL);
+        both_signs(I + 0.25);
+        both_signs(I + 0.5);
+        both_signs(I + 0.75);
+        both_signs(I);
+    }
+    /* the same one and two digits lower: ties at other positions */
+    for (int k = 0; k < 200000; k++) {
+        double I = (double)(next(&s) % 100000000000000ULL);
+        both_signs(I + 0.125);
+        both_signs(I / 64);
+        both_signs(I / 1024 + 0.0009765625);
+    }
+    assert_int_equal(mismatches, 0);
+}
+
+static void test_random(void **state)
+{
+    (void)state;
+    uint64_t s = 7;
+    for (int k = 0; k < 400000; k++) {
+        uint64_t b = next(&s);
+        double v;
+        memcpy(&v, &b, sizeof v);
+        same(v);                                           /* any bit pattern */
+        same(unit(&s) * 2000);                             /* windows */
+        same(floor(unit(&s) * 400) + unit(&s));            /* windows, fractional */
+        same(ldexp(unit(&s), (int)(next(&s) % 120) - 60)); /* 2^-60 .. 2^60 */
+        same(unit(&s) * 1e-3);                             /* small: the exponent style */
+    }
+    assert_int_equal(mismatches, 0);
+    assert_true(checked > 2000000);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_special),
+        cmocka_unit_test(test_powers_of_ten),
+        cmocka_unit_test(test_ties),
+        cmocka_unit_test(test_random),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
