@@ -3,6 +3,7 @@
 #include "analysis/ana.h"
 #include "analysis/frac_boot.h"
 #include "analysis/sym_boot.h"
+#include "engine/numfmt.h"
 
 #include <errno.h>
 #include <math.h>
@@ -286,18 +287,31 @@ static int section_out(const char *dir, const struct ana_input *in, size_t first
     for (int k = 1; k <= d; k++)
         fprintf(fp, ",u%d", k);
     fprintf(fp, "\n");
+    /* a row: "%.9f,%d,%.10g" then ",%.10g" per window and coordinate, formatted by
+     * engine/numfmt.c (the same bytes as printf, a twentieth of the time) into one buffer */
+    size_t cap = 128 + 48 * ((size_t)N + (size_t)d), n;
+    char *row = malloc(cap);
+    if (!row) {
+        fclose(fp);
+        snprintf(err, errlen, "out of memory writing section.csv");
+        return -1;
+    }
     for (size_t i = 0; i < r->m; i++) {
         const double *w = in->w + (first + i) * (size_t)N;
         double sum = 0;
         for (int k = 0; k < N; k++)
             sum += w[k];
-        fprintf(fp, "%.9f,%d,%.10g", in->time[first + i], in->sym[first + i] + 1, sum);
-        for (int k = 0; k < N; k++)
-            fprintf(fp, ",%.10g", w[k]);
-        for (int k = 0; k < d; k++)
-            fprintf(fp, ",%.10g", u[i * (size_t)d + (size_t)k]);
-        fprintf(fp, "\n");
+        n = numfmt_f(row, 48, in->time[first + i], 9);
+        n += (size_t)snprintf(row + n, 16, ",%d,", in->sym[first + i] + 1);
+        n += numfmt_g(row + n, 40, sum, 10);
+        for (int k = 0; k < N + d; k++) {
+            row[n++] = ',';
+            n += numfmt_g(row + n, 40, k < N ? w[k] : u[i * (size_t)d + (size_t)(k - N)], 10);
+        }
+        row[n++] = '\n';
+        fwrite(row, 1, n, fp);
     }
+    free(row);
     return close_out(fp, "section.csv", err, errlen);
 }
 

@@ -2,7 +2,7 @@
  * times from integer ns with 9 decimals, windows with %.17g. */
 #include "engine/trace.h"
 
-#include "engine/g17.h"
+#include "engine/numfmt.h"
 
 #include <inttypes.h>
 #include <math.h>
@@ -29,12 +29,12 @@ static size_t fmt_i64(char *buf, int64_t v)
 
 /* printf's %.17g, which reads back exactly. A whole number below 10^15 prints as its digits
  * under %.17g (no exponent below 10^17, no point, no trailing zeros), and most windows at a
- * loss are whole; the others are engine/g17.c's, the same bytes without printf. */
+ * loss are whole; the others are engine/numfmt.c's, the same bytes without printf. */
 static size_t fmt_g17(char *buf, size_t len, double v)
 {
     if (v >= 0 && v < 1e15 && !signbit(v) && v == (double)(int64_t)v)
         return fmt_i64(buf, (int64_t)v);
-    return g17_format(buf, len, v);
+    return numfmt_g(buf, len, v, 17);
 }
 
 /* Integer ns as seconds with 9 decimals ("%" PRId64 ".%09" PRId64); its length. */

@@ -1,8 +1,10 @@
-/* test_g17.c: engine/g17.c against glibc's snprintf("%.17g"), the definition it replaces,
- * byte for byte: random bit patterns over the whole range (most go to the fallback, which
- * must still agree), random windows and times as the engines print them, halves, quarters and
- * 1/64ths (decimal expansions that end early), ties at the 18th digit (to even), both sides
- * of every power of ten, integers near 2^53, the subnormal and special values. */
+/* test_numfmt.c: engine/numfmt.c against glibc's snprintf("%.*g") and ("%.*f"), the
+ * definitions it replaces, byte for byte, in the precisions the writers use (%.17g of loss rows,
+ * %.10g, %.9f and %.12f of the analysis's CSVs) on every number and in all others on a part:
+ * random bit patterns over the whole range (most go to the fallback, which must still agree),
+ * random windows and times as the engines print them, halves, quarters and 1/64ths (decimal
+ * expansions that end early), ties at the last digit (to even), both sides of every power of
+ * ten, integers near 2^53, the subnormal and special values. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -14,7 +16,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "engine/g17.h"
+#include "engine/numfmt.h"
 
 /* xorshift64*: the test's own reproducible numbers */
 static uint64_t next(uint64_t *s)
@@ -32,16 +34,34 @@ static double unit(uint64_t *s)
 
 static long checked, mismatches;
 
-static void same(double v)
+static void one(double v, char conv, int P)
 {
-    char want[64], got[64];
-    int n = snprintf(want, sizeof want, "%.17g", v);
+    char want[400], got[400];
+    const char *fmt = conv == 'g' ? "%.*g" : "%.*f";
+    int n = snprintf(want, sizeof want, fmt, P, v);
     memset(got, 'x', sizeof got);
-    size_t k = g17_format(got, sizeof got, v);
+    size_t k = conv == 'g' ? numfmt_g(got, sizeof got, v, P) : numfmt_f(got, sizeof got, v, P);
     checked++;
     if ((size_t)n != k || memcmp(want, got, k) != 0) {
         if (mismatches++ < 10)
-            print_error("%a: snprintf \"%s\", g17 \"%.*s\"\n", v, want, (int)k, got);
+            print_error("%a %%.%d%c: snprintf \"%s\", numfmt \"%.*s\"\n", v, P, conv, want, (int)k,
+                        got);
+    }
+}
+
+static long every; /* a share of the numbers gets every precision */
+
+static void same(double v)
+{
+    one(v, 'g', 17);
+    one(v, 'g', 10);
+    one(v, 'f', 9);
+    one(v, 'f', 12);
+    if (every++ % 16 == 0) {
+        for (int P = 1; P <= 17; P++)
+            one(v, 'g', P);
+        for (int P = 0; P <= 17; P++)
+            one(v, 'f', P);
     }
 }
 
@@ -87,7 +107,7 @@ static void test_ties(void **state)
     uint64_t s = 42;
     /* I + f with I of 16 digits and f in quarters: 18 significant digits ending in 5 (a tie
      * at the 17th) for .25 and .75, exact ones for .5 */
-    for (int k = 0; k < 200000; k++) {
+    for (int k = 0; k < 40000; k++) {
         double I = (double)(1000000000000000ULL + next(&s) % 1250000000000000ULL);
         both_signs(I + 0.25);
         both_signs(I + 0.5);
@@ -95,11 +115,13 @@ static void test_ties(void **state)
         both_signs(I);
     }
     /* the same one and two digits lower: ties at other positions */
-    for (int k = 0; k < 200000; k++) {
+    for (int k = 0; k < 40000; k++) {
         double I = (double)(next(&s) % 100000000000000ULL);
         both_signs(I + 0.125);
         both_signs(I / 64);
-        both_signs(I / 1024 + 0.0009765625);
+        both_signs(I / 1024 + 0.0009765625); /* 10 decimals ending in 5: a %.9f tie */
+        /* 11 digits ending in 5: a %.10g tie */
+        both_signs((double)(1000000000ULL + next(&s) % 9000000000ULL) + 0.5);
     }
     assert_int_equal(mismatches, 0);
 }
@@ -108,7 +130,7 @@ static void test_random(void **state)
 {
     (void)state;
     uint64_t s = 7;
-    for (int k = 0; k < 400000; k++) {
+    for (int k = 0; k < 60000; k++) {
         uint64_t b = next(&s);
         double v;
         memcpy(&v, &b, sizeof v);
@@ -120,6 +142,10 @@ static void test_random(void **state)
     }
     assert_int_equal(mismatches, 0);
     assert_true(checked > 2000000);
+    {
+        char b[8];
+        assert_int_equal(numfmt_g(b, sizeof b, 0.5, 17), 3);
+    } /* short buffer: snprintf's */
 }
 
 int main(void)
