@@ -158,6 +158,12 @@ struct sw_totals {
 int sw_table_write(const struct sw_plan *p, const char *out, const char *const *dirs, int n,
                    const struct sw_shard *sh, struct sw_totals *tot, char *err, size_t len);
 
+/* The plan's "axes" (each key, its values as given and, with numbers, as numbers), "engines"
+ * and "members", in that order, into o: the part sweep.json and results.json share
+ * (sweep_json.c). */
+struct json_t;
+void sw_json_plan(struct json_t *o, const struct sw_plan *p, int numbers);
+
 /* DIR/sweep.json: the whole plan (axes, engines, every run's point, member, engine and id) and
  * the shard, so that `sweep merge` rebuilds the table from directories alone. */
 int sw_state_write(const struct sw_plan *p, const struct sw_shard *sh, const char *dir, char *err,

@@ -16,8 +16,7 @@ int sw_state_write(const struct sw_plan *p, const struct sw_shard *sh, const cha
                    size_t len)
 {
     const struct sw_spec *s = p->spec;
-    json_t *o = json_object(), *axes = json_array(), *eng = json_array(), *runs = json_array(),
-           *flows = json_array();
+    json_t *o = json_object(), *runs = json_array(), *flows = json_array();
     json_object_set_new(o, "program", json_string("tcpchaos"));
     json_object_set_new(o, "version", json_string(TCPCHAOS_VERSION));
     json_object_set_new(o, "kind", json_string("sweep"));
@@ -27,23 +26,7 @@ int sw_state_write(const struct sw_plan *p, const struct sw_shard *sh, const cha
     json_object_set_new(
         o, "shard",
         json_pack("{s:i,s:i}", "index", sh->n > 1 ? sh->i : 0, "count", sh->n > 1 ? sh->n : 1));
-    for (int a = 0; a < s->naxes; a++) {
-        json_t *x = json_object(), *v = json_array(), *nv = json_array();
-        json_object_set_new(x, "key", json_string(s->axes[a].key));
-        for (int i = 0; i < s->axes[a].n; i++) {
-            json_array_append_new(v, json_string(s->axes[a].text[i]));
-            json_array_append_new(nv, isfinite(s->axes[a].num[i]) ? json_real(s->axes[a].num[i])
-                                                                  : json_null());
-        }
-        json_object_set_new(x, "values", v);
-        json_object_set_new(x, "numbers", nv);
-        json_array_append_new(axes, x);
-    }
-    json_object_set_new(o, "axes", axes);
-    for (int e = 0; e < p->nengines; e++)
-        json_array_append_new(eng, json_string(sw_engine_names[p->engine[e]]));
-    json_object_set_new(o, "engines", eng);
-    json_object_set_new(o, "members", json_integer(p->members));
+    sw_json_plan(o, p, 1);
     for (int i = 0; i < p->maxflows; i++)
         json_array_append_new(flows, json_string(p->flow[i]));
     json_object_set_new(o, "flows", flows);

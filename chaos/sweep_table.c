@@ -352,24 +352,11 @@ static json_t *jrow(const struct sw_plan *p, const struct row *w, const struct r
 
 static json_t *jhead(const struct sw_plan *p)
 {
-    const struct sw_spec *s = p->spec;
-    json_t *o = json_object(), *axes = json_array(), *eng = json_array();
+    json_t *o = json_object();
     json_object_set_new(o, "program", json_string("tcpchaos"));
     json_object_set_new(o, "version", json_string(TCPCHAOS_VERSION));
     json_object_set_new(o, "plan", json_string(p->id));
-    for (int a = 0; a < s->naxes; a++) {
-        json_t *x = json_object(), *v = json_array();
-        json_object_set_new(x, "key", json_string(s->axes[a].key));
-        for (int i = 0; i < s->axes[a].n; i++)
-            json_array_append_new(v, json_string(s->axes[a].text[i]));
-        json_object_set_new(x, "values", v);
-        json_array_append_new(axes, x);
-    }
-    json_object_set_new(o, "axes", axes);
-    for (int e = 0; e < p->nengines; e++)
-        json_array_append_new(eng, json_string(sw_engine_names[p->engine[e]]));
-    json_object_set_new(o, "engines", eng);
-    json_object_set_new(o, "members", json_integer(p->members));
+    sw_json_plan(o, p, 0);
     return o;
 }
 
