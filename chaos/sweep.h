@@ -120,7 +120,14 @@ int sw_shard_parse(struct sw_shard *sh, const char *text);
 struct sw_exec_opts {
     int workers;  /* 0: one per CPU */
     int progress; /* progress line on stderr */
+    int signals;  /* SIGINT/SIGTERM/SIGHUP stop the sweep cleanly (the CLI); 0: left alone */
     struct sw_shard shard;
+    /* In the calling process, as runs finish: done of total, the shard's distinct runs (done
+     * counts those finished before); and polled: nonzero stops the sweep as SIGINT does
+     * (what finished is kept, sw_execute returns 1). Either may be NULL. */
+    void (*on_progress)(void *ctx, size_t done, size_t total);
+    int (*cancel)(void *ctx);
+    void *cb_ctx;
 };
 struct sw_exec_stats {
     size_t runs, done_before, ran, failed, missing; /* of the shard */
@@ -150,6 +157,12 @@ struct sw_totals {
  * (each a sweep directory holding runs/); only the shard's points. 0, or -1 (err). */
 int sw_table_write(const struct sw_plan *p, const char *out, const char *const *dirs, int n,
                    const struct sw_shard *sh, struct sw_totals *tot, char *err, size_t len);
+
+/* The plan's "axes" (each key, its values as given and, with numbers, as numbers), "engines"
+ * and "members", in that order, into o: the part sweep.json and results.json share
+ * (sweep_json.c). */
+struct json_t;
+void sw_json_plan(struct json_t *o, const struct sw_plan *p, int numbers);
 
 /* DIR/sweep.json: the whole plan (axes, engines, every run's point, member, engine and id) and
  * the shard, so that `sweep merge` rebuilds the table from directories alone. */
