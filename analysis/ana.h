@@ -48,6 +48,7 @@ struct ana_opts {
     double Q;
     int mf_n;          /* word length of the P(x) figure */
     int est;           /* entropies: enum sym_estimator (default plateau) */
+    int k0_h;          /* K0 of: SYM_H_CHAO1 (default) or SYM_H_LNN (the words seen) */
     int scales;        /* eps values, halving from extent/2 */
     size_t min_match;  /* period detection: agreement beyond one period */
     int render;        /* run gnuplot */
@@ -66,6 +67,7 @@ struct ana_fit {
     int user;
     /* entropies only: both estimators over the window, and the paper's own window */
     int est;                  /* enum sym_estimator: which of e gave f */
+    int k;                    /* the block entropy: sym_block_h's k */
     int search_lo, search_hi; /* automatic: the window searched for a plateau */
     int plateau_found;        /* 0: h(n) has no plateau in it; lo..hi = the whole search window */
     struct sym_est e;         /* plateau of h(n) and slope of H(n) over lo..hi */
@@ -75,6 +77,10 @@ struct ana_fit {
      * moving-block bootstrap's standard deviation (NaN: not made); f.se_slope combines them in
      * quadrature. alt_/paper_se_boot: the other estimator's and the paper window's. */
     double se_window, se_boot, alt_se_boot, paper_se_boot;
+    /* every reasonable window of the search window (sym_window_spread) and the largest distance
+     * of one from the reported value, folded into se_window for an automatic window */
+    struct sym_spread ws;
+    double ws_dev;
     double se_fit; /* dimensions: GSL's standard error of the log-log slope */
 };
 

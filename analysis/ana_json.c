@@ -55,7 +55,21 @@ static void entropy_extra(json_t *o, const struct ana_fit *f, const char *vname)
         json_object_set_new(o, "window_spread", num(e->spread));
         json_object_set_new(o, "se_window", num(f->se_window));
         json_object_set_new(o, "se_boot", num(f->se_boot));
+        /* every reasonable window: what the choice of window can move the value by */
+        const struct sym_spread *ws = &f->ws;
         json_t *x = json_object();
+        json_object_set_new(x, "search_n", range_i(f->search_lo, f->search_hi));
+        json_object_set_new(x, "count", json_integer(ws->windows));
+        json_object_set_new(x, "min", num(ws->min));
+        json_object_set_new(x, "min_n", range_i(ws->at_min.lo, ws->at_min.hi));
+        json_object_set_new(x, "max", num(ws->max));
+        json_object_set_new(x, "max_n", range_i(ws->at_max.lo, ws->at_max.hi));
+        json_object_set_new(x, "max_dev", num(f->ws_dev));
+        json_object_set_new(x, "relative_spread", num((ws->max - ws->min) / fabs(f->f.slope)));
+        json_object_set_new(x, "covered",
+                            ws->windows ? json_boolean(f->ws_dev <= f->f.se_slope) : json_null());
+        json_object_set_new(o, "windows", x);
+        x = json_object();
         json_object_set_new(x, vname, num(e->plateau));
         json_object_set_new(x, "spread", num(e->spread));
         json_object_set_new(x, "se_boot", num(pl ? f->se_boot : f->alt_se_boot));
@@ -106,9 +120,13 @@ static json_t *symbols_obj(const struct ana_opts *o, const struct ana_result *r)
     json_object_set_new(s, "Kq_n", kn);
     /* h(n) = H(n+1) - H(n), n = 1..nmax-1: "lnN" for K0, then every q */
     json_t *hn = json_object();
-    for (int k = -1; k < o->nq; k++) {
+    for (int i = 0; i < o->nq + 2; i++) {
+        int k = i == 0 ? SYM_H_LNN : i == 1 ? SYM_H_CHAO1 : i - 2;
         char key[32];
-        snprintf(key, sizeof key, k < 0 ? "lnN" : "%g", k < 0 ? 0 : o->q[k]);
+        if (k < 0)
+            snprintf(key, sizeof key, "%s", k == SYM_H_CHAO1 ? "lnN_chao1" : "lnN");
+        else
+            snprintf(key, sizeof key, "%g", o->q[k]);
         json_t *a = json_array();
         for (int n = 1; n < r->nb; n++)
             json_array_append_new(
@@ -122,6 +140,8 @@ static json_t *symbols_obj(const struct ana_opts *o, const struct ana_result *r)
 static json_t *topo_obj(const struct ana_result *r)
 {
     json_t *t = fit_obj(&r->k0, "K0", 1);
+    json_object_set_new(t, "words",
+                        json_string(r->k0.k == SYM_H_CHAO1 ? "seen + unseen (Chao1)" : "seen"));
     json_object_set_new(t, "fit_n", range_i(r->k0.lo, r->k0.hi));
     if (r->k0.ok) {
         double A = exp(r->k0.f.intercept);

@@ -86,7 +86,7 @@ static void inset_linear(FILE *fp, const struct ana_result *r)
             r->sat.from_n, r->sat.to_n, f->slope, f->intercept, f->slope, f->intercept);
 }
 
-static int topo(const char *dir, const struct ana_result *r)
+static int topo(const char *dir, const struct ana_opts *o, const struct ana_result *r)
 {
     FILE *fp = ana_gp_begin(dir, "topo", "number of distinct words N(n) (paper Figs. 2, 7)");
     if (!fp) return -1;
@@ -94,6 +94,11 @@ static int topo(const char *dir, const struct ana_result *r)
     fprintf(fp, "set title \"Distinct words of length n\"\nset xlabel \"n\"\nset ylabel "
                 "\"N(n)\"\nset logscale y\nset key top left Left reverse\n");
     fprintf(fp, "plot \"words.csv\" skip 1 using 1:3 with points pt 7 lc 1 title \"N(n)\"");
+    if (r->k0.k == SYM_H_CHAO1) /* what K0 is the growth of: seen + unseen words */
+        fprintf(fp,
+                ", \"words.csv\" skip 1 using 1:(exp($%d)) with points pt 6 lc 3 title "
+                "\"N(n) + unseen (Chao1)\"",
+                KQ_COL + 2 * o->nq + 1);
     if (r->k0.ok)
         fprintf(fp,
                 ", (x >= %d - 0.001 && x <= %d + 0.001 ? %.10g * %.10g**x : 1/0) lc 2 lw 2 title "
@@ -310,10 +315,12 @@ static int entropy_conv(const char *dir, const struct ana_opts *o, const struct 
         char name[32];
         snprintf(name, sizeof name, k < 0 ? "K0" : "K%g", k < 0 ? 0 : o->q[k]);
         int lc = k + 2;
+        /* K0's h(n): of ln N(n), or of the Chao1-corrected count (the last column) */
+        int col = k < 0 && f->k == SYM_H_CHAO1 ? KQ_COL + 2 * o->nq + 2 : KQ_COL + o->nq + 1 + k;
         fprintf(fp,
                 ", \"words.csv\" skip 1 using 1:%d with linespoints pt 7 lc %d title \"h(n) "
-                "for %s\"",
-                KQ_COL + o->nq + 1 + k, lc, name);
+                "for %s%s\"",
+                col, lc, name, k < 0 && f->k == SYM_H_CHAO1 ? " (Chao1 count)" : "");
         if (f->ok)
             fprintf(fp,
                     ", (x >= %d - 0.001 && x <= %d + 0.001 ? %.10g : 1/0) lc %d lw 3 title "
@@ -357,7 +364,7 @@ static int dimensions_local(const char *dir, const struct ana_result *r)
 int ana_write_scripts(const char *dir, const struct ana_opts *o, const struct ana_input *in,
                       const struct ana_result *r)
 {
-    if (topo(dir, r) || ks(dir, o, r) || renyi(dir, o, r) || multifractal(dir, r) ||
+    if (topo(dir, o, r) || ks(dir, o, r) || renyi(dir, o, r) || multifractal(dir, r) ||
         section(dir, in, r) || dimensions(dir, r) || entropy_conv(dir, o, r) ||
         dimensions_local(dir, r))
         return -1;

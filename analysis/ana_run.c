@@ -19,6 +19,7 @@ void ana_opts_default(struct ana_opts *o)
     memcpy(o->q, q, sizeof q);
     o->mf_n = 10;
     o->est = SYM_EST_PLATEAU;
+    o->k0_h = SYM_H_CHAO1;
     o->scales = 12;
     o->min_match = 64;
     o->render = 1;
@@ -48,6 +49,12 @@ static int close_out(FILE *fp, const char *name, char *err, size_t errlen)
     return 0;
 }
 
+/* The paper counted the words seen: its window's K0 is the slope of ln N(n). */
+static int paper_h(int k)
+{
+    return k == SYM_H_CHAO1 ? SYM_H_LNN : k;
+}
+
 /* One entropy: the plateau of h(n) searched inside the automatic window w (a user window is
  * taken whole), both estimators over it; f reports the one chosen by --estimator, with an error
  * that covers the window (plateau: the spread of h(n); slope: GSL's standard error). */
@@ -55,7 +62,9 @@ static void fit_entropy(const struct ana_opts *o, struct ana_result *r, int k, s
                         struct ana_fit *f)
 {
     memset(f, 0, sizeof *f);
+    f->k = k;
     f->search_lo = w.lo, f->search_hi = w.hi;
+    struct sym_window search = w;
     if (w.user)
         f->plateau_found = -1; /* not searched: the user's window is taken as it is */
     else
@@ -78,11 +87,15 @@ static void fit_entropy(const struct ana_opts *o, struct ana_result *r, int k, s
             }
             f->f.rms = sqrt(acc / (w.hi - w.lo + 1));
         }
+        /* what the choice of window moves: every reasonable window, by the same estimator */
+        sym_window_spread(r->blocks, r->nb, k, search, o->est, &f->ws);
+        f->ws_dev = f->ws.windows ? fmax(f->ws.max - e->value, e->value - f->ws.min) : NAN;
+        if (!w.user && f->ws.windows) f->se_window = f->f.se_slope = fmax(f->se_window, f->ws_dev);
     }
-    /* the paper's window: slope over n = 1..12, like for like with its numbers */
+    /* the paper's window: slope over n = 1..12 of the words seen, like for like with its numbers */
     struct sym_window pw = {1, r->nb < SYM_PAPER_N ? r->nb : SYM_PAPER_N, 0};
     f->paper_hi = pw.hi;
-    f->paper_ok = sym_fit_window(r->blocks, r->nb, k, pw, &f->paper) == 0;
+    f->paper_ok = sym_fit_window(r->blocks, r->nb, paper_h(k), pw, &f->paper) == 0;
     f->se_boot = f->alt_se_boot = f->paper_se_boot = NAN;
 }
 
@@ -141,7 +154,7 @@ static int boot_words(const struct ana_opts *o, const uint8_t *s, struct ana_res
         sym_boot_replicate(bt, b->block, &rng, blk);
         for (int i = 0; i < nf; i++) {
             const struct ana_fit *f = fits[i];
-            int k = i - 1;
+            int k = f->k;
             struct sym_window w = {f->lo, f->hi, 0}, pw = {1, f->paper_hi, 0};
             struct sym_est e;
             struct fit_line pl;
@@ -150,7 +163,7 @@ static int boot_words(const struct ana_opts *o, const uint8_t *s, struct ana_res
                 vi[nok[i][0]++] = e.value;
                 vi[R + nok[i][1]++] = f->est == SYM_EST_SLOPE ? e.plateau : e.slope.slope;
             }
-            if (f->paper_ok && sym_fit_window(blk, len, k, pw, &pl) == 0)
+            if (f->paper_ok && sym_fit_window(blk, len, paper_h(k), pw, &pl) == 0)
                 vi[2 * R + nok[i][2]++] = pl.slope;
         }
     }
@@ -178,7 +191,7 @@ static void fit_words(const struct ana_opts *o, struct ana_result *r)
         rare.hi = freq.hi = o->fit_n[1] < r->nb ? o->fit_n[1] : r->nb;
         rare.user = freq.user = 1;
     }
-    fit_entropy(o, r, -1, rare, &r->k0);
+    fit_entropy(o, r, o->k0_h, rare, &r->k0);
     for (int k = 0; k < o->nq; k++)
         fit_entropy(o, r, k, o->q[k] < 1 ? rare : freq, &r->kq[k]);
 }
@@ -215,7 +228,7 @@ static int words_out(const char *dir, const struct ana_opts *o, struct sym_index
     fprintf(fp, ",h_lnN");
     for (int k = 0; k < o->nq; k++)
         fprintf(fp, ",h%g", o->q[k]);
-    fprintf(fp, "\n");
+    fprintf(fp, ",lnN_chao1,h_lnN_chao1\n");
     for (int n = 1; n <= r->nb; n++) {
         const struct sym_block *b = &r->blocks[n - 1];
         fprintf(fp, "%d,%llu,%llu,%llu,%llu,%.10g,%d,%d,%.10g", n, (unsigned long long)b->words,
@@ -230,7 +243,11 @@ static int words_out(const char *dir, const struct ana_opts *o, struct sym_index
                 fprintf(fp, ",%.10g", sym_block_h(b + 1, k) - sym_block_h(b, k));
             else
                 fprintf(fp, ",nan");
-        fprintf(fp, "\n");
+        fprintf(fp, ",%.10g,", sym_block_h(b, SYM_H_CHAO1));
+        if (n < r->nb)
+            fprintf(fp, "%.10g\n", sym_block_h(b + 1, SYM_H_CHAO1) - sym_block_h(b, SYM_H_CHAO1));
+        else
+            fprintf(fp, "nan\n");
     }
     if (close_out(fp, "words.csv", err, errlen) != 0) return -1;
     if (r->mf_n < 1) return 0;

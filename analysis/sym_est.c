@@ -3,11 +3,6 @@
 
 #include <math.h>
 
-double sym_block_h(const struct sym_block *b, int k)
-{
-    return k < 0 ? log((double)b->distinct) : b->renyi[k];
-}
-
 int sym_complete_len(const struct sym_block *b, int nb, int L)
 {
     int nc = 0;
@@ -79,4 +74,22 @@ int sym_estimate(const struct sym_block *b, int nb, int k, struct sym_window w, 
     out->intercept = acc / (w.hi - w.lo + 1);
     out->ok = 1;
     return 0;
+}
+
+void sym_window_spread(const struct sym_block *b, int nb, int k, struct sym_window w, int est,
+                       struct sym_spread *out)
+{
+    out->windows = 0;
+    out->min = out->max = NAN;
+    out->at_min = out->at_max = w;
+    if (w.lo < 1 || w.hi > nb) return;
+    for (int a = w.lo; a + 2 <= w.hi; a++)
+        for (int c = a + 2; c <= w.hi; c++) {
+            struct sym_window s = {a, c, w.user};
+            struct sym_est e;
+            if (sym_estimate(b, nb, k, s, est, &e) != 0) continue;
+            if (!out->windows || e.value < out->min) out->min = e.value, out->at_min = s;
+            if (!out->windows || e.value > out->max) out->max = e.value, out->at_max = s;
+            out->windows++;
+        }
 }

@@ -12,8 +12,6 @@
 enum sym_estimator { SYM_EST_PLATEAU, SYM_EST_SLOPE };
 #define SYM_PAPER_N 12 /* the paper fits the slope of H(n) over n = 1..12 */
 
-/* H(n) of block b: k < 0 ln N(n), else Kq(n) = b->renyi[k]. */
-double sym_block_h(const struct sym_block *b, int k);
 /* Largest n <= nb with N(n) = L^n (every word of length n seen); 0 if none. */
 int sym_complete_len(const struct sym_block *b, int nb, int L);
 /* The automatic window: sym_window_auto's end B; start A = (last complete length) + 1, moved
@@ -47,5 +45,17 @@ struct sym_est {
 /* Both estimators over w (needs w.hi >= w.lo + 1); value = the one named by est. 0, or -1. */
 int sym_estimate(const struct sym_block *b, int nb, int k, struct sym_window w, int est,
                  struct sym_est *out);
+
+/* The reasonable windows of a search window w (sym_window_default: after the complete lengths,
+ * up to the sampling limit): every [a, c] inside w with at least two differences (c >= a + 2),
+ * each estimated whole by est. Their range is what the choice of window can move the entropy
+ * by; analyze folds the largest distance from the reported value into its error. */
+struct sym_spread {
+    int windows; /* how many; 0: w spans fewer than two differences (min, max NaN) */
+    double min, max;
+    struct sym_window at_min, at_max;
+};
+void sym_window_spread(const struct sym_block *b, int nb, int k, struct sym_window w, int est,
+                       struct sym_spread *out);
 
 #endif

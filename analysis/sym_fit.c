@@ -9,6 +9,13 @@ double sym_unseen(const struct sym_block *b)
     return n2 > 0 ? n1 * n1 / (2 * n2) : n1 * (n1 - 1) / 2;
 }
 
+double sym_block_h(const struct sym_block *b, int k)
+{
+    if (k >= 0) return b->renyi[k];
+    double N = (double)b->distinct;
+    return log(k == SYM_H_CHAO1 ? N + sym_unseen(b) : N);
+}
+
 int sym_well_sampled(const struct sym_block *b, int rare_sensitive)
 {
     if ((double)b->distinct * SYM_RHO > (double)b->words) return 0;
@@ -35,7 +42,7 @@ int sym_fit_window(const struct sym_block *b, int nb, int k, struct sym_window w
     size_t np = 0;
     for (int n = w.lo; n <= w.hi && np < 64; n++) {
         x[np] = n;
-        y[np] = k < 0 ? log((double)b[n - 1].distinct) : b[n - 1].renyi[k];
+        y[np] = sym_block_h(&b[n - 1], k);
         np++;
     }
     return fit_linear(x, y, np, out);

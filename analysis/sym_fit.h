@@ -37,7 +37,14 @@ struct sym_saturation {
 };
 struct sym_saturation sym_detect_saturation(const struct sym_block *b, int nb);
 
-/* Slope of y(n) vs n over w: y = ln N(n) (k < 0) or Kq(n) = b[n-1].renyi[k]. */
+/* Which block entropy H(n) an estimate is made of: k >= 0 Kq(n) = b->renyi[k]; SYM_H_LNN
+ * ln N(n), the words seen; SYM_H_CHAO1 ln(N(n) + sym_unseen), the words seen plus Chao1's
+ * estimate of the words that exist but were not seen (the K0 default: docs/analysis.md). */
+#define SYM_H_LNN (-1)
+#define SYM_H_CHAO1 (-2)
+double sym_block_h(const struct sym_block *b, int k);
+
+/* Slope of H(n) (sym_block_h) vs n over w. */
 int sym_fit_window(const struct sym_block *b, int nb, int k, struct sym_window w,
                    struct fit_line *out);
 

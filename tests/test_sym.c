@@ -360,14 +360,151 @@ static void test_plateau(void **st)
     assert_int_equal(w.hi, 12);
 }
 
+/* What analyze does for one entropy (ana_run.c fit_entropy): the plateau of h(n) inside the
+ * default window, and its error: the larger of the plateau's spread and the largest distance
+ * of a reasonable window's estimate (sym_window_spread) from it. */
+struct auto_est {
+    struct sym_window search, win;
+    int found;
+    struct sym_est e;
+    struct sym_spread ws;
+    double se;
+};
+
+static void auto_estimate(const struct sym_block *b, int nb, int L, int k, struct auto_est *a)
+{
+    a->search = sym_window_default(b, nb, L, k < 1, 0);
+    a->win = sym_find_plateau(b, nb, k, a->search, &a->found);
+    assert_int_equal(sym_estimate(b, nb, k, a->win, SYM_EST_PLATEAU, &a->e), 0);
+    sym_window_spread(b, nb, k, a->search, SYM_EST_PLATEAU, &a->ws);
+    a->se = isnan(a->e.spread) ? 0 : a->e.spread;
+    if (a->ws.windows) a->se = fmax(a->se, fmax(a->ws.max - a->e.value, a->e.value - a->ws.min));
+}
+
+/* A well-sampled stream: the Chao1 correction is zero wherever every word is seen at least
+ * twice, so it changes nothing (no bias), and the window spread is the plateau's. */
+static void test_chao1_well_sampled(void **st)
+{
+    (void)st;
+    size_t m = 1000000;
+    uint8_t *s = malloc(m);
+    uint64_t seed = 7;
+    s[0] = 0;
+    for (size_t i = 1; i < m; i++)
+        s[i] = s[i - 1] == 1 ? 0 : (uint8_t)(splitmix(&seed) & 1);
+    struct measured r;
+    measure(s, m, 2, 20, &r);
+    struct auto_est seen, chao;
+    auto_estimate(r.b, r.nb, 2, SYM_H_LNN, &seen);
+    auto_estimate(r.b, r.nb, 2, SYM_H_CHAO1, &chao);
+    int exact = 0;
+    for (int n = chao.search.lo; n <= chao.search.hi; n++)
+        if (r.b[n - 1].singles == 0) {
+            exact++;
+            assert_true(sym_block_h(&r.b[n - 1], SYM_H_CHAO1) ==
+                        sym_block_h(&r.b[n - 1], SYM_H_LNN));
+        }
+    print_message("golden mean: seen K0 %.5f +- %.5f (n %d..%d), %d lengths without singles\n",
+                  seen.e.value, seen.se, seen.win.lo, seen.win.hi, exact);
+    assert_true(exact >= 10);
+    assert_true(fabs(chao.e.value - seen.e.value) < 0.001);
+    double lnphi = log((1 + sqrt(5)) / 2);
+    print_message("golden mean: K0 %.5f +- %.5f (n %d..%d; windows %d: %.5f..%.5f), ln phi %.5f\n",
+                  chao.e.value, chao.se, chao.win.lo, chao.win.hi, chao.ws.windows, chao.ws.min,
+                  chao.ws.max, lnphi);
+    assert_true(fabs(chao.e.value - lnphi) < 0.003);
+    assert_true(chao.ws.windows >= 10); /* every length to the sampling limit is well sampled */
+    assert_true(fabs(chao.e.value - lnphi) <= chao.se + 1e-12);
+    free(s);
+}
+
+/* A 3-letter Markov chain with a forbidden transition (1 -> 1) and rare ones (-> 2 with odds
+ * 0.05..0.1): every word is allowed but the rare ones are undersampled at every length, as in
+ * paper-3tcp. K0 = ln of the adjacency matrix's largest eigenvalue, K1 = the entropy rate. */
+static const double MK[3][3] = {{0.6, 0.3, 0.1}, {0.9, 0.0, 0.1}, {0.5, 0.45, 0.05}};
+
+static void markov(uint8_t *s, size_t m, uint64_t seed)
+{
+    s[0] = 0;
+    for (size_t i = 1; i < m; i++) {
+        double u = unif(&seed), c = 0;
+        int j = 0;
+        for (; j < 2; j++) {
+            c += MK[s[i - 1]][j];
+            if (u < c) break;
+        }
+        s[i] = (uint8_t)j;
+    }
+}
+
+static void markov_truth(double *K0, double *K1)
+{
+    double v[3] = {1, 1, 1}, lam = 0, pi[3] = {1.0 / 3, 1.0 / 3, 1.0 / 3};
+    for (int it = 0; it < 500; it++) {
+        double w[3] = {0}, p[3] = {0};
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++) {
+                w[i] += (MK[i][j] > 0) * v[j];
+                p[j] += pi[i] * MK[i][j];
+            }
+        lam = fmax(w[0], fmax(w[1], w[2]));
+        for (int i = 0; i < 3; i++)
+            v[i] = w[i] / lam, pi[i] = p[i];
+    }
+    *K0 = log(lam);
+    *K1 = 0;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            if (MK[i][j] > 0) *K1 -= pi[i] * MK[i][j] * log(MK[i][j]);
+}
+
+static void test_markov_k0_converges(void **st)
+{
+    (void)st;
+    double K0, k1_true;
+    markov_truth(&K0, &k1_true);
+    assert_true(fabs(K0 - log(2.7320508)) < 1e-6); /* lambda = 1 + sqrt 3 */
+    const size_t ms[] = {10000, 30000, 100000, 300000, 1000000};
+    uint8_t *s = malloc(1000000);
+    double err_chao[5], err_seen[5];
+    for (int i = 0; i < 5; i++) {
+        markov(s, ms[i], 11);
+        struct measured r;
+        measure(s, ms[i], 3, 16, &r);
+        struct auto_est seen, chao, k1;
+        auto_estimate(r.b, r.nb, 3, SYM_H_LNN, &seen);
+        auto_estimate(r.b, r.nb, 3, SYM_H_CHAO1, &chao);
+        auto_estimate(r.b, r.nb, 3, K1, &k1);
+        err_chao[i] = chao.e.value - K0, err_seen[i] = seen.e.value - K0;
+        print_message("M %7zu: K0 chao1 %.4f +- %.4f (windows %.4f..%.4f), seen %.4f +- %.4f "
+                      "(%.4f..%.4f); K1 %.4f +- %.4f; true %.4f, %.4f\n",
+                      ms[i], chao.e.value, chao.se, chao.ws.min, chao.ws.max, seen.e.value, seen.se,
+                      seen.ws.min, seen.ws.max, k1.e.value, k1.se, K0, k1_true);
+        /* the printed error covers the truth (it covers every reasonable window) */
+        assert_true(fabs(err_chao[i]) <= chao.se);
+        if (i >= 1) assert_true(fabs(k1.e.value - k1_true) <= k1.se);
+        assert_true(chao.ws.min >= chao.e.value - chao.se && chao.ws.max <= chao.e.value + chao.se);
+    }
+    /* converges: within 1.5 % at 10^6 symbols */
+    assert_true(fabs(err_chao[4]) < 0.015);
+    (void)err_seen;
+    free(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_scan_order_and_x), cmocka_unit_test(test_counts_brute_force),
-        cmocka_unit_test(test_iid_uniform),      cmocka_unit_test(test_golden_mean),
-        cmocka_unit_test(test_period17),         cmocka_unit_test(test_period_with_transient),
-        cmocka_unit_test(test_bernoulli),        cmocka_unit_test(test_goy),
+        cmocka_unit_test(test_scan_order_and_x),
+        cmocka_unit_test(test_counts_brute_force),
+        cmocka_unit_test(test_iid_uniform),
+        cmocka_unit_test(test_golden_mean),
+        cmocka_unit_test(test_period17),
+        cmocka_unit_test(test_period_with_transient),
+        cmocka_unit_test(test_bernoulli),
+        cmocka_unit_test(test_goy),
         cmocka_unit_test(test_plateau),
+        cmocka_unit_test(test_chao1_well_sampled),
+        cmocka_unit_test(test_markov_k0_converges),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
