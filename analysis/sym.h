@@ -20,6 +20,7 @@ struct sym_index;
 struct sym_index *sym_index_new(const uint8_t *s, size_t m, int L, int len); /* NULL: ENOMEM */
 void sym_index_free(struct sym_index *ix);
 int sym_index_len(const struct sym_index *ix);
+int sym_index_letters(const struct sym_index *ix);      /* L */
 uint64_t sym_index_symbols(const struct sym_index *ix); /* M */
 
 /* Visit every distinct word of length n (1 <= n <= len) with its count, in increasing code. */
@@ -33,6 +34,7 @@ struct sym_block {
     uint64_t words;            /* T = M - n + 1 word occurrences */
     uint64_t distinct;         /* N(n) */
     uint64_t singles, doubles; /* words seen once / twice: sampling diagnostics */
+    double possible;           /* L^n, the words there could be (0: unknown) */
     double renyi[SYM_MAX_Q];   /* Kq(n) = ln(sum P^q)/(1-q); q = 1: -sum P ln P */
 };
 /* out[n-1] for n = 1..nmax (nmax <= sym_index_len). 0, or -1 on ENOMEM. */

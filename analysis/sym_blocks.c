@@ -73,6 +73,7 @@ int sym_blocks(const struct sym_index *ix, int nmax, const double *q, int nq, st
         b->distinct = h.distinct;
         b->singles = h.mult[1];
         b->doubles = m >= 2 ? h.mult[2] : 0;
+        b->possible = pow(sym_index_letters(ix), n);
         for (int k = 0; k < nq && k < SYM_MAX_Q; k++)
             b->renyi[k] = renyi(&h, (double)b->words, q[k]);
         for (size_t k = 0; k < h.ntouched; k++)

@@ -174,6 +174,7 @@ void sym_boot_replicate(struct sym_boot *bt, size_t block, uint64_t *rng, struct
         b->distinct = a->distinct[i];
         b->singles = a->singles[i];
         b->doubles = a->doubles[i];
+        b->possible = pow(bt->L, n);
         for (int k = 0; k < bt->nq; k++) {
             double q = bt->q[k];
             if (q == 0)

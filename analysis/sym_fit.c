@@ -13,7 +13,9 @@ double sym_block_h(const struct sym_block *b, int k)
 {
     if (k >= 0) return b->renyi[k];
     double N = (double)b->distinct;
-    return log(k == SYM_H_CHAO1 ? N + sym_unseen(b) : N);
+    if (k != SYM_H_CHAO1) return log(N);
+    double est = N + sym_unseen(b); /* never more words than there can be */
+    return log(b->possible > 0 && est > b->possible ? fmax(N, b->possible) : est);
 }
 
 int sym_well_sampled(const struct sym_block *b, int rare_sensitive)

@@ -39,7 +39,8 @@ struct sym_saturation sym_detect_saturation(const struct sym_block *b, int nb);
 
 /* Which block entropy H(n) an estimate is made of: k >= 0 Kq(n) = b->renyi[k]; SYM_H_LNN
  * ln N(n), the words seen; SYM_H_CHAO1 ln(N(n) + sym_unseen), the words seen plus Chao1's
- * estimate of the words that exist but were not seen (the K0 default: docs/analysis.md). */
+ * estimate of the words that exist but were not seen, at most b->possible = L^n (the K0
+ * default: docs/analysis.md). */
 #define SYM_H_LNN (-1)
 #define SYM_H_CHAO1 (-2)
 double sym_block_h(const struct sym_block *b, int k);

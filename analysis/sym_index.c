@@ -127,6 +127,11 @@ int sym_index_len(const struct sym_index *ix)
     return ix->len;
 }
 
+int sym_index_letters(const struct sym_index *ix)
+{
+    return ix->L;
+}
+
 uint64_t sym_index_symbols(const struct sym_index *ix)
 {
     return ix->m;

@@ -11,6 +11,7 @@ void analyze_usage(FILE *fp)
             "  --nmax N         longest word for N(n) and Kq(n) (default 20; at most 64/bits)\n"
             "  --fit-n A:B      entropies over word lengths A..B (default: automatic)\n"
             "  --estimator E    entropies: plateau (of h(n) = H(n+1) - H(n), default) or slope\n"
+            "  --k0 C           K0's word count: chao1 (seen + Chao1's unseen, default) or seen\n"
             "  --boot R         moving-block bootstrap replicates for the errors (default 100; 0: "
             "none)\n"
             "  --boot-block L   bootstrap block length in symbols (default: max(M^1/3, 4 n))\n"

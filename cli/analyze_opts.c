@@ -31,7 +31,7 @@ static int parse_q(const char *s, struct ana_opts *o)
 int analyze_parse(int argc, char **argv, struct ana_opts *o, const char **dir)
 {
     enum { SKIP = 256, NMAX, FITN, FITEPS, Q, QQ, MFN, SCALES };
-    enum { MINM = SCALES + 1, NORENDER, EST, BOOT, BOOTB, BOOTS };
+    enum { MINM = SCALES + 1, NORENDER, EST, BOOT, BOOTB, BOOTS, K0C };
     static const struct option lo[] = {{"skip", 1, 0, SKIP},
                                        {"nmax", 1, 0, NMAX},
                                        {"fit-n", 1, 0, FITN},
@@ -47,6 +47,7 @@ int analyze_parse(int argc, char **argv, struct ana_opts *o, const char **dir)
                                        {"boot-block", 1, 0, BOOTB},
                                        {"boot-seed", 1, 0, BOOTS},
                                        {"estimator", 1, 0, EST},
+                                       {"k0", 1, 0, K0C},
                                        {0, 0, 0, 0}};
     int c, v;
     double a, b;
@@ -106,6 +107,14 @@ int analyze_parse(int argc, char **argv, struct ana_opts *o, const char **dir)
                 o->est = SYM_EST_SLOPE;
             else
                 return bad("--estimator", optarg, "expected plateau or slope");
+            break;
+        case K0C:
+            if (!strcmp(optarg, "chao1"))
+                o->k0_h = SYM_H_CHAO1;
+            else if (!strcmp(optarg, "seen"))
+                o->k0_h = SYM_H_LNN;
+            else
+                return bad("--k0", optarg, "expected chao1 or seen");
             break;
         case BOOT:
             if (cli_int(optarg, 0, 100000, &o->boot) || o->boot == 1)

@@ -25,13 +25,19 @@ static void entropy(const char *name, const struct ana_fit *f)
     const struct sym_est *e = &f->e;
     int plateau = f->est == SYM_EST_PLATEAU;
     char b[4][16];
-    printf("  %-4s = %.4f +- %s   (%s, n %d..%d, %s)\n", name, f->f.slope, f4(b[0], f->f.se_slope),
-           plateau ? "plateau of h(n)" : "slope of H(n)", f->lo, f->hi,
+    printf("  %-4s = %.4f +- %s   (%s, n %d..%d, %s%s)\n", name, f->f.slope,
+           f4(b[0], f->f.se_slope), plateau ? "plateau of h(n)" : "slope of H(n)", f->lo, f->hi,
            f->user            ? "user"
            : f->plateau_found ? "auto"
-                              : "auto, no plateau");
-    printf("         error: %s %s, bootstrap %s;  %s %.4f;  paper (slope n 1..%d) ",
-           plateau ? "spread" : "fit", f4(b[1], f->se_window), f4(b[2], f->se_boot),
+                              : "auto, no plateau",
+           f->k == SYM_H_CHAO1 ? ", Chao1 count" : "");
+    /* the estimator's own error, then every reasonable window (folded into the error when the
+     * window is automatic) */
+    printf("         error: %s %s", plateau ? "spread" : "fit",
+           f4(b[1], plateau ? e->spread : e->slope.se_slope));
+    if (f->ws.windows)
+        printf(", windows n %d..%d %.4f..%.4f", f->search_lo, f->search_hi, f->ws.min, f->ws.max);
+    printf(", bootstrap %s;  %s %.4f;  paper (slope n 1..%d) ", f4(b[2], f->se_boot),
            plateau ? "slope" : "plateau", plateau ? e->slope.slope : e->plateau, f->paper_hi);
     if (f->paper_ok)
         printf("%.4f +- %s\n", f->paper.slope, f4(b[3], f->paper_se_boot));

@@ -381,6 +381,22 @@ static void auto_estimate(const struct sym_block *b, int nb, int L, int k, struc
     if (a->ws.windows) a->se = fmax(a->se, fmax(a->ws.max - a->e.value, a->e.value - a->ws.min));
 }
 
+/* Chao1's count: N + f1^2/(2 f2), f1(f1 - 1)/2 without doubles, never above the L^n words there
+ * can be. */
+static void test_chao1_count(void **st)
+{
+    (void)st;
+    struct sym_block b = {.n = 4, .words = 2997, .distinct = 79, .singles = 7, .doubles = 9};
+    assert_true(fabs(sym_block_h(&b, SYM_H_LNN) - log(79)) < 1e-15);
+    assert_true(fabs(sym_block_h(&b, SYM_H_CHAO1) - log(79 + 49.0 / 18)) < 1e-15); /* unknown L */
+    b.possible = 81;
+    assert_true(fabs(sym_block_h(&b, SYM_H_CHAO1) - log(81)) < 1e-15);
+    b.possible = 1e6, b.doubles = 0;
+    assert_true(fabs(sym_block_h(&b, SYM_H_CHAO1) - log(79 + 21)) < 1e-15);
+    b.singles = 0;
+    assert_true(sym_block_h(&b, SYM_H_CHAO1) == sym_block_h(&b, SYM_H_LNN));
+}
+
 /* A well-sampled stream: the Chao1 correction is zero wherever every word is seen at least
  * twice, so it changes nothing (no bias), and the window spread is the plateau's. */
 static void test_chao1_well_sampled(void **st)
@@ -505,6 +521,7 @@ int main(void)
         cmocka_unit_test(test_plateau),
         cmocka_unit_test(test_chao1_well_sampled),
         cmocka_unit_test(test_markov_k0_converges),
+        cmocka_unit_test(test_chao1_count),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

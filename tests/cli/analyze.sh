@@ -47,15 +47,24 @@ check "N(n) = 317 (17 + 300 transient words)" grep -q '^20,2981,317,' "$a/words.
 check "cells estimate" has "$a/analysis.json" '"cells_goy":{"N":[0-9]'
 check "loss surface from summary" grep -q '"source": "summary.json"' "$a/analysis.json"
 # N(1..3) complete (all 3^n words), n = 4 the last with few unseen words: the window is
-# moved down to keep three lengths, n = 2..4, and h(n) has a plateau there.
-check "K0 window after complete lengths" has "$a/analysis.json" '"window":"auto","fit_n":\[2,4\]'
+# moved down to keep three lengths, n = 2..4, and h(n) has a plateau there. Chao1 adds 2.7
+# unseen words to the 79 of n = 4: more than the 81 there can be, so N(4) counts as 81 and K0
+# is ln 3 (the words seen give 1.0861).
+check "K0 window after complete lengths" has "$a/analysis.json" '"window":"auto","words":"seen+unseen(Chao1)","fit_n":\[2,4\]'
 check "K0 estimator named" has "$a/analysis.json" '"estimator":"plateau","search_n":\[2,4\],"plateau_found":true'
 check "paper window reported" has "$a/analysis.json" '"paper_window":{"fit_n":\[1,12\],"K0":0\.3'
 check "bootstrap recorded" has "$a/analysis.json" '"bootstrap":{"method":"moving-block","replicates":100,"seed":1,"words":{"block":[0-9]*,"word_len":[0-9]*}'
-check "bootstrap error of K0" has "$a/analysis.json" '"se_window":0.0125006511,"se_boot":[0-9]'
-check "h(n) columns in words.csv" grep -q ',h_lnN,h0,h0.5,h1,h2,h3$' "$a/words.csv"
-check "estimator printed" grep -q 'K0   = 1.0861 +- 0.0525   (plateau of h(n), n 2..4, auto)' "$work/out"
-check "error parts printed" grep -q 'error: spread 0.0125, bootstrap 0.0510;  slope 1.0861;  paper (slope n 1..12) 0.3820 +- ' "$work/out"
+check "bootstrap error of K0" has "$a/analysis.json" '"se_window":0.0,"se_boot":[0-9]'
+check "one reasonable window" has "$a/analysis.json" '"windows":{"search_n":\[2,4\],"count":1,"min":1.098612289,"min_n":\[2,4\],"max":1.098612289,"max_n":\[2,4\],"max_dev":0.0,"relative_spread":0.0,"covered":true}'
+check "h(n) columns in words.csv" grep -q ',h_lnN,h0,h0.5,h1,h2,h3,lnN_chao1,h_lnN_chao1$' "$a/words.csv"
+check "Chao1 count capped at 3^4" grep -q '^4,2997,79,7,9,2.722222222,.*,4.394449155,1.098612289$' "$a/words.csv"
+check "estimator printed" grep -q 'K0   = 1.0986 +- 0.0384   (plateau of h(n), n 2..4, auto, Chao1 count)' "$work/out"
+check "error parts printed" grep -q 'error: spread 0.0000, windows n 2..4 1.0986..1.0986, bootstrap 0.0384;  slope 1.0986;  paper (slope n 1..12) 0.3820 +- ' "$work/out"
+make_run "$work/r3s" 3 196.5
+"$TCPCHAOS" analyze "$work/r3s" --k0 seen --no-render >"$work/out2" 2>/dev/null
+check "--k0 seen: the words seen" grep -q 'K0   = 1.0861 +- 0.0525   (plateau of h(n), n 2..4, auto)$' "$work/out2"
+check "--k0 seen: error parts" grep -q 'error: spread 0.0125, windows n 2..4 1.0861..1.0861, bootstrap 0.0510;  slope 1.0861;' "$work/out2"
+check "--k0 seen: named" has "$work/r3s/analysis/analysis.json" '"window":"auto","words":"seen","fit_n":\[2,4\]'
 # the windows take 50 distinct values (i mod 50): a finite set, D0 = 0 at the fine scales,
 # where the local slopes have their plateau
 check "D0 of a finite set" has "$a/analysis.json" '"D0":{"D0":0.0,'
@@ -98,7 +107,7 @@ check "user window" grep -q '"window": "user"' "$work/r2/analysis/analysis.json"
 check "slope estimator" has "$work/r2/analysis/analysis.json" '"estimator":"slope","search_n":\[1,3\],"plateau_found":null'
 check "no bootstrap" has "$work/r2/analysis/analysis.json" '"bootstrap":{"method":"moving-block","replicates":0,"seed":1,"words":null,"points":null}'
 check "slope estimator printed" grep -q '(slope of H(n), n 1..3, user)$' "$work/out"
-check "fit error without bootstrap" grep -q 'error: fit [0-9.]*, bootstrap n/a;  plateau ' "$work/out"
+check "fit error without bootstrap" grep -q 'error: fit [0-9.]*, windows n 1..3 [0-9.]*..[0-9.]*, bootstrap n/a;  plateau ' "$work/out"
 check "Q override" bash -c "'$TCPCHAOS' analyze '$work/r2' --no-render --Q 101 >/dev/null 2>&1 &&
     grep -q '\"source\": \"--Q\"' '$work/r2/analysis/analysis.json'"
 
@@ -133,7 +142,7 @@ check "summary message names line" grep -q "summary.json:2:" "$work/err"
 check "missing losses.csv exits 2" test $? -eq 2
 check "missing names the file" grep -q "missing/losses.csv" "$work/err"
 
-for opt in "--boot 1" "--boot-block 0" "--estimator mean" "--nmax 0" "--fit-n 5:2" "--fit-n 1:1e300" "--fit-n 1:65" "--fit-eps 0:1" "--q 1,x" "--Q -3" "--bogus" "--scales 99"; do
+for opt in "--boot 1" "--boot-block 0" "--estimator mean" "--k0 unseen" "--nmax 0" "--fit-n 5:2" "--fit-n 1:1e300" "--fit-n 1:65" "--fit-eps 0:1" "--q 1,x" "--Q -3" "--bogus" "--scales 99"; do
     # shellcheck disable=SC2086
     "$TCPCHAOS" analyze "$work/r3" $opt >/dev/null 2>"$work/err"
     check "bad option '$opt' exits 2" test $? -eq 2
