@@ -38,7 +38,15 @@ PY
 }
 check "K0: windows recomputed, spread < 3 %, covered by the printed error" windows h_lnN_chao1 K0
 check "K1: windows recomputed, spread < 3 %, covered by the printed error" windows h1 K1
+# README's ./paper output, line for line (bootstrap seeded: the same bytes every run)
+check "README's K0 line" grep -qF 'K0   = 1.0049 +- 0.0304   (plateau of h(n), n 3..5, auto, Chao1 count)' "$work/out"
+check "README's K0 error line" grep -qF 'error: spread 0.0137, windows n 3..6 0.9763..1.0049, bootstrap 0.0104;  slope 1.0049;  paper (slope n 1..12) 0.8228 +- 0.0007' "$work/out"
+check "README's K1 line" grep -qF 'K1   = 0.7913 +- 0.0150   (plateau of h(n), n 3..9, auto)' "$work/out"
 check "K0 from the Chao1 count" has "$a/analysis.json" '"words":"seen+unseen(Chao1)"'
 # like for like with the paper: its window (slope of ln N(n), words seen, n 1..12) beside
 check "paper window of the words seen" has "$a/analysis.json" '"paper_window":{"fit_n":\[1,12\],"K0":0\.822'
+# the words seen (the default before): the 5.4 % spread the goal was about
+"$TCPCHAOS" analyze "$work/p3" --skip 1000 --no-render --k0 seen >"$work/out2" 2>/dev/null
+check "README's --k0 seen value" grep -qF 'K0   = 0.9691 +- 0.0562   (plateau of h(n), n 3..6, auto, no plateau)' "$work/out2"
+check "--k0 seen: windows 0.9444..0.9971" grep -qF 'windows n 3..6 0.9444..0.9971' "$work/out2"
 tl_done
