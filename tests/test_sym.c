@@ -93,15 +93,22 @@ static void test_iid_uniform(void **st)
 
 /* Golden-mean shift: binary sequences without "11" (the paper's "22"): 1 is always followed
  * by 0; after 0, 0 or 1 with equal odds (not the max-entropy measure: rare words exist). */
-static void test_golden_mean(void **st)
+static uint8_t *golden_mean(size_t m)
 {
-    (void)st;
-    size_t m = 1000000;
     uint8_t *s = malloc(m);
+    assert_non_null(s);
     uint64_t seed = 7;
     s[0] = 0;
     for (size_t i = 1; i < m; i++)
         s[i] = s[i - 1] == 1 ? 0 : (uint8_t)(splitmix(&seed) & 1);
+    return s;
+}
+
+static void test_golden_mean(void **st)
+{
+    (void)st;
+    size_t m = 1000000;
+    uint8_t *s = golden_mean(m);
     struct measured r;
     measure(s, m, 2, 20, &r);
     double lnphi = log((1 + sqrt(5)) / 2);
@@ -403,11 +410,7 @@ static void test_chao1_well_sampled(void **st)
 {
     (void)st;
     size_t m = 1000000;
-    uint8_t *s = malloc(m);
-    uint64_t seed = 7;
-    s[0] = 0;
-    for (size_t i = 1; i < m; i++)
-        s[i] = s[i - 1] == 1 ? 0 : (uint8_t)(splitmix(&seed) & 1);
+    uint8_t *s = golden_mean(m);
     struct measured r;
     measure(s, m, 2, 20, &r);
     struct auto_est seen, chao;
