@@ -120,7 +120,14 @@ int sw_shard_parse(struct sw_shard *sh, const char *text);
 struct sw_exec_opts {
     int workers;  /* 0: one per CPU */
     int progress; /* progress line on stderr */
+    int signals;  /* SIGINT/SIGTERM/SIGHUP stop the sweep cleanly (the CLI); 0: left alone */
     struct sw_shard shard;
+    /* In the calling process, as runs finish: done of total, the shard's distinct runs (done
+     * counts those finished before); and polled: nonzero stops the sweep as SIGINT does
+     * (what finished is kept, sw_execute returns 1). Either may be NULL. */
+    void (*on_progress)(void *ctx, size_t done, size_t total);
+    int (*cancel)(void *ctx);
+    void *cb_ctx;
 };
 struct sw_exec_stats {
     size_t runs, done_before, ran, failed, missing; /* of the shard */
