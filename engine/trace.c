@@ -1,70 +1,55 @@
 /* trace.c: CSV and ns-2-format writers. Numbers are printed so that they read back exactly:
- * times from integer ns with 9 decimals, windows with %.17g. */
+ * times from integer ns with 9 decimals, windows with %.17g (engine/numfmt.h). */
 #include "engine/trace.h"
+
+#include "engine/numfmt.h"
 
 #include <inttypes.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-/* The digits of v, backwards from end; returns the first. */
-static char *put_u64(char *end, uint64_t v)
-{
-    do
-        *--end = (char)('0' + v % 10);
-    while (v /= 10);
-    return end;
-}
-
-/* v in decimal into buf (room for 20 characters); its length. */
-static size_t fmt_i64(char *buf, int64_t v)
-{
-    char tmp[24], *end = tmp + sizeof tmp, *p = put_u64(end, v < 0 ? 0 - (uint64_t)v : (uint64_t)v);
-    if (v < 0) *--p = '-';
-    memcpy(buf, p, (size_t)(end - p));
-    return (size_t)(end - p);
-}
-
-/* printf's %.17g, which reads back exactly. A whole number below 10^15 prints as its digits
- * under %.17g (no exponent below 10^17, no point, no trailing zeros), and most windows at a
- * loss are whole: those skip printf's float formatting, the costliest part of a loss row. */
-static size_t fmt_g17(char *buf, size_t len, double v)
-{
-    if (v >= 0 && v < 1e15 && !signbit(v) && v == (double)(int64_t)v)
-        return fmt_i64(buf, (int64_t)v);
-    int n = snprintf(buf, len, "%.17g", v);
-    return n < 0 ? 0 : (size_t)n;
-}
-
-/* Integer ns as seconds with 9 decimals ("%" PRId64 ".%09" PRId64); its length. */
-static size_t fmt_time(char *buf, size_t len, tc_time t)
-{
-    if (t < 0) {
-        int n = snprintf(buf, len, "%" PRId64 ".%09" PRId64, t / TC_S, t % TC_S);
-        return n < 0 ? 0 : (size_t)n;
-    }
-    size_t n = fmt_i64(buf, t / TC_S);
-    char frac[9];
-    int64_t r = t % TC_S;
-    for (int i = 8; i >= 0; i--, r /= 10)
-        frac[i] = (char)('0' + r % 10);
-    buf[n++] = '.';
-    memcpy(buf + n, frac, 9);
-    return n + 9;
-}
-
 static void put_time(FILE *fp, tc_time t)
 {
-    char buf[48];
-    fwrite(buf, 1, fmt_time(buf, sizeof buf, t), fp);
+    char buf[32];
+    fwrite(buf, 1, fmt_time(buf, t), fp);
 }
 
 /* ",%.17g" of v */
 static void put_g17(FILE *fp, double v)
 {
-    char buf[40];
+    char buf[FMT_G17_MAX + 1];
     buf[0] = ',';
-    fwrite(buf, 1, 1 + fmt_g17(buf + 1, sizeof buf - 1, v), fp);
+    fwrite(buf, 1, 1 + fmt_g17(buf + 1, v), fp);
+}
+
+/* A row is built in a buffer and written with one fwrite (each stdio call costs about as much
+ * as formatting a number); row_put flushes it first when it is full. */
+struct row {
+    FILE *fp;
+    size_t n;
+    char buf[1024];
+};
+static void row_flush(struct row *r)
+{
+    fwrite(r->buf, 1, r->n, r->fp);
+    r->n = 0;
+}
+static void row_put(struct row *r, const char *s, size_t len)
+{
+    if (r->n + len > sizeof r->buf) row_flush(r);
+    if (len > sizeof r->buf) {
+        fwrite(s, 1, len, r->fp);
+        return;
+    }
+    memcpy(r->buf + r->n, s, len);
+    r->n += len;
+}
+static void row_g17(struct row *r, double v)
+{
+    if (r->n + 1 + FMT_G17_MAX > sizeof r->buf) row_flush(r);
+    r->buf[r->n++] = ',';
+    r->n += fmt_g17(r->buf + r->n, v);
 }
 
 void trace_headers(struct tracer *tr)
@@ -90,26 +75,28 @@ void trace_headers(struct tracer *tr)
 static void put_loss(struct tracer *tr, tc_time t, int flow, long seqno, const char *from,
                      const char *to, const double *w, double cwnd)
 {
-    FILE *fp = tr->losses;
-    char buf[128];
-    size_t n = fmt_time(buf, sizeof buf, t);
-    buf[n++] = ',';
-    n += fmt_i64(buf + n, flow + 1);
-    buf[n++] = ',';
-    n += fmt_i64(buf + n, seqno);
-    buf[n++] = ',';
-    fwrite(buf, 1, n, fp);
-    fputs(from, fp);
-    fputc(',', fp);
-    fputs(from, fp);
-    fputc('-', fp);
-    fputs(to, fp);
+    struct row r;
+    r.fp = tr->losses;
+    r.n = fmt_time(r.buf, t);
+    r.buf[r.n++] = ',';
+    r.n += fmt_i64(r.buf + r.n, flow + 1);
+    r.buf[r.n++] = ',';
+    r.n += fmt_i64(r.buf + r.n, seqno);
+    r.buf[r.n++] = ',';
+    size_t lf = strlen(from);
+    row_put(&r, from, lf);
+    row_put(&r, ",", 1);
+    row_put(&r, from, lf);
+    row_put(&r, "-", 1);
+    row_put(&r, to, strlen(to));
     if (w)
         for (int f = 0; f < tr->sc->nflows; f++)
-            put_g17(fp, w[f]);
+            row_g17(&r, w[f]);
     else
-        put_g17(fp, cwnd);
-    if (fputc('\n', fp) == EOF) tr->failed = 1;
+        row_g17(&r, cwnd);
+    row_put(&r, "\n", 1);
+    row_flush(&r);
+    if (ferror(tr->losses)) tr->failed = 1;
     tr->nlosses++;
 }
 
