@@ -75,36 +75,59 @@ static inline int tie(const struct sched *s, const struct hnode *a, const struct
     return a->id < b->id;
 }
 
-static inline void place(struct sched *s, int slot, const struct hnode *h)
+/* The sifts move a hole: the node (ticks, id) goes to slot or, past the nodes it comes before,
+ * further up (down), each node passed moving one level. Nodes are read and written field by
+ * field and the moving one is held in registers: a 16-byte load of a node just stored as two
+ * words (or spilled so) stalls on store forwarding, which was the costliest instruction of the
+ * event loop (perf, 3,000 flows). */
+static inline void place(struct sched *s, int slot, int64_t ticks, int64_t id)
 {
-    s->heap[slot] = *h;
-    s->ev[h->id].pos = slot;
+    s->heap[slot].ticks = ticks;
+    s->heap[slot].id = id;
+    s->ev[id].pos = slot;
 }
 
-static void sift_up(struct sched *s, int slot)
+/* node (ticks, id) before heap node b? (sched.h's order: exact time, core/order.h, id) */
+static inline int node_less(const struct sched *s, int64_t ticks, int64_t id, const struct hnode *b)
 {
-    struct hnode h = s->heap[slot];
+    if (ticks != b->ticks) return ticks < b->ticks;
+    struct hnode a = {ticks, id};
+    return tie(s, &a, b);
+}
+
+static void sift_up(struct sched *s, int slot, int64_t ticks, int64_t id)
+{
     while (slot > 0) {
         int parent = (slot - 1) / 2;
-        if (!less(&h, &s->heap[parent])) break;
-        place(s, slot, &s->heap[parent]);
+        if (!node_less(s, ticks, id, &s->heap[parent])) break;
+        place(s, slot, s->heap[parent].ticks, s->heap[parent].id);
         slot = parent;
     }
-    place(s, slot, &h);
+    place(s, slot, ticks, id);
 }
 
-static void sift_down(struct sched *s, int slot)
+static void sift_down(struct sched *s, int slot, int64_t ticks, int64_t id)
 {
-    struct hnode h = s->heap[slot];
     for (;;) {
         int c = 2 * slot + 1;
         if (c >= s->n) break;
         if (c + 1 < s->n && less(&s->heap[c + 1], &s->heap[c])) c++;
-        if (!less(&s->heap[c], &h)) break;
-        place(s, slot, &s->heap[c]);
+        int64_t ct = s->heap[c].ticks, cid = s->heap[c].id;
+        if (ct > ticks || (ct == ticks && !node_less(s, ct, cid, &(struct hnode){ticks, id})))
+            break;
+        place(s, slot, ct, cid);
         slot = c;
     }
-    place(s, slot, &h);
+    place(s, slot, ticks, id);
+}
+
+/* Node (ticks, id) into the hole at slot: up if it comes before the parent, else down. */
+static void sift(struct sched *s, int slot, int64_t ticks, int64_t id)
+{
+    if (slot > 0 && node_less(s, ticks, id, &s->heap[(slot - 1) / 2]))
+        sift_up(s, slot, ticks, id);
+    else
+        sift_down(s, slot, ticks, id);
 }
 
 void sched_set_sub(struct sched *s, int id, tc_time time, int32_t sub, double clk, tc_time stamp,
@@ -117,19 +140,11 @@ void sched_set_sub(struct sched *s, int id, tc_time time, int32_t sub, double cl
     e->clk = clk;
     e->stamp = stamp;
     e->seq = seq;
-    struct hnode h = {time * s->div + sub, id};
-    if (e->pos < 0) {
-        place(s, s->n++, &h);
-        sift_up(s, e->pos);
-    } else {
-        int slot = e->pos;
-        int up = slot > 0 && less(&h, &s->heap[(slot - 1) / 2]);
-        s->heap[slot] = h;
-        if (up)
-            sift_up(s, slot);
-        else
-            sift_down(s, slot);
-    }
+    int64_t ticks = time * s->div + sub;
+    if (e->pos < 0)
+        sift_up(s, s->n++, ticks, id);
+    else
+        sift(s, e->pos, ticks, id);
 }
 
 static void remove_slot(struct sched *s, int slot)
@@ -137,10 +152,7 @@ static void remove_slot(struct sched *s, int slot)
     int64_t id = s->heap[slot].id;
     s->ev[id].pos = -1;
     if (--s->n == slot) return;
-    struct hnode moved = s->heap[s->n];
-    place(s, slot, &moved);
-    sift_up(s, slot);
-    sift_down(s, s->ev[moved.id].pos);
+    sift(s, slot, s->heap[s->n].ticks, s->heap[s->n].id); /* the last node fills the hole */
 }
 
 void sched_cancel(struct sched *s, int id)
