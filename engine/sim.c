@@ -252,28 +252,28 @@ static inline void arrive(struct sim *s, int n, int32_t pkt, int dst, int32_t si
         a->ops->recv(s, a->st, pkt);
 }
 
-static void dispatch(struct sim *s, const struct event *e, int id)
+static void dispatch(struct sim *s, int kind, int owner, int id)
 {
-    switch (e->kind) {
+    switch (kind) {
     case EV_DELIVER: {
         int dst;
         int32_t size;
-        int32_t pkt = link_deliver(s, e->owner, &dst, &size);
-        arrive(s, s->dirs[e->owner].to, pkt, dst, size);
+        int32_t pkt = link_deliver(s, owner, &dst, &size);
+        arrive(s, s->dirs[owner].to, pkt, dst, size);
         break;
     }
     case EV_TIMER: {
-        const struct agent *a = &s->agents[e->owner];
+        const struct agent *a = &s->agents[owner];
         a->ops->timer(s, a->st, id);
         break;
     }
     case EV_START: {
-        const struct agent *a = &s->agents[e->owner];
+        const struct agent *a = &s->agents[owner];
         if (a->ops->start) a->ops->start(s, a->st);
         break;
     }
     case EV_STOP: {
-        const struct agent *a = &s->agents[e->owner];
+        const struct agent *a = &s->agents[owner];
         if (a->ops->stop) a->ops->stop(s, a->st);
         break;
     }
@@ -289,54 +289,49 @@ static void dispatch(struct sim *s, const struct event *e, int id)
     }
 }
 
-/* a < b for a line-free key and an event (core/order.h); on a full tie the line-free comes
- * second (ns-2 schedules it right after the same packet's delivery) */
-static int free_before_event(const struct sim *s, const struct ev_key *a, const struct event *b)
-{
-    struct ev_key bk = sched_key(&s->sched, b);
-    return ev_before(a, &bk);
-}
-
-/* The earliest pending line-free instant that comes before event `next` (or, with no next,
- * at or before `until`): its direction, or -1. s->pend is a heap by key (net/link.c). */
-static int next_free(const struct sim *s, const struct event *next, tc_time until, struct ev_key *k)
-{
-    if (s->npend == 0) return -1;
-    int best = s->pend[0];
-    *k = s->dirs[best].free_key;
-    if (next ? !free_before_event(s, k, next) : k->ticks > (until + 1) * s->sched.div - 1)
-        return -1;
-    return best;
-}
-
 int sim_run(struct sim *s, tc_time until)
 {
     if (until > s->end) until = s->end; /* nothing runs after the end */
+    const int64_t div = s->sched.div;
+    const int64_t last = (until + 1) * div - 1; /* the last tick at or before until */
     while (!s->stopped) {
-        const struct event *top = sched_top(&s->sched);
-        if (top && top->time > until) top = NULL;
-        struct ev_key k;
-        int d = next_free(s, top, until, &k);
-        if (d >= 0) { /* ns-2's intr_ of direction d, in its place among the events */
-            s->now = k.ticks / s->sched.div;
-            s->now_sub = (int32_t)(k.ticks - s->now * s->sched.div);
-            s->now_clk = k.clk;
-            s->cur_stamp = k.stamp;
-            s->cur_seq = k.seq;
-            s->events++;
-            link_free_line(s, d);
-            continue;
+        /* The next event (the heap's root) with its exact time in ticks, if not after until */
+        int id = s->sched.n ? (int)s->sched.heap[0].id : -1;
+        int64_t ticks = id >= 0 ? s->sched.heap[0].ticks : 0;
+        if (ticks > last) id = -1;
+        const struct event *e = id >= 0 ? &s->sched.ev[id] : NULL;
+        if (s->npend) {
+            /* ns-2's intr_ of the direction with the earliest line-free instant (s->pend is a
+             * heap by key, net/link.c), in its place among the events (core/order.h); on a
+             * full tie it comes second: ns-2 schedules it right after the same packet's
+             * delivery */
+            int d = s->pend[0];
+            const struct ev_key *k = &s->dirs[d].free_key;
+            int first = !e ? k->ticks <= last
+                        : k->ticks != ticks
+                            ? k->ticks < ticks
+                            : ev_tie_before(k->clk, k->stamp, k->seq, e->clk, e->stamp, e->seq);
+            if (first) {
+                s->now = div == 1 ? k->ticks : k->ticks / div;
+                s->now_sub = (int32_t)(k->ticks - s->now * div);
+                s->now_clk = k->clk;
+                s->cur_stamp = k->stamp;
+                s->cur_seq = k->seq;
+                s->events++;
+                link_free_line(s, d); /* (it moves or removes the key) */
+                continue;
+            }
         }
-        if (!top) break;
-        int id = sched_next(&s->sched);
-        struct event e = s->sched.ev[id]; /* a copy: the handler may re-arm it */
-        s->now = e.time;
-        s->now_sub = e.sub;
-        s->now_clk = s->int_clock ? sim_ticks_clk(s, e.time * s->sched.div + e.sub) : e.clk;
-        s->cur_stamp = e.stamp;
-        s->cur_seq = e.seq;
+        if (!e) break;
+        sched_next(&s->sched);                /* id: the root */
+        int kind = e->kind, owner = e->owner; /* the handler may re-arm it */
+        s->now = e->time;
+        s->now_sub = e->sub;
+        s->now_clk = s->int_clock ? sim_ticks_clk(s, ticks) : e->clk;
+        s->cur_stamp = e->stamp;
+        s->cur_seq = e->seq;
         s->events++;
-        dispatch(s, &e, id);
+        dispatch(s, kind, owner, id);
         sched_done(&s->sched);
     }
     /* (a line-free instant at the end time itself was run above: until is inclusive) */
