@@ -162,9 +162,15 @@ int summary_write(const char *path, const struct scenario *sc, const struct run_
         root, "timing",
         json_pack("{s:f, s:f}", "wall_seconds", st->wall_seconds, "events_per_second",
                   st->wall_seconds > 0 ? (double)st->events / st->wall_seconds : 0.0));
-    int rc =
-        json_dump_file(root, path, JSON_INDENT(2) | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(17));
+    /* dumped into memory and written at once: json_dump_file's one fwrite per token cost as
+     * much as the formatting at 3,000 flows; the same bytes */
+    char *txt = json_dumps(root, JSON_INDENT(2) | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(17));
     json_decref(root);
+    if (!txt) return -1;
+    FILE *fp = fopen(path, "w");
+    int rc = fp && fputs(txt, fp) >= 0 ? 0 : -1;
+    if (fp && fclose(fp) != 0) rc = -1;
+    free(txt);
     return rc;
 }
 
