@@ -14,15 +14,7 @@
 #include <cmocka.h>
 
 #include "engine/numfmt.h"
-
-static uint64_t rng = 0x2545f4914f6cdd1dULL;
-static uint64_t rnd(void)
-{
-    rng ^= rng << 13;
-    rng ^= rng >> 7;
-    rng ^= rng << 17;
-    return rng;
-}
+#include "tests/xorshift.h"
 
 static void same_g17(double v)
 {

@@ -16,15 +16,7 @@
 #include <cmocka.h>
 
 #include "core/sched.h"
-
-static uint64_t rng = 0x9e3779b97f4a7c15ULL;
-static uint64_t rnd(void)
-{
-    rng ^= rng << 13;
-    rng ^= rng >> 7;
-    rng ^= rng << 17;
-    return rng;
-}
+#include "tests/xorshift.h"
 
 /* Heap invariant and index consistency: heap[ev[id].pos] == id, parent never after child. */
 static void check_heap(const struct sched *s)
