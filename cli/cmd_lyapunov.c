@@ -9,7 +9,7 @@
 #include "cli/chaos_cli.h"
 #include "cli/cli.h"
 #include "cli/cmd_fsle.h"
-#include "cli/lyapunov_cli.h"
+#include "cli/exp_cli.h"
 
 static void usage(FILE *fp)
 {

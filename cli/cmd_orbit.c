@@ -7,7 +7,7 @@
 #include "chaos/exp_orbit.h"
 #include "cli/chaos_cli.h"
 #include "cli/cli.h"
-#include "cli/orbit_cli.h"
+#include "cli/exp_cli.h"
 
 static void usage(FILE *fp)
 {

@@ -1,9 +1,9 @@
 /* lyapunov_run.c: `tcpchaos lyapunov` without --fsle: run chaos/exp_lyapunov into an atomic
- * output directory and print the exponent (lyapunov_cli.h). */
+ * output directory and print the exponent (exp_cli.h). */
 #include <stdio.h>
 
 #include "cli/cli.h"
-#include "cli/lyapunov_cli.h"
+#include "cli/exp_cli.h"
 #include "core/sigclean.h"
 
 static void report(const struct scenario *sc, const struct lyapunov_result *r, const char *dir)

@@ -1,9 +1,9 @@
 /* orbit_run.c: `tcpchaos orbit` on its loaded scenario: run chaos/exp_orbit into an atomic
- * output directory and print the orbits found (orbit_cli.h). */
+ * output directory and print the orbits found (exp_cli.h). */
 #include <stdio.h>
 
 #include "cli/cli.h"
-#include "cli/orbit_cli.h"
+#include "cli/exp_cli.h"
 #include "core/sigclean.h"
 
 static void report(const struct scenario *sc, const struct orbit_exp_opts *o,
