@@ -1,76 +1,177 @@
-/* numfmt.c: "%.Pg" and "%.Pf" without printf (numfmt.h). A finite double is m * 2^e exactly
- * (m < 2^53), so v * 10^k = m * 5^k * 2^(e+k) is an exact 128-bit integer shifted by e+k bits:
- * the digits are its quotient and the rounding (to nearest, ties to even, as glibc's printf in
- * the default rounding mode) is decided on the exact remainder. k runs from 0 to 31 (m * 5^k
- * stays below 2^128) and the digits must fit 64 bits; other numbers go to snprintf. The %g
- * layout follows C11 7.21.6.1: exponent X of the rounded value; fixed with P - 1 - X decimals
- * when -4 <= X < P, else d.ddde-XX; trailing zeros and a bare point removed. tests/test_numfmt.c
- * compares both with snprintf on millions of numbers, ties and powers of ten included. */
+/* numfmt.c: integers, ns times, %.17g, and %.Pg / %.Pf in any precision, without printf (see
+ * numfmt.h). */
 #include "engine/numfmt.h"
 
+#include <inttypes.h>
 #include <math.h>
-#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 
+/* The digits of v, backwards from end; returns the first. */
+static char *put_u64(char *end, uint64_t v)
+{
+    do
+        *--end = (char)('0' + v % 10);
+    while (v /= 10);
+    return end;
+}
+
+size_t fmt_i64(char *buf, int64_t v)
+{
+    char tmp[24], *end = tmp + sizeof tmp, *p = put_u64(end, v < 0 ? 0 - (uint64_t)v : (uint64_t)v);
+    if (v < 0) *--p = '-';
+    memcpy(buf, p, (size_t)(end - p));
+    return (size_t)(end - p);
+}
+
+size_t fmt_time(char *buf, tc_time t)
+{
+    if (t < 0) {
+        int n = snprintf(buf, 32, "%" PRId64 ".%09" PRId64, t / TC_S, t % TC_S);
+        return n < 0 ? 0 : (size_t)n;
+    }
+    size_t n = fmt_i64(buf, t / TC_S);
+    int64_t r = t % TC_S;
+    buf[n++] = '.';
+    for (int i = 8; i >= 0; i--, r /= 10)
+        buf[n + (size_t)i] = (char)('0' + r % 10);
+    return n + 9;
+}
+
+/* %.17g of a v in [1, 1e15) that is not whole, exactly as printf rounds it: v = M / 2^f with
+ * M < 2^53 and 1 <= f <= 52, so v * 10^(17-d) (d integer digits) is the integer
+ * M * 10^(17-d) < 2^107 shifted right by f, its remainder exact: rounded half to even, as
+ * glibc rounds the exact binary value. Then %g's fixed layout: d digits, the point, the other
+ * 17 - d digits without trailing zeros. */
+static size_t g17_fixed(char *buf, double v)
+{
+    static const uint64_t p10[18] = {1ULL,
+                                     10ULL,
+                                     100ULL,
+                                     1000ULL,
+                                     10000ULL,
+                                     100000ULL,
+                                     1000000ULL,
+                                     10000000ULL,
+                                     100000000ULL,
+                                     1000000000ULL,
+                                     10000000000ULL,
+                                     100000000000ULL,
+                                     1000000000000ULL,
+                                     10000000000000ULL,
+                                     100000000000000ULL,
+                                     1000000000000000ULL,
+                                     10000000000000000ULL,
+                                     100000000000000000ULL};
+    int e;
+    double m = frexp(v, &e); /* v = m * 2^e, m in [0.5, 1), e in [1, 50] */
+    uint64_t mant = (uint64_t)ldexp(m, 53);
+    int f = 53 - e;
+    int d = 1;
+    while (d < 15 && (uint64_t)v >= p10[d])
+        d++;
+    unsigned __int128 prod = (unsigned __int128)mant * p10[17 - d];
+    uint64_t n = (uint64_t)(prod >> f);
+    unsigned __int128 rem = prod & (((unsigned __int128)1 << f) - 1),
+                      half = (unsigned __int128)1 << (f - 1);
+    if (rem > half || (rem == half && (n & 1))) n++;
+    if (n == p10[17]) { /* rounded up to the next power of ten: one more integer digit */
+        n = p10[16];
+        d++;
+    }
+    char dig[17];
+    for (int i = 16; i >= 0; i--, n /= 10)
+        dig[i] = (char)('0' + n % 10);
+    int last = 16;
+    while (last >= d && dig[last] == '0')
+        last--;
+    memcpy(buf, dig, (size_t)d);
+    if (last < d) return (size_t)d;
+    buf[d] = '.';
+    memcpy(buf + d + 1, dig + d, (size_t)(last - d + 1));
+    return (size_t)(last + 2);
+}
+
+size_t fmt_g17(char *buf, double v)
+{
+    /* A whole number below 10^15 prints as its digits (no exponent below 10^17, no point, no
+     * trailing zeros); most windows at a loss are whole. */
+    if (v >= 0 && v < 1e15 && !signbit(v) && v == (double)(int64_t)v)
+        return fmt_i64(buf, (int64_t)v);
+    if (v > 1 && v < 1e15) return g17_fixed(buf, v);
+    char tmp[FMT_G17_MAX + 8];
+    int n = snprintf(tmp, sizeof tmp, "%.17g", v);
+    if (n < 0 || n > FMT_G17_MAX) return 0; /* cannot happen: %.17g is at most 24 characters */
+    memcpy(buf, tmp, (size_t)n);
+    return (size_t)n;
+}
+
+/* ---- %.Pg and %.Pf in general (the analysis's CSVs) ----
+ * A finite double is m * 2^e exactly (m < 2^53), so v * 10^k = m * 5^k * 2^(e+k) is an exact
+ * 128-bit integer shifted by e+k bits: the digits are its quotient, rounded to nearest, ties to
+ * even, on the exact remainder. k runs from 0 to 31 (m * 5^k stays below 2^128) and the digits
+ * must fit 64 bits; other numbers go to snprintf. The %g layout follows C11 7.21.6.1: exponent
+ * X of the rounded value; fixed with P - 1 - X decimals when -4 <= X < P, else d.ddde-XX;
+ * trailing zeros and a bare point removed. */
+
 typedef unsigned __int128 u128;
 
-static const uint64_t pow5[28] = {1ULL,
-                                  5ULL,
-                                  25ULL,
-                                  125ULL,
-                                  625ULL,
-                                  3125ULL,
-                                  15625ULL,
-                                  78125ULL,
-                                  390625ULL,
-                                  1953125ULL,
-                                  9765625ULL,
-                                  48828125ULL,
-                                  244140625ULL,
-                                  1220703125ULL,
-                                  6103515625ULL,
-                                  30517578125ULL,
-                                  152587890625ULL,
-                                  762939453125ULL,
-                                  3814697265625ULL,
-                                  19073486328125ULL,
-                                  95367431640625ULL,
-                                  476837158203125ULL,
-                                  2384185791015625ULL,
-                                  11920928955078125ULL,
-                                  59604644775390625ULL,
-                                  298023223876953125ULL,
-                                  1490116119384765625ULL,
-                                  7450580596923828125ULL};
+static const uint64_t nf_pow5[28] = {1ULL,
+                                     5ULL,
+                                     25ULL,
+                                     125ULL,
+                                     625ULL,
+                                     3125ULL,
+                                     15625ULL,
+                                     78125ULL,
+                                     390625ULL,
+                                     1953125ULL,
+                                     9765625ULL,
+                                     48828125ULL,
+                                     244140625ULL,
+                                     1220703125ULL,
+                                     6103515625ULL,
+                                     30517578125ULL,
+                                     152587890625ULL,
+                                     762939453125ULL,
+                                     3814697265625ULL,
+                                     19073486328125ULL,
+                                     95367431640625ULL,
+                                     476837158203125ULL,
+                                     2384185791015625ULL,
+                                     11920928955078125ULL,
+                                     59604644775390625ULL,
+                                     298023223876953125ULL,
+                                     1490116119384765625ULL,
+                                     7450580596923828125ULL};
 
-static const uint64_t pow10[20] = {1ULL,
-                                   10ULL,
-                                   100ULL,
-                                   1000ULL,
-                                   10000ULL,
-                                   100000ULL,
-                                   1000000ULL,
-                                   10000000ULL,
-                                   100000000ULL,
-                                   1000000000ULL,
-                                   10000000000ULL,
-                                   100000000000ULL,
-                                   1000000000000ULL,
-                                   10000000000000ULL,
-                                   100000000000000ULL,
-                                   1000000000000000ULL,
-                                   10000000000000000ULL,
-                                   100000000000000000ULL,
-                                   1000000000000000000ULL,
-                                   10000000000000000000ULL};
+static const uint64_t nf_pow10[20] = {1ULL,
+                                      10ULL,
+                                      100ULL,
+                                      1000ULL,
+                                      10000ULL,
+                                      100000ULL,
+                                      1000000ULL,
+                                      10000000ULL,
+                                      100000000ULL,
+                                      1000000000ULL,
+                                      10000000000ULL,
+                                      100000000000ULL,
+                                      1000000000000ULL,
+                                      10000000000000ULL,
+                                      100000000000000ULL,
+                                      1000000000000000ULL,
+                                      10000000000000000ULL,
+                                      100000000000000000ULL,
+                                      1000000000000000000ULL,
+                                      10000000000000000000ULL};
 
 /* floor(m * 2^e * 10^k) in *q, and how the rest compares with one half: -1 below, 0 equal,
  * 1 above (2: no rest at all). 0, or -1 when it does not fit (then snprintf). */
 static int scale(uint64_t m, int e, int k, uint64_t *q, int *rest)
 {
-    u128 p = (u128)m * pow5[k < 27 ? k : 27];
-    if (k > 27) p *= pow5[k - 27]; /* m * 5^31 < 2^125 */
+    u128 p = (u128)m * nf_pow5[k < 27 ? k : 27];
+    if (k > 27) p *= nf_pow5[k - 27]; /* m * 5^31 < 2^125 */
     int s = e + k;
     if (s >= 0) {
         if (s > 60 || p >> (127 - s) != 0) return -1;
@@ -132,16 +233,16 @@ size_t numfmt_g(char *buf, size_t len, double v, int P)
         int k = P - 1 - X;
         if (tries > 2 || k < 0 || k > 31 || scale(m, e, k, &q, &rest))
             return slow(buf, len, "%.*g", P, v);
-        if (q < pow10[P - 1])
+        if (q < nf_pow10[P - 1])
             X--;
-        else if (q >= pow10[P])
+        else if (q >= nf_pow10[P])
             X++;
         else
             break;
     }
     q = round_even(q, rest);
-    if (q == pow10[P]) { /* rounded up to the next power of ten */
-        q = pow10[P - 1];
+    if (q == nf_pow10[P]) { /* rounded up to the next power of ten */
+        q = nf_pow10[P - 1];
         X++;
     }
     char d[17];
@@ -192,7 +293,7 @@ size_t numfmt_f(char *buf, size_t len, double v, int P)
     if (z == 0) q = 0;
     if (q == UINT64_MAX) return slow(buf, len, "%.*f", P, v); /* rounding would wrap */
     q = z ? round_even(q, rest) : 0;
-    uint64_t ip = q / pow10[P], fp = q % pow10[P];
+    uint64_t ip = q / nf_pow10[P], fp = q % nf_pow10[P];
     char tmp[24], *end = tmp + sizeof tmp, *d = end;
     do
         *--d = (char)('0' + ip % 10);

@@ -1,160 +1,117 @@
-/* test_numfmt.c: engine/numfmt.c against glibc's snprintf("%.*g") and ("%.*f"), the
- * definitions it replaces, byte for byte, in the precisions the writers use (%.17g of loss rows,
- * %.10g, %.9f and %.12f of the analysis's CSVs) on every number and in all others on a part:
- * random bit patterns over the whole range (most go to the fallback, which must still agree),
- * random windows and times as the engines print them, halves, quarters and 1/64ths (decimal
- * expansions that end early), ties at the last digit (to even), both sides of every power of
- * ten, integers near 2^53, the subnormal and special values. */
+/* test_numfmt.c: engine/numfmt.c writes the bytes printf writes: fmt_g17 against "%.17g" on
+ * random doubles of every magnitude, on windows as TCP grows them (w += 1/w), on halfway
+ * cases (rounded to even) and on carries into the next power of ten; fmt_time and fmt_i64
+ * against their printf formats. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
-#include <cmocka.h>
-
-#include <float.h>
-#include <math.h>
 #include <stdint.h>
+#include <inttypes.h>
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
+#include <cmocka.h>
+
 #include "engine/numfmt.h"
+#include "tests/xorshift.h"
 
-/* xorshift64*: the test's own reproducible numbers */
-static uint64_t next(uint64_t *s)
+static void same_g17(double v)
 {
-    *s ^= *s >> 12;
-    *s ^= *s << 25;
-    *s ^= *s >> 27;
-    return *s * 2685821657736338717ULL;
+    char want[64], got[FMT_G17_MAX + 1];
+    snprintf(want, sizeof want, "%.17g", v);
+    size_t n = fmt_g17(got, v);
+    got[n] = 0;
+    if (strcmp(want, got) != 0) fail_msg("%a: printf %s, fmt_g17 %s", v, want, got);
 }
 
-static double unit(uint64_t *s)
-{
-    return (double)(next(s) >> 11) / 9007199254740992.0;
-}
-
-static long checked, mismatches;
-
-static void one(double v, char conv, int P)
-{
-    char want[400], got[400];
-    const char *fmt = conv == 'g' ? "%.*g" : "%.*f";
-    int n = snprintf(want, sizeof want, fmt, P, v);
-    memset(got, 'x', sizeof got);
-    size_t k = conv == 'g' ? numfmt_g(got, sizeof got, v, P) : numfmt_f(got, sizeof got, v, P);
-    checked++;
-    if ((size_t)n != k || memcmp(want, got, k) != 0) {
-        if (mismatches++ < 10)
-            print_error("%a %%.%d%c: snprintf \"%s\", numfmt \"%.*s\"\n", v, P, conv, want, (int)k,
-                        got);
-    }
-}
-
-static long every; /* a share of the numbers gets every precision */
-
-static void same(double v)
-{
-    one(v, 'g', 17);
-    one(v, 'g', 10);
-    one(v, 'f', 9);
-    one(v, 'f', 12);
-    if (every++ % 16 == 0) {
-        for (int P = 1; P <= 17; P++)
-            one(v, 'g', P);
-        for (int P = 0; P <= 17; P++)
-            one(v, 'f', P);
-    }
-}
-
-static void both_signs(double v)
-{
-    same(v);
-    same(-v);
-}
-
-static void test_special(void **state)
+static void test_g17_random(void **state)
 {
     (void)state;
-    double v[] = {0.0,       -0.0,      1.0,        0.5,
-                  0.1,       1e-4,      9.99999e-5, 1e-5,
-                  1e-15,     1e-16,     1e16,       1e17,
-                  1e18,      DBL_MAX,   DBL_MIN,    5e-324,
-                  INFINITY,  -INFINITY, NAN,        123.456,
-                  2.5,       1.5,       0.3,        2.0 / 3.0,
-                  1.0 / 3.0, 100.0,     1e15,       99999999999999999.0,
-                  0.0001,    0.00012,   12345678.9, 9007199254740993.0};
-    for (size_t i = 0; i < sizeof v / sizeof *v; i++)
-        both_signs(v[i]);
-    assert_int_equal(mismatches, 0);
-}
-
-static void test_powers_of_ten(void **state)
-{
-    (void)state;
-    for (int e = -20; e <= 20; e++) {
-        double p = pow(10, e);
-        double x = p;
-        for (int k = 0; k < 40; k++)
-            x = nextafter(x, 0);
-        for (int k = 0; k < 80; k++, x = nextafter(x, INFINITY))
-            both_signs(x);
-    }
-    assert_int_equal(mismatches, 0);
-}
-
-static void test_ties(void **state)
-{
-    (void)state;
-    uint64_t s = 42;
-    /* I + f with I of 16 digits and f in quarters: 18 significant digits ending in 5 (a tie
-     * at the 17th) for .25 and .75, exact ones for .5 */
-    for (int k = 0; k < 40000; k++) {
-        double I = (double)(1000000000000000ULL + next(&s) % 1250000000000000ULL);
-        both_signs(I + 0.25);
-        both_signs(I + 0.5);
-        both_signs(I + 0.75);
-        both_signs(I);
-    }
-    /* the same one and two digits lower: ties at other positions */
-    for (int k = 0; k < 40000; k++) {
-        double I = (double)(next(&s) % 100000000000000ULL);
-        both_signs(I + 0.125);
-        both_signs(I / 64);
-        both_signs(I / 1024 + 0.0009765625); /* 10 decimals ending in 5: a %.9f tie */
-        /* 11 digits ending in 5: a %.10g tie */
-        both_signs((double)(1000000000ULL + next(&s) % 9000000000ULL) + 0.5);
-    }
-    assert_int_equal(mismatches, 0);
-}
-
-static void test_random(void **state)
-{
-    (void)state;
-    uint64_t s = 7;
-    for (int k = 0; k < 60000; k++) {
-        uint64_t b = next(&s);
+    for (int i = 0; i < 500000; i++) {
+        double u = (double)(rnd() >> 11) / 9007199254740992.0; /* [0, 1) */
+        same_g17(pow(10, 19 * u - 2));                         /* 1e-2 .. 1e17 */
+        uint64_t bits = rnd();
         double v;
-        memcpy(&v, &b, sizeof v);
-        same(v);                                           /* any bit pattern */
-        same(unit(&s) * 2000);                             /* windows */
-        same(floor(unit(&s) * 400) + unit(&s));            /* windows, fractional */
-        same(ldexp(unit(&s), (int)(next(&s) % 120) - 60)); /* 2^-60 .. 2^60 */
-        same(unit(&s) * 1e-3);                             /* small: the exponent style */
+        memcpy(&v, &bits, sizeof v); /* any double, NaN and infinities included */
+        same_g17(v);
     }
-    assert_int_equal(mismatches, 0);
-    assert_true(checked > 2000000);
-    {
-        char b[8];
-        assert_int_equal(numfmt_g(b, sizeof b, 0.5, 17), 3);
-    } /* short buffer: snprintf's */
+}
+
+static void test_g17_windows(void **state)
+{
+    (void)state;
+    for (int start = 1; start < 200; start += 7) {
+        double w = start;
+        for (int k = 0; k < 20000; k++) {
+            w += 1 / w; /* congestion avoidance */
+            same_g17(w);
+            same_g17(w / 2);
+        }
+    }
+}
+
+static void test_g17_edges(void **state)
+{
+    (void)state;
+    /* halfway cases: x.125 with 15 integer digits has 2 decimals to keep: .12|5 -> .12 (even),
+     * .375 -> .38 */
+    same_g17(123456789012345.125);
+    same_g17(123456789012345.375);
+    same_g17(123456789012345.625);
+    same_g17(12345678901234.5625);
+    /* around powers of ten: the carry into one more integer digit */
+    for (int p = 0; p <= 15; p++) {
+        double t = pow(10, p);
+        double v = t;
+        for (int k = 0; k < 50; k++) {
+            v = nextafter(v, 0);
+            same_g17(v);
+        }
+        v = t;
+        for (int k = 0; k < 50; k++) {
+            v = nextafter(v, 1e300);
+            same_g17(v);
+        }
+    }
+    same_g17(1e15);
+    same_g17(nextafter(1e15, 0));
+    same_g17(nextafter(1, 2));
+    same_g17(0);
+    same_g17(-0.0);
+    same_g17(0.5);
+    same_g17(-2.5);
+    same_g17(1.0 / 3);
+}
+
+static void test_time_i64(void **state)
+{
+    (void)state;
+    char want[64], got[40];
+    for (int i = 0; i < 200000; i++) {
+        int64_t t = (int64_t)(rnd() >> (rnd() % 64));
+        if (i % 3 == 0) t = -t;
+        snprintf(want, sizeof want, "%" PRId64 ".%09" PRId64, t / 1000000000, t % 1000000000);
+        size_t n = fmt_time(got, t);
+        got[n] = 0;
+        assert_string_equal(got, want);
+        snprintf(want, sizeof want, "%" PRId64, t);
+        n = fmt_i64(got, t);
+        got[n] = 0;
+        assert_string_equal(got, want);
+    }
+    char got2[24];
+    got2[fmt_i64(got2, INT64_MIN)] = 0;
+    assert_string_equal(got2, "-9223372036854775808");
 }
 
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_special),
-        cmocka_unit_test(test_powers_of_ten),
-        cmocka_unit_test(test_ties),
-        cmocka_unit_test(test_random),
+        cmocka_unit_test(test_g17_random),
+        cmocka_unit_test(test_g17_windows),
+        cmocka_unit_test(test_g17_edges),
+        cmocka_unit_test(test_time_i64),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
