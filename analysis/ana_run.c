@@ -3,6 +3,7 @@
 #include "analysis/ana.h"
 #include "analysis/frac_boot.h"
 #include "analysis/sym_boot.h"
+#include "engine/numfmt.h"
 
 #include <errno.h>
 #include <math.h>
@@ -19,6 +20,7 @@ void ana_opts_default(struct ana_opts *o)
     memcpy(o->q, q, sizeof q);
     o->mf_n = 10;
     o->est = SYM_EST_PLATEAU;
+    o->k0_h = SYM_H_CHAO1;
     o->scales = 12;
     o->min_match = 64;
     o->render = 1;
@@ -48,6 +50,12 @@ static int close_out(FILE *fp, const char *name, char *err, size_t errlen)
     return 0;
 }
 
+/* The paper counted the words seen: its window's K0 is the slope of ln N(n). */
+static int paper_h(int k)
+{
+    return k == SYM_H_CHAO1 ? SYM_H_LNN : k;
+}
+
 /* One entropy: the plateau of h(n) searched inside the automatic window w (a user window is
  * taken whole), both estimators over it; f reports the one chosen by --estimator, with an error
  * that covers the window (plateau: the spread of h(n); slope: GSL's standard error). */
@@ -55,7 +63,9 @@ static void fit_entropy(const struct ana_opts *o, struct ana_result *r, int k, s
                         struct ana_fit *f)
 {
     memset(f, 0, sizeof *f);
+    f->k = k;
     f->search_lo = w.lo, f->search_hi = w.hi;
+    struct sym_window search = w;
     if (w.user)
         f->plateau_found = -1; /* not searched: the user's window is taken as it is */
     else
@@ -78,11 +88,15 @@ static void fit_entropy(const struct ana_opts *o, struct ana_result *r, int k, s
             }
             f->f.rms = sqrt(acc / (w.hi - w.lo + 1));
         }
+        /* what the choice of window moves: every reasonable window, by the same estimator */
+        sym_window_spread(r->blocks, r->nb, k, search, o->est, &f->ws);
+        f->ws_dev = f->ws.windows ? fmax(f->ws.max - e->value, e->value - f->ws.min) : NAN;
+        if (!w.user && f->ws.windows) f->se_window = f->f.se_slope = fmax(f->se_window, f->ws_dev);
     }
-    /* the paper's window: slope over n = 1..12, like for like with its numbers */
+    /* the paper's window: slope over n = 1..12 of the words seen, like for like with its numbers */
     struct sym_window pw = {1, r->nb < SYM_PAPER_N ? r->nb : SYM_PAPER_N, 0};
     f->paper_hi = pw.hi;
-    f->paper_ok = sym_fit_window(r->blocks, r->nb, k, pw, &f->paper) == 0;
+    f->paper_ok = sym_fit_window(r->blocks, r->nb, paper_h(k), pw, &f->paper) == 0;
     f->se_boot = f->alt_se_boot = f->paper_se_boot = NAN;
 }
 
@@ -141,7 +155,7 @@ static int boot_words(const struct ana_opts *o, const uint8_t *s, struct ana_res
         sym_boot_replicate(bt, b->block, &rng, blk);
         for (int i = 0; i < nf; i++) {
             const struct ana_fit *f = fits[i];
-            int k = i - 1;
+            int k = f->k;
             struct sym_window w = {f->lo, f->hi, 0}, pw = {1, f->paper_hi, 0};
             struct sym_est e;
             struct fit_line pl;
@@ -150,7 +164,7 @@ static int boot_words(const struct ana_opts *o, const uint8_t *s, struct ana_res
                 vi[nok[i][0]++] = e.value;
                 vi[R + nok[i][1]++] = f->est == SYM_EST_SLOPE ? e.plateau : e.slope.slope;
             }
-            if (f->paper_ok && sym_fit_window(blk, len, k, pw, &pl) == 0)
+            if (f->paper_ok && sym_fit_window(blk, len, paper_h(k), pw, &pl) == 0)
                 vi[2 * R + nok[i][2]++] = pl.slope;
         }
     }
@@ -178,7 +192,7 @@ static void fit_words(const struct ana_opts *o, struct ana_result *r)
         rare.hi = freq.hi = o->fit_n[1] < r->nb ? o->fit_n[1] : r->nb;
         rare.user = freq.user = 1;
     }
-    fit_entropy(o, r, -1, rare, &r->k0);
+    fit_entropy(o, r, o->k0_h, rare, &r->k0);
     for (int k = 0; k < o->nq; k++)
         fit_entropy(o, r, k, o->q[k] < 1 ? rare : freq, &r->kq[k]);
 }
@@ -215,7 +229,7 @@ static int words_out(const char *dir, const struct ana_opts *o, struct sym_index
     fprintf(fp, ",h_lnN");
     for (int k = 0; k < o->nq; k++)
         fprintf(fp, ",h%g", o->q[k]);
-    fprintf(fp, "\n");
+    fprintf(fp, ",lnN_chao1,h_lnN_chao1\n");
     for (int n = 1; n <= r->nb; n++) {
         const struct sym_block *b = &r->blocks[n - 1];
         fprintf(fp, "%d,%llu,%llu,%llu,%llu,%.10g,%d,%d,%.10g", n, (unsigned long long)b->words,
@@ -230,7 +244,11 @@ static int words_out(const char *dir, const struct ana_opts *o, struct sym_index
                 fprintf(fp, ",%.10g", sym_block_h(b + 1, k) - sym_block_h(b, k));
             else
                 fprintf(fp, ",nan");
-        fprintf(fp, "\n");
+        fprintf(fp, ",%.10g,", sym_block_h(b, SYM_H_CHAO1));
+        if (n < r->nb)
+            fprintf(fp, "%.10g\n", sym_block_h(b + 1, SYM_H_CHAO1) - sym_block_h(b, SYM_H_CHAO1));
+        else
+            fprintf(fp, "nan\n");
     }
     if (close_out(fp, "words.csv", err, errlen) != 0) return -1;
     if (r->mf_n < 1) return 0;
@@ -286,18 +304,31 @@ static int section_out(const char *dir, const struct ana_input *in, size_t first
     for (int k = 1; k <= d; k++)
         fprintf(fp, ",u%d", k);
     fprintf(fp, "\n");
+    /* a row: "%.9f,%d,%.10g" then ",%.10g" per window and coordinate, formatted by
+     * engine/numfmt.c (the same bytes as printf, a twentieth of the time) into one buffer */
+    size_t cap = 128 + 48 * ((size_t)N + (size_t)d), n;
+    char *row = malloc(cap);
+    if (!row) {
+        fclose(fp);
+        snprintf(err, errlen, "out of memory writing section.csv");
+        return -1;
+    }
     for (size_t i = 0; i < r->m; i++) {
         const double *w = in->w + (first + i) * (size_t)N;
         double sum = 0;
         for (int k = 0; k < N; k++)
             sum += w[k];
-        fprintf(fp, "%.9f,%d,%.10g", in->time[first + i], in->sym[first + i] + 1, sum);
-        for (int k = 0; k < N; k++)
-            fprintf(fp, ",%.10g", w[k]);
-        for (int k = 0; k < d; k++)
-            fprintf(fp, ",%.10g", u[i * (size_t)d + (size_t)k]);
-        fprintf(fp, "\n");
+        n = numfmt_f(row, 48, in->time[first + i], 9);
+        n += (size_t)snprintf(row + n, 16, ",%d,", in->sym[first + i] + 1);
+        n += numfmt_g(row + n, 40, sum, 10);
+        for (int k = 0; k < N + d; k++) {
+            row[n++] = ',';
+            n += numfmt_g(row + n, 40, k < N ? w[k] : u[i * (size_t)d + (size_t)(k - N)], 10);
+        }
+        row[n++] = '\n';
+        fwrite(row, 1, n, fp);
     }
+    free(row);
     return close_out(fp, "section.csv", err, errlen);
 }
 
