@@ -43,40 +43,43 @@ size_t fmt_time(char *buf, tc_time t)
  * M * 10^(17-d) < 2^107 shifted right by f, its remainder exact: rounded half to even, as
  * glibc rounds the exact binary value. Then %g's fixed layout: d digits, the point, the other
  * 17 - d digits without trailing zeros. */
+static const uint64_t nf_pow10[20] = {1ULL,
+                                      10ULL,
+                                      100ULL,
+                                      1000ULL,
+                                      10000ULL,
+                                      100000ULL,
+                                      1000000ULL,
+                                      10000000ULL,
+                                      100000000ULL,
+                                      1000000000ULL,
+                                      10000000000ULL,
+                                      100000000000ULL,
+                                      1000000000000ULL,
+                                      10000000000000ULL,
+                                      100000000000000ULL,
+                                      1000000000000000ULL,
+                                      10000000000000000ULL,
+                                      100000000000000000ULL,
+                                      1000000000000000000ULL,
+                                      10000000000000000000ULL};
+
 static size_t g17_fixed(char *buf, double v)
 {
-    static const uint64_t p10[18] = {1ULL,
-                                     10ULL,
-                                     100ULL,
-                                     1000ULL,
-                                     10000ULL,
-                                     100000ULL,
-                                     1000000ULL,
-                                     10000000ULL,
-                                     100000000ULL,
-                                     1000000000ULL,
-                                     10000000000ULL,
-                                     100000000000ULL,
-                                     1000000000000ULL,
-                                     10000000000000ULL,
-                                     100000000000000ULL,
-                                     1000000000000000ULL,
-                                     10000000000000000ULL,
-                                     100000000000000000ULL};
     int e;
     double m = frexp(v, &e); /* v = m * 2^e, m in [0.5, 1), e in [1, 50] */
     uint64_t mant = (uint64_t)ldexp(m, 53);
     int f = 53 - e;
     int d = 1;
-    while (d < 15 && (uint64_t)v >= p10[d])
+    while (d < 15 && (uint64_t)v >= nf_pow10[d])
         d++;
-    unsigned __int128 prod = (unsigned __int128)mant * p10[17 - d];
+    unsigned __int128 prod = (unsigned __int128)mant * nf_pow10[17 - d];
     uint64_t n = (uint64_t)(prod >> f);
     unsigned __int128 rem = prod & (((unsigned __int128)1 << f) - 1),
                       half = (unsigned __int128)1 << (f - 1);
     if (rem > half || (rem == half && (n & 1))) n++;
-    if (n == p10[17]) { /* rounded up to the next power of ten: one more integer digit */
-        n = p10[16];
+    if (n == nf_pow10[17]) { /* rounded up to the next power of ten: one more integer digit */
+        n = nf_pow10[16];
         d++;
     }
     char dig[17];
@@ -144,27 +147,6 @@ static const uint64_t nf_pow5[28] = {1ULL,
                                      298023223876953125ULL,
                                      1490116119384765625ULL,
                                      7450580596923828125ULL};
-
-static const uint64_t nf_pow10[20] = {1ULL,
-                                      10ULL,
-                                      100ULL,
-                                      1000ULL,
-                                      10000ULL,
-                                      100000ULL,
-                                      1000000ULL,
-                                      10000000ULL,
-                                      100000000ULL,
-                                      1000000000ULL,
-                                      10000000000ULL,
-                                      100000000000ULL,
-                                      1000000000000ULL,
-                                      10000000000000ULL,
-                                      100000000000000ULL,
-                                      1000000000000000ULL,
-                                      10000000000000000ULL,
-                                      100000000000000000ULL,
-                                      1000000000000000000ULL,
-                                      10000000000000000000ULL};
 
 /* floor(m * 2^e * 10^k) in *q, and how the rest compares with one half: -1 below, 0 equal,
  * 1 above (2: no rest at all). 0, or -1 when it does not fit (then snprintf). */
