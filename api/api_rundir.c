@@ -24,6 +24,7 @@ int tc_run_dir(const tc_scenario *sc, int engine, const char *dir, tc_error *err
     struct rw_result res;
     int rc = rw_dir(&sc->sc, m, dir, &o, &res, why, sizeof why);
     if (rc == RW_OK) rw_result_free(&res);
+    if (m) model_free(m);
     free(m);
     if (rc == RW_OK) return api_ok(err), TC_OK;
     return api_fail(err, rc == RW_REFUSED ? TC_EINPUT : TC_EFAIL, "%s", why);

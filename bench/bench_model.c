@@ -66,11 +66,12 @@ int main(int argc, char **argv)
         sim_free(&s);
         double t1 = now();
         lm = 0;
-        model_init(&m, &su, &p);
+        if (model_init(&m, &su, &p) != 0) return 1;
         m.hooks.ctx = &lm;
         m.hooks.loss = count_loss;
         model_run(&m, su.end);
         model_finish(&m);
+        model_free(&m);
         double t2 = now();
         if (t1 - t0 < best_p) best_p = t1 - t0;
         if (t2 - t1 < best_m) best_m = t2 - t1;

@@ -1,5 +1,5 @@
-/* chaos_eng_model.c: the fluid+phase model as a chaos engine (chaos_engine.h). struct model
- * is copied by value; an instant is one slot; loss events are recorded at the bottleneck. */
+/* chaos_eng_model.c: the fluid+phase model as a chaos engine (chaos_engine.h). A clone is a
+ * model_copy; an instant is one slot; loss events are recorded at the bottleneck. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -36,6 +36,10 @@ static int em_clone(struct chaos_engine *dst, const struct chaos_engine *src)
     struct eng_model *em = malloc(sizeof *em);
     if (!em) return -1;
     *em = *M(src);
+    if (model_copy(&em->m, &M(src)->m) != 0) {
+        free(em);
+        return -1;
+    }
     *dst = *src;
     dst->impl = em;
     em_attach(dst, NULL);
@@ -44,6 +48,7 @@ static int em_clone(struct chaos_engine *dst, const struct chaos_engine *src)
 
 static void em_free(struct chaos_engine *e)
 {
+    if (e->impl) model_free(&M(e)->m);
     free(e->impl);
     e->impl = NULL;
 }
@@ -124,8 +129,13 @@ int chaos_eng_open_model(struct chaos_engine *e, const struct scenario *sc, char
         return -1;
     }
     struct eng_model *em = malloc(sizeof *em);
-    if (!em) return -2;
-    model_init(&em->m, &su, &p);
+    int rc = em ? model_init(&em->m, &su, &p) : -1;
+    model_setup_free(&su);
+    if (rc != 0) {
+        free(em);
+        snprintf(err, len, "out of memory");
+        return -2;
+    }
     em->rec = NULL;
     em->dir = 2 * su.bn.link + su.bn.dir;
     *e = (struct chaos_engine){&model_ops, sc->nflows, em};

@@ -175,11 +175,14 @@ int rw_model_build(struct model *m, const struct scenario *sc, const char *file,
     struct model_params p;
     struct model_setup su;
     char why[1024];
+    memset(m, 0, sizeof *m); /* model_free(m) is then safe whatever happens */
     if (model_params_parse(&p, sc, why, sizeof why) != 0)
         return fail(err, len, -1, "%s%s", why, "");
     if (model_setup(&su, sc, &p, why, sizeof why) != 0)
         return fail(err, len, -1, file ? "%s: %s" : "%s%s", file ? file : why, file ? why : "");
-    model_init(m, &su, &p);
+    int rc = model_init(m, &su, &p);
+    model_setup_free(&su);
+    if (rc != 0) return fail(err, len, -1, "%s%s", "out of memory", "");
     return 0;
 }
 

@@ -50,8 +50,9 @@ int rw_packet(const struct scenario *sc, const struct outdir *od, const struct r
               struct rw_result *res, char *err, size_t len);
 
 /* The model of sc, resolved (model.* keys) and set up, ready to run. 0, or -1 with err (bad
- * input: a model option, or a scenario outside the model's class; the latter prefixed with
- * "FILE: " when file is not NULL). */
+ * input: a model option, or a scenario outside the model's class or beyond the memory; the
+ * latter prefixed with "FILE: " when file is not NULL). Release m with model_free, whatever
+ * this returned. */
 int rw_model_build(struct model *m, const struct scenario *sc, const char *file, char *err,
                    size_t len);
 /* Run m (from rw_model_build) into od. As rw_packet; res->st refers to m: keep m until

@@ -297,6 +297,7 @@ int sw_plan_build_cb(struct sw_plan *p, const struct sw_spec *s,
                 rc = -1;
                 break;
             }
+            model_setup_free(su);
         }
         if (sc->nflows > p->maxflows && more_flows(p, sc)) {
             snprintf(err, len, "out of memory");

@@ -36,6 +36,7 @@ static int run_engine(struct scenario *sc, int engine, const struct outdir *od,
         rw_result_free(&res);
         rc = 0;
     }
+    if (m) model_free(m);
     free(m);
     return rc;
 }

@@ -84,6 +84,7 @@ int cmd_model(int argc, char **argv)
         } else {
             const char *out = scen_opts_outdir(&o, sc, "-model", dflt, sizeof dflt);
             rc = out ? model_to_dir(sc, m, out, o.quiet) : EXIT_FAIL;
+            model_free(m);
         }
         scenario_free(sc);
     }

@@ -38,7 +38,7 @@ static double backlog_from(const struct model *m, const double *w, double lo)
      * mean of d. Newton from that lower bound climbs monotonically to the root (two or three
      * steps), so the iteration count and the result are a function of w alone; an iterate past
      * B proves the root is too, and the callers only need b clamped to [0, B]. */
-    double X = 0, xd = 0, x[MODEL_MAX_FLOWS];
+    double X = 0, xd = 0, *x = m->ws.x;
     for (int i = 0; i < su->n; i++) {
         x[i] = inflight(m, i, w[i]);
         X += x[i];
@@ -119,7 +119,7 @@ double fluid_rhs_b(const struct model *m, const double *w, double *dw)
 
 void fluid_advance(const struct model *m, const double *w0, double h, double *w, double *dw0)
 {
-    double k1[MODEL_MAX_FLOWS];
+    double *k1 = m->ws.k1;
     double b0 = rhs_from(m, w0, k1, 0);
     for (int i = 0; i < m->su.n && dw0; i++)
         dw0[i] = k1[i];
@@ -130,7 +130,7 @@ void fluid_step(const struct model *m, const double *w0, const double *k1, doubl
                 double *w)
 {
     int n = m->su.n;
-    double k2[MODEL_MAX_FLOWS], k3[MODEL_MAX_FLOWS], k4[MODEL_MAX_FLOWS], y[MODEL_MAX_FLOWS] = {0};
+    double *k2 = m->ws.k2, *k3 = m->ws.k3, *k4 = m->ws.k4, *y = m->ws.y;
     /* Windows only grow within a step, so the backlog at w0 bounds every stage's from below:
      * Newton starts there (fewer iterations, same monotone climb, still a function of w0). */
     for (int i = 0; i < n; i++)

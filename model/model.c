@@ -5,16 +5,99 @@
  * what makes the fast path exact rather than approximately equal. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "model/fluid.h"
 #include "model/model_impl.h"
 
-void model_init(struct model *m, const struct model_setup *su, const struct model_params *p)
+/* The model's block: every per-flow array (n entries each) at a 64-byte boundary, the names
+ * last. With base NULL it only measures. The same n and names give the same layout, so a
+ * copy is this layout on a new block plus one memcpy. */
+static size_t carve(struct model *m, char *base)
+{
+    size_t n = (size_t)m->su.n, off = 0;
+#define CARVE(ptr, count)                                                                          \
+    do {                                                                                           \
+        if (base) (ptr) = (void *)(base + off);                                                    \
+        off += ((count) * sizeof *(ptr) + 63) & ~(size_t)63;                                       \
+    } while (0)
+    struct model_setup *su = &m->su;
+    struct model_ws *ws = &m->ws;
+    CARVE(su->D, n);
+    CARVE(su->loop_ns, n);
+    CARVE(su->phase, n);
+    CARVE(su->rank, n);
+    CARVE(su->start, n);
+    CARVE(su->stop, n);
+    CARVE(m->wn, n);
+    CARVE(m->seg, n);
+    CARVE(m->cub, n);
+    CARVE(m->f, n);
+    CARVE(m->d, n);
+    CARVE(m->by_rank, n);
+    for (int k = 0; k < 2; k++) {
+        CARVE(m->memo[k].md, n);
+        CARVE(m->memo[k].w, n);
+        CARVE(m->memo[k].dw, n);
+    }
+    CARVE(m->fst, n);
+    double **dbl[] = {&ws->b_w1,  &ws->b_d0,   &ws->b_d1,    &ws->node_w,   &ws->fin_w,
+                      &ws->pw,    &ws->pwnew,  &ws->x,       &ws->k1,       &ws->k2,
+                      &ws->k3,    &ws->k4,     &ws->y,       &ws->smp_w,    &ws->test_w,
+                      &ws->run_w, &ws->slot_w, &ws->slot_w1, &ws->slot_pre, &ws->sl_wnew};
+    for (size_t k = 0; k < sizeof dbl / sizeof *dbl; k++)
+        CARVE(*dbl[k], n);
+    CARVE(ws->sl_a, n);
+    CARVE(ws->z_a, n);
+    CARVE(ws->z_b, n);
+    CARVE(ws->sl_drops, n);
+    CARVE(ws->z_md, n);
+    CARVE(ws->z_band, n);
+    CARVE(su->node, su->names);
+#undef CARVE
+    return off;
+}
+
+double model_estimate(int n)
+{
+    struct model m = {.su = {.n = n > 0 ? n : 0, .names = 0}};
+    /* setup block + model block (8 and 64-byte rounding: at most 64 bytes per array more) */
+    return (double)sizeof m + 2.0 * (double)carve(&m, NULL) + 4096.0;
+}
+
+/* the names' pointers into the block, at the offsets they have in the source */
+static void rebase_names(struct model *m, const struct model_setup *src)
+{
+    char *node = m->su.node;
+    m->su.to = node + (src->to - src->node);
+    m->su.link = node + (src->link - src->node);
+}
+
+int model_init(struct model *m, const struct model_setup *su, const struct model_params *p)
 {
     memset(m, 0, sizeof *m);
     m->su = *su;
     m->p = *p;
+    m->su.mem = NULL; /* the caller's: the model has its own copy of every array */
+    size_t bytes = carve(m, NULL);
+    if (!(m->mem = calloc(1, bytes))) {
+        memset(m, 0, sizeof *m);
+        return -1;
+    }
+    m->mem_bytes = bytes;
+    carve(m, m->mem);
+    size_t n = (size_t)su->n;
+    memcpy(m->su.D, su->D, n * sizeof *su->D);
+    memcpy(m->su.loop_ns, su->loop_ns, n * sizeof *su->loop_ns);
+    memcpy(m->su.phase, su->phase, n * sizeof *su->phase);
+    memcpy(m->su.rank, su->rank, n * sizeof *su->rank);
+    memcpy(m->su.start, su->start, n * sizeof *su->start);
+    memcpy(m->su.stop, su->stop, n * sizeof *su->stop);
+    memcpy(m->su.node, su->node, su->names);
+    rebase_names(m, su);
+    for (int i = 0; i < su->n; i++)
+        m->by_rank[su->rank[i]] = i;
     for (int i = 0; i < su->n; i++) {
         struct model_flow *f = &m->f[i];
         f->mode = m->seg[i] = MF_OFF;
@@ -25,6 +108,26 @@ void model_init(struct model *m, const struct model_setup *su, const struct mode
     }
     model_node(m);
     model_schedule(m);
+    return 0;
+}
+
+int model_copy(struct model *dst, const struct model *src)
+{
+    *dst = *src;
+    if (!(dst->mem = malloc(src->mem_bytes))) {
+        memset(dst, 0, sizeof *dst);
+        return -1;
+    }
+    carve(dst, dst->mem);
+    memcpy(dst->mem, src->mem, src->mem_bytes);
+    rebase_names(dst, &src->su);
+    return 0;
+}
+
+void model_free(struct model *m)
+{
+    free(m->mem);
+    memset(m, 0, sizeof *m);
 }
 
 /* The memo's entry k holds f(w) under the current modes. */
@@ -55,10 +158,10 @@ static void memo_put(struct model *m, int k, const double *w, const double *dw, 
  * its Newton solve for the backlog, is the memo's, bit for bit the value it would compute. */
 static void build(struct model *m, double h)
 {
-    double w1[MODEL_MAX_FLOWS], d0[MODEL_MAX_FLOWS], d1[MODEL_MAX_FLOWS], b0;
+    double *w1 = m->ws.b_w1, *d0 = m->ws.b_d0, *d1 = m->ws.b_d1, b0;
     int k = memo_has(m, 0, m->wn) ? 0 : memo_has(m, 1, m->wn) ? 1 : -1;
     if (k >= 0) {
-        memcpy(d0, m->memo[k].dw, sizeof d0);
+        memcpy(d0, m->memo[k].dw, (size_t)m->su.n * sizeof *d0);
         b0 = m->memo[k].b;
     } else {
         b0 = fluid_rhs_b(m, m->wn, d0);
@@ -69,10 +172,11 @@ static void build(struct model *m, double h)
     memo_put(m, 0, w1, d1, b1);
     for (int i = 0; i < m->su.n; i++) {
         double a = d0[i] * m->su.tau, b = d1[i] * m->su.tau, dp = w1[i] - m->wn[i];
-        m->c[0][i] = m->wn[i];
-        m->c[1][i] = a;
-        m->c[2][i] = (3 * dp / h - 2 * a - b) / h;
-        m->c[3][i] = (b + a - 2 * dp / h) / (h * h);
+        double *c = m->cub[i].c;
+        c[0] = m->wn[i];
+        c[1] = a;
+        c[2] = (3 * dp / h - 2 * a - b) / h;
+        c[3] = (b + a - 2 * dp / h) / (h * h);
     }
 }
 
@@ -93,8 +197,8 @@ void model_node(struct model *m)
         }
     build(m, (double)h);
     const double levels[2] = {0.0, m->su.B};
+    double *w = m->ws.node_w;
     for (int k = 0; k < 2; k++) {
-        double w[MODEL_MAX_FLOWS];
         if (fluid_at_least(m, m->wn, levels[k])) continue;
         model_windows(m, m->node + h, w);
         if (!fluid_at_least(m, w, levels[k])) continue;
@@ -117,8 +221,11 @@ void model_node(struct model *m)
 void model_windows(const struct model *m, int64_t s, double *w)
 {
     double u = (double)(s - m->node);
-    for (int i = 0; i < m->su.n; i++)
-        w[i] = m->c[0][i] + u * (m->c[1][i] + u * (m->c[2][i] + u * m->c[3][i]));
+    const struct model_cubic *cb = m->cub;
+    for (int i = 0, n = m->su.n; i < n; i++) {
+        const double *c = cb[i].c;
+        w[i] = c[0] + u * (c[1] + u * (c[2] + u * c[3]));
+    }
 }
 
 void model_reanchor(struct model *m, int64_t s, const double *w, const double *wnew)
@@ -162,7 +269,7 @@ void model_halve(struct model *m, int i, double *w)
 void model_finish(struct model *m)
 {
     if (m->node >= m->su.end) return;
-    double w[MODEL_MAX_FLOWS];
+    double *w = m->ws.fin_w;
     model_windows(m, m->su.end, w);
     model_reanchor(m, m->su.end, w, w);
 }
@@ -203,7 +310,7 @@ void model_stats(struct model *m, struct run_stats *st)
 
 void model_perturb(struct model *m, const double *dw)
 {
-    double w[MODEL_MAX_FLOWS], wnew[MODEL_MAX_FLOWS];
+    double *w = m->ws.pw, *wnew = m->ws.pwnew;
     int any = 0;
     model_windows(m, m->n, w);
     for (int i = 0; i < m->su.n; i++) {

@@ -4,6 +4,13 @@
 
 #include "model/model.h"
 
+/* A congestion-avoidance window's integer band [fl, fl + 1) and the attributed count before it
+ * (model_zone.c). */
+struct model_band {
+    double fl;
+    int64_t base;
+};
+
 /* Attributed packet process: cumulative packets sent while the window grew to w. CA: one per
  * multiple of 1/[w] crossed plus one extra at each integer (ns-2's +1/cwnd per ACK); SS: two
  * per integer (one per ACK plus the window increase). Differences give per-slot sends. */

@@ -62,21 +62,28 @@ static int parse_int(const char *v, int lo, int hi, int *out)
 }
 
 /* "tcp3,tcp1,tcp2" or "3,1,2": every flow exactly once */
-static int parse_order(struct model_params *p, const struct scenario *sc, const char *v)
+int model_params_order(const struct scenario *sc, const char *v, int *order)
 {
-    char buf[256];
-    int seen[MODEL_MAX_FLOWS] = {0}, n = 0;
-    snprintf(buf, sizeof buf, "%s", v);
-    for (char *save = NULL, *t = strtok_r(buf, ",", &save); t; t = strtok_r(NULL, ",", &save)) {
+    char *buf = strdup(v);
+    unsigned char *seen = calloc((size_t)sc->nflows + 1, 1);
+    int n = 0, rc = buf && seen ? 0 : -2;
+    for (char *save = NULL, *t = rc ? NULL : strtok_r(buf, ",", &save); t;
+         t = strtok_r(NULL, ",", &save)) {
         int f = -1;
         for (int i = 0; i < sc->nflows; i++)
             if (!strcmp(sc->flows[i].name, t)) f = i;
         if (f < 0 && parse_int(t, 1, sc->nflows, &f) == 0) f--;
-        if (f < 0 || seen[f] || n == sc->nflows) return -1;
+        if (f < 0 || seen[f] || n == sc->nflows) {
+            rc = -1;
+            break;
+        }
         seen[f] = 1;
-        p->order[n++] = f;
+        order[n++] = f;
     }
-    return n == sc->nflows ? 0 : -1;
+    if (rc == 0 && n != sc->nflows) rc = -1;
+    free(seen);
+    free(buf);
+    return rc;
 }
 
 int model_params_parse(struct model_params *p, const struct scenario *sc, char *err, int len)
@@ -100,11 +107,17 @@ int model_params_parse(struct model_params *p, const struct scenario *sc, char *
                 p->winner = MW_LARGEST_DELAY;
             else if (!strcmp(v, "phase"))
                 p->winner = MW_PHASE;
-            else if (parse_order(p, sc, v) == 0)
+            else {
+                int *order = malloc(((size_t)sc->nflows + 1) * sizeof *order);
+                int o = order ? model_params_order(sc, v, order) : -2;
+                free(order);
+                if (o == -2) return bad(sc, k, err, len, "out of memory");
+                if (o != 0)
+                    return bad(sc, k, err, len,
+                               "expected largest-delay, phase, or every flow once (tcp3,tcp1,...)");
                 p->winner = MW_ORDER;
-            else
-                return bad(sc, k, err, len,
-                           "expected largest-delay, phase, or every flow once (tcp3,tcp1,...)");
+                p->order_key = i;
+            }
         } else if (!strcmp(k->key, "rtt")) {
             if (!strcmp(v, "paper"))
                 p->rtt = MR_PAPER;
@@ -138,21 +151,4 @@ int model_params_parse(struct model_params *p, const struct scenario *sc, char *
         if (r != 0) return bad(sc, k, err, len, "out of range or not a number");
     }
     return 0;
-}
-
-const char *model_winner_name(const struct model_params *p, const struct scenario *sc, char *buf,
-                              int len)
-{
-    if (p->winner == MW_LARGEST_DELAY)
-        snprintf(buf, (size_t)len, "largest-delay");
-    else if (p->winner == MW_PHASE)
-        snprintf(buf, (size_t)len, "phase");
-    else {
-        int o = 0;
-        buf[0] = '\0';
-        for (int i = 0; i < sc->nflows && o < len; i++)
-            o += snprintf(buf + o, (size_t)(len - o), "%s%s", i ? "," : "",
-                          sc->flows[p->order[i]].name);
-    }
-    return buf;
 }

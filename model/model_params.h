@@ -19,18 +19,12 @@
 
 #include "net/scenario.h"
 
-/* The fluid model is for the paper's Fig. 1 class (a few flows on one bottleneck): its state is
- * fixed-size so that a model is copied by value (chaos experiments clone it). model_setup
- * refuses a scenario with more flows, naming the limit; the packet engine has none. */
-#define MODEL_MAX_FLOWS 64
-#define MODEL_NAME_MAX 256
-
 enum model_winner { MW_LARGEST_DELAY, MW_PHASE, MW_ORDER };
 enum model_rtt { MR_PAPER, MR_EXACT };
 
 struct model_params {
     enum model_winner winner;
-    int order[MODEL_MAX_FLOWS]; /* MW_ORDER: flow indices, first wins */
+    int order_key; /* MW_ORDER: index in sc->model[] of the winner setting (the order) */
     int overflow;
     int queue;
     int notify;
@@ -47,8 +41,8 @@ struct model_params {
 void model_params_preset(struct model_params *p, int paper);
 /* Interpret sc->model[]. 0, or -1 with "FILE:LINE: model.KEY: what" in err. */
 int model_params_parse(struct model_params *p, const struct scenario *sc, char *err, int len);
-/* "phase", "largest-delay" or the order as names, for messages and summary.json */
-const char *model_winner_name(const struct model_params *p, const struct scenario *sc, char *buf,
-                              int len);
+/* The order "tcp3,tcp1,2" of a winner setting: order[r] = the flow of rank r (order has
+ * sc->nflows entries). 0, -1 if it does not name every flow once, -2 out of memory. */
+int model_params_order(const struct scenario *sc, const char *v, int *order);
 
 #endif

@@ -17,7 +17,7 @@ static void samples(struct model *m, int64_t from, int64_t to)
         int64_t s = t / m->su.tau_ns;
         if (t >= m->su.end_ns || s >= to) return;
         if (s >= from) {
-            double w[MODEL_MAX_FLOWS];
+            double *w = m->ws.smp_w;
             model_windows(m, s, w);
             m->hooks.sample(m->hooks.ctx, t, w);
         }
@@ -28,7 +28,7 @@ static void samples(struct model *m, int64_t from, int64_t to)
 /* Can anything continuous (loss zone, slow-start exit) happen before slot nxt? */
 static int busy_before(const struct model *m, int64_t nxt)
 {
-    double w[MODEL_MAX_FLOWS];
+    double *w = m->ws.test_w;
     model_windows(m, nxt, w);
     for (int i = 0; i < m->su.n; i++)
         if (m->f[i].mode == MF_SS && w[i] >= m->f[i].ssthresh) return 1;
@@ -39,7 +39,7 @@ static int busy_before(const struct model *m, int64_t nxt)
  * are monotone in s between events (windows grow), and so is their disjunction. */
 static int attention_at(const struct model *m, int64_t s)
 {
-    double w[MODEL_MAX_FLOWS];
+    double *w = m->ws.test_w;
     model_windows(m, s, w);
     for (int i = 0; i < m->su.n; i++)
         if (m->f[i].mode == MF_SS && w[i] >= m->f[i].ssthresh) return 1;
@@ -56,13 +56,13 @@ static int has_ss(const struct model *m)
 /* Slot n: samples, events, loss surface. Returns 1 if the node moved to n. */
 static int one_slot(struct model *m, int64_t n)
 {
-    double w[MODEL_MAX_FLOWS], w1[MODEL_MAX_FLOWS];
+    double *w = m->ws.slot_w, *w1 = m->ws.slot_w1;
     int moved = 0;
     if (m->sample_dt > 0 && m->hooks.sample) samples(m, n, n + 1);
     model_windows(m, n, w);
     if (model_next_event(m) == n || has_ss(m)) {
-        double pre[MODEL_MAX_FLOWS];
-        memcpy(pre, w, sizeof pre);
+        double *pre = m->ws.slot_pre;
+        memcpy(pre, w, (size_t)m->su.n * sizeof *pre);
         if (model_events(m, n, w)) {
             model_reanchor(m, n, pre, w);
             moved = 1;
@@ -129,7 +129,7 @@ void model_run(struct model *m, int64_t until)
             }
         }
         if (!moved && m->n == nxt) {
-            double w[MODEL_MAX_FLOWS];
+            double *w = m->ws.run_w;
             model_windows(m, nxt, w);
             model_reanchor(m, nxt, w, w);
         }

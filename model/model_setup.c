@@ -2,6 +2,7 @@
  * the bottleneck (C0, B, P, T0, Ti via scenario_bottleneck), the slot tau = P/C0, each flow's
  * ACK-clock loop delay and its arrival phase within a slot, and the winner order. */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "model/model.h"
@@ -32,9 +33,9 @@ static int loop_delay(const struct scenario *sc, const struct route *rt, int f, 
     return 0;
 }
 
-static void order_by(struct model_setup *su, const double *key, int ascending)
+/* idx: n ints of scratch */
+static void order_by(struct model_setup *su, const double *key, int ascending, int *idx)
 {
-    int idx[MODEL_MAX_FLOWS];
     for (int i = 0; i < su->n; i++)
         idx[i] = i;
     for (int i = 1; i < su->n; i++) /* insertion sort: stable, ties keep scenario order */
@@ -54,13 +55,76 @@ static int64_t slot_at(tc_time t, tc_time tau)
     return (t + tau - 1) / tau;
 }
 
+static int fail_free(struct model_setup *su)
+{
+    scenario_bottleneck_free(&su->bn);
+    model_setup_free(su);
+    return -1;
+}
+
+/* the per-flow arrays of a setup, in one block: 8-byte items first */
+static size_t setup_carve(struct model_setup *su, char *base)
+{
+    size_t n = (size_t)su->n, off = 0;
+#define SU_CARVE(field, count)                                                                     \
+    do {                                                                                           \
+        if (base) su->field = (void *)(base + off);                                                \
+        off += ((count) * sizeof *su->field + 7) & ~(size_t)7;                                     \
+    } while (0)
+    SU_CARVE(D, n);
+    SU_CARVE(loop_ns, n);
+    SU_CARVE(phase, n);
+    SU_CARVE(start, n);
+    SU_CARVE(stop, n);
+    SU_CARVE(rank, n);
+#undef SU_CARVE
+    if (base) su->node = base + off;
+    return off + su->names;
+}
+
+int model_setup_alloc(struct model_setup *su, int n, size_t names)
+{
+    memset(su, 0, sizeof *su);
+    su->n = n;
+    su->names = names < 3 ? 3 : names;
+    size_t bytes = setup_carve(su, NULL);
+    if (!(su->mem = calloc(1, bytes))) return -1;
+    setup_carve(su, su->mem);
+    su->to = su->node + 1;
+    su->link = su->node + 2; /* three empty strings until model_setup names them */
+    return 0;
+}
+
+void model_setup_free(struct model_setup *su)
+{
+    free(su->mem);
+    su->mem = NULL;
+}
+
+/* the bottleneck's names at the end of the block: "node\0to\0node-to\0" */
+static void name_bottleneck(struct model_setup *su, const char *a, const char *b)
+{
+    size_t la = strlen(a), lb = strlen(b);
+    su->to = su->node + la + 1;
+    su->link = su->to + lb + 1;
+    memcpy(su->node, a, la + 1);
+    memcpy(su->to, b, lb + 1);
+    memcpy(su->link, a, la);
+    su->link[la] = '-';
+    memcpy(su->link + la + 1, b, lb + 1);
+}
+
 int model_setup(struct model_setup *su, const struct scenario *sc, const struct model_params *p,
                 char *why, int len)
 {
     memset(su, 0, sizeof *su);
-    if (sc->nflows > MODEL_MAX_FLOWS) {
-        snprintf(why, (size_t)len, "the fluid model takes at most %d flows, the scenario has %d",
-                 MODEL_MAX_FLOWS, sc->nflows);
+    /* as the scenario reader does for the packet level: refuse before allocating */
+    double need = model_estimate(sc->nflows), have = scenario_mem_limit();
+    if (need > have) {
+        snprintf(why, (size_t)len,
+                 "flows: %d flows need about %.3g GB for the fluid model, more than the %.3g GB "
+                 "this process may use",
+                 sc->nflows, need / 1e9, have / 1e9);
         return -1;
     }
     char r[256];
@@ -92,6 +156,17 @@ int model_setup(struct model_setup *su, const struct scenario *sc, const struct 
                  "outside the model's class (one drop-tail buffer shared by every flow): %s", r);
         return -1;
     }
+    const struct sc_link *l = &sc->links[su->bn.link];
+    const char *na = sc->nodes[su->bn.dir ? l->b : l->a].name,
+               *nb = sc->nodes[su->bn.dir ? l->a : l->b].name;
+    struct sc_bottleneck keep = su->bn;
+    if (model_setup_alloc(su, sc->nflows, 2 * (strlen(na) + strlen(nb) + 2)) != 0) {
+        snprintf(why, (size_t)len, "out of memory");
+        scenario_bottleneck_free(&keep);
+        return -1;
+    }
+    su->bn = keep;
+    name_bottleneck(su, na, nb);
     const struct sc_bottleneck *bn = &su->bn;
     int64_t rate = sc->links[bn->link].rate_bps[bn->dir];
     su->n = sc->nflows;
@@ -99,26 +174,29 @@ int model_setup(struct model_setup *su, const struct scenario *sc, const struct 
     su->tau = tc_to_s(su->tau_ns);
     if (su->tau_ns <= 0 || bn->B < 2) {
         snprintf(why, (size_t)len, "bottleneck too fast or buffer below 2 packets");
-        scenario_bottleneck_free(&su->bn);
-        return -1;
+        return fail_free(su);
     }
     su->K = bn->Q - bn->B;
     /* ns-2 DropTail holds limit_-1 waiting packets (the one on the line is not counted). The
      * paper's b counts the buffer as B; the exact relation uses the real waiting room. */
     su->B = p->rtt == MR_PAPER ? bn->B : bn->B - 1;
     struct route rt;
-    if (route_compute(&rt, sc) != 0) {
+    /* T: each flow's Ti, idx: the ordering's scratch (setup time, freed below) */
+    double *T = malloc(((size_t)su->n + 1) * sizeof *T);
+    int *idx = malloc(((size_t)su->n + 1) * sizeof *idx);
+    if (!T || !idx || route_compute(&rt, sc) != 0) {
+        free(T);
+        free(idx);
         snprintf(why, (size_t)len, "out of memory");
-        scenario_bottleneck_free(&su->bn);
-        return -1;
+        return fail_free(su);
     }
-    double T[MODEL_MAX_FLOWS];
     for (int i = 0; i < su->n; i++) {
         if (loop_delay(sc, &rt, i, bn->P_bytes, &su->loop_ns[i]) != 0) {
             route_free(&rt);
+            free(T);
+            free(idx);
             snprintf(why, (size_t)len, "flow %s has no route", sc->flows[i].name);
-            scenario_bottleneck_free(&su->bn);
-            return -1;
+            return fail_free(su);
         }
         su->phase[i] = (double)(su->loop_ns[i] % su->tau_ns) / (double)su->tau_ns;
         su->D[i] = p->rtt == MR_PAPER ? bn->T0_s + bn->Ti_s[i] : tc_to_s(su->loop_ns[i]);
@@ -127,15 +205,27 @@ int model_setup(struct model_setup *su, const struct scenario *sc, const struct 
         su->stop[i] = sc->flows[i].stop < 0 ? -1 : slot_at(sc->flows[i].stop, su->tau_ns);
     }
     route_free(&rt);
-    /* the model is copied by value: it keeps no pointer (Ti_s is in D[] and T[] now) */
+    /* the setup keeps no pointer into the scenario (Ti_s is in D[] and T[] now) */
     scenario_bottleneck_free(&su->bn);
+    int orc = 0;
     if (p->winner == MW_LARGEST_DELAY)
-        order_by(su, T, 0);
+        order_by(su, T, 0, idx);
     else if (p->winner == MW_PHASE)
-        order_by(su, su->phase, 1);
-    else
+        order_by(su, su->phase, 1, idx);
+    else if (p->order_key >= 0 && p->order_key < sc->nmodel &&
+             (orc = model_params_order(sc, sc->model[p->order_key].value, idx)) == 0)
         for (int r2 = 0; r2 < su->n; r2++)
-            su->rank[p->order[r2]] = r2;
+            su->rank[idx[r2]] = r2;
+    else
+        orc = orc ? orc : -1;
+    free(T);
+    free(idx);
+    if (orc != 0) {
+        snprintf(why, (size_t)len,
+                 orc == -2 ? "out of memory" : "model.winner: not every flow once");
+        model_setup_free(su);
+        return -1;
+    }
     const struct tcp_params *tp = &sc->flows[0].tcp;
     su->payload = tp->packetSize_;
     su->numdupacks = tp->numdupacks_;
@@ -144,10 +234,5 @@ int model_setup(struct model_setup *su, const struct scenario *sc, const struct 
     su->rwnd = tp->window_;
     su->end_ns = sc->duration;
     su->end = slot_at(sc->duration, su->tau_ns);
-    const struct sc_link *l = &sc->links[bn->link];
-    int a = bn->dir ? l->b : l->a, b = bn->dir ? l->a : l->b;
-    snprintf(su->node, sizeof su->node, "%s", sc->nodes[a].name);
-    snprintf(su->to, sizeof su->to, "%s", sc->nodes[b].name);
-    snprintf(su->link, sizeof su->link, "%s-%s", sc->nodes[a].name, sc->nodes[b].name);
     return 0;
 }

@@ -19,7 +19,7 @@ static tc_time drop_time(const struct model *m, int64_t n, int i)
 int model_slot_losses(struct model *m, int64_t n, double *w0, const double *w1)
 {
     const struct model_setup *su = &m->su;
-    int64_t a[MODEL_MAX_FLOWS], total = 0;
+    int64_t *a = m->ws.sl_a, total = 0;
     for (int i = 0; i < su->n; i++) {
         a[i] = model_attr_sends(m->f[i].mode, w0[i], w1[i]);
         total += a[i];
@@ -41,10 +41,8 @@ int model_slot_losses(struct model *m, int64_t n, double *w0, const double *w1)
     }
     m->qon = 1; /* in the zone (one_slot tests it); the next slot need not test again */
     if (total <= room) return 0;
-    int by_rank[MODEL_MAX_FLOWS];
-    for (int i = 0; i < su->n; i++)
-        by_rank[su->rank[i]] = i;
-    int drops[MODEL_MAX_FLOWS] = {0};
+    const int *by_rank = m->by_rank;
+    int *drops = m->ws.sl_drops;
     for (int r = 0; r < su->n; r++) {
         int i = by_rank[r];
         int64_t in = a[i] < room ? a[i] : room;
@@ -64,7 +62,7 @@ int model_slot_losses(struct model *m, int64_t n, double *w0, const double *w1)
                               seq + (long)(a[i] - drops[i]) + k, w0);
         }
     }
-    double wnew[MODEL_MAX_FLOWS];
+    double *wnew = m->ws.sl_wnew;
     int any = 0;
     for (int i = 0; i < su->n; i++)
         wnew[i] = w0[i];

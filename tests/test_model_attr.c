@@ -71,8 +71,17 @@ static void test_halving(void **st)
 {
     (void)st;
     static struct model m;
-    memset(&m, 0, sizeof m);
-    m.su.n = 1;
+    struct model_setup su;
+    struct model_params p;
+    assert_int_equal(model_setup_alloc(&su, 1, 0), 0);
+    model_params_preset(&p, 1);
+    su.tau_ns = 4416000;
+    su.tau = 0.004416;
+    su.B = 10;
+    su.end = 1000;
+    su.D[0] = 0.5;
+    assert_int_equal(model_init(&m, &su, &p), 0);
+    model_setup_free(&su);
     double w[1];
     static const double in[] = {37.9, 38.0, 38.99, 3.0, 2.5, 1.2};
     static const double want[] = {18, 19, 19, 1, 1, 1};
@@ -88,6 +97,7 @@ static void test_halving(void **st)
     w[0] = 37.9;
     model_halve(&m, 0, w);
     assert_true(w[0] == 37.9 / 2);
+    model_free(&m);
 }
 
 int main(void)

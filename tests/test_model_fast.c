@@ -54,7 +54,9 @@ static void run(const char *file, const char *preset, int fast, struct digest *d
                 struct run_stats *st)
 {
     static struct scenario sc;
-    static struct model m;
+    /* one model per path: st->flows points into it, and same() compares both runs' */
+    static struct model models[2];
+    struct model *m = &models[fast != 0];
     char err[512], ps[64], fs[32];
     snprintf(ps, sizeof ps, "model.preset=%s", preset);
     snprintf(fs, sizeof fs, "model.fast=%s", fast ? "true" : "false");
@@ -65,19 +67,21 @@ static void run(const char *file, const char *preset, int fast, struct digest *d
     struct model_setup su;
     assert_int_equal(model_params_parse(&p, &sc, err, sizeof err), 0);
     assert_int_equal(model_setup(&su, &sc, &p, err, sizeof err), 0);
-    model_init(&m, &su, &p);
+    model_free(m); /* the previous run's (a no-op the first time: m is zero) */
+    assert_int_equal(model_init(m, &su, &p), 0);
+    model_setup_free(&su);
     nflows = su.n;
     memset(d, 0, sizeof *d);
     d->h = 1469598103934665603ULL;
-    m.hooks = (struct model_hooks){d, on_loss, on_change, on_sample};
-    m.sample_dt = TC_S;
-    model_run(&m, su.end);
-    model_finish(&m);
-    model_stats(&m, st);
+    m->hooks = (struct model_hooks){d, on_loss, on_change, on_sample};
+    m->sample_dt = TC_S;
+    model_run(m, su.end);
+    model_finish(m);
+    model_stats(m, st);
     if (fast) /* the fast path must really skip most slots */
-        assert_true(m.slots_stepped < (uint64_t)su.end / 2);
+        assert_true(m->slots_stepped < (uint64_t)su.end / 2);
     else
-        assert_true(m.slots_stepped >= (uint64_t)su.end);
+        assert_true(m->slots_stepped >= (uint64_t)su.end);
 }
 
 static void same(const char *file, const char *preset)

@@ -61,7 +61,7 @@ static void check_growth(const char *rtt)
     char err[256];
     assert_int_equal(model_params_parse(&p, &sc, err, sizeof err), 0);
     assert_int_equal(model_setup(&su, &sc, &p, err, sizeof err), 0);
-    model_init(&m, &su, &p);
+    assert_int_equal(model_init(&m, &su, &p), 0);
     double D = su.D[0], K = p.rtt == MR_PAPER ? su.K : su.D[0] / su.tau;
     if (p.rtt == MR_PAPER) {
         assert_true(fabs(D - 0.5) < 1e-12); /* T0 + T1 */
@@ -71,7 +71,7 @@ static void check_growth(const char *rtt)
     int checked = 0;
     for (int64_t s = 1000; s < su.end; s += 997) {
         model_run(&m, s);
-        double w[MODEL_MAX_FLOWS];
+        double w[1];
         model_windows(&m, m.n, w);
         double t = (double)m.n * su.tau; /* the flow starts in slot 0 at windowInit_ = 2 */
         double want = closed_form(t, 2.0, D, K, su.tau);
@@ -83,6 +83,8 @@ static void check_growth(const char *rtt)
     assert_true(checked > 10);
     /* The node after the queue starts to fill sits at the first slot past the kink, so the step
      * before it crosses the kink by up to one slot: ~ (tau/D^2)(tau/D)^2 = 1e-6 packets. */
+    model_free(&m);
+    model_setup_free(&su);
     if (maxerr > 1e-5) fail_msg("rtt=%s: max |w - closed form| = %g", rtt, maxerr);
 }
 

@@ -38,7 +38,7 @@ static void slot(const int *rank, double K, int overflow, const double *w0, cons
     static struct model m;
     struct model_setup su;
     struct model_params p;
-    memset(&su, 0, sizeof su);
+    assert_int_equal(model_setup_alloc(&su, 3, 0), 0);
     model_params_preset(&p, 1);
     p.overflow = overflow;
     su.n = 3;
@@ -52,7 +52,9 @@ static void slot(const int *rank, double K, int overflow, const double *w0, cons
         su.D[i] = 0.5 + 0.05 * i;
         su.rank[i] = rank[i];
     }
-    model_init(&m, &su, &p);
+    model_free(&m); /* the previous slot's (a no-op the first time: m is zero) */
+    assert_int_equal(model_init(&m, &su, &p), 0);
+    model_setup_free(&su);
     for (int i = 0; i < 3; i++) {
         m.f[i].mode = m.seg[i] = MF_CA;
         m.wn[i] = w0[i];
@@ -153,6 +155,7 @@ static void phase_order(const char *file, const char *const *names, int n)
         for (int i = 0; i < n; i++)
             if (su.rank[i] == r && strcmp(sc.flows[i].name, names[r]))
                 fail_msg("%s: rank %d is %s, want %s", file, r, sc.flows[i].name, names[r]);
+    model_setup_free(&su);
 }
 
 static void test_phase_paper_scenarios(void **st)
@@ -177,6 +180,7 @@ static void test_phase_paper_scenarios(void **st)
     assert_true(fabs(su.phase[0] - 0.404347826) < 1e-8);
     assert_true(fabs(su.phase[1] - 0.726811594) < 1e-8);
     assert_true(fabs(su.phase[2] - 0.049275362) < 1e-8);
+    model_setup_free(&su);
 }
 
 int main(void)
