@@ -15,13 +15,15 @@
 
 static struct scenario sc;
 
-static void load(const char *duration)
+/* dumbbell-300 with the duration set, its model switches in p */
+static void load(const char *duration, struct model_params *p)
 {
     char err[512];
     const char *set = duration;
     if ((scenario_free(&sc), scenario_load)(&sc, "scenarios/dumbbell-300.cfg", &set, 1, err,
                                             sizeof err))
         fail_msg("%s", err);
+    if (model_params_parse(p, &sc, err, sizeof err) != 0) fail_msg("%s", err);
 }
 
 static void count(void *ctx, tc_time t, int flow, long seqno, const double *w)
@@ -33,11 +35,10 @@ static void count(void *ctx, tc_time t, int flow, long seqno, const double *w)
 static void test_setup_300(void **st)
 {
     (void)st;
-    load("duration=3");
     struct model_params p;
     struct model_setup su;
     char err[512];
-    assert_int_equal(model_params_parse(&p, &sc, err, sizeof err), 0);
+    load("duration=3", &p);
     assert_int_equal(model_setup(&su, &sc, &p, err, sizeof err), 0);
     assert_int_equal(su.n, 300);
     assert_string_equal(su.link, "r1-r2");
@@ -56,11 +57,10 @@ static void test_setup_300(void **st)
 static void test_refused_beyond_memory(void **st)
 {
     (void)st;
-    load("duration=3");
     struct model_params p;
     struct model_setup su;
     char err[512];
-    assert_int_equal(model_params_parse(&p, &sc, err, sizeof err), 0);
+    load("duration=3", &p);
     double need = model_estimate(300);
     assert_true(need > 300 * 500.0 && need < 300 * 5000.0); /* about 1.1 kB per flow */
     char lim[32];
@@ -81,12 +81,11 @@ static void test_refused_beyond_memory(void **st)
 static void test_copy_runs_alike(void **st)
 {
     (void)st;
-    load("duration=8");
     struct model_params p;
     struct model_setup su;
     char err[512];
     static struct model a, b;
-    assert_int_equal(model_params_parse(&p, &sc, err, sizeof err), 0);
+    load("duration=8", &p);
     assert_int_equal(model_setup(&su, &sc, &p, err, sizeof err), 0);
     assert_int_equal(model_init(&a, &su, &p), 0);
     model_setup_free(&su);
