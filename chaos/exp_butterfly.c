@@ -78,8 +78,11 @@ static int scan(const struct butterfly_opts *o, const struct exp_ctl *ctl, struc
         }
         if (!have_twin && t >= o->at) {
             ref->ops->run(ref, o->at);
-            if (ref->ops->clone(&twin, ref) != 0 || chaos_rec_copy(&r->twin, &r->ref) != 0)
+            if (ref->ops->clone(&twin, ref) != 0) return EXP_FAIL;
+            if (chaos_rec_copy(&r->twin, &r->ref) != 0) { /* out of memory: the clone is ours */
+                twin.ops->free(&twin);
                 return EXP_FAIL;
+            }
             have_twin = 1;
             r->losses_before = r->ref.n;
             twin.ops->attach(&twin, &r->twin);
