@@ -73,8 +73,28 @@ int fluid_at_least(const struct model *m, const double *w, double level)
             s += inflight(m, i, w[i]);
         return s - su->K >= level;
     }
+    int n = su->n;
+    for (int k = 0; k < 3; k++)
+        if (level == m->level[k]) {
+            /* Each product x r is within 3 units of the last place (u = 2^-53) of the quotient
+             * below, and either sum of n terms within about n units of the sum of their
+             * magnitudes A: the two sums differ by at most (2n + 8) u A. Clear of 1 by twice
+             * that, the products decide as the quotients would; near 1 the quotients do. (No
+             * division: at 300 flows this test is throughput-bound on them.) */
+            const double *r = m->recip[k];
+            double gp = 0, ga = 0;
+            for (int i = 0; i < n; i++) {
+                double t = inflight(m, i, w[i]) * r[i];
+                gp += t;
+                ga += fabs(t);
+            }
+            double tol = (4.0 * n + 16.0) * 0x1p-53 * ga;
+            if (gp - 1 > tol) return 1;
+            if (1 - gp > tol) return 0;
+            break;
+        }
     double g = 0; /* the rate the windows would send with a backlog of `level`, per slot */
-    for (int i = 0; i < su->n; i++)
+    for (int i = 0; i < n; i++)
         g += inflight(m, i, w[i]) / (m->d[i] + level);
     return g >= 1;
 }

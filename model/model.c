@@ -36,6 +36,8 @@ static size_t carve(struct model *m, char *base)
     CARVE(m->f, n);
     CARVE(m->d, n);
     CARVE(m->by_rank, n);
+    for (int k = 0; k < 3; k++)
+        CARVE(m->recip[k], n);
     for (int k = 0; k < 2; k++) {
         CARVE(m->memo[k].md, n);
         CARVE(m->memo[k].w, n);
@@ -98,6 +100,9 @@ int model_init(struct model *m, const struct model_setup *su, const struct model
     rebase_names(m, su);
     for (int i = 0; i < su->n; i++)
         m->by_rank[su->rank[i]] = i;
+    m->level[0] = 0;
+    m->level[1] = su->B - p->overflow;
+    m->level[2] = su->B;
     for (int i = 0; i < su->n; i++) {
         struct model_flow *f = &m->f[i];
         f->mode = m->seg[i] = MF_OFF;
@@ -105,6 +110,8 @@ int model_init(struct model *m, const struct model_setup *su, const struct model
         f->backoff = 1;
         m->wn[i] = 0;
         m->d[i] = su->D[i] / su->tau;
+        for (int k = 0; k < 3; k++)
+            m->recip[k][i] = 1 / (m->d[i] + m->level[k]);
     }
     model_node(m);
     model_schedule(m);

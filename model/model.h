@@ -94,6 +94,9 @@ struct model {
     struct model_flow *f;
     double *d;    /* su.D[i] / su.tau (set by model_init): the queue solver's */
     int *by_rank; /* the flow of each winner rank (the inverse of su.rank) */
+    /* 1 / (d[i] + level) for the zone tests' three levels (0, B - overflow, B): fluid_at_least
+     * decides from these products when the sum is clear of 1 (model_init) */
+    double level[3], *recip[3];
     /* f at the last Runge-Kutta step's far end [0] and at the last node [1]: a pure cache,
      * keyed by the windows' bits and the modes (su and p are fixed after model_init) */
     struct model_slope memo[2];

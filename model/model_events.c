@@ -131,7 +131,9 @@ int model_on_drops(struct model *m, int64_t n, int i, int drops, double *w)
     if (f->notify < 0) {
         f->notify = n + model_rtt_slots(m, i, w);
         f->first_drop = n;
-        model_schedule(m);
+        /* only this notify is new: the earliest event is the cached one or it (what
+         * model_schedule() would find, without looking at every flow) */
+        if (f->notify < m->next_ev) m->next_ev = f->notify;
     }
     f->ep_drops += drops;
     return 0;

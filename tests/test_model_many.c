@@ -2,7 +2,9 @@
  * dumbbell sets up with every flow ranked once; a memory limit below the model's estimate is
  * refused by model_setup, naming the field, before anything is allocated; a model_copy runs on
  * independently and ends in the same state, with the same losses, as the model it was copied
- * from; every packet the model delivers went through the bottleneck's slots. */
+ * from; every packet the model delivers went through the bottleneck's slots; the zone test
+ * fluid_at_least (which decides from products with reciprocals when it can) answers as the sum
+ * of quotients it stands for, at sums within a few units of the last place of 1. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -11,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "model/fluid.h"
 #include "model/model.h"
 
 static struct scenario sc;
@@ -124,12 +127,70 @@ static void test_copy_runs_alike(void **st)
     model_free(&b);
 }
 
+/* sum_i w_i / (d_i + level) >= 1, as fluid_at_least's definition (every flow sending) */
+static int at_least_ref(const struct model *m, const double *w, double level)
+{
+    double g = 0;
+    for (int i = 0; i < m->su.n; i++)
+        g += w[i] / (m->d[i] + level);
+    return g >= 1;
+}
+
+static void test_zone_test_near_one(void **st)
+{
+    (void)st;
+    struct model_params p;
+    struct model_setup su;
+    char err[512];
+    static struct model m;
+    load("duration=3", &p);
+    assert_int_equal(model_setup(&su, &sc, &p, err, sizeof err), 0);
+    assert_int_equal(model_init(&m, &su, &p), 0);
+    model_setup_free(&su);
+    for (int i = 0; i < m.su.n; i++)
+        m.f[i].mode = MF_CA;
+    double *w = calloc((size_t)m.su.n, sizeof *w);
+    const double levels[] = {0, m.su.B, m.su.B - 1};
+    uint64_t x = 88172645463325252ULL;
+    long near = 0, yes = 0;
+    for (int trial = 0; trial < 4000; trial++) {
+        double level = levels[trial % 3], g = 0;
+        for (int i = 0; i < m.su.n; i++) {
+            x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+            w[i] = 1 + (double)(x >> 11) * 0x1p-53 * 40; /* windows in [1, 41) */
+            g += w[i] / (m.d[i] + level);
+        }
+        /* scale to a sum of 1 and step by a few ulps either side of it, and out to where the
+         * products decide (their margin is ~1e-13 here) */
+        static const double far[] = {1e-14, 1e-13, 3e-13, 1e-12, 1e-6};
+        for (int i = 0; i < m.su.n; i++)
+            w[i] /= g;
+        for (int k = -(trial % 7) - 10; k <= trial % 7 + 10; k++) {
+            int a = k < 0 ? -k : k, ulps = trial % 7;
+            double s = a <= ulps ? 1 + k * 0x1p-52 : 1 + (k < 0 ? -1 : 1) * far[(a - ulps - 1) % 5];
+            for (int i = 0; i < m.su.n; i++)
+                w[i] *= s;
+            int want = at_least_ref(&m, w, level), got = fluid_at_least(&m, w, level);
+            if (got != want)
+                fail_msg("trial %d k %d level %g: %d, want %d", trial, k, level, got, want);
+            near++;
+            yes += want;
+            for (int i = 0; i < m.su.n; i++)
+                w[i] /= s;
+        }
+    }
+    assert_true(yes > near / 10 && yes < near - near / 10); /* both answers were asked for */
+    free(w);
+    model_free(&m);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_setup_300),
         cmocka_unit_test(test_refused_beyond_memory),
         cmocka_unit_test(test_copy_runs_alike),
+        cmocka_unit_test(test_zone_test_near_one),
     };
     int rc = cmocka_run_group_tests(tests, NULL, NULL);
     scenario_free(&sc);
