@@ -22,12 +22,12 @@
 
 /* The loss-event stream and what summary.json says about the bottleneck. */
 struct ana_input {
-    int nflows;   /* L: w1..wN columns */
-    size_t n;     /* rows */
-    double *time; /* n */
-    uint8_t *sym; /* n, flow - 1 */
-    double *w;    /* n * nflows; NULL for a narrow losses.csv (the loser's window only) */
-    int has_Q;    /* loss_surface.Q present */
+    int nflows;    /* L: w1..wN columns */
+    size_t n;      /* rows */
+    double *time;  /* n */
+    uint32_t *sym; /* n, flow - 1 */
+    double *w;     /* n * nflows; NULL for a narrow losses.csv (the loser's window only) */
+    int has_Q;     /* loss_surface.Q present */
     double Q;
     char engine[32], scenario[64];
 };

@@ -58,38 +58,51 @@ static int split(char *line, char **f, int max)
     return k;
 }
 
+/* The header's fields: NFIXED fixed ones, then "cwnd" (narrow) or w1..wN (wide), any N. */
 static int parse_header(char *line, const char *path, int *nflows, char *err, size_t errlen)
 {
-    char *f[NFIXED + SYM_MAX_L + 1];
-    int k = split(line, f, NFIXED + SYM_MAX_L);
+    size_t commas = 0;
+    for (const char *p = line; *p; p++)
+        commas += *p == ',';
+    if (commas >= (size_t)SYM_MAX_L) {
+        snprintf(err, errlen, "%s:1: header: more than %d columns", path, SYM_MAX_L);
+        return -1;
+    }
+    int max = (int)commas + 1;
+    char **f = malloc((size_t)(max + 1) * sizeof *f);
+    if (!f) {
+        snprintf(err, errlen, "%s: out of memory", path);
+        return -1;
+    }
+    int k = split(line, f, max), rc = -1;
     for (int i = 0; i < NFIXED; i++)
         if (i >= k || strcmp(f[i], fixed_cols[i])) {
             snprintf(err, errlen, "%s:1: header: column %d must be '%s' (docs/formats.md)", path,
                      i + 1, fixed_cols[i]);
-            return -1;
+            goto out;
         }
     if (k == NFIXED + 1 && !strcmp(f[NFIXED], "cwnd")) { /* narrow layout (docs/formats.md) */
         *nflows = 0;                                     /* the largest flow the rows name */
-        return 0;
-    }
-    if (k > NFIXED + SYM_MAX_L) {
-        snprintf(err, errlen, "%s:1: header: more than %d window columns", path, SYM_MAX_L);
-        return -1;
+        rc = 0;
+        goto out;
     }
     for (int i = NFIXED; i < k; i++) {
         char want[16];
         snprintf(want, sizeof want, "w%d", i - NFIXED + 1);
         if (strcmp(f[i], want)) {
             snprintf(err, errlen, "%s:1: header: column %d must be '%s'", path, i + 1, want);
-            return -1;
+            goto out;
         }
     }
     if (k == NFIXED) {
         snprintf(err, errlen, "%s:1: header: no window columns w1..wN", path);
-        return -1;
+        goto out;
     }
     *nflows = k - NFIXED;
-    return 0;
+    rc = 0;
+out:
+    free(f);
+    return rc;
 }
 
 static int num(const char *s, double *v)
@@ -130,7 +143,7 @@ static int parse_row(char **f, int k, struct ana_input *in, size_t row, const ch
         return -1;
     }
     in->time[row] = t;
-    in->sym[row] = (uint8_t)(fl - 1);
+    in->sym[row] = (uint32_t)(fl - 1);
     if (narrow && fl > in->nflows) in->nflows = (int)fl;
     for (int i = 0; !narrow && i < N; i++) {
         double w;
@@ -157,8 +170,9 @@ int ana_read_losses(const char *path, struct ana_input *in, char *err, size_t er
         lines += buf[i] == '\n';
     if (len && buf[len - 1] != '\n') lines++;
     int rc = -1;
-    char *save = buf, *line;
+    char *save = buf, *line, **fields = NULL; /* a row's: NFIXED + N (wide) or + 1 (narrow) */
     size_t lineno = 0, row = 0;
+    int width = 0;
     while ((line = strsep(&save, "\n")) != NULL) {
         lineno++;
         size_t l = strlen(line);
@@ -170,9 +184,11 @@ int ana_read_losses(const char *path, struct ana_input *in, char *err, size_t er
             size_t most = len / (2 * (size_t)(NFIXED + in->nflows)) + 1;
             if (lines > most) lines = most;
             in->time = malloc((lines + 1) * sizeof *in->time);
-            in->sym = malloc(lines + 1);
+            in->sym = malloc((lines + 1) * sizeof *in->sym);
+            width = NFIXED + (in->nflows ? in->nflows : 1);
+            fields = malloc((size_t)(width + 1) * sizeof *fields);
             in->w = in->nflows ? malloc((lines + 1) * (size_t)in->nflows * sizeof *in->w) : NULL;
-            if (!in->time || !in->sym || (in->nflows && !in->w)) {
+            if (!in->time || !in->sym || !fields || (in->nflows && !in->w)) {
                 snprintf(err, errlen, "%s: out of memory", path);
                 goto out;
             }
@@ -183,9 +199,8 @@ int ana_read_losses(const char *path, struct ana_input *in, char *err, size_t er
             snprintf(err, errlen, "%s:%zu: more rows than the file can hold", path, lineno);
             goto out;
         }
-        char *f[NFIXED + SYM_MAX_L + 1];
-        int k = split(line, f, NFIXED + in->nflows);
-        if (parse_row(f, k, in, row, path, lineno, err, errlen) != 0) goto out;
+        int k = split(line, fields, width);
+        if (parse_row(fields, k, in, row, path, lineno, err, errlen) != 0) goto out;
         row++;
     }
     if (lineno == 0 || (lineno == 1 && len == 0)) {
@@ -195,6 +210,7 @@ int ana_read_losses(const char *path, struct ana_input *in, char *err, size_t er
     in->n = row;
     rc = 0;
 out:
+    free(fields);
     free(buf);
     return rc;
 }

@@ -123,7 +123,7 @@ static double sd(const double *v, int n)
 /* Every entropy re-estimated on o->boot moving-block replicates over its own window and
  * estimator (and the other estimator, and the paper's window); the standard deviations are the
  * bootstrap errors. 0, or -1 on ENOMEM. */
-static int boot_words(const struct ana_opts *o, const uint8_t *s, struct ana_result *r)
+static int boot_words(const struct ana_opts *o, const uint32_t *s, struct ana_result *r)
 {
     struct ana_boot *b = &r->boot;
     b->replicates = 0, b->seed = o->boot_seed;
@@ -208,10 +208,12 @@ static void mf_row(uint64_t code, uint64_t count, void *ctx)
 {
     struct mf_ctx *c = ctx;
     int b = sym_bits(c->L);
-    char word[64 * 3 + 1], *p = word;
+    /* n b <= 64 bits: at most 64 one-digit letters, or 64 / b letters of b / 3 + 1 digits */
+    char word[SYM_MAX_LEN * 3 + 1], *p = word;
     for (int i = c->n - 1; i >= 0; i--) {
-        int s = (int)((code >> (b * i)) & ((1u << b) - 1)) + 1;
-        p += sprintf(p, c->L > 9 && i < c->n - 1 ? "-%d" : "%d", s);
+        int s = (int)((code >> (b * i)) & ((1ULL << b) - 1)) + 1;
+        p += snprintf(p, (size_t)(word + sizeof word - p), c->L > 9 && i < c->n - 1 ? "-%d" : "%d",
+                      s);
     }
     fprintf(c->fp, "%.12f,%.10g,%llu,%s\n", sym_code_x(code, c->n, c->L), (double)count / c->T,
             (unsigned long long)count, word);
@@ -261,7 +263,7 @@ static int words_out(const char *dir, const struct ana_opts *o, struct sym_index
     return close_out(fp, "multifractal.csv", err, errlen);
 }
 
-static int symbols(const struct ana_opts *o, const uint8_t *s, const char *dir,
+static int symbols(const struct ana_opts *o, const uint32_t *s, const char *dir,
                    struct ana_result *r, char *err, size_t errlen)
 {
     int maxlen = sym_max_len(r->L);

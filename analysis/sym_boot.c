@@ -53,7 +53,7 @@ static double term(const struct sym_boot *bt, int k, uint64_t c)
     return bt->q[k] == 1 ? x * log(x) : pow(x, bt->q[k]);
 }
 
-struct sym_boot *sym_boot_new(const uint8_t *s, size_t m, int L, int len, const double *q, int nq)
+struct sym_boot *sym_boot_new(const uint32_t *s, size_t m, int L, int len, const double *q, int nq)
 {
     if (len < 1 || len > sym_max_len(L) || (size_t)len >= m || m - (size_t)len + 1 > UINT32_MAX)
         return NULL;

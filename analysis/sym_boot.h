@@ -15,7 +15,7 @@
 
 struct sym_boot;
 /* NULL: out of memory, or fewer than 2 positions. len <= sym_max_len(L). */
-struct sym_boot *sym_boot_new(const uint8_t *s, size_t m, int L, int len, const double *q, int nq);
+struct sym_boot *sym_boot_new(const uint32_t *s, size_t m, int L, int len, const double *q, int nq);
 void sym_boot_free(struct sym_boot *bt);
 size_t sym_boot_positions(const struct sym_boot *bt); /* T = M - len + 1 */
 /* One replicate: out[n-1] for n = 1..len (words = total weight, distinct, singles, doubles,

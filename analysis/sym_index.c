@@ -10,15 +10,15 @@ struct sym_index {
     size_t m;
     uint64_t *code; /* words of length len at positions 0..m-len, sorted */
     size_t ncode;
-    uint64_t tail[SYM_MAX_L];  /* words at m-len+1..m-1, zero padded to len, sorted */
-    int tail_avail[SYM_MAX_L]; /* symbols actually present in each tail word */
+    uint64_t tail[SYM_MAX_LEN];  /* words at m-len+1..m-1, zero padded to len, sorted */
+    int tail_avail[SYM_MAX_LEN]; /* symbols actually present in each tail word */
     int ntail;
 };
 
 int sym_bits(int L)
 {
     int b = 1;
-    while ((1 << b) < L)
+    while ((1ULL << b) < (unsigned long long)L)
         b++;
     return b;
 }
@@ -66,7 +66,7 @@ static int radix_sort(uint64_t *a, size_t n, int bits)
     return 0;
 }
 
-struct sym_index *sym_index_new(const uint8_t *s, size_t m, int L, int len)
+struct sym_index *sym_index_new(const uint32_t *s, size_t m, int L, int len)
 {
     struct sym_index *ix = calloc(1, sizeof *ix);
     if (!ix) return NULL;
@@ -169,7 +169,7 @@ void sym_index_scan(const struct sym_index *ix, int n, sym_visit_fn fn, void *ct
 double sym_code_x(uint64_t code, int n, int L)
 {
     int b = sym_bits(L);
-    uint64_t mask = (1ULL << b) - 1;
+    uint64_t mask = (1ULL << b) - 1; /* b <= 31 */
     double x = 0, scale = 1.0 / L;
     for (int i = n - 1; i >= 0; i--) {
         x += (double)((code >> (b * i)) & mask) * scale;

@@ -5,7 +5,7 @@
 #include <math.h>
 #include <stdlib.h>
 
-int sym_find_period(const uint8_t *s, size_t m, size_t min_match, struct sym_period *out)
+int sym_find_period(const uint32_t *s, size_t m, size_t min_match, struct sym_period *out)
 {
     out->found = 0;
     out->period = out->tail = 0;

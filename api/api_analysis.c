@@ -37,14 +37,14 @@ static char *analyze_stream(int nflows, size_t n, const double *time, const int 
                             const double *w, double Q, const char *engine, const char *name,
                             const char *outdir, tc_error *err)
 {
-    if (nflows < 1 || nflows > SYM_MAX_L || (n && (!time || !flow))) /* the symbols' alphabet */
+    if (nflows < 1 || nflows > SYM_MAX_L || (n && (!time || !flow))) /* a flow index is an int */
         return api_fail(err, TC_EINPUT, "nflows must be 1..%d, time and flow given", SYM_MAX_L),
                NULL;
     struct ana_input in = {.nflows = nflows, .n = n, .has_Q = isfinite(Q), .Q = Q};
     snprintf(in.engine, sizeof in.engine, "%s", engine);
     snprintf(in.scenario, sizeof in.scenario, "%s", name);
     in.time = malloc((n ? n : 1) * sizeof *in.time);
-    in.sym = malloc(n ? n : 1);
+    in.sym = malloc((n ? n : 1) * sizeof *in.sym);
     in.w = calloc((n ? n : 1) * (size_t)nflows, sizeof *in.w);
     char *json = NULL;
     if (!in.time || !in.sym || !in.w) {
@@ -58,7 +58,7 @@ static char *analyze_stream(int nflows, size_t n, const double *time, const int 
             goto done;
         }
         in.time[i] = time[i];
-        in.sym[i] = (uint8_t)(flow[i] - 1);
+        in.sym[i] = (uint32_t)(flow[i] - 1);
     }
     if (w) memcpy(in.w, w, n * (size_t)nflows * sizeof *w);
     json = analyze(&in, outdir, err);

@@ -24,7 +24,7 @@ static uint64_t splitmix(uint64_t *s)
     return z ^ (z >> 31);
 }
 
-static double bench_words(const uint8_t *s, size_t m)
+static double bench_words(const uint32_t *s, size_t m)
 {
     const double q[] = {0, 1, 2};
     struct sym_block b[20];
@@ -47,7 +47,7 @@ static double bench_boxes(const double *p, size_t n)
 
 /* The paper's sample, 150,000 symbols: 100 moving-block replicates of the counts of every word
  * of length <= 12 (what analyze does for the entropies' errors). */
-static double bench_boot(const uint8_t *s, size_t m)
+static double bench_boot(const uint32_t *s, size_t m)
 {
     const double q[] = {0, 0.5, 1, 2, 3};
     struct sym_block b[12];
@@ -64,12 +64,12 @@ static double bench_boot(const uint8_t *s, size_t m)
 int main(void)
 {
     size_t m = 1000000, np = 150000;
-    uint8_t *s = malloc(m);
+    uint32_t *s = malloc(m * sizeof *s);
     double *p = malloc(2 * np * sizeof *p);
     if (!s || !p) return 2;
     uint64_t seed = 1;
     for (size_t i = 0; i < m; i++)
-        s[i] = (uint8_t)(splitmix(&seed) % 3);
+        s[i] = (uint32_t)(splitmix(&seed) % 3);
     double x = 0.3, y = 0.2; /* Sierpinski chaos game */
     for (size_t i = 0; i < np; i++) {
         int v = (int)(splitmix(&seed) % 3);

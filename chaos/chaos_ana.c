@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "analysis/ana.h"
+#include "engine/trace.h"
 
 int chaos_entropies(const struct chaos_rec *r, size_t from, size_t to, const char *scenario,
                     const char *dir, int render, struct chaos_entropies *e, char *err,
@@ -18,19 +19,23 @@ int chaos_entropies(const struct chaos_rec *r, size_t from, size_t to, const cha
     snprintf(in.engine, sizeof in.engine, "packet");
     snprintf(in.scenario, sizeof in.scenario, "%s", scenario);
     in.time = malloc((n ? n : 1) * sizeof *in.time);
-    in.sym = malloc(n ? n : 1);
-    in.w = malloc((n ? n : 1) * (size_t)r->nflows * sizeof *in.w);
+    in.sym = malloc((n ? n : 1) * sizeof *in.sym);
+    /* the section (D0, D2) only where losses.csv would carry it by default: above
+     * TRACE_WIDE_MAX flows a box count in nflows - 1 dimensions means nothing at any length of
+     * run, and the copy would be n * nflows doubles */
+    int wide = trace_wide(r->nflows, WIN_AUTO);
+    in.w = wide ? malloc((n ? n : 1) * (size_t)r->nflows * sizeof *in.w) : NULL;
     struct ana_result *res = calloc(1, sizeof *res);
     int rc = -1;
-    if (!in.time || !in.sym || !in.w || !res) {
+    if (!in.time || !in.sym || (wide && !in.w) || !res) {
         snprintf(err, errlen, "out of memory");
         goto done;
     }
     for (size_t i = 0; i < n; i++) {
         in.time[i] = tc_to_s(r->t[from + i]);
-        in.sym[i] = (uint8_t)r->flow[from + i];
+        in.sym[i] = (uint32_t)r->flow[from + i];
     }
-    memcpy(in.w, r->w + from * (size_t)r->nflows, n * (size_t)r->nflows * sizeof *in.w);
+    if (wide) memcpy(in.w, r->w + from * (size_t)r->nflows, n * (size_t)r->nflows * sizeof *in.w);
     struct ana_opts o;
     ana_opts_default(&o);
     o.render = render;

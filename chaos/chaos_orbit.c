@@ -221,17 +221,24 @@ void orbit_result_free(struct orbit_result *r)
     memset(r, 0, sizeof *r);
 }
 
-size_t orbit_least_rotation(const uint8_t *s, size_t n)
+/* The two-pointer minimum-rotation algorithm: candidates i < j, k symbols compared; the loser
+ * and every start it covers are skipped, so at most 3n comparisons (a period can be millions of
+ * losses). */
+size_t orbit_least_rotation(const int32_t *s, size_t n)
 {
-    size_t best = 0;
-    for (size_t c = 1; c < n; c++) {
-        for (size_t k = 0; k < n; k++) {
-            uint8_t a = s[(c + k) % n], b = s[(best + k) % n];
-            if (a != b) {
-                if (a < b) best = c;
-                break;
-            }
+    size_t i = 0, j = 1, k = 0;
+    while (i < n && j < n && k < n) {
+        int32_t a = s[(i + k) % n], b = s[(j + k) % n];
+        if (a == b) {
+            k++;
+            continue;
         }
+        if (a > b)
+            i += k + 1;
+        else
+            j += k + 1;
+        if (i == j) j++;
+        k = 0;
     }
-    return best;
+    return i < j ? i : j;
 }

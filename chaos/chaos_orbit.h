@@ -34,7 +34,8 @@ struct orbit_result {
 
 int orbit_find(const struct scenario *sc, const struct orbit_opts *o, struct orbit_result *r);
 void orbit_result_free(struct orbit_result *r);
-/* Index of the lexicographically least rotation of s[0..n) (to compare cycles' words). */
-size_t orbit_least_rotation(const uint8_t *s, size_t n);
+/* Index of the lexicographically least rotation of s[0..n) (to compare cycles' words); the
+ * smallest such index when several rotations are equal. O(n). */
+size_t orbit_least_rotation(const int32_t *s, size_t n);
 
 #endif

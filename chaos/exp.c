@@ -96,12 +96,6 @@ int exp_entropies(const struct scenario *sc, const struct chaos_rec *rec, tc_tim
     size_t first = 0;
     while (first < rec->n && rec->t[first] < skip)
         first++;
-    if (rec->nflows > SYM_MAX_L) { /* beyond the symbols' alphabet: K1 not measured (null) */
-        memset(ent, 0, sizeof *ent);
-        snprintf(ent->notice, sizeof ent->notice,
-                 "entropies not measured: the symbolic analysis takes at most %d flows", SYM_MAX_L);
-        return EXP_OK;
-    }
     char dir[4200], why[512] = "";
     int rc = exp_anadir(anadir, "analysis", dir, sizeof dir);
     if (rc == 0)

@@ -121,14 +121,7 @@ static int same_word(const struct orbit_ic *a, const struct orbit_ic *b)
 
 static size_t rotation(const struct orbit_ic *ic)
 {
-    size_t l = ic->period;
-    uint8_t *s = malloc(l ? l : 1);
-    if (!s) return 0;
-    for (size_t k = 0; k < l; k++)
-        s[k] = (uint8_t)ic->rec.flow[ic->transient + k];
-    size_t r = orbit_least_rotation(s, l);
-    free(s);
-    return r;
+    return orbit_least_rotation(ic->rec.flow + ic->transient, ic->period);
 }
 
 /* Entropies for GOY from condition 0's loss stream, transient and cycle together. A failure
@@ -267,9 +260,12 @@ int orbit_exp_write_tables(const char *orbits, const char *words, const struct o
             fprintf(fc, "%ld,1,%d,%zu,%.9f,%zu,%zu,%.9f,%d,%zu\n", k, ic->confirmed, ic->transient,
                     tc_to_s(ic->t_first), ic->period, ic->points, tc_to_s(ic->t_period), ic->cls,
                     ic->collisions);
+            /* the cycle's word: one digit per loss up to 9 flows, else flows joined by '-'
+             * (multifractal.csv's word; docs/formats.md) */
+            int sep = ic->rec.nflows > 9;
             fprintf(fw, "%ld,%zu,", k, ic->period);
             for (size_t q = 0; q < ic->period; q++)
-                fputc('1' + ic->rec.flow[ic->transient + q], fw);
+                fprintf(fw, sep && q ? "-%d" : "%d", ic->rec.flow[ic->transient + q] + 1);
             fputc('\n', fw);
         }
     }

@@ -23,9 +23,9 @@ static void test_one_block_is_the_sample(void **st)
     uint64_t seed = 5;
     size_t m = 3000;
     int len = 6;
-    uint8_t *s = malloc(m);
+    uint32_t *s = malloc(m * sizeof *s);
     for (size_t i = 0; i < m; i++)
-        s[i] = (uint8_t)(sym_boot_rand(&seed) % 3);
+        s[i] = (uint32_t)(sym_boot_rand(&seed) % 3);
     struct sym_boot *bt = sym_boot_new(s, m, 3, len, Q, 3);
     assert_non_null(bt);
     size_t T = sym_boot_positions(bt);
@@ -40,7 +40,7 @@ static void test_one_block_is_the_sample(void **st)
         for (size_t i = 0; i < T; i++) {
             size_t c = 0, first = i;
             for (size_t j = 0; j < T; j++)
-                if (!memcmp(s + i, s + j, (size_t)n)) {
+                if (!memcmp(s + i, s + j, (size_t)n * sizeof *s)) {
                     if (j < first) first = j;
                     c++;
                 }
@@ -65,9 +65,9 @@ static void test_reproducible(void **st)
     (void)st;
     uint64_t seed = 9;
     size_t m = 20000;
-    uint8_t *s = malloc(m);
+    uint32_t *s = malloc(m * sizeof *s);
     for (size_t i = 0; i < m; i++)
-        s[i] = (uint8_t)(sym_boot_rand(&seed) % 2);
+        s[i] = (uint32_t)(sym_boot_rand(&seed) % 2);
     struct sym_boot *bt = sym_boot_new(s, m, 2, 10, Q, 3);
     struct sym_block a[10], b[10], c[10];
     memset(a, 0, sizeof a), memset(b, 0, sizeof b), memset(c, 0, sizeof c);
@@ -87,7 +87,7 @@ static void test_iid_entropy_sd(void **st)
     (void)st;
     const double p[3] = {0.6, 0.3, 0.1};
     size_t m = 100000;
-    uint8_t *s = malloc(m);
+    uint32_t *s = malloc(m * sizeof *s);
     uint64_t seed = 3;
     for (size_t i = 0; i < m; i++) {
         double u = (double)(sym_boot_rand(&seed) >> 11) * 0x1.0p-53;

@@ -212,8 +212,31 @@ static void orbit_none(void **st)
 static void rotation(void **st)
 {
     (void)st;
-    const uint8_t s[] = {2, 1, 0, 1, 0, 0, 2};
-    assert_int_equal(orbit_least_rotation(s, 7), 4); /* 0 0 2 2 1 0 1 */
+    const int32_t s[] = {2, 1, 0, 1, 0, 0, 2};
+    assert_int_equal(orbit_least_rotation(s, 7), 4);   /* 0 0 2 2 1 0 1 */
+    const int32_t big[] = {300, 257, 1, 256, 1, 257};  /* letters above 8 bits */
+    assert_int_equal(orbit_least_rotation(big, 6), 2); /* 1 256 1 257 300 257 */
+    /* against the quadratic definition, words with repeats (several equal rotations: the
+     * smallest index) over 2 and 300 letters */
+    uint64_t seed = 7;
+    for (int trial = 0; trial < 2000; trial++) {
+        int32_t w[24];
+        size_t n = 1 + (size_t)(trial % 24), p = 1 + (size_t)(trial / 24 % n);
+        for (size_t i = 0; i < n; i++) {
+            seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+            w[i] = i < p ? (int32_t)((seed >> 33) % (trial % 2 ? 300 : 2)) : w[i - p];
+        }
+        size_t best = 0;
+        for (size_t c = 1; c < n; c++)
+            for (size_t k = 0; k < n; k++) {
+                int32_t a = w[(c + k) % n], b = w[(best + k) % n];
+                if (a != b) {
+                    if (a < b) best = c;
+                    break;
+                }
+            }
+        assert_int_equal(orbit_least_rotation(w, n), best);
+    }
 }
 
 /* A pool task: a short simulation whose result depends on the task index only. */

@@ -39,7 +39,7 @@ struct measured {
     struct sym_saturation sat;
 };
 
-static void measure(const uint8_t *s, size_t m, int L, int nmax, struct measured *r)
+static void measure(const uint32_t *s, size_t m, int L, int nmax, struct measured *r)
 {
     struct sym_index *ix = sym_index_new(s, m, L, nmax);
     assert_non_null(ix);
@@ -72,10 +72,10 @@ static void test_iid_uniform(void **st)
 {
     (void)st;
     size_t m = 1000000;
-    uint8_t *s = malloc(m);
+    uint32_t *s = malloc(m * sizeof *s);
     uint64_t seed = 1;
     for (size_t i = 0; i < m; i++)
-        s[i] = (uint8_t)(splitmix(&seed) % 3);
+        s[i] = (uint32_t)(splitmix(&seed) % 3);
     struct measured r;
     measure(s, m, 3, 20, &r);
     assert_true(fabs(r.k0.slope - log(3)) < 0.01);
@@ -93,14 +93,14 @@ static void test_iid_uniform(void **st)
 
 /* Golden-mean shift: binary sequences without "11" (the paper's "22"): 1 is always followed
  * by 0; after 0, 0 or 1 with equal odds (not the max-entropy measure: rare words exist). */
-static uint8_t *golden_mean(size_t m)
+static uint32_t *golden_mean(size_t m)
 {
-    uint8_t *s = malloc(m);
+    uint32_t *s = malloc(m * sizeof *s);
     assert_non_null(s);
     uint64_t seed = 7;
     s[0] = 0;
     for (size_t i = 1; i < m; i++)
-        s[i] = s[i - 1] == 1 ? 0 : (uint8_t)(splitmix(&seed) & 1);
+        s[i] = s[i - 1] == 1 ? 0 : (uint32_t)(splitmix(&seed) & 1);
     return s;
 }
 
@@ -108,7 +108,7 @@ static void test_golden_mean(void **st)
 {
     (void)st;
     size_t m = 1000000;
-    uint8_t *s = golden_mean(m);
+    uint32_t *s = golden_mean(m);
     struct measured r;
     measure(s, m, 2, 20, &r);
     double lnphi = log((1 + sqrt(5)) / 2);
@@ -133,18 +133,18 @@ static void test_golden_mean(void **st)
     free(s);
 }
 
-static void fill_periodic(uint8_t *s, size_t m, const uint8_t *pat, size_t p)
+static void fill_periodic(uint32_t *s, size_t m, const uint32_t *pat, size_t p)
 {
     for (size_t i = 0; i < m; i++)
         s[i] = pat[i % p];
 }
 
-static void make_pattern17(uint8_t *pat)
+static void make_pattern17(uint32_t *pat)
 {
     /* fixed, primitive (not a power of a shorter word since 17 is prime and not constant) */
     uint64_t seed = 99;
     for (int i = 0; i < 17; i++)
-        pat[i] = (uint8_t)(splitmix(&seed) % 3);
+        pat[i] = (uint32_t)(splitmix(&seed) % 3);
     pat[0] = 0;
     pat[1] = 1;
 }
@@ -152,10 +152,10 @@ static void make_pattern17(uint8_t *pat)
 static void test_period17(void **st)
 {
     (void)st;
-    uint8_t pat[17];
+    uint32_t pat[17];
     make_pattern17(pat);
     size_t m = 100000;
-    uint8_t *s = malloc(m);
+    uint32_t *s = malloc(m * sizeof *s);
     fill_periodic(s, m, pat, 17);
     struct sym_index *ix = sym_index_new(s, m, 3, 20);
     struct sym_block b[20];
@@ -177,15 +177,15 @@ static void test_period17(void **st)
 static void test_period_with_transient(void **st)
 {
     (void)st;
-    uint8_t pat[17];
+    uint32_t pat[17];
     make_pattern17(pat);
     size_t t = 1000, m = t + 5000;
-    uint8_t *s = malloc(m);
+    uint32_t *s = malloc(m * sizeof *s);
     uint64_t seed = 5;
     for (size_t i = 0; i < t; i++)
-        s[i] = (uint8_t)(splitmix(&seed) % 3);
+        s[i] = (uint32_t)(splitmix(&seed) % 3);
     /* the periodic part starts with pat[0]; make s[t-1] differ from pat[16] */
-    s[t - 1] = (uint8_t)((pat[16] + 1) % 3);
+    s[t - 1] = (uint32_t)((pat[16] + 1) % 3);
     fill_periodic(s + t, m - t, pat, 17);
     struct sym_period p;
     assert_int_equal(sym_find_period(s, m, 64, &p), 0);
@@ -211,7 +211,7 @@ static void test_bernoulli(void **st)
     (void)st;
     const double p[3] = {0.6, 0.3, 0.1};
     size_t m = 1000000;
-    uint8_t *s = malloc(m);
+    uint32_t *s = malloc(m * sizeof *s);
     uint64_t seed = 3;
     for (size_t i = 0; i < m; i++) {
         double u = unif(&seed);
@@ -244,9 +244,9 @@ static void test_counts_brute_force(void **st)
     for (int trial = 0; trial < 20; trial++) {
         int L = 2 + trial % 4;
         size_t m = 30 + (size_t)trial * 7;
-        uint8_t s[200];
+        uint32_t s[200];
         for (size_t i = 0; i < m; i++)
-            s[i] = (uint8_t)(splitmix(&seed) % (uint64_t)(trial % 3 ? L : 2));
+            s[i] = (uint32_t)(splitmix(&seed) % (uint64_t)(trial % 3 ? L : 2));
         int len = 9;
         struct sym_index *ix = sym_index_new(s, m, L, len);
         struct sym_block b[9];
@@ -259,7 +259,7 @@ static void test_counts_brute_force(void **st)
             for (size_t i = 0; i < T; i++) {
                 size_t first = i, c = 0;
                 for (size_t j = 0; j < T; j++)
-                    if (!memcmp(s + i, s + j, (size_t)n)) {
+                    if (!memcmp(s + i, s + j, (size_t)n * sizeof *s)) {
                         if (j < first) first = j;
                         c++;
                     }
@@ -293,8 +293,8 @@ static void collect(uint64_t code, uint64_t count, void *ctx)
 static void test_scan_order_and_x(void **st)
 {
     (void)st;
-    const uint8_t s[] = {2, 1, 0, 2, 1, 2, 1};
-    struct sym_index *ix = sym_index_new(s, sizeof s, 3, 4);
+    const uint32_t s[] = {2, 1, 0, 2, 1, 2, 1};
+    struct sym_index *ix = sym_index_new(s, sizeof s / sizeof s[0], 3, 4);
     struct collect c = {0};
     sym_index_scan(ix, 2, collect, &c);
     sym_index_free(ix);
@@ -410,7 +410,7 @@ static void test_chao1_well_sampled(void **st)
 {
     (void)st;
     size_t m = 1000000;
-    uint8_t *s = golden_mean(m);
+    uint32_t *s = golden_mean(m);
     struct measured r;
     measure(s, m, 2, 20, &r);
     struct auto_est seen, chao;
@@ -442,7 +442,7 @@ static void test_chao1_well_sampled(void **st)
  * paper-3tcp. K0 = ln of the adjacency matrix's largest eigenvalue, K1 = the entropy rate. */
 static const double MK[3][3] = {{0.6, 0.3, 0.1}, {0.9, 0.0, 0.1}, {0.5, 0.45, 0.05}};
 
-static void markov(uint8_t *s, size_t m, uint64_t seed)
+static void markov(uint32_t *s, size_t m, uint64_t seed)
 {
     s[0] = 0;
     for (size_t i = 1; i < m; i++) {
@@ -452,7 +452,7 @@ static void markov(uint8_t *s, size_t m, uint64_t seed)
             c += MK[s[i - 1]][j];
             if (u < c) break;
         }
-        s[i] = (uint8_t)j;
+        s[i] = (uint32_t)j;
     }
 }
 
@@ -484,7 +484,7 @@ static void test_markov_k0_converges(void **st)
     markov_truth(&K0, &k1_true);
     assert_true(fabs(K0 - log(2.7320508)) < 1e-6); /* lambda = 1 + sqrt 3 */
     const size_t ms[] = {10000, 30000, 100000, 300000, 1000000};
-    uint8_t *s = malloc(1000000);
+    uint32_t *s = malloc(1000000 * sizeof *s);
     double err_chao[5], err_seen[5];
     for (int i = 0; i < 5; i++) {
         markov(s, ms[i], 11);

@@ -2,7 +2,8 @@
 # tests/cli/many_flows.sh: the chaos experiments on more than 64 flows (their windows are sized
 # from the scenario, issue 9): a 70-flow dumbbell through butterfly (its reference is the loss
 # stream of `tcpchaos run`, --flows picks flows above 64, a zero perturbation changes nothing),
-# lyapunov (measured; K1 not, the symbolic analysis having 64 letters) and basin --samples.
+# lyapunov (measured; its K1 analysed over 70 letters, and reported null: 9,453 losses are too
+# few for 70 flows, tests/cli/analyze_letters.sh has the known answers) and basin --samples.
 . "$(dirname "$0")/../lib.bash"
 tl_tmpdir work many-flows
 cat >"$work/m70.cfg" <<'CFG'
@@ -40,9 +41,10 @@ check "... named" grep -q -- "--flows: expected an integer in \[1, 70\], got '71
     --no-render -q -o "$work/ly"
 check "lyapunov on 70 flows: exit 0" test $? -eq 0
 check "three base points measured" has "$work/ly/lyapunov.json" '"done":3,"converged_to_reference":0,"measured":3'
-check "lambda a number, K1 null" python3 -c "
+check "lambda a number, K1 analysed (null: too few losses)" python3 -c "
 import json,sys; d=json.load(open(sys.argv[1]))
-assert isinstance(d['lambda']['mean'], float) and d['K1']['K1'] is None, d['K1']" "$work/ly/lyapunov.json"
+assert isinstance(d['lambda']['mean'], float) and d['K1']['K1'] is None, d['K1']
+assert d['K1']['symbols'] > 9000, d['K1']" "$work/ly/lyapunov.json"
 
 "$TCPCHAOS" basin "$work/m70.cfg" --at 20 --samples 4 --radius 0.5 --workers 2 --no-render -q \
     -o "$work/ba"
