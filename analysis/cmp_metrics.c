@@ -23,26 +23,36 @@ double cmp_mean_w_at_loss(const struct rundir *r, int k)
     return n ? r->wsum[k - 1] / (double)n : NAN;
 }
 
-static int cmp_u64(const void *x, const void *y)
+/* A word of up to CMP_MAX_WORD flows, unused places 0: compared element by element, the order
+ * of the numeric codes the words once were (first flow most significant), for any flow count. */
+struct word {
+    int32_t f[CMP_MAX_WORD];
+};
+
+static int word_cmp(const void *x, const void *y)
 {
-    uint64_t a = *(const uint64_t *)x, b = *(const uint64_t *)y;
-    return a < b ? -1 : a > b;
+    const struct word *a = x, *b = y;
+    for (int k = 0; k < CMP_MAX_WORD; k++)
+        if (a->f[k] != b->f[k]) return a->f[k] < b->f[k] ? -1 : 1;
+    return 0;
 }
 
-/* sorted codes of all overlapping words of length n (`bits` per symbol) */
-static uint64_t *words(const struct rundir *r, int n, int bits, long *count)
+static int word_eq(const struct word *a, const struct word *b)
+{
+    return word_cmp(a, b) == 0;
+}
+
+/* all overlapping words of length n, sorted */
+static struct word *words(const struct rundir *r, int n, long *count)
 {
     *count = r->nloss - n + 1;
-    if (*count <= 0 || n * bits > 64) return NULL; /* too long a word for so many flows */
-    uint64_t *w = malloc(sizeof *w * (size_t)*count);
+    if (*count <= 0 || n > CMP_MAX_WORD) return NULL;
+    struct word *w = calloc((size_t)*count, sizeof *w);
     if (!w) return NULL;
-    for (long i = 0; i < *count; i++) {
-        uint64_t c = 0;
+    for (long i = 0; i < *count; i++)
         for (int j = 0; j < n; j++)
-            c = (c << bits) | (uint64_t)r->loss[i + j].flow;
-        w[i] = c;
-    }
-    qsort(w, (size_t)*count, sizeof *w, cmp_u64);
+            w[i].f[j] = r->loss[i + j].flow;
+    qsort(w, (size_t)*count, sizeof *w, word_cmp);
     return w;
 }
 
@@ -54,20 +64,17 @@ static double h_term(double p, double m)
 double cmp_word_jsd(const struct rundir *a, const struct rundir *b, int n)
 {
     long na, nb;
-    int bits = 7, nf = a->nflows > b->nflows ? a->nflows : b->nflows; /* 7: up to 127 flows */
-    while (nf >> bits)
-        bits++;
-    uint64_t *wa = words(a, n, bits, &na), *wb = words(b, n, bits, &nb);
+    struct word *wa = words(a, n, &na), *wb = words(b, n, &nb);
     double jsd = NAN;
     if (wa && wb) {
         jsd = 0;
         long i = 0, j = 0;
         while (i < na || j < nb) {
-            uint64_t c = i < na && (j >= nb || wa[i] <= wb[j]) ? wa[i] : wb[j];
+            struct word c = i < na && (j >= nb || word_cmp(&wa[i], &wb[j]) <= 0) ? wa[i] : wb[j];
             long ca = 0, cb = 0;
-            while (i < na && wa[i] == c)
+            while (i < na && word_eq(&wa[i], &c))
                 i++, ca++;
-            while (j < nb && wb[j] == c)
+            while (j < nb && word_eq(&wb[j], &c))
                 j++, cb++;
             double p = (double)ca / na, q = (double)cb / nb, m = 0.5 * (p + q);
             jsd += 0.5 * h_term(p, m) + 0.5 * h_term(q, m);

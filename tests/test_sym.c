@@ -236,19 +236,27 @@ static void test_bernoulli(void **st)
     free(s);
 }
 
-/* The prefix trick (one sort for all lengths, tail words merged) against brute force. */
+/* The prefix trick (one sort for all lengths, tail words merged) against brute force: 2 to 5
+ * letters, then 65 to 2^30 - 1 (few of them used, spread over the alphabet, so that words repeat
+ * and the top bits of every symbol's field are set). */
 static void test_counts_brute_force(void **st)
 {
     (void)st;
+    const int big[] = {65, 100, 300, 3000, 70000, SYM_MAX_L};
     uint64_t seed = 11;
-    for (int trial = 0; trial < 20; trial++) {
-        int L = 2 + trial % 4;
-        size_t m = 30 + (size_t)trial * 7;
-        uint32_t s[200];
+    for (int trial = 0; trial < 44; trial++) {
+        int L = trial < 20 ? 2 + trial % 4 : big[trial % 6];
+        size_t m = 30 + (size_t)(trial % 20) * 7;
+        uint32_t s[200], alpha[4] = {0, 1, 2, 3};
+        if (trial >= 20)
+            for (int a = 0; a < 4; a++)
+                alpha[a] = a == 3 ? (uint32_t)(L - 1) : (uint32_t)(splitmix(&seed) % (uint64_t)L);
         for (size_t i = 0; i < m; i++)
-            s[i] = (uint32_t)(splitmix(&seed) % (uint64_t)(trial % 3 ? L : 2));
-        int len = 9;
-        struct sym_index *ix = sym_index_new(s, m, L, len);
+            s[i] = trial < 20 ? (uint32_t)(splitmix(&seed) % (uint64_t)(trial % 3 ? L : 2))
+                              : alpha[splitmix(&seed) % (trial % 2 ? 4u : 2u)];
+        int len = sym_max_len(L) < 9 ? sym_max_len(L) : 9;
+        struct sym_index *ix = sym_index_new(s, m, L, 9);
+        assert_int_equal(sym_index_len(ix), len);
         struct sym_block b[9];
         assert_int_equal(sym_blocks(ix, len, Q, NQ, b), 0);
         sym_index_free(ix);

@@ -1,7 +1,8 @@
 /* test_sym_letters.c: known answers for the symbolic analysis over more than 64 letters (flows):
- * word counts against brute force up to 2^30 - 1 letters, an i.i.d. uniform source (K1 = ln L),
- * a deterministic shift (K0 = K1 = 0) and a Markov chain with a known entropy rate, over 100,
- * 300 and 3,000 letters. Sequences come from a fixed-seed splitmix64. */
+ * word lengths, an i.i.d. uniform source (K1 = ln L), a deterministic shift (K0 = K1 = 0) and a
+ * Markov chain with a known entropy rate, over 100, 300 and 3,000 letters (word counts against
+ * brute force over 65 to 2^30 - 1 letters: tests/test_sym.c). Sequences come from a fixed-seed
+ * splitmix64. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -69,48 +70,6 @@ static void test_lengths(void **st)
     assert_int_equal(sym_max_len(3000), 5);
     assert_int_equal(sym_bits(SYM_MAX_L), 30);
     assert_int_equal(sym_max_len(SYM_MAX_L), 2);
-}
-
-/* Counts and entropies against brute force, letters spread over the whole alphabet (so the top
- * bits of every symbol's field are used). */
-static void test_counts_brute_force(void **st)
-{
-    (void)st;
-    const int Ls[] = {65, 100, 300, 3000, 70000, SYM_MAX_L};
-    uint64_t seed = 5;
-    for (int trial = 0; trial < 24; trial++) {
-        int L = Ls[trial % 6];
-        size_t m = 40 + (size_t)trial * 5;
-        uint32_t s[200], alpha[4];
-        for (int a = 0; a < 4; a++) /* few distinct letters, so words repeat */
-            alpha[a] = a == 3 ? (uint32_t)(L - 1) : (uint32_t)(splitmix(&seed) % (uint64_t)L);
-        for (size_t i = 0; i < m; i++)
-            s[i] = alpha[splitmix(&seed) % (trial % 2 ? 4u : 2u)];
-        struct sym_block b[MAXN];
-        int nb = blocks(s, m, L, MAXN, b);
-        assert_int_equal(nb, sym_max_len(L));
-        for (int n = 1; n <= nb; n++) {
-            size_t distinct = 0, singles = 0, T = m - (size_t)n + 1;
-            double ent = 0;
-            for (size_t i = 0; i < T; i++) {
-                size_t first = i, c = 0;
-                for (size_t j = 0; j < T; j++)
-                    if (!memcmp(s + i, s + j, (size_t)n * sizeof *s)) {
-                        if (j < first) first = j;
-                        c++;
-                    }
-                if (first == i) {
-                    distinct++;
-                    singles += c == 1;
-                    ent -= (double)c / (double)T * log((double)c / (double)T);
-                }
-            }
-            assert_int_equal(b[n - 1].words, T);
-            assert_int_equal(b[n - 1].distinct, distinct);
-            assert_int_equal(b[n - 1].singles, singles);
-            assert_true(fabs(b[n - 1].renyi[K1] - ent) < 1e-9);
-        }
-    }
 }
 
 /* i.i.d. uniform over L letters: H(1) = ln L less the Miller-Madow bias (L-1)/2M (to 2e-3),
@@ -205,8 +164,9 @@ static void test_markov(void **st)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_lengths),     cmocka_unit_test(test_counts_brute_force),
-        cmocka_unit_test(test_iid_uniform), cmocka_unit_test(test_shift),
+        cmocka_unit_test(test_lengths),
+        cmocka_unit_test(test_iid_uniform),
+        cmocka_unit_test(test_shift),
         cmocka_unit_test(test_markov),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
