@@ -33,21 +33,31 @@ static int loop_delay(const struct scenario *sc, const struct route *rt, int f, 
     return 0;
 }
 
-/* idx: n ints of scratch */
-static void order_by(struct model_setup *su, const double *key, int ascending, int *idx)
+struct keyed {
+    double key;
+    int i;
+};
+
+/* ascending key, ties in scenario order: a stable sort, whatever qsort's own order */
+static int by_key(const void *a, const void *b)
 {
-    for (int i = 0; i < su->n; i++)
-        idx[i] = i;
-    for (int i = 1; i < su->n; i++) /* insertion sort: stable, ties keep scenario order */
-        for (int j = i; j > 0; j--) {
-            double a = key[idx[j - 1]], b = key[idx[j]];
-            if (!(ascending ? b < a : b > a)) break;
-            int t = idx[j];
-            idx[j] = idx[j - 1];
-            idx[j - 1] = t;
-        }
+    const struct keyed *x = a, *y = b;
+    if (x->key != y->key) return x->key < y->key ? -1 : 1;
+    return (x->i > y->i) - (x->i < y->i);
+}
+
+/* rank by key (ascending or descending), ties keep scenario order. 0, or -2 out of memory. */
+static int order_by(struct model_setup *su, const double *key, int ascending)
+{
+    struct keyed *k = malloc(((size_t)su->n + 1) * sizeof *k);
+    if (!k) return -2;
+    for (int i = 0; i < su->n; i++) /* descending: the ascending order of -key (no NaN keys) */
+        k[i] = (struct keyed){ascending ? key[i] : -key[i], i};
+    qsort(k, (size_t)su->n, sizeof *k, by_key); /* O(n log n): thousands of flows */
     for (int r = 0; r < su->n; r++)
-        su->rank[idx[r]] = r;
+        su->rank[k[r].i] = r;
+    free(k);
+    return 0;
 }
 
 static int64_t slot_at(tc_time t, tc_time tau)
@@ -181,7 +191,7 @@ int model_setup(struct model_setup *su, const struct scenario *sc, const struct 
      * paper's b counts the buffer as B; the exact relation uses the real waiting room. */
     su->B = p->rtt == MR_PAPER ? bn->B : bn->B - 1;
     struct route rt;
-    /* T: each flow's Ti, idx: the ordering's scratch (setup time, freed below) */
+    /* T: each flow's Ti, idx: an explicit order's scratch (setup time, freed below) */
     double *T = malloc(((size_t)su->n + 1) * sizeof *T);
     int *idx = malloc(((size_t)su->n + 1) * sizeof *idx);
     if (!T || !idx || route_compute(&rt, sc) != 0) {
@@ -209,9 +219,9 @@ int model_setup(struct model_setup *su, const struct scenario *sc, const struct 
     scenario_bottleneck_free(&su->bn);
     int orc = 0;
     if (p->winner == MW_LARGEST_DELAY)
-        order_by(su, T, 0, idx);
+        orc = order_by(su, T, 0);
     else if (p->winner == MW_PHASE)
-        order_by(su, su->phase, 1, idx);
+        orc = order_by(su, su->phase, 1);
     else if (p->order_key >= 0 && p->order_key < sc->nmodel &&
              (orc = model_params_order(sc, sc->model[p->order_key].value, idx)) == 0)
         for (int r2 = 0; r2 < su->n; r2++)
