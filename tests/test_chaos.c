@@ -13,9 +13,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "chaos/chaos.h"
 #include "chaos/chaos_orbit.h"
+#include "chaos/exp_orbit.h"
 #include "chaos/workers.h"
 #include "core/state.h"
 #include "engine/trace.h"
@@ -239,6 +241,33 @@ static void rotation(void **st)
     }
 }
 
+/* words.csv's periodic words: one digit per loss up to 9 flows (the bytes of old), flows joined
+ * by '-' above (docs/experiments.md). */
+static void orbit_words(void **st)
+{
+    (void)st;
+    int32_t flows[] = {0, 2, 1, 11, 299};
+    struct orbit_ic ic = {.found = 1, .transient = 1, .period = 3};
+    struct orbit_exp_result r = {.nics = 1, .ic = &ic};
+    ic.rec.flow = flows;
+    char orb[64], words[64], line[2][64];
+    snprintf(orb, sizeof orb, "/tmp/tcpchaos-test-orbits.%ld.csv", (long)getpid());
+    snprintf(words, sizeof words, "/tmp/tcpchaos-test-words.%ld.csv", (long)getpid());
+    for (int pass = 0; pass < 2; pass++) {
+        ic.rec.nflows = pass ? 300 : 3;
+        ic.period = pass ? 4 : 2;
+        assert_int_equal(orbit_exp_write_tables(orb, words, &r), 0);
+        FILE *fp = fopen(words, "r");
+        assert_non_null(fp);
+        assert_non_null(fgets(line[pass], sizeof line[pass], fp)); /* header */
+        assert_non_null(fgets(line[pass], sizeof line[pass], fp));
+        fclose(fp);
+    }
+    remove(orb), remove(words);
+    assert_string_equal(line[0], "0,2,32\n");
+    assert_string_equal(line[1], "0,4,3-2-12-300\n");
+}
+
 /* A pool task: a short simulation whose result depends on the task index only. */
 static int sim_task(void *ctx, size_t i, struct wp_out *out)
 {
@@ -309,7 +338,8 @@ int main(void)
         cmocka_unit_test(clone_identity),    cmocka_unit_test(zero_perturbation),
         cmocka_unit_test(lossless_constant), cmocka_unit_test(orbit_known_period),
         cmocka_unit_test(orbit_none),        cmocka_unit_test(rotation),
-        cmocka_unit_test(pool_workers),      cmocka_unit_test(pool_worker_dies),
+        cmocka_unit_test(orbit_words),       cmocka_unit_test(pool_workers),
+        cmocka_unit_test(pool_worker_dies),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
