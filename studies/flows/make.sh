@@ -11,7 +11,7 @@
 # docs/analysis.md "Many flows").
 set -euo pipefail
 cd "$(dirname "$0")"
-for nd in 128:20000 256:30000 512:60000 1024:120000; do
+for nd in 128:20000 256:30000 512:80000 1024:200000; do
     n=${nd%:*} dur=${nd#*:}
     last=$(awk -v n="$n" 'BEGIN { printf "%.2f", 0.01 * (n - 1) }')
     cat >"flows-$n.cfg" <<CFG
