@@ -36,6 +36,7 @@ static size_t carve(struct model *m, char *base)
     CARVE(m->f, n);
     CARVE(m->d, n);
     CARVE(m->by_rank, n);
+    CARVE(m->ss, n);
     for (int k = 0; k < 3; k++)
         CARVE(m->recip[k], n);
     for (int k = 0; k < 2; k++) {

@@ -101,10 +101,14 @@ struct model {
      * keyed by the windows' bits and the modes (su and p are fixed after model_init) */
     struct model_slope memo[2];
     uint64_t losses, slots_stepped, nodes;
-    int qon;                /* the discrete queue of the near-full zone is running (switch queue) */
-    int64_t qlen;           /* its packets waiting */
-    int64_t max_q;          /* longest discrete queue */
-    int64_t next_ev;        /* cache of model_next_event() */
+    int qon;         /* the discrete queue of the near-full zone is running (switch queue) */
+    int64_t qlen;    /* its packets waiting */
+    int64_t max_q;   /* longest discrete queue */
+    int64_t next_ev; /* cache of model_next_event() */
+    /* the flows in slow start when model_schedule() last ran, in flow order: every flow in
+     * slow start is listed (only model_events() starts one, and it reschedules), but a listed
+     * flow may have left (a drop halving it in the paper's mode): test f[i].mode */
+    int *ss, nss;
     struct queue_stats q;   /* at nodes (the same with and without the fast path) */
     struct flow_stats *fst; /* model_stats's per-flow figures */
     struct model_ws ws;

@@ -20,8 +20,10 @@ int64_t model_next_event(const struct model *m)
 void model_schedule(struct model *m)
 {
     int64_t e = INT64_MAX;
+    m->nss = 0;
     for (int i = 0; i < m->su.n; i++) {
         const struct model_flow *f = &m->f[i];
+        if (f->mode == MF_SS) m->ss[m->nss++] = i;
         int64_t c[] = {f->notify, f->leave, f->timeout,
                        f->mode == MF_OFF && !f->started ? m->su.start[i] : -1,
                        f->mode != MF_OFF ? m->su.stop[i] : -1};

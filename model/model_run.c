@@ -25,14 +25,23 @@ static void samples(struct model *m, int64_t from, int64_t to)
     }
 }
 
+/* Does a slow-starting flow reach its ssthresh at windows w? Only the listed flows can
+ * (model_schedule()), so the test does not look at every flow. */
+static int ss_exit(const struct model *m, const double *w)
+{
+    for (int k = 0; k < m->nss; k++) {
+        int i = m->ss[k];
+        if (m->f[i].mode == MF_SS && w[i] >= m->f[i].ssthresh) return 1;
+    }
+    return 0;
+}
+
 /* Can anything continuous (loss zone, slow-start exit) happen before slot nxt? */
 static int busy_before(const struct model *m, int64_t nxt)
 {
     double *w = m->ws.test_w;
     model_windows(m, nxt, w);
-    for (int i = 0; i < m->su.n; i++)
-        if (m->f[i].mode == MF_SS && w[i] >= m->f[i].ssthresh) return 1;
-    return fluid_at_least(m, w, m->su.B - m->p.overflow);
+    return ss_exit(m, w) || fluid_at_least(m, w, m->su.B - m->p.overflow);
 }
 
 /* Slot s needs one_slot(): it is in the zone or a slow-starting flow exits there. Both tests
@@ -41,16 +50,7 @@ static int attention_at(const struct model *m, int64_t s)
 {
     double *w = m->ws.test_w;
     model_windows(m, s, w);
-    for (int i = 0; i < m->su.n; i++)
-        if (m->f[i].mode == MF_SS && w[i] >= m->f[i].ssthresh) return 1;
-    return fluid_at_least(m, w, m->su.B - m->p.overflow);
-}
-
-static int has_ss(const struct model *m)
-{
-    for (int i = 0; i < m->su.n; i++)
-        if (m->f[i].mode == MF_SS) return 1;
-    return 0;
+    return ss_exit(m, w) || fluid_at_least(m, w, m->su.B - m->p.overflow);
 }
 
 /* Slot n: samples, events, loss surface. Returns 1 if the node moved to n. */
@@ -60,7 +60,8 @@ static int one_slot(struct model *m, int64_t n)
     int moved = 0;
     if (m->sample_dt > 0 && m->hooks.sample) samples(m, n, n + 1);
     model_windows(m, n, w);
-    if (model_next_event(m) == n || has_ss(m)) {
+    /* between scheduled events model_events() could only end a slow start: test just that */
+    if (model_next_event(m) == n || ss_exit(m, w)) {
         double *pre = m->ws.slot_pre;
         memcpy(pre, w, (size_t)m->su.n * sizeof *pre);
         if (model_events(m, n, w)) {
