@@ -55,6 +55,7 @@ static size_t carve(struct model *m, char *base)
     CARVE(ws->z_a, n);
     CARVE(ws->z_b, n);
     CARVE(ws->sl_drops, n);
+    CARVE(ws->sl_who, n);
     CARVE(ws->z_md, n);
     CARVE(ws->z_band, n);
     CARVE(su->node, su->names);

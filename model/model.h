@@ -69,7 +69,7 @@ struct model_ws {
     double *slot_w, *slot_w1, *slot_pre; /* model_run.c one_slot() */
     double *sl_wnew;                     /* model_slot.c */
     int64_t *sl_a, *z_a, *z_b;           /* model_slot.c arrivals, model_zone.c counts */
-    int *sl_drops;                       /* model_slot.c */
+    int *sl_drops, *sl_who;              /* model_slot.c: drops per flow, the flows dropping */
     enum model_mode *z_md;               /* model_zone.c */
     struct model_band *z_band;           /* model_zone.c */
 };

@@ -41,17 +41,20 @@ int model_slot_losses(struct model *m, int64_t n, double *w0, const double *w1)
     }
     m->qon = 1; /* in the zone (one_slot tests it); the next slot need not test again */
     if (total <= room) return 0;
+    /* the room goes in rank order; the flows that drop are listed (in rank order) so that the
+     * loops below visit them only, not every flow */
     const int *by_rank = m->by_rank;
-    int *drops = m->ws.sl_drops;
+    int *drops = m->ws.sl_drops, *who = m->ws.sl_who, nwho = 0;
     for (int r = 0; r < su->n; r++) {
         int i = by_rank[r];
         int64_t in = a[i] < room ? a[i] : room;
         room -= in;
         drops[i] = (int)(a[i] - in);
+        if (drops[i]) who[nwho++] = i;
     }
     /* report every drop before any window reacts (losses.csv: windows before the reaction) */
-    for (int r = 0; r < su->n; r++) {
-        int i = by_rank[r];
+    for (int r = 0; r < nwho; r++) {
+        int i = who[r];
         const struct model_flow *f = &m->f[i];
         long seq = (long)(f->sent + (uint64_t)(model_attr_count(f->mode, w0[i]) -
                                                model_attr_count(f->mode, m->wn[i])));
@@ -66,9 +69,9 @@ int model_slot_losses(struct model *m, int64_t n, double *w0, const double *w1)
     int any = 0;
     for (int i = 0; i < su->n; i++)
         wnew[i] = w0[i];
-    for (int r = 0; r < su->n; r++) {
-        int i = by_rank[r];
-        if (drops[i] && model_on_drops(m, n, i, drops[i], wnew)) {
+    for (int r = 0; r < nwho; r++) {
+        int i = who[r];
+        if (model_on_drops(m, n, i, drops[i], wnew)) {
             any = 1;
             if (m->hooks.change)
                 m->hooks.change(m->hooks.ctx, drop_time(m, n, i), i, wnew[i], m->f[i].ssthresh);
