@@ -65,6 +65,7 @@ int32_t pool_get(struct pool *p)
 {
     if (p->free < 0) {
         int32_t old = p->cap;
+        if (old >= POOL_MAX_PACKETS) return -1;
         struct packet *pk = realloc(p->pk, sizeof *pk * (size_t)old * 2);
         if (!pk) return -1;
         memset(pk + old, 0, sizeof *pk * (size_t)old);

@@ -42,6 +42,10 @@ struct packet {
 };
 _Static_assert(sizeof(struct packet) <= 40, "a packet stays 40 bytes: the per-packet path");
 
+/* At most this many packets at once (10 GB of them): a link's ring entry holds the index in 28
+ * bits (net/link.h); beyond it pool_get fails as out of memory. */
+#define POOL_MAX_PACKETS (1 << 28)
+
 struct pool {
     struct packet *pk;
     int32_t cap, free, used;

@@ -35,16 +35,17 @@ static void walk_link(struct state_walk *w, const struct sim *s, const struct li
     for (uint32_t i = l->head; i != l->tail; i++) {
         const struct lentry *e = &l->ring[i & l->mask];
         /* not ready: still queued, dequeued later by the line-free event at its start */
-        state_put_i(w, e->ready);
-        state_put_i(w, e->queued);
-        if (!e->ready) state_key_tc(w, e->start, e->start_clk);
+        int64_t end = lentry_end(s, l, e);
+        state_put_i(w, lentry_ready(e));
+        state_put_i(w, lentry_queued(e));
+        if (!lentry_ready(e)) state_key_tc(w, e->start, e->start_clk);
         /* an end still ahead is read: the last entry's by the next arrival, any entry's when
          * the line-free event for its successor is armed */
-        if (e->end >= w->horizon) state_key_tc(w, e->end, e->end_clk);
-        state_key_tc(w, e->end + l->delay * w->div, e->deliver_clk);
+        if (end >= w->horizon) state_key_tc(w, end, lentry_end_clk(s, l, e));
+        state_key_tc(w, end + l->delay * w->div, lentry_deliver_clk(s, l, e));
         state_put_i(w, e->start - w->now * w->div); /* the delivery's (and line-free) stamp */
-        if (e->ready) state_key_seq(w, e->seq);
-        walk_packet(w, s, &s->pool.pk[e->pkt]);
+        if (lentry_ready(e)) state_key_seq(w, e->seq);
+        walk_packet(w, s, &s->pool.pk[lentry_pkt(e)]);
     }
     if (l->free_pending) state_put_i(w, (int64_t)(l->next_free - l->head));
     if (l->q->walk) l->q->walk(l->qst, w);

@@ -14,10 +14,10 @@
 
 #include "core/sim.h"
 
-/* A ring of cap entries, each in one cache line (struct lentry is 64 bytes). */
+/* A ring of cap entries, two to a cache line (struct lentry is 32 bytes). */
 static struct lentry *ring_alloc(uint32_t cap)
 {
-    _Static_assert(sizeof(struct lentry) == 64, "a ring entry is one cache line");
+    _Static_assert(sizeof(struct lentry) == 32, "two ring entries to a cache line");
     return aligned_alloc(64, sizeof(struct lentry) * cap);
 }
 
@@ -97,6 +97,76 @@ static inline tc_time ns_of(const struct sim *s, int64_t ticks)
     return s->sched.div == 1 ? ticks : ticks / s->sched.div; /* the usual case divides nothing */
 }
 
+/* The serialisation time of size bytes: exact when div makes it whole (engine/sim.c), else the
+ * nearest tick; and ns-2's txt = 8. * size / bandwidth_. */
+static void tx_calc(const struct sim *s, const struct linkdir *l, int32_t size, struct link_tx *t)
+{
+    __int128 num = (__int128)size * 8 * 1000000000 * s->sched.div;
+    t->size = size;
+    t->ticks = (int64_t)((num + l->rate_bps / 2) / l->rate_bps);
+    t->dticks = t->ticks + l->delay * s->sched.div;
+    t->clk = 8. * size / (double)l->rate_bps;
+    t->dclk = t->clk + l->delay_clk;
+}
+
+/* ... from the direction's two slots (a direction carries one or two sizes: data, ACKs), the
+ * last used first; the other one is refilled on a miss */
+static void tx_miss(const struct sim *s, struct linkdir *l, int32_t size)
+{
+    struct link_tx t = l->tx[1];
+    if (t.size != size) tx_calc(s, l, size, &t);
+    l->tx[1] = l->tx[0];
+    l->tx[0] = t;
+}
+static inline const struct link_tx *tx_of(const struct sim *s, struct linkdir *l, int32_t size)
+{
+    if (__builtin_expect(l->tx[0].size != size, 0)) tx_miss(s, l, size);
+    return &l->tx[0];
+}
+
+/* ... the same where the direction is read only */
+static inline struct link_tx tx_peek(const struct sim *s, const struct linkdir *l, int32_t size)
+{
+    struct link_tx t;
+    if (l->tx[0].size == size) return l->tx[0];
+    if (l->tx[1].size == size) return l->tx[1];
+    tx_calc(s, l, size, &t);
+    return t;
+}
+
+/* Entry e's end, end clock and delivery clock given its serialisation time t: what
+ * link_forward computes at acceptance (ns-2 LinkDelay::recv: the line is free at
+ * clock_ + txt, the packet delivered at clock_ + (txt + delay_)). */
+static inline int64_t e_end(const struct lentry *e, const struct link_tx *t)
+{
+    return e->start + t->ticks;
+}
+static inline double e_end_clk(const struct sim *s, const struct lentry *e, const struct link_tx *t)
+{
+    return s->int_clock ? sim_ticks_clk(s, e->start + t->ticks) : e->start_clk + t->clk;
+}
+static inline double e_deliver_clk(const struct sim *s, const struct lentry *e,
+                                   const struct link_tx *t)
+{
+    return s->int_clock ? sim_ticks_clk(s, e->start + t->dticks) : e->start_clk + t->dclk;
+}
+
+int64_t lentry_end(const struct sim *s, const struct linkdir *l, const struct lentry *e)
+{
+    struct link_tx t = tx_peek(s, l, lentry_size(e));
+    return e_end(e, &t);
+}
+double lentry_end_clk(const struct sim *s, const struct linkdir *l, const struct lentry *e)
+{
+    struct link_tx t = tx_peek(s, l, lentry_size(e));
+    return e_end_clk(s, e, &t);
+}
+double lentry_deliver_clk(const struct sim *s, const struct linkdir *l, const struct lentry *e)
+{
+    struct link_tx t = tx_peek(s, l, lentry_size(e));
+    return e_deliver_clk(s, e, &t);
+}
+
 static void set_at(struct sim *s, int ev, int64_t ticks, double clk, tc_time stamp, uint64_t seq)
 {
     tc_time ns = ns_of(s, ticks);
@@ -115,23 +185,25 @@ static int freed_before(const struct sim *s, double clk, tc_time stamp, uint64_t
 static int dequeued(const struct lentry *e, int64_t now)
 {
     if (e->start != now) return e->start < now;
-    return e->ready; /* queued ones are dequeued by their line-free event */
+    return lentry_ready(e); /* queued ones are dequeued by their line-free event */
 }
 
 /* Stamps are whole ns: they only order events of one exact time and one ns-2 clock value. */
-static void arm_delivery(struct sim *s, struct linkdir *l, const struct lentry *e)
+static inline __attribute__((always_inline)) void arm_delivery(struct sim *s, struct linkdir *l,
+                                                               const struct lentry *e)
 {
-    set_at(s, l->ev, e->end + l->delay * s->sched.div, e->deliver_clk, ns_of(s, e->start), e->seq);
+    const struct link_tx *t = tx_of(s, l, lentry_size(e));
+    set_at(s, l->ev, e->start + t->dticks, e_deliver_clk(s, e, t), ns_of(s, e->start), e->seq);
 }
 
 /* Entry i waits for the line to free at the end of entry i-1's serialisation; the line-free
  * instant is keyed as ns-2 schedules it, with i-1's delivery (its key is final: i-1 is ready). */
 static void set_free(struct sim *s, struct linkdir *l, uint32_t i)
 {
-    const struct lentry *prev = entry(l, i - 1);
+    const struct lentry *prev = entry(l, i - 1), *e = entry(l, i);
     l->next_free = i;
-    l->free_key.ticks = prev->end;
-    l->free_key.clk = prev->end_clk;
+    l->free_key.ticks = e->start; /* a queued entry starts at the previous one's end */
+    l->free_key.clk = e->start_clk;
     l->free_key.stamp = ns_of(s, prev->start);
     l->free_key.seq = prev->seq;
 }
@@ -188,9 +260,11 @@ int link_busy(const struct sim *s, const struct linkdir *l)
     if (l->tail == l->head) return 0;
     const struct lentry *last = entry(l, l->tail - 1);
     int64_t now = now_ticks(s);
-    if (last->start > now || !last->ready) return 1; /* still waiting: the line is busy */
-    return last->end > now ||
-           (last->end == now && !freed_before(s, last->end_clk, ns_of(s, last->start), last->seq));
+    if (last->start > now || !lentry_ready(last)) return 1; /* still waiting: the line is busy */
+    struct link_tx t = tx_peek(s, l, lentry_size(last));
+    int64_t end = e_end(last, &t);
+    return end > now || (end == now && !freed_before(s, e_end_clk(s, last, &t),
+                                                     ns_of(s, last->start), last->seq));
 }
 
 int link_accept(struct sim *s, int d, int32_t pkt)
@@ -230,44 +304,33 @@ int link_forward(struct sim *s, int d, int32_t pkt, int dst, int32_t size)
         return 0;
     }
     struct lentry e;
-    e.pkt = pkt;
-    e.dst = (int16_t)dst;
-    e.size = size;
-    e.queued = 0;
     e.start = now;
     e.start_clk = s->now_clk;
+    int queued = 0;
     if (l->tail != l->head) {
-        const struct lentry *last = entry(l, l->tail - 1);
         /* busy, or freeing exactly now but its line-free event comes after this arrival */
-        if (last->end > now ||
-            (last->end == now &&
-             !freed_before(s, last->end_clk, ns_of(s, last->start), last->seq))) {
-            e.queued = 1;
-            e.start = last->end;
-            e.start_clk = last->end_clk;
+        if (l->tail_end > now ||
+            (l->tail_end == now &&
+             !freed_before(s, l->tail_end_clk, ns_of(s, entry(l, l->tail - 1)->start),
+                           entry(l, l->tail - 1)->seq))) {
+            queued = 1;
+            e.start = l->tail_end;
+            e.start_clk = l->tail_end_clk;
         }
     }
-    if (size != l->tx_size) {
-        l->tx_size = size;
-        l->tx_clk = 8. * size / (double)l->rate_bps;
-        /* exact when div makes it whole (engine/sim.c), else the nearest tick */
-        __int128 num = (__int128)size * 8 * 1000000000 * s->sched.div;
-        l->tx_ticks = (int64_t)((num + l->rate_bps / 2) / l->rate_bps);
-    }
-    e.end = e.start + l->tx_ticks;
-    /* ns-2 LinkDelay::recv: deliver at clock_ + (txt + delay_), line free at clock_ + txt */
-    e.end_clk = s->int_clock ? sim_ticks_clk(s, e.end) : e.start_clk + l->tx_clk;
-    e.deliver_clk = s->int_clock ? sim_ticks_clk(s, e.end + l->delay * s->sched.div)
-                                 : e.start_clk + (l->tx_clk + l->delay_clk);
-    e.ready = !e.queued;
-    e.seq = e.ready ? s->sched.seq++ : 0;
-    if (e.queued && waiting + 1 > l->max_waiting) l->max_waiting = waiting + 1;
+    /* (its end and clocks follow from start, start_clk and size: e_end, e_deliver_clk) */
+    e.w = lentry_word(pkt, size, dst, !queued, queued);
+    e.seq = queued ? 0 : s->sched.seq++;
+    const struct link_tx *t = tx_of(s, l, size);
+    l->tail_end = e_end(&e, t);
+    l->tail_end_clk = e_end_clk(s, &e, t);
+    if (queued && waiting + 1 > l->max_waiting) l->max_waiting = waiting + 1;
     int was_empty = l->tail == l->head;
     *entry(l, l->tail) = e;
     l->tail++;
     if (was_empty) arm_delivery(s, l, &e);
-    if (e.queued && !l->free_pending) pend_free(s, d, l->tail - 1);
-    if (!e.queued) {
+    if (queued && !l->free_pending) pend_free(s, d, l->tail - 1);
+    if (!queued) {
         if (l->q->dequeued) l->q->dequeued(s, l, l->qst, p, entry(l, l->tail - 1));
         if (s->hooks.queue) s->hooks.queue(s->hooks.ctx, s, '-', d, p);
     }
@@ -279,11 +342,11 @@ void link_free_line(struct sim *s, int d)
     struct linkdir *l = &s->dirs[d];
     uint32_t i = l->next_free;
     struct lentry *e = entry(l, i);
-    e->ready = 1;
+    e->w |= 2;               /* ready */
     e->seq = s->sched.seq++; /* its delivery is scheduled now, as ns-2 does */
     if (i == l->head)        /* a zero-delay line: the previous packet is already delivered */
         arm_delivery(s, l, e);
-    if (i + 1 != l->tail && entry(l, i + 1)->queued) {
+    if (i + 1 != l->tail && lentry_queued(entry(l, i + 1))) {
         set_free(s, l, i + 1); /* a later key: it moves down the heap */
         pend_down(s, l->pend_pos);
     } else {
@@ -295,28 +358,28 @@ void link_free_line(struct sim *s, int d)
             pend_down(s, s->dirs[last].pend_pos);
         }
     }
-    if (l->q->dequeued) l->q->dequeued(s, l, l->qst, &s->pool.pk[e->pkt], e);
-    if (s->hooks.queue) s->hooks.queue(s->hooks.ctx, s, '-', d, &s->pool.pk[e->pkt]);
+    if (l->q->dequeued) l->q->dequeued(s, l, l->qst, &s->pool.pk[lentry_pkt(e)], e);
+    if (s->hooks.queue) s->hooks.queue(s->hooks.ctx, s, '-', d, &s->pool.pk[lentry_pkt(e)]);
 }
 
 int32_t link_deliver(struct sim *s, int d, int *dst, int32_t *size)
 {
     struct linkdir *l = &s->dirs[d];
     const struct lentry *h = entry(l, l->head);
-    int32_t pkt = h->pkt;
-    *dst = h->dst;
-    *size = h->size;
+    int32_t pkt = lentry_pkt(h);
+    *dst = lentry_dst(h);
+    *size = lentry_size(h);
     l->head++;
     l->departures++;
     if (l->wait - l->head > l->tail - l->head) /* wait fell behind head */
         l->wait = l->head;
     if (l->head != l->tail) {
         const struct lentry *next = entry(l, l->head);
-        if (next->ready) arm_delivery(s, l, next);
+        if (lentry_ready(next)) arm_delivery(s, l, next);
         /* Fetch ahead what the next delivery reads (the entry after, and the packet if it is
          * for an agent here): written long ago, at 3,000 flows they are out of the caches. */
         __builtin_prefetch(entry(l, l->head + 1));
-        if (next->dst == l->to) __builtin_prefetch(&s->pool.pk[next->pkt]);
+        if (lentry_dst(next) == l->to) __builtin_prefetch(&s->pool.pk[lentry_pkt(next)]);
     }
     if (s->hooks.queue) s->hooks.queue(s->hooks.ctx, s, 'r', d, &s->pool.pk[pkt]);
     return pkt;

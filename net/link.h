@@ -30,17 +30,58 @@
 #include "core/time.h"
 #include "net/queue.h"
 
-/* One accepted packet; 64 bytes, one cache line (the ring is line-aligned). It carries the
+/* One accepted packet; 32 bytes, two per cache line (the ring is line-aligned): at 3,000 flows
+ * the rings do not fit in the caches and the entry at a line's head is a miss. It carries the
  * packet's destination and size, so a router forwards it without reading the packet itself
- * (at 3,000 flows the packets do not fit in the caches: engine/sim.c arrive()). */
+ * (engine/sim.c arrive()). Its end, the end's ns-2 clock and its delivery's clock are not
+ * stored: they follow from start, start_clk and the size (lentry_end, ...), to the same bits
+ * as link_forward computes them at acceptance. */
 struct lentry {
-    int32_t pkt;
-    int8_t queued; /* it waited, and the previous packet's line-free event dequeues it */
-    int8_t ready;  /* dequeued: its delivery is scheduled, with key (end+delay, .., start, seq) */
-    int16_t dst;   /* the packet's dst and size, copied at acceptance */
-    int64_t start, end; /* exact times in ticks (ns * sched.div); delivery is end + delay */
-    double start_clk, end_clk, deliver_clk; /* the same instants in ns-2's double clock */
-    uint64_t seq; /* scheduling order of its delivery (assigned when it is dequeued) */
+    int64_t start;    /* exact time in ticks (ns * sched.div) serialisation begins */
+    double start_clk; /* the same instant in ns-2's double clock */
+    uint64_t seq;     /* scheduling order of its delivery (assigned when it is dequeued) */
+    /* pkt << 36 | size << 18 | (uint16_t)dst << 2 | ready << 1 | queued. queued: it waited,
+     * and the previous packet's line-free event dequeues it; ready: dequeued, its delivery is
+     * scheduled, with key (end+delay, .., start, seq). pkt < 2^28 (POOL_MAX_PACKETS), size <
+     * 2^18 (the parser's bounds: at most 65535 + 65535 header bytes, or an ACK's 65535 + SACK
+     * blocks), dst < 2^15 (struct packet's int16_t). */
+    uint64_t w;
+};
+#define LENTRY_PKT_SHIFT 36
+#define LENTRY_SIZE_SHIFT 18
+static inline uint64_t lentry_word(int32_t pkt, int32_t size, int dst, int ready, int queued)
+{
+    return (uint64_t)pkt << LENTRY_PKT_SHIFT | (uint64_t)size << LENTRY_SIZE_SHIFT |
+           (uint64_t)(uint16_t)dst << 2 | (uint64_t)ready << 1 | (uint64_t)queued;
+}
+static inline int lentry_queued(const struct lentry *e)
+{
+    return (int)(e->w & 1);
+}
+static inline int lentry_ready(const struct lentry *e)
+{
+    return (int)(e->w >> 1 & 1);
+}
+static inline int lentry_dst(const struct lentry *e)
+{
+    return (int16_t)(e->w >> 2);
+}
+static inline int32_t lentry_size(const struct lentry *e)
+{
+    return (int32_t)(e->w >> LENTRY_SIZE_SHIFT &
+                     ((1u << (LENTRY_PKT_SHIFT - LENTRY_SIZE_SHIFT)) - 1));
+}
+static inline int32_t lentry_pkt(const struct lentry *e)
+{
+    return (int32_t)(e->w >> LENTRY_PKT_SHIFT);
+}
+
+/* A serialisation time: of `size` bytes, exact in ticks and as ns-2's double txt. */
+struct link_tx {
+    int64_t ticks;  /* size's serialisation time in ticks */
+    int64_t dticks; /* and the delay added: from start to delivery */
+    double clk;     /* ns-2's txt = 8. * size / bandwidth_ */
+    double dclk;    /* and (txt + delay_), as LinkDelay::recv adds it to clock_ */
     int32_t size;
 };
 
@@ -51,10 +92,10 @@ struct linkdir {
     int limit;                 /* ns-2 Queue limit_ */
     const struct queue_ops *q; /* its discipline (net/queue.h) */
     void *qst;                 /* and the discipline's state (NULL if it has none) */
-    double tx_clk;             /* ns-2: txt = 8. * size / bandwidth_, cached for tx_size */
-    int64_t tx_ticks;          /* the exact serialisation time of tx_size, in ticks */
-    int tx_size;
-    double delay_clk; /* ns-2's delay_ */
+    struct link_tx tx[2]; /* the last two sizes' serialisation times, last used first (tx_of) */
+    int64_t tail_end;     /* while not empty: the last entry's end (ticks), and in ns-2's clock, */
+    double tail_end_clk;  /* which the next arrival compares with (link_forward) */
+    double delay_clk;     /* ns-2's delay_ */
     struct lentry *ring;
     uint32_t mask;             /* capacity - 1 (power of two) */
     uint32_t head, wait, tail; /* free-running indices, see the diagram */
@@ -87,6 +128,11 @@ void link_free_line(struct sim *s, int d);
 /* Is a packet on the line at the current time, in ns-2's event order (its line-free event has
  * not run yet)? For disciplines that see idle periods (ns-2's deque() finding no packet). */
 int link_busy(const struct sim *s, const struct linkdir *l);
+/* Entry e of direction l: its end of serialisation in ticks, that instant in ns-2's clock, and
+ * its delivery's clock (ns-2 LinkDelay::recv: clock_ + txt, clock_ + (txt + delay_)). */
+int64_t lentry_end(const struct sim *s, const struct linkdir *l, const struct lentry *e);
+double lentry_end_clk(const struct sim *s, const struct linkdir *l, const struct lentry *e);
+double lentry_deliver_clk(const struct sim *s, const struct linkdir *l, const struct lentry *e);
 static inline int link_waiting(const struct linkdir *l)
 {
     return (int)(l->tail - l->wait);

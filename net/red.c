@@ -239,11 +239,10 @@ static int red_admit(struct sim *s, struct linkdir *l, void *q, const struct pac
 static void red_dequeued(struct sim *s, struct linkdir *l, void *q, const struct packet *p,
                          const struct lentry *e)
 {
-    (void)s, (void)l;
     struct red *r = q;
     r->qbytes -= p->size;
-    r->idle_ticks = e->end;
-    r->idletime = e->end_clk;
+    r->idle_ticks = lentry_end(s, l, e);
+    r->idletime = lentry_end_clk(s, l, e);
 }
 
 static void red_walk(const void *q, struct state_walk *w)

@@ -98,7 +98,7 @@ static void check_conservation(const struct sim *s, const struct drops *r)
     for (int d = 0; d < s->ndirs; d++) {
         const struct linkdir *l = &s->dirs[d];
         for (uint32_t i = l->head; i != l->tail; i++) {
-            const struct packet *p = &s->pool.pk[l->ring[i & l->mask].pkt];
+            const struct packet *p = &s->pool.pk[lentry_pkt(&l->ring[i & l->mask])];
             assert_true(p->type == PKT_DATA || p->type == PKT_ACK);
             assert_true(p->flow >= 0 && p->flow < s->nflows);
             fly[p->flow][p->type]++;
@@ -337,7 +337,7 @@ static void test_queue_table(void **state)
         arrivals += l->arrivals;
         drops += l->drops;
         for (uint32_t i = l->head; i != l->tail; i++) /* accepted, not yet dequeued */
-            held += !l->ring[i & l->mask].ready;
+            held += !lentry_ready(&l->ring[i & l->mask]);
     }
     assert_int_equal(nadmit, arrivals);
     assert_int_equal(ndequeued, arrivals - drops - held);
