@@ -313,6 +313,14 @@ static int check_tcp(struct ctx *c, const config_setting_t *s, const char *where
 
 /* ---- small typed getters ---- */
 
+/* The field name where.key (just key if where is empty and `bare`), for an error message: the
+ * getters format it only when they fail (a 3,000-flow scenario looks up some ten keys a flow). */
+static const char *field_name(char *f, size_t n, const char *where, const char *key, int bare)
+{
+    snprintf(f, n, "%s%s%s", where, bare && !*where ? "" : ".", key);
+    return f;
+}
+
 static int allowed_keys(struct ctx *c, const config_setting_t *g, const char *where,
                         const char *const *keys)
 {
@@ -336,13 +344,13 @@ static int get_str(struct ctx *c, const config_setting_t *g, const char *key, co
 {
     const config_setting_t *s = config_setting_get_member(g, key);
     char f[160];
-    snprintf(f, sizeof f, "%s.%s", where, key);
     if (!s) {
-        if (required) return fail(c, g, f, "missing");
+        if (required) return fail(c, g, field_name(f, sizeof f, where, key, 0), "missing");
         *out = NULL;
         return 0;
     }
-    if (config_setting_type(s) != CONFIG_TYPE_STRING) return fail(c, s, f, "must be a string");
+    if (config_setting_type(s) != CONFIG_TYPE_STRING)
+        return fail(c, s, field_name(f, sizeof f, where, key, 0), "must be a string");
     *out = config_setting_get_string(s);
     return 0;
 }
@@ -352,27 +360,29 @@ static int get_time(struct ctx *c, const config_setting_t *g, const char *key, c
 {
     const config_setting_t *s = config_setting_get_member(g, key);
     char f[160];
-    snprintf(f, sizeof f, "%s%s%s", where, *where ? "." : "", key);
     if (!s) {
-        if (required) return fail(c, g, f, "missing");
+        if (required) return fail(c, g, field_name(f, sizeof f, where, key, 1), "missing");
         *out = dflt;
         return 0;
     }
     double v;
     if (config_setting_type(s) == CONFIG_TYPE_STRING) {
         if (tc_parse_time(config_setting_get_string(s), out) != 0)
-            return fail(c, s, f, "malformed time \"%s\" (e.g. \"200ms\", \"1.5s\", 0.2)",
+            return fail(c, s, field_name(f, sizeof f, where, key, 1),
+                        "malformed time \"%s\" (e.g. \"200ms\", \"1.5s\", 0.2)",
                         config_setting_get_string(s));
         if (*out > TC_TIME_INPUT_MAX)
-            return fail(c, s, f, "must be at most %g s (the time limit), got %s",
-                        TC_TIME_INPUT_MAX_S, config_setting_get_string(s));
+            return fail(c, s, field_name(f, sizeof f, where, key, 1),
+                        "must be at most %g s (the time limit), got %s", TC_TIME_INPUT_MAX_S,
+                        config_setting_get_string(s));
         return 0;
     }
     if (get_number(s, &v) != 0 || config_setting_type(s) == CONFIG_TYPE_BOOL)
-        return fail(c, s, f, "must be a time (seconds, or a string like \"200ms\")");
+        return fail(c, s, field_name(f, sizeof f, where, key, 1),
+                    "must be a time (seconds, or a string like \"200ms\")");
     if (!(v >= 0 && v <= TC_TIME_INPUT_MAX_S))
-        return fail(c, s, f, "must be in [0, %g] seconds (the time limit), got %g",
-                    TC_TIME_INPUT_MAX_S, v);
+        return fail(c, s, field_name(f, sizeof f, where, key, 1),
+                    "must be in [0, %g] seconds (the time limit), got %g", TC_TIME_INPUT_MAX_S, v);
     *out = tc_from_s(v);
     return 0;
 }
@@ -397,16 +407,16 @@ static int get_int(struct ctx *c, const config_setting_t *g, const char *key, co
 {
     const config_setting_t *s = config_setting_get_member(g, key);
     char f[160];
-    snprintf(f, sizeof f, "%s.%s", where, key);
     if (!s) {
         *out = dflt;
         return 0;
     }
     double v;
     if (get_number(s, &v) != 0 || v != floor(v) || config_setting_type(s) == CONFIG_TYPE_BOOL)
-        return fail(c, s, f, "must be an integer");
+        return fail(c, s, field_name(f, sizeof f, where, key, 0), "must be an integer");
     if (v < (double)lo || v > (double)hi)
-        return fail(c, s, f, "must be in %ld..%ld, got %.0f", lo, hi, v);
+        return fail(c, s, field_name(f, sizeof f, where, key, 0), "must be in %ld..%ld, got %.0f",
+                    lo, hi, v);
     *out = (long)v;
     return 0;
 }

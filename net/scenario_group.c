@@ -198,17 +198,19 @@ static int copy_member(struct sc_ctx *c, const config_setting_t *g, const char *
         if (config_setting_parent(g) && config_setting_is_list(config_setting_parent(g)) &&
             (!strcmp(key, "count") || !strcmp(key, "first")))
             continue; /* the group's own keys (only at its top level) */
+        /* its field name, formatted only where it is passed on or reported */
         char f[400];
-        snprintf(f, sizeof f, "%s.%s", where, key);
         int t = config_setting_type(s);
         config_setting_t *o = NULL;
         if (config_setting_is_group(s)) {
+            snprintf(f, sizeof f, "%s.%s", where, key);
             o = config_setting_add(out, key, CONFIG_TYPE_GROUP);
             if (!o || copy_member(c, s, f, k, n, num, o)) return o ? -1 : sc_fail(c, s, f, "?");
             continue;
         }
         if (config_setting_is_aggregate(s)) {
             struct range r;
+            snprintf(f, sizeof f, "%s.%s", where, key);
             if (range_of(c, s, f, &r)) return -1;
             enum rkind kind = kind_of(key);
             if (r.is_int) {
@@ -251,7 +253,10 @@ static int copy_member(struct sc_ctx *c, const config_setting_t *g, const char *
             }
             if (!ok) o = NULL;
         }
-        if (!o) return sc_fail(c, s, f, "cannot expand this value");
+        if (!o) {
+            snprintf(f, sizeof f, "%s.%s", where, key);
+            return sc_fail(c, s, f, "cannot expand this value");
+        }
     }
     return 0;
 }
