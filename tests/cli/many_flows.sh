@@ -2,8 +2,8 @@
 # tests/cli/many_flows.sh: the chaos experiments on more than 64 flows (their windows are sized
 # from the scenario, issue 9): a 70-flow dumbbell through butterfly (its reference is the loss
 # stream of `tcpchaos run`, --flows picks flows above 64, a zero perturbation changes nothing),
-# lyapunov (measured; its K1 analysed over 70 letters, and reported null: 9,453 losses are too
-# few for 70 flows, tests/cli/analyze_letters.sh has the known answers) and basin --samples.
+# lyapunov (measured; its K1 analysed over 70 letters: null from 9,453 losses, too few for 70
+# flows, a number from 800 s; tests/cli/analyze_letters.sh has the known answers) and basin.
 . "$(dirname "$0")/../lib.bash"
 tl_tmpdir work many-flows
 cat >"$work/m70.cfg" <<'CFG'
@@ -45,6 +45,14 @@ check "lambda a number, K1 analysed (null: too few losses)" python3 -c "
 import json,sys; d=json.load(open(sys.argv[1]))
 assert isinstance(d['lambda']['mean'], float) and d['K1']['K1'] is None, d['K1']
 assert d['K1']['symbols'] > 9000, d['K1']" "$work/ly/lyapunov.json"
+
+# long enough for K1 over 70 letters (20 losses per pair of flows): lyapunov's K1 is a number
+sed 's/duration = 60.0/duration = 800.0/' "$work/m70.cfg" >"$work/m70l.cfg"
+"$TCPCHAOS" lyapunov "$work/m70l.cfg" --bases 2 --skip 10 --spacing 10 --horizon 10 --workers 2 \
+    --no-render -q -o "$work/lyl"
+check "lyapunov on 70 flows, 800 s: K1 measured (3.92 +- 0.003 over 152,266 losses)" python3 -c "
+import json,sys; k=json.load(open(sys.argv[1]))['K1']
+assert k['symbols'] > 150000 and abs(k['K1'] - 3.92) < 0.02 and 0 < k['se'] < 0.01, k" "$work/lyl/lyapunov.json"
 
 "$TCPCHAOS" basin "$work/m70.cfg" --at 20 --samples 4 --radius 0.5 --workers 2 --no-render -q \
     -o "$work/ba"
