@@ -41,6 +41,11 @@ struct packet {
     int8_t nsack;     /* SACK blocks carried (in pool.sack[i]); in what was padding */
 };
 _Static_assert(sizeof(struct packet) <= 40, "a packet stays 40 bytes: the per-packet path");
+/* Node and flow indices travel in packets as int16_t (node ids also in a link's ring entries,
+ * net/link.h), so a scenario has fewer of each than this: the parser refuses more
+ * (net/scenario.c; docs/scenarios.md "Size"). */
+#define PKT_MAX_NODES INT16_MAX
+#define PKT_MAX_FLOWS INT16_MAX
 
 /* At most this many packets at once (10 GB of them): a link's ring entry holds the index in 28
  * bits (net/link.h); beyond it pool_get fails as out of memory. */

@@ -13,7 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/pool.h" /* PKT_MAXSACK */
+#include "core/pool.h" /* PKT_MAXSACK, PKT_MAX_NODES, PKT_MAX_FLOWS */
 #include "core/utf8.h"
 #include "net/compat.h"
 #include "net/route.h"
@@ -474,6 +474,10 @@ static int node_ref(struct ctx *c, struct scenario *sc, const config_setting_t *
     }
     if (!*name || strpbrk(name, " ,\t\"-#")) {
         fail(c, s, f, "bad node name \"%s\" (no spaces, commas, '-' or '#')", name);
+        return -1;
+    }
+    if (sc->nnodes >= PKT_MAX_NODES) {
+        fail(c, s, f, "more than %d nodes (a node's index travels in 16 bits)", PKT_MAX_NODES - 1);
         return -1;
     }
     char *copy = strdup(name);
@@ -1179,6 +1183,15 @@ static int count_size(struct ctx *c, const config_setting_t *root, struct sc_siz
 
 static int check_size(struct ctx *c, const config_setting_t *root, const struct sc_size *z)
 {
+    if (z->flows >= PKT_MAX_FLOWS) { /* exact: counted from the file */
+        c->line_hint = z->line_flows;
+        int rc = fail(c, z->line_flows ? NULL : config_setting_get_member(root, "flows"),
+                      *z->field_flows ? z->field_flows : "flows",
+                      "%lld flows, more than %d (a flow's index travels in 16 bits)",
+                      (long long)z->flows, PKT_MAX_FLOWS - 1);
+        c->line_hint = 0;
+        return rc;
+    }
     const char *field;
     double need = scenario_estimate(z, &field), have = scenario_mem_limit();
     if (need <= have) return 0;

@@ -53,6 +53,12 @@ run "NUL byte" "s.cfg:2: NUL byte"
 expect "/dev/zero as a scenario" "/dev/zero: larger than" "$TCPCHAOS" run /dev/zero -q -o "$T/out"
 expect "/dev/zero as a sweep spec" "/dev/zero: larger than" "$TCPCHAOS" sweep /dev/zero -q -o "$T/out"
 long=$(python3 -c "print('x' * 2000)")
+# node and flow indices travel in 16 bits (core/pool.h): more is refused at the entry that
+# would exceed it, not routed wrongly
+py "'name = \"n\"; duration = 1.0;\nlinks = ( { from = \"r1\"; to = \"r2\"; rate = \"1Gb\"; delay = \"1ms\"; },\n' + '  { count = 17000; from = \"s#\"; to = \"r1\"; rate = \"1Gb\"; delay = \"1ms\"; },\n  { count = 17000; from = \"r2\"; to = \"d#\"; rate = \"1Gb\"; delay = \"1ms\"; } );\n' + 'flows = ( { count = 2; name = \"f#\"; from = \"s#\"; to = \"d#\"; start = 0.0; } );\n'"
+expect "34,002 nodes" "s.cfg:4: links[2](r2-d15766).to: more than 32766 nodes" "$TCPCHAOS" run "$S" -q -o "$T/out"
+py "'name = \"f\"; duration = 1.0;\nlinks = ( { from = \"s\"; to = \"d\"; rate = \"1Gb\"; delay = \"1ms\"; } );\n' + 'flows = ( { count = 40000; name = \"f#\"; from = \"s\"; to = \"d\"; start = 0.0; } );\n'"
+expect "40,000 flows" "s.cfg:3: flows[0].count: 40000 flows, more than 32766" "$TCPCHAOS" run "$S" -q -o "$T/out"
 expect "--set of 2,000 bytes" "longer than 1000 bytes" "$TCPCHAOS" run \
     "$TCPCHAOS_SRC/scenarios/paper-3tcp.cfg" --set "name=$long" -q -o "$T/out"
 
