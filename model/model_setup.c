@@ -9,20 +9,18 @@
 #include "net/queue.h"
 #include "net/route.h"
 
-#define MAXHOPS 64
-
 /* One trip round the ACK clock: a buffer space frees when a packet starts serialisation at the
  * bottleneck; that packet reaches the sink, its ACK returns and releases the next packet, which
  * reaches the buffer loop_ns later. Serialisation of data (P) and ACKs on every hop counts. */
-static int loop_delay(const struct scenario *sc, const struct route *rt, int f, int P, tc_time *out)
+static int loop_delay(const struct scenario *sc, const struct route *rt, int f, int P, int *dirs,
+                      tc_time *out)
 {
-    int dirs[MAXHOPS];
     const struct sc_flow *fl = &sc->flows[f];
     tc_time t = 0;
     for (int pass = 0; pass < 2; pass++) {
         int from = pass ? fl->dst : fl->src, to = pass ? fl->src : fl->dst;
         int size = pass ? fl->sink_packetSize_ : P;
-        int k = route_path(rt, sc, from, to, dirs, MAXHOPS);
+        int k = route_path(rt, sc, from, to, dirs, sc->nnodes); /* a path: < nnodes hops */
         if (k < 0) return -1;
         for (int i = 0; i < k; i++) {
             const struct sc_link *l = &sc->links[dirs[i] / 2];
@@ -194,17 +192,20 @@ int model_setup(struct model_setup *su, const struct scenario *sc, const struct 
     /* T: each flow's Ti, idx: an explicit order's scratch (setup time, freed below) */
     double *T = malloc(((size_t)su->n + 1) * sizeof *T);
     int *idx = malloc(((size_t)su->n + 1) * sizeof *idx);
-    if (!T || !idx || route_compute(&rt, sc) != 0) {
+    int *hops = malloc(((size_t)sc->nnodes + 1) * sizeof *hops); /* loop_delay's scratch */
+    if (!T || !idx || !hops || route_compute(&rt, sc) != 0) {
         free(T);
         free(idx);
+        free(hops);
         snprintf(why, (size_t)len, "out of memory");
         return fail_free(su);
     }
     for (int i = 0; i < su->n; i++) {
-        if (loop_delay(sc, &rt, i, bn->P_bytes, &su->loop_ns[i]) != 0) {
+        if (loop_delay(sc, &rt, i, bn->P_bytes, hops, &su->loop_ns[i]) != 0) {
             route_free(&rt);
             free(T);
             free(idx);
+            free(hops);
             snprintf(why, (size_t)len, "flow %s has no route", sc->flows[i].name);
             return fail_free(su);
         }
@@ -215,6 +216,7 @@ int model_setup(struct model_setup *su, const struct scenario *sc, const struct 
         su->stop[i] = sc->flows[i].stop < 0 ? -1 : slot_at(sc->flows[i].stop, su->tau_ns);
     }
     route_free(&rt);
+    free(hops);
     /* the setup keeps no pointer into the scenario (Ti_s is in D[] and T[] now) */
     scenario_bottleneck_free(&su->bn);
     int orc = 0;
